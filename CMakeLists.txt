@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+project(jettison VERSION 0.1.0 LANGUAGES C)
+
+# C17 without extensions: _Static_assert and compound literals are all we need;
+# POSIX is asked for explicitly where fsync/rename/mkstemp are used.
+set(CMAKE_C_STANDARD 17)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(JT_WERROR "Treat warnings as errors (on in CI)" OFF)
+option(JT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(JT_BUILD_TESTS "Build the tests" ON)
+option(JT_BUILD_BENCH "Build the benchmarks" ON)
+
+# Bit-identical results across builds and machines: no contraction into FMA, no fast-math.
+add_compile_options(-Wall -Wextra -Wpedantic -Wvla -Wshadow -Wstrict-prototypes -ffp-contract=off)
+if(JT_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(JT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
+pkg_check_modules(QHULL REQUIRED IMPORTED_TARGET qhull_r)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
+find_path(UDUNITS2_INCLUDE_DIR udunits2.h REQUIRED)
+find_library(UDUNITS2_LIBRARY udunits2 REQUIRED)
+find_package(Threads REQUIRED)
+
+configure_file(src/core/version.h.in ${CMAKE_BINARY_DIR}/generated/jt_version.h @ONLY)
+
+# One folder per pipeline stage; every .c below src/ belongs to libjettison.
+file(GLOB_RECURSE JT_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.c)
+add_library(jettison ${JT_SOURCES})
+set_target_properties(jettison PROPERTIES C_VISIBILITY_PRESET hidden OUTPUT_NAME jettison)
+target_include_directories(jettison
+  PUBLIC ${CMAKE_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated ${UDUNITS2_INCLUDE_DIR})
+target_link_libraries(jettison
+  PUBLIC m Threads::Threads
+  PRIVATE PkgConfig::YAML PkgConfig::HDF5 PkgConfig::NLOPT PkgConfig::QHULL
+          PkgConfig::LAPACKE PkgConfig::OPENBLAS ${UDUNITS2_LIBRARY})
+
+file(GLOB JT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.c)
+add_executable(jettison_cli ${JT_CLI_SOURCES})
+set_target_properties(jettison_cli PROPERTIES OUTPUT_NAME jettison)
+target_link_libraries(jettison_cli PRIVATE jettison)
+target_include_directories(jettison_cli PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
+
+if(JT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(JT_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

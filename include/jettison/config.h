@@ -1,0 +1,81 @@
+/* The YAML configuration loader.
+ *
+ * A configuration file is read once into a tree of nodes that remember their line, column and
+ * dotted path ("polar.reference.area"). Typed getters report wrong types and bad units with that
+ * location; jt_cfg_check_keys reports unknown keys (a misspelt key is an error, never ignored).
+ * The tree is immutable after loading. */
+#ifndef JETTISON_CONFIG_H
+#define JETTISON_CONFIG_H
+
+#include "jettison/core.h"
+#include "jettison/units.h"
+
+typedef struct jt_cfg jt_cfg;           /* a loaded document; owns all nodes */
+typedef struct jt_cfg_node jt_cfg_node; /* a node inside it; valid while the jt_cfg lives */
+
+typedef enum jt_cfg_kind { JT_CFG_SCALAR, JT_CFG_MAP, JT_CFG_SEQ } jt_cfg_kind;
+
+/* Loads a YAML file (one document). Syntax errors carry the line and column. */
+JT_API jt_status jt_cfg_load(const char *path, jt_cfg **out, jt_error *err);
+/* Parses YAML text; name is used as the path in messages. */
+JT_API jt_status jt_cfg_parse(const char *text, size_t len, const char *name, jt_cfg **out,
+                              jt_error *err);
+JT_API void jt_cfg_destroy(jt_cfg *cfg);
+
+JT_API const jt_cfg_node *jt_cfg_root(const jt_cfg *cfg);
+JT_API const char *jt_cfg_path(const jt_cfg *cfg); /* file name given at load */
+/* The whole file's bytes, for provenance (stored in outputs) and hashing. */
+JT_API const char *jt_cfg_text(const jt_cfg *cfg, size_t *len);
+
+JT_API jt_cfg_kind jt_cfg_node_kind(const jt_cfg_node *n);
+JT_API int jt_cfg_node_line(const jt_cfg_node *n);   /* 1-based */
+JT_API int jt_cfg_node_column(const jt_cfg_node *n); /* 1-based */
+JT_API const char *jt_cfg_node_field(const jt_cfg_node *n); /* dotted path; "" for the root */
+JT_API const char *jt_cfg_node_file(const jt_cfg_node *n);
+/* Scalar text; NULL for maps and sequences. */
+JT_API const char *jt_cfg_node_scalar(const jt_cfg_node *n);
+
+/* Map lookup; NULL when the key is absent or n is not a map. */
+JT_API const jt_cfg_node *jt_cfg_get(const jt_cfg_node *map, const char *key);
+/* Number of entries of a map or sequence (0 for a scalar). */
+JT_API int jt_cfg_size(const jt_cfg_node *n);
+/* i-th item of a sequence, or i-th value of a map (in file order); NULL when out of range. */
+JT_API const jt_cfg_node *jt_cfg_at(const jt_cfg_node *n, int i);
+/* i-th key of a map (in file order); NULL otherwise. */
+JT_API const char *jt_cfg_key_at(const jt_cfg_node *map, int i);
+
+/* Fails with the location of the first key of map not listed in allowed (NULL-terminated), and
+ * names the allowed keys. Fails also when map is not a map. */
+JT_API jt_status jt_cfg_check_keys(const jt_cfg_node *map, const char *const *allowed,
+                                   jt_error *err);
+
+/* Typed getters for map[key]. When the key is absent: required -> JT_ERR_INPUT naming the key;
+ * not required -> *out is left unchanged and JT_OK is returned (so set the default first).
+ * Wrong types fail with JT_ERR_INPUT at the value's line and column. */
+JT_API jt_status jt_cfg_string(const jt_cfg_node *map, const char *key, bool required,
+                               const char **out, jt_error *err);
+JT_API jt_status jt_cfg_double(const jt_cfg_node *map, const char *key, bool required,
+                               double *out, jt_error *err);
+JT_API jt_status jt_cfg_int(const jt_cfg_node *map, const char *key, bool required, int *out,
+                            jt_error *err);
+JT_API jt_status jt_cfg_bool(const jt_cfg_node *map, const char *key, bool required, bool *out,
+                             jt_error *err);
+/* One of the NULL-terminated names; *out is its index. The message lists the choices. */
+JT_API jt_status jt_cfg_enum(const jt_cfg_node *map, const char *key, bool required,
+                             const char *const *names, int *out, jt_error *err);
+/* A quantity with a unit ("80 kt"), converted to si_unit; a bare number is in default_unit. */
+JT_API jt_status jt_cfg_quantity(const jt_cfg_node *map, const char *key, bool required,
+                                 const jt_units *u, const char *si_unit, const char *default_unit,
+                                 double *out, jt_error *err);
+/* A sequence of exactly n numbers, each with an optional unit ("[0.1, 0, -0.05] m" is not YAML:
+ * write [0.1 m, 0 m, -0.05 m] or [0.1, 0, -0.05] with default_unit). */
+JT_API jt_status jt_cfg_quantity_array(const jt_cfg_node *map, const char *key, bool required,
+                                       const jt_units *u, const char *si_unit,
+                                       const char *default_unit, double *out, int n,
+                                       jt_error *err);
+
+/* Fills err with a JT_ERR_INPUT located at node n. Returns JT_ERR_INPUT. */
+JT_API jt_status jt_cfg_fail(const jt_cfg_node *n, jt_error *err, const char *fmt, ...)
+    JT_PRINTF(3, 4);
+
+#endif

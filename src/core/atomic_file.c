@@ -1,0 +1,129 @@
+/* Crash-safe writes: temp file beside the target, flush, fsync, close, rename, fsync the folder
+ * (Redis's rdbSave). A reader never sees a half-written result, and a failed write leaves the
+ * previous file in place. */
+#define _POSIX_C_SOURCE 200809L
+#include "core/util.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+static jt_status make_temp(const char *path, char *tmp, size_t size, int *fd, jt_error *err)
+{
+    int n = snprintf(tmp, size, "%s.tmp.XXXXXX", path);
+    if (n < 0 || (size_t)n >= size) {
+        return jt_fail(err, JT_ERR_IO, path, 0, "", "output path too long");
+    }
+    *fd = mkstemp(tmp);
+    if (*fd < 0) {
+        return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot create a temporary file beside it: %s",
+                       strerror(errno));
+    }
+    return JT_OK;
+}
+
+static void fsync_dir_of(const char *path)
+{
+    char dir[512];
+    jt_path_dirname(path, dir, sizeof dir);
+    int fd = open(dir, O_RDONLY);
+    if (fd >= 0) {
+        (void)fsync(fd); /* best effort: some file systems refuse fsync on folders */
+        close(fd);
+    }
+}
+
+jt_status jt_atomic_open(jt_atomic_file *f, const char *path, jt_error *err)
+{
+    memset(f, 0, sizeof *f);
+    if (jt_str_copy(f->path, sizeof f->path, path, err) != JT_OK) {
+        return jt_error_locate(err, path, 0, "");
+    }
+    int fd;
+    jt_status st = make_temp(path, f->tmp_path, sizeof f->tmp_path, &fd, err);
+    if (st != JT_OK) {
+        return st;
+    }
+    f->fp = fdopen(fd, "wb");
+    if (f->fp == NULL) {
+        close(fd);
+        unlink(f->tmp_path);
+        return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot open the temporary file: %s",
+                       strerror(errno));
+    }
+    return JT_OK;
+}
+
+jt_status jt_atomic_commit(jt_atomic_file *f, jt_error *err)
+{
+    if (f->fp == NULL) {
+        return jt_fail(err, JT_ERR_INTERNAL, f->path, 0, "", "file is not open");
+    }
+    const char *step = NULL;
+    if (fflush(f->fp) != 0 || ferror(f->fp)) {
+        step = "write";
+    } else if (fsync(fileno(f->fp)) != 0) {
+        step = "fsync";
+    }
+    int saved = errno;
+    if (fclose(f->fp) != 0 && step == NULL) {
+        step = "close";
+        saved = errno;
+    }
+    f->fp = NULL;
+    if (step == NULL && rename(f->tmp_path, f->path) != 0) {
+        step = "rename";
+        saved = errno;
+    }
+    if (step != NULL) {
+        unlink(f->tmp_path);
+        return jt_fail(err, JT_ERR_IO, f->path, 0, "", "%s failed: %s; the previous file is kept",
+                       step, strerror(saved));
+    }
+    fsync_dir_of(f->path);
+    return JT_OK;
+}
+
+void jt_atomic_abort(jt_atomic_file *f)
+{
+    if (f->fp != NULL) {
+        fclose(f->fp);
+        f->fp = NULL;
+    }
+    if (f->tmp_path[0] != '\0') {
+        unlink(f->tmp_path);
+    }
+}
+
+jt_status jt_atomic_temp_name(const char *path, char *tmp, size_t size, jt_error *err)
+{
+    int fd;
+    jt_status st = make_temp(path, tmp, size, &fd, err);
+    if (st == JT_OK) {
+        close(fd); /* the name is reserved; the writer (HDF5) truncates and reopens it */
+    }
+    return st;
+}
+
+jt_status jt_atomic_rename(const char *tmp, const char *path, jt_error *err)
+{
+    int fd = open(tmp, O_RDONLY);
+    if (fd >= 0) {
+        int rc = fsync(fd);
+        close(fd);
+        if (rc != 0) {
+            unlink(tmp);
+            return jt_fail(err, JT_ERR_IO, path, 0, "", "fsync failed: %s", strerror(errno));
+        }
+    }
+    if (rename(tmp, path) != 0) {
+        int saved = errno;
+        unlink(tmp);
+        return jt_fail(err, JT_ERR_IO, path, 0, "", "rename failed: %s; the previous file is kept",
+                       strerror(saved));
+    }
+    fsync_dir_of(path);
+    return JT_OK;
+}

@@ -1,0 +1,83 @@
+/* Private helpers of libjettison: whole-file reading with line iteration, locale-free number
+ * parsing, SHA-256, crash-safe file writes and path helpers. */
+#ifndef JETTISON_UTIL_H
+#define JETTISON_UTIL_H
+
+#include "jettison/core.h"
+
+#include <stdio.h>
+
+/* ---- text files ---- */
+
+/* A file read whole into memory (NUL-terminated). Lines end at \n; \r before it is dropped. */
+typedef struct jt_text {
+    char *data;
+    size_t len;
+    char path[512];
+    size_t pos; /* iteration cursor */
+    int line;   /* 1-based number of the line last returned */
+} jt_text;
+
+/* Reads path (at most max_bytes; 0 = 1 GiB). A NUL byte inside makes it JT_ERR_FORMAT. */
+jt_status jt_text_read(const char *path, size_t max_bytes, jt_text *out, jt_error *err);
+/* Next line (modifies data in place: the newline becomes NUL). NULL at the end. *len optional. */
+char *jt_text_next_line(jt_text *t, size_t *len);
+void jt_text_free(jt_text *t);
+
+/* Trims leading and trailing white space in place; returns the new start. */
+char *jt_str_trim(char *s);
+/* Case-insensitive equality. */
+bool jt_str_ieq(const char *a, const char *b);
+bool jt_str_ends_with(const char *s, const char *suffix);
+/* snprintf into dst; JT_ERR_INPUT when truncated. */
+jt_status jt_str_copy(char *dst, size_t size, const char *src, jt_error *err);
+
+/* Parses a whole token as a finite or non-finite double (C locale, whatever setlocale says).
+ * Returns false when the token is not entirely a number. NaN and Inf parse (callers reject). */
+bool jt_parse_double(const char *s, double *out);
+bool jt_parse_int(const char *s, long *out);
+
+/* ---- hashing ---- */
+typedef struct jt_sha256 {
+    uint32_t h[8];
+    uint64_t bytes;
+    uint8_t block[64];
+    size_t fill;
+} jt_sha256;
+void jt_sha256_init(jt_sha256 *c);
+void jt_sha256_update(jt_sha256 *c, const void *data, size_t len);
+void jt_sha256_final(jt_sha256 *c, uint8_t digest[32]);
+/* lower-case hex of the SHA-256 of len bytes */
+void jt_sha256_hex(const void *data, size_t len, char hex[65]);
+jt_status jt_sha256_file(const char *path, char hex[65], jt_error *err);
+
+/* ---- crash-safe writes ---- */
+
+/* Writes to "<path>.tmp.XXXXXX" beside path; commit fsyncs, closes and renames over path, then
+ * fsyncs the folder; abort closes and removes the temporary file. Always call one of the two. */
+typedef struct jt_atomic_file {
+    FILE *fp;
+    char path[512];
+    char tmp_path[560];
+} jt_atomic_file;
+jt_status jt_atomic_open(jt_atomic_file *f, const char *path, jt_error *err);
+jt_status jt_atomic_commit(jt_atomic_file *f, jt_error *err);
+void jt_atomic_abort(jt_atomic_file *f);
+/* For writers that need a file name rather than a FILE (HDF5): makes a unique temporary name
+ * beside path, and renames it over path (with the fsyncs) when done. */
+jt_status jt_atomic_temp_name(const char *path, char *tmp, size_t size, jt_error *err);
+jt_status jt_atomic_rename(const char *tmp, const char *path, jt_error *err);
+
+/* ---- paths ---- */
+/* Folder of path ("." when none) into dir. */
+void jt_path_dirname(const char *path, char *dir, size_t size);
+/* base + "/" + rel unless rel is absolute. JT_ERR_INPUT when too long. */
+jt_status jt_path_join(const char *base, const char *rel, char *out, size_t size, jt_error *err);
+bool jt_path_is_dir(const char *path);
+bool jt_path_is_file(const char *path);
+
+/* ---- memory ---- */
+/* Grows *ptr (of *cap elements of elem bytes) to hold at least need; JT_ERR_NOMEM on failure. */
+jt_status jt_grow(void **ptr, int *cap, int need, size_t elem, jt_error *err);
+
+#endif

@@ -1,0 +1,26 @@
+# One executable per test file (tests/<stage>/test_<topic>.c), each a cmocka group, registered
+# with CTest under the stage's label. Tests find shared reference data through JT_REFERENCE_DIR and
+# their own fixtures through JT_TEST_DATA_DIR.
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+set(JT_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH "Shared reference data")
+
+file(GLOB JT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.c)
+foreach(src ${JT_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  get_filename_component(dir ${src} DIRECTORY)
+  get_filename_component(stage ${dir} NAME)
+  add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/jt_test.c)
+  target_link_libraries(${name} PRIVATE jettison PkgConfig::CMOCKA)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/support
+                             ${CMAKE_BINARY_DIR}/generated)
+  target_compile_definitions(${name} PRIVATE
+    JT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    JT_REFERENCE_DIR="${JT_REFERENCE_DIR}"
+    JT_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples"
+    JT_CLI_PATH="$<TARGET_FILE:jettison_cli>"
+    JT_PYTHON="/usr/bin/python3"
+    JT_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_test(NAME ${stage}.${name} COMMAND ${name})
+  set_tests_properties(${stage}.${name} PROPERTIES LABELS "unit;${stage}"
+                       ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout")
+endforeach()

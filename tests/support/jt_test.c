@@ -1,0 +1,162 @@
+#define _POSIX_C_SOURCE 200809L
+#include "jt_test.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+void jt_test_assert_close(double a, double b, double tol, const char *ea, const char *eb,
+                          const char *file, int line)
+{
+    if (!(fabs(a - b) <= tol)) {
+        fail_msg("%s:%d: %s = %.17g and %s = %.17g differ by %.3g > %.3g", file, line, ea, a, eb,
+                 b, fabs(a - b), tol);
+    }
+}
+
+void jt_test_mkdtemp(char *out, size_t size)
+{
+    const char *base = getenv("TMPDIR");
+    snprintf(out, size, "%s/jettison-test-XXXXXX", base != NULL && base[0] ? base : "/tmp");
+    if (mkdtemp(out) == NULL) {
+        fail_msg("mkdtemp(%s): %s", out, strerror(errno));
+    }
+}
+
+void jt_test_rmtree(const char *path)
+{
+    if (path == NULL || strncmp(path, "/", 1) != 0 || strstr(path, "jettison-test-") == NULL) {
+        return; /* only ever remove our own temp folders */
+    }
+    pid_t pid = fork();
+    if (pid == 0) {
+        execlp("rm", "rm", "-rf", "--", path, (char *)NULL);
+        _exit(127);
+    }
+    if (pid > 0) {
+        int status;
+        waitpid(pid, &status, 0);
+    }
+}
+
+void jt_test_write_file(const char *path, const char *text)
+{
+    FILE *fp = fopen(path, "wb");
+    if (fp == NULL) {
+        fail_msg("cannot write %s: %s", path, strerror(errno));
+    }
+    fputs(text, fp);
+    fclose(fp);
+}
+
+char *jt_test_read_file(const char *path)
+{
+    FILE *fp = fopen(path, "rb");
+    if (fp == NULL) {
+        return NULL;
+    }
+    size_t cap = 4096, len = 0;
+    char *buf = malloc(cap);
+    size_t got;
+    while (buf != NULL && (got = fread(buf + len, 1, cap - len - 1, fp)) > 0) {
+        len += got;
+        if (len + 1 >= cap) {
+            char *g = realloc(buf, cap * 2);
+            if (g == NULL) {
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = g;
+            cap *= 2;
+        }
+    }
+    fclose(fp);
+    if (buf != NULL) {
+        buf[len] = '\0';
+    }
+    return buf;
+}
+
+static char *slurp_fd(int fd)
+{
+    size_t cap = 4096, len = 0;
+    char *buf = malloc(cap);
+    ssize_t got;
+    while (buf != NULL && (got = read(fd, buf + len, cap - len - 1)) > 0) {
+        len += (size_t)got;
+        if (len + 1 >= cap) {
+            char *g = realloc(buf, cap * 2);
+            if (g == NULL) {
+                free(buf);
+                return NULL;
+            }
+            buf = g;
+            cap *= 2;
+        }
+    }
+    if (buf != NULL) {
+        buf[len] = '\0';
+    }
+    return buf;
+}
+
+int jt_test_run(const char *const *argv, char **out, char **err)
+{
+    char dir[256];
+    jt_test_mkdtemp(dir, sizeof dir);
+    char out_path[300], err_path[300];
+    snprintf(out_path, sizeof out_path, "%s/out", dir);
+    snprintf(err_path, sizeof err_path, "%s/err", dir);
+    pid_t pid = fork();
+    if (pid == 0) {
+        int fo = open(out_path, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        int fe = open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0600);
+        int fi = open("/dev/null", O_RDONLY);
+        if (fo < 0 || fe < 0 || fi < 0) {
+            _exit(126);
+        }
+        dup2(fi, 0);
+        dup2(fo, 1);
+        dup2(fe, 2);
+        execv(argv[0], (char *const *)argv);
+        _exit(127);
+    }
+    int status = 0;
+    if (pid < 0 || waitpid(pid, &status, 0) < 0) {
+        jt_test_rmtree(dir);
+        return -1;
+    }
+    if (out != NULL) {
+        int fd = open(out_path, O_RDONLY);
+        *out = fd >= 0 ? slurp_fd(fd) : NULL;
+        if (fd >= 0) {
+            close(fd);
+        }
+    }
+    if (err != NULL) {
+        int fd = open(err_path, O_RDONLY);
+        *err = fd >= 0 ? slurp_fd(fd) : NULL;
+        if (fd >= 0) {
+            close(fd);
+        }
+    }
+    jt_test_rmtree(dir);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+const char *jt_test_reference_dir(void)
+{
+    struct stat st;
+    if (stat(JT_REFERENCE_DIR, &st) != 0 || !S_ISDIR(st.st_mode)) {
+        fail_msg("shared reference data not found at %s (expected ../shared/reference beside the "
+                 "checkout; configure with -DJT_REFERENCE_DIR=...)",
+                 JT_REFERENCE_DIR);
+    }
+    return JT_REFERENCE_DIR;
+}

@@ -1,0 +1,35 @@
+/* Shared test helpers: cmocka includes, temp folders, running the CLI, tolerance checks. */
+#ifndef JETTISON_TEST_SUPPORT_H
+#define JETTISON_TEST_SUPPORT_H
+
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <stdbool.h>
+#include <stdio.h>
+
+/* Fails the test with both values and the tolerance when |a - b| > tol. */
+#define assert_close(a, b, tol) jt_test_assert_close((a), (b), (tol), #a, #b, __FILE__, __LINE__)
+void jt_test_assert_close(double a, double b, double tol, const char *ea, const char *eb,
+                          const char *file, int line);
+
+/* A fresh empty folder under $TMPDIR (or /tmp), unique per call; the path is static per test
+ * binary run and is removed by jt_test_rmtree. */
+void jt_test_mkdtemp(char *out, size_t size);
+void jt_test_rmtree(const char *path);
+void jt_test_write_file(const char *path, const char *text);
+/* Reads a whole file (malloc'd, NUL-terminated); NULL if it cannot. */
+char *jt_test_read_file(const char *path);
+
+/* Runs argv (argv[0] a path) with stdout and stderr captured into malloc'd strings (may be NULL
+ * args to drop). Returns the exit status, or -1 when it did not exit normally. */
+int jt_test_run(const char *const *argv, char **out, char **err);
+
+/* Skips (with a message) or fails loudly when the shared reference data is absent: reference
+ * tests fail, never pass silently. */
+const char *jt_test_reference_dir(void);
+
+#endif
