@@ -243,6 +243,7 @@ typedef struct jt_cv_report { /* leave-one-out cross-validation, per coefficient
     double rms[JT_NCOEF];
     double max_abs[JT_NCOEF];
     int worst_sample[JT_NCOEF]; /* index in the samples of the largest error */
+    int n_skipped; /* samples left out (linear: removing one would uncover the sphere) */
 } jt_cv_report;
 JT_API jt_status jt_model_cross_validate(const jt_model *m, jt_cv_report *out, jt_error *err);
 
@@ -301,5 +302,45 @@ JT_API jt_coeffs jt_polar_lookup(const jt_polar *p, double alpha_deg, double bet
 JT_API jt_coeffs jt_polar_lookup_dir(const jt_polar *p, jt_vec3 u_store);
 /* The grid value at node (i, j), alpha index i, beta index j. */
 JT_API jt_coeffs jt_polar_node(const jt_polar *p, int i, int j);
+
+/* ---- a polar job: one polar described in a configuration file ------------------------------
+ *
+ * A configuration names the CFD results and how to turn them into a polar (docs/polar.md): its
+ * own YAML file with a top-level `polar:` map, or a case file with `polars:` (a map of named
+ * polars). Paths in it are relative to the file's folder. */
+
+typedef struct jt_units jt_units;
+typedef struct jt_cfg_node jt_cfg_node;
+typedef struct jt_polar_job jt_polar_job; /* immutable once loaded */
+
+/* Reads the polar named name from path (NULL: the only one, or the `polar:` map). Unknown keys,
+ * wrong types and bad units fail with their line and column. */
+JT_API jt_status jt_polar_job_load(const char *path, const char *name, const jt_units *u,
+                                   jt_polar_job **out, jt_error *err);
+/* Names of the polars a configuration holds, in file order; *names is malloc'd (free each and
+ * the array). */
+JT_API jt_status jt_polar_job_list(const char *path, char ***names, int *n, jt_error *err);
+JT_API void jt_polar_job_destroy(jt_polar_job *job);
+
+/* A job made from options instead of a file: samples from a plain CSV (coefficient columns). */
+JT_API jt_status jt_polar_job_from_csv(const char *csv_path, const jt_polar_opts *opts,
+                                       jt_symmetry sym, jt_polar_job **out, jt_error *err);
+
+/* Imports, converts, averages and mirrors: the samples the model will be fitted to. Warnings
+ * (unconverged cases, restarts) go to sink. */
+JT_API jt_status jt_polar_job_samples(const jt_polar_job *job, const jt_sink *sink,
+                                      jt_samples *out, jt_error *err);
+/* jt_polar_job_samples, then jt_polar_build with the job's options and metadata. */
+JT_API jt_status jt_polar_job_build(const jt_polar_job *job, const jt_sink *sink,
+                                    jt_polar **out, jt_error *err);
+/* jt_polar_job_samples, then jt_model_fit with the job's interpolation options. */
+JT_API jt_status jt_polar_job_fit(const jt_polar_job *job, const jt_sink *sink, jt_model **out,
+                                  jt_error *err);
+
+JT_API const char *jt_polar_job_name(const jt_polar_job *job);
+/* The output file the configuration names (resolved), or "" when it names none. */
+JT_API const char *jt_polar_job_output(const jt_polar_job *job);
+JT_API jt_polar_opts jt_polar_job_opts(const jt_polar_job *job);
+JT_API jt_symmetry jt_polar_job_symmetry(const jt_polar_job *job);
 
 #endif

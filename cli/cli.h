@@ -1,0 +1,46 @@
+/* The jettison program: argument parsing, printing and exit codes only; all work is done by
+ * libjettison. Exit codes (docs/cli.md) come from the library's status. */
+#ifndef JETTISON_CLI_H
+#define JETTISON_CLI_H
+
+#include "jettison/core.h"
+
+#include <stdio.h>
+
+enum {
+    EXIT_OK = 0,
+    EXIT_INTERNAL = 1, /* a bug or out of memory */
+    EXIT_USAGE = 2,    /* bad command line */
+    EXIT_IO = 3,       /* a file could not be read or written */
+    EXIT_INPUT = 4,    /* an input file is malformed or its values are invalid */
+    EXIT_NUMERIC = 5   /* a computation failed (singular system, no convergence) */
+};
+
+int cli_exit_code(jt_status st);
+/* Prints "jettison: <located message>" to stderr and returns the exit code for err. */
+int cli_report(const jt_error *err);
+/* Prints "jettison: <command>: <message>" and a hint to see --help; returns EXIT_USAGE. */
+int cli_usage_error(const char *command, const char *fmt, ...) JT_PRINTF(2, 3);
+/* A warning sink that prints "warning: path:line: field: message" to stderr. */
+jt_sink cli_warning_sink(void);
+
+/* A small argument walker: flags are --name VALUE, --name=VALUE, -o VALUE, or bare --name. */
+typedef struct cli_args {
+    int argc, i;
+    char **argv;
+    const char *command; /* for messages, e.g. "polar build" */
+} cli_args;
+/* True while arguments remain; sets *arg to the next one. */
+bool cli_next(cli_args *a, const char **arg);
+/* If arg is the option name (or name=...), sets *value (consuming the next argument when
+ * needed) and returns 1; returns 0 when arg is not that option; -1 when the value is missing. */
+int cli_option(cli_args *a, const char *arg, const char *name, const char **value);
+bool cli_is_help(const char *arg);
+
+/* Parses "A,B" (degrees) into two numbers. */
+bool cli_parse_pair(const char *text, double *a, double *b);
+bool cli_parse_number(const char *text, double *out);
+
+int cmd_polar(int argc, char **argv);
+
+#endif

@@ -1,0 +1,112 @@
+/* Shared pieces of the command-line program: exit codes, messages, argument walking. */
+#include "cli.h"
+
+#include "core/util.h"
+
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+int cli_exit_code(jt_status st)
+{
+    switch (st) {
+    case JT_OK: return EXIT_OK;
+    case JT_ERR_USAGE: return EXIT_USAGE;
+    case JT_ERR_IO: return EXIT_IO;
+    case JT_ERR_FORMAT:
+    case JT_ERR_INPUT: return EXIT_INPUT;
+    case JT_ERR_NUMERIC: return EXIT_NUMERIC;
+    default: return EXIT_INTERNAL;
+    }
+}
+
+int cli_report(const jt_error *err)
+{
+    char buf[2048];
+    fprintf(stderr, "jettison: %s\n", jt_error_format(err, buf, sizeof buf));
+    if (err->status == JT_ERR_INTERNAL && err->origin != NULL) {
+        fprintf(stderr, "jettison: (raised at %s; please report this)\n", err->origin);
+    }
+    return cli_exit_code(err->status);
+}
+
+int cli_usage_error(const char *command, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "jettison %s: ", command);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fprintf(stderr, "\nTry 'jettison %s --help'.\n", command);
+    return EXIT_USAGE;
+}
+
+static void print_warning(void *ctx, const char *path, int line, const char *field,
+                          const char *message)
+{
+    (void)ctx;
+    fprintf(stderr, "warning: ");
+    if (path[0] != '\0') {
+        fprintf(stderr, line > 0 ? "%s:%d: " : "%s: ", path, line);
+    }
+    if (field[0] != '\0') {
+        fprintf(stderr, "%s: ", field);
+    }
+    fprintf(stderr, "%s\n", message);
+}
+
+jt_sink cli_warning_sink(void) { return (jt_sink){print_warning, NULL}; }
+
+bool cli_next(cli_args *a, const char **arg)
+{
+    if (a->i >= a->argc) {
+        return false;
+    }
+    *arg = a->argv[a->i++];
+    return true;
+}
+
+int cli_option(cli_args *a, const char *arg, const char *name, const char **value)
+{
+    size_t n = strlen(name);
+    if (strncmp(arg, name, n) != 0) {
+        return 0;
+    }
+    if (arg[n] == '=') {
+        *value = arg + n + 1;
+        return 1;
+    }
+    if (arg[n] != '\0') {
+        return 0;
+    }
+    if (a->i >= a->argc) {
+        return -1;
+    }
+    *value = a->argv[a->i++];
+    return 1;
+}
+
+bool cli_is_help(const char *arg) { return strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0; }
+
+bool cli_parse_number(const char *text, double *out)
+{
+    char buf[64];
+    if (snprintf(buf, sizeof buf, "%s", text) >= (int)sizeof buf) {
+        return false;
+    }
+    return jt_parse_double(jt_str_trim(buf), out) && isfinite(*out);
+}
+
+bool cli_parse_pair(const char *text, double *a, double *b)
+{
+    char buf[128];
+    if (snprintf(buf, sizeof buf, "%s", text) >= (int)sizeof buf) {
+        return false;
+    }
+    char *comma = strchr(buf, ',');
+    if (comma == NULL) {
+        return false;
+    }
+    *comma = '\0';
+    return cli_parse_number(buf, a) && cli_parse_number(comma + 1, b);
+}

@@ -1,0 +1,526 @@
+/* jettison polar build | eval | lookup | export | info */
+#include "cli.h"
+
+#include "jettison/polar.h"
+#include "jettison/units.h"
+
+#include "core/util.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static const char polar_help[] =
+    "Usage: jettison polar SUBCOMMAND [ARGS]\n"
+    "\n"
+    "Step 1: turn CFD force and moment results at a list of inflow angles into a smooth\n"
+    "polar over every inflow direction (alpha in [-90, 90], beta in [-180, 180] deg).\n"
+    "\n"
+    "Subcommands:\n"
+    "  build   CONFIG [--name NAME] [-o OUT.h5]     import, average, transform, mirror,\n"
+    "                                               interpolate, write the HDF5 polar\n"
+    "  build   --samples FILE.csv --method linear|rbf|kriging [--step DEG]\n"
+    "          [--symmetry none|xz|xy] -o OUT.h5    the same from a plain CSV of coefficients\n"
+    "  eval    CONFIG|--samples FILE.csv --at A,B [--at A,B ...] [--json]\n"
+    "                                               the interpolation model at any angles\n"
+    "  lookup  POLAR.h5 --alpha A --beta B [--json] the polar file at any angles (bilinear)\n"
+    "  export  POLAR.h5 [-o OUT.csv]                the grid as CSV\n"
+    "  info    POLAR.h5                             method, cross-validation, coverage, inputs\n"
+    "\n"
+    "Angles are in degrees. CONFIG is YAML (docs/polar.md); the polar file is described in\n"
+    "docs/polar-file.md. Run 'jettison polar SUBCOMMAND --help' for details.\n";
+
+static const char build_help[] =
+    "Usage: jettison polar build CONFIG [--name NAME] [-o OUT.h5] [--quiet]\n"
+    "       jettison polar build --samples FILE.csv [--method linear|rbf|kriging] [--step DEG]\n"
+    "                            [--symmetry none|xz|xy] -o OUT.h5 [--quiet]\n"
+    "\n"
+    "Builds the polar that CONFIG describes (all of them, when it holds several under\n"
+    "'polars:' and no --name is given) and writes it to the 'output' the configuration\n"
+    "names, or to -o. With --samples, FILE.csv holds alpha_deg,beta_deg,CX,CY,CZ,Cl,Cm,Cn\n"
+    "(store body axes, moments about the reference point), one row per case; the method\n"
+    "defaults to kriging and the step to 5 deg.\n"
+    "Prints the number of samples, the leave-one-out cross-validation error per\n"
+    "coefficient and the largest coverage gap. Warnings go to stderr.\n";
+
+static const char eval_help[] =
+    "Usage: jettison polar eval CONFIG [--name NAME] --at A,B [--at A,B ...] [--json]\n"
+    "       jettison polar eval --samples FILE.csv [--method M] [--symmetry S] --at A,B ...\n"
+    "\n"
+    "Fits the interpolation model of CONFIG (no grid) and evaluates it at each alpha,beta\n"
+    "pair (degrees). Prints CSV (alpha_deg,beta_deg,CX,CY,CZ,Cl,Cm,Cn) or, with --json, one\n"
+    "object per point (a single object for a single point).\n";
+
+static const char lookup_help[] =
+    "Usage: jettison polar lookup POLAR.h5 --alpha A --beta B [--json]\n"
+    "       jettison polar lookup POLAR.h5 --at A,B [--at A,B ...] [--json]\n"
+    "\n"
+    "Bilinear interpolation on the polar file's grid at the given angles (degrees; any\n"
+    "angles are accepted and mapped to the direction they name). --json prints\n"
+    "{\"CX\": ..., \"CY\": ..., \"CZ\": ..., \"Cl\": ..., \"Cm\": ..., \"Cn\": ...}.\n";
+
+static const char export_help[] =
+    "Usage: jettison polar export POLAR.h5 [-o OUT.csv]\n"
+    "\n"
+    "Writes the grid as CSV: comment lines with the metadata, then\n"
+    "alpha_deg,beta_deg,CX,CY,CZ,Cl,Cm,Cn, one row per grid node (round-trip exact).\n"
+    "The default output is POLAR.csv beside the polar file.\n";
+
+static const char info_help[] =
+    "Usage: jettison polar info POLAR.h5\n"
+    "\n"
+    "Prints what the polar file says about itself: grid, method and fitted hyperparameters,\n"
+    "leave-one-out errors, coverage, samples and the SHA-256 of every input.\n";
+
+enum { MAX_POINTS = 4096 };
+
+typedef struct polar_cli {
+    const char *config, *name, *samples, *output, *method, *step, *symmetry;
+    bool json, quiet, have_alpha, have_beta;
+    double alpha, beta;
+    int n_points;
+    double (*points)[2];
+} polar_cli;
+
+static const char *const method_names[] = {"linear", "rbf", "kriging"};
+static const char *const symmetry_names[] = {"none", "xz", "xy"};
+
+static int find_name(const char *text, const char *const *names, int n)
+{
+    for (int i = 0; i < n; i++) {
+        if (strcmp(text, names[i]) == 0) {
+            return i;
+        }
+    }
+    return -1;
+}
+
+static int add_point(polar_cli *c, const char *cmd, const char *text)
+{
+    if (c->n_points >= MAX_POINTS) {
+        return cli_usage_error(cmd, "at most %d points", MAX_POINTS);
+    }
+    if (!cli_parse_pair(text, &c->points[c->n_points][0], &c->points[c->n_points][1])) {
+        return cli_usage_error(cmd, "--at expects ALPHA,BETA in degrees, found '%s'", text);
+    }
+    c->n_points++;
+    return EXIT_OK;
+}
+
+/* Parses the options every polar subcommand shares; positional -> c->config. */
+static int parse_options(cli_args *a, polar_cli *c, const char *help)
+{
+    const char *arg, *v = NULL;
+    while (cli_next(a, &arg)) {
+        int r = 0;
+        if (cli_is_help(arg)) {
+            fputs(help, stdout);
+            return -1;
+        }
+#define OPT(name, field)                                                                    \
+    if (r == 0 && (r = cli_option(a, arg, name, &v)) == 1) {                                \
+        field = v;                                                                          \
+        continue;                                                                           \
+    }
+        OPT("--name", c->name)
+        OPT("--samples", c->samples)
+        OPT("-o", c->output)
+        OPT("--output", c->output)
+        OPT("--method", c->method)
+        OPT("--step", c->step)
+        OPT("--symmetry", c->symmetry)
+#undef OPT
+        if (r == 0 && (r = cli_option(a, arg, "--at", &v)) == 1) {
+            int rc = add_point(c, a->command, v);
+            if (rc != EXIT_OK) {
+                return rc;
+            }
+            continue;
+        }
+        if (r == 0 && (r = cli_option(a, arg, "--alpha", &v)) == 1) {
+            if (!cli_parse_number(v, &c->alpha)) {
+                return cli_usage_error(a->command, "--alpha expects degrees, found '%s'", v);
+            }
+            c->have_alpha = true;
+            continue;
+        }
+        if (r == 0 && (r = cli_option(a, arg, "--beta", &v)) == 1) {
+            if (!cli_parse_number(v, &c->beta)) {
+                return cli_usage_error(a->command, "--beta expects degrees, found '%s'", v);
+            }
+            c->have_beta = true;
+            continue;
+        }
+        if (r == -1) {
+            return cli_usage_error(a->command, "option %s needs a value", arg);
+        }
+        if (strcmp(arg, "--json") == 0) {
+            c->json = true;
+        } else if (strcmp(arg, "--quiet") == 0 || strcmp(arg, "-q") == 0) {
+            c->quiet = true;
+        } else if (arg[0] == '-' && arg[1] != '\0') {
+            return cli_usage_error(a->command, "unknown option '%s'", arg);
+        } else if (c->config == NULL) {
+            c->config = arg;
+        } else {
+            return cli_usage_error(a->command, "unexpected argument '%s'", arg);
+        }
+    }
+    return EXIT_OK;
+}
+
+/* Options for a job made from --samples and flags. */
+static int flag_job(const polar_cli *c, const char *cmd, jt_polar_job **job)
+{
+    jt_polar_opts opts = jt_polar_opts_default();
+    jt_symmetry sym = JT_SYM_NONE;
+    if (c->method != NULL) {
+        int m = find_name(c->method, method_names, 3);
+        if (m < 0) {
+            return cli_usage_error(cmd, "--method expects linear, rbf or kriging, found '%s'",
+                                   c->method);
+        }
+        opts.interp.method = (jt_interp)m;
+    }
+    if (c->symmetry != NULL) {
+        int s = find_name(c->symmetry, symmetry_names, 3);
+        if (s < 0) {
+            return cli_usage_error(cmd, "--symmetry expects none, xz or xy, found '%s'",
+                                   c->symmetry);
+        }
+        sym = (jt_symmetry)s;
+    }
+    if (c->step != NULL) {
+        bool ok = cli_parse_number(c->step, &opts.grid_step_deg) && opts.grid_step_deg > 0;
+        double k = ok ? 90.0 / opts.grid_step_deg : 0.5;
+        if (!ok || fabs(k - nearbyint(k)) > 1e-9) {
+            return cli_usage_error(cmd, "--step expects degrees that divide 90, found '%s'",
+                                   c->step);
+        }
+    }
+    jt_error err = {0};
+    if (jt_polar_job_from_csv(c->samples, &opts, sym, job, &err) != JT_OK) {
+        return cli_report(&err);
+    }
+    return EXIT_OK;
+}
+
+static int config_job(const polar_cli *c, const char *cmd, const char *name, jt_polar_job **job)
+{
+    if (c->method != NULL || c->step != NULL || c->symmetry != NULL) {
+        return cli_usage_error(cmd, "--method, --step and --symmetry go with --samples; with "
+                                    "a CONFIG, set them in the file");
+    }
+    jt_error err = {0};
+    jt_units *u = NULL;
+    jt_status st = jt_units_create(&u, &err);
+    if (st == JT_OK) {
+        st = jt_polar_job_load(c->config, name, u, job, &err);
+    }
+    jt_units_destroy(u);
+    return st == JT_OK ? EXIT_OK : cli_report(&err);
+}
+
+static void print_build_report(const jt_polar *p, const char *path)
+{
+    jt_polar_info in = jt_polar_get_info(p);
+    printf("polar '%s': %d samples (%d mirrored), %s, %d x %d grid (%g deg)\n", in.name,
+           in.n_samples, in.n_mirrored, jt_interp_name(in.method), in.n_alpha, in.n_beta,
+           in.step_deg);
+    printf("  leave-one-out error   rms          max\n");
+    for (int k = 0; k < JT_NCOEF; k++) {
+        printf("    %-4s              %-12.4g %-12.4g\n", jt_coef_name(k), in.cv.rms[k],
+               in.cv.max_abs[k]);
+    }
+    printf("  largest coverage gap  %.1f deg at alpha %.1f, beta %.1f\n", in.max_gap_deg,
+           in.gap_alpha_deg, in.gap_beta_deg);
+    printf("  wrote %s\n", path);
+}
+
+static int build_one(const polar_cli *c, jt_polar_job *job, const char *output)
+{
+    jt_error err = {0};
+    jt_sink sink = cli_warning_sink();
+    jt_polar *p = NULL;
+    char path[1024];
+    snprintf(path, sizeof path, "%s", output != NULL ? output : jt_polar_job_output(job));
+    if (path[0] == '\0') {
+        snprintf(path, sizeof path, "%s.h5", jt_polar_job_name(job));
+    }
+    jt_status st = jt_polar_job_build(job, &sink, &p, &err);
+    if (st == JT_OK) {
+        st = jt_polar_save(p, path, &err);
+    }
+    if (st == JT_OK && !c->quiet) {
+        print_build_report(p, path);
+    }
+    jt_polar_destroy(p);
+    return st == JT_OK ? EXIT_OK : cli_report(&err);
+}
+
+static int build_from_config(const polar_cli *c, const char *cmd)
+{
+    char **names = NULL;
+    int n = 0, rc = EXIT_OK;
+    jt_error err = {0};
+    if (c->name == NULL) {
+        if (jt_polar_job_list(c->config, &names, &n, &err) != JT_OK) {
+            return cli_report(&err);
+        }
+        if (n > 1 && c->output != NULL) {
+            rc = cli_usage_error(cmd, "%s holds %d polars: -o needs --name", c->config, n);
+        }
+    }
+    int count = c->name != NULL ? 1 : n;
+    for (int i = 0; i < count && rc == EXIT_OK; i++) {
+        jt_polar_job *job = NULL;
+        const char *name = c->name != NULL ? c->name : (n > 1 ? names[i] : NULL);
+        rc = config_job(c, cmd, name, &job);
+        if (rc == EXIT_OK) {
+            rc = build_one(c, job, c->output);
+        }
+        jt_polar_job_destroy(job);
+    }
+    for (int i = 0; i < n; i++) {
+        free(names[i]);
+    }
+    free(names);
+    return rc;
+}
+
+static int cmd_build(polar_cli *c, const char *cmd)
+{
+    if ((c->config == NULL) == (c->samples == NULL)) {
+        return cli_usage_error(cmd, "expected a CONFIG file or --samples FILE.csv (one of them)");
+    }
+    if (c->config != NULL) {
+        return build_from_config(c, cmd);
+    }
+    if (c->output == NULL) {
+        return cli_usage_error(cmd, "--samples needs -o OUT.h5");
+    }
+    jt_polar_job *job = NULL;
+    int rc = flag_job(c, cmd, &job);
+    if (rc == EXIT_OK) {
+        rc = build_one(c, job, c->output);
+    }
+    jt_polar_job_destroy(job);
+    return rc;
+}
+
+static void print_coeffs_json(FILE *fp, const double *angles, jt_coeffs v)
+{
+    fputc('{', fp);
+    if (angles != NULL) {
+        fprintf(fp, "\"alpha_deg\": %.17g, \"beta_deg\": %.17g, ", angles[0], angles[1]);
+    }
+    for (int k = 0; k < JT_NCOEF; k++) {
+        fprintf(fp, "%s\"%s\": %.17g", k > 0 ? ", " : "", jt_coef_name(k), v.c[k]);
+    }
+    fputc('}', fp);
+}
+
+/* Prints each point's coefficients: CSV, or JSON (one object, or an array of them). */
+static void print_points(const polar_cli *c, const jt_coeffs *v, bool keyed_by_angle)
+{
+    if (c->json) {
+        if (c->n_points == 1) {
+            print_coeffs_json(stdout, keyed_by_angle ? c->points[0] : NULL, v[0]);
+            fputc('\n', stdout);
+            return;
+        }
+        printf("[\n");
+        for (int i = 0; i < c->n_points; i++) {
+            printf("  ");
+            print_coeffs_json(stdout, c->points[i], v[i]);
+            printf("%s\n", i + 1 < c->n_points ? "," : "");
+        }
+        printf("]\n");
+        return;
+    }
+    if (!keyed_by_angle && c->n_points == 1) {
+        for (int k = 0; k < JT_NCOEF; k++) {
+            printf("%-3s = %.10g\n", jt_coef_name(k), v[0].c[k]);
+        }
+        return;
+    }
+    printf("alpha_deg,beta_deg,CX,CY,CZ,Cl,Cm,Cn\n");
+    for (int i = 0; i < c->n_points; i++) {
+        printf("%.17g,%.17g", c->points[i][0], c->points[i][1]);
+        for (int k = 0; k < JT_NCOEF; k++) {
+            printf(",%.17g", v[i].c[k]);
+        }
+        printf("\n");
+    }
+}
+
+static int cmd_eval(polar_cli *c, const char *cmd)
+{
+    if ((c->config == NULL) == (c->samples == NULL)) {
+        return cli_usage_error(cmd, "expected a CONFIG file or --samples FILE.csv (one of them)");
+    }
+    if (c->n_points == 0) {
+        return cli_usage_error(cmd, "give at least one --at ALPHA,BETA");
+    }
+    jt_polar_job *job = NULL;
+    int rc = c->config != NULL ? config_job(c, cmd, c->name, &job) : flag_job(c, cmd, &job);
+    if (rc != EXIT_OK) {
+        return rc;
+    }
+    jt_error err = {0};
+    jt_sink sink = cli_warning_sink();
+    jt_model *m = NULL;
+    jt_coeffs *v = calloc((size_t)c->n_points, sizeof *v);
+    jt_status st = v == NULL ? jt_fail(&err, JT_ERR_NOMEM, "", 0, "", "out of memory")
+                             : jt_polar_job_fit(job, &sink, &m, &err);
+    if (st == JT_OK) {
+        for (int i = 0; i < c->n_points; i++) {
+            v[i] = jt_model_eval(m, jt_dir_from_angles_deg(c->points[i][0], c->points[i][1]));
+        }
+        print_points(c, v, true);
+    }
+    jt_model_destroy(m);
+    jt_polar_job_destroy(job);
+    free(v);
+    return st == JT_OK ? EXIT_OK : cli_report(&err);
+}
+
+static int load_polar(const polar_cli *c, const char *cmd, jt_polar **p)
+{
+    if (c->config == NULL) {
+        return cli_usage_error(cmd, "expected a POLAR.h5 file");
+    }
+    jt_error err = {0};
+    return jt_polar_load(c->config, p, &err) == JT_OK ? EXIT_OK : cli_report(&err);
+}
+
+static int cmd_lookup(polar_cli *c, const char *cmd)
+{
+    if (c->have_alpha != c->have_beta) {
+        return cli_usage_error(cmd, "give both --alpha and --beta");
+    }
+    if (c->have_alpha) {
+        c->points[c->n_points][0] = c->alpha;
+        c->points[c->n_points][1] = c->beta;
+        c->n_points++;
+    }
+    if (c->n_points == 0) {
+        return cli_usage_error(cmd, "give --alpha A --beta B, or --at A,B");
+    }
+    jt_polar *p = NULL;
+    int rc = load_polar(c, cmd, &p);
+    if (rc != EXIT_OK) {
+        return rc;
+    }
+    jt_coeffs *v = calloc((size_t)c->n_points, sizeof *v);
+    if (v == NULL) {
+        jt_polar_destroy(p);
+        return EXIT_INTERNAL;
+    }
+    for (int i = 0; i < c->n_points; i++) {
+        v[i] = jt_polar_lookup(p, c->points[i][0], c->points[i][1]);
+    }
+    print_points(c, v, c->n_points > 1);
+    free(v);
+    jt_polar_destroy(p);
+    return EXIT_OK;
+}
+
+static int cmd_export(polar_cli *c, const char *cmd)
+{
+    jt_polar *p = NULL;
+    int rc = load_polar(c, cmd, &p);
+    if (rc != EXIT_OK) {
+        return rc;
+    }
+    char path[1024];
+    if (c->output != NULL) {
+        snprintf(path, sizeof path, "%s", c->output);
+    } else {
+        size_t n = strlen(c->config);
+        int keep = jt_str_ends_with(c->config, ".h5") ? (int)n - 3 : (int)n;
+        snprintf(path, sizeof path, "%.*s.csv", keep, c->config);
+    }
+    jt_error err = {0};
+    jt_status st = jt_polar_export_csv(p, path, &err);
+    jt_polar_destroy(p);
+    if (st != JT_OK) {
+        return cli_report(&err);
+    }
+    if (!c->quiet) {
+        printf("wrote %s\n", path);
+    }
+    return EXIT_OK;
+}
+
+static int cmd_info(polar_cli *c, const char *cmd)
+{
+    jt_polar *p = NULL;
+    int rc = load_polar(c, cmd, &p);
+    if (rc != EXIT_OK) {
+        return rc;
+    }
+    jt_polar_info in = jt_polar_get_info(p);
+    printf("file          %s\n", c->config);
+    printf("name          %s\n", in.name);
+    printf("grid          %d alpha x %d beta, step %g deg\n", in.n_alpha, in.n_beta,
+           in.step_deg);
+    printf("method        %s\n", jt_interp_name(in.method));
+    printf("samples       %d (%d mirrored)\n", in.n_samples, in.n_mirrored);
+    printf("reference     S = %g m2, l = %g m, moment point (%g, %g, %g) m in CFD axes\n",
+           in.area, in.length, in.ref_point_cfd.x, in.ref_point_cfd.y, in.ref_point_cfd.z);
+    printf("coverage      largest gap %.2f deg at alpha %.1f, beta %.1f\n", in.max_gap_deg,
+           in.gap_alpha_deg, in.gap_beta_deg);
+    printf("leave-one-out rms / max\n");
+    for (int k = 0; k < JT_NCOEF; k++) {
+        printf("  %-3s  %-12.4g %-12.4g\n", jt_coef_name(k), in.cv.rms[k], in.cv.max_abs[k]);
+    }
+    jt_polar_destroy(p);
+    return EXIT_OK;
+}
+
+typedef struct subcommand {
+    const char *name;
+    const char *help;
+    int (*run)(polar_cli *c, const char *cmd);
+} subcommand;
+
+static const subcommand subcommands[] = {
+    {"build", build_help, cmd_build},    {"eval", eval_help, cmd_eval},
+    {"lookup", lookup_help, cmd_lookup}, {"export", export_help, cmd_export},
+    {"info", info_help, cmd_info},
+};
+
+int cmd_polar(int argc, char **argv)
+{
+    if (argc < 2) {
+        fputs(polar_help, stderr);
+        return EXIT_USAGE;
+    }
+    if (cli_is_help(argv[1])) {
+        fputs(polar_help, stdout);
+        return EXIT_OK;
+    }
+    for (size_t i = 0; i < sizeof subcommands / sizeof subcommands[0]; i++) {
+        const subcommand *sc = &subcommands[i];
+        if (strcmp(argv[1], sc->name) != 0) {
+            continue;
+        }
+        char cmd[64];
+        snprintf(cmd, sizeof cmd, "polar %s", sc->name);
+        double (*points)[2] = calloc(MAX_POINTS + 1, sizeof *points);
+        if (points == NULL) {
+            return EXIT_INTERNAL;
+        }
+        polar_cli c = {.points = points};
+        cli_args a = {.argc = argc, .i = 2, .argv = argv, .command = cmd};
+        int rc = parse_options(&a, &c, sc->help);
+        if (rc == EXIT_OK) {
+            rc = sc->run(&c, cmd);
+        }
+        free(points);
+        return rc < 0 ? EXIT_OK : rc;
+    }
+    fprintf(stderr, "jettison polar: unknown subcommand '%s'\nTry 'jettison polar --help'.\n",
+            argv[1]);
+    return EXIT_USAGE;
+}

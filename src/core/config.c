@@ -1,0 +1,888 @@
+/* The YAML configuration loader.
+ *
+ * libyaml's event parser feeds a recursive builder that makes a small tree of nodes; each node
+ * keeps its 1-based line and column (from libyaml's 0-based marks), its dotted field path and the
+ * file name, so every later complaint can say exactly where. libyaml's document API was rejected:
+ * it keeps marks too, but resolves aliases into shared nodes, which would give one node two
+ * different field paths.
+ *
+ * Choices, stated once:
+ * - Field paths join map keys with '.', and sequence items as "key[i]" with i counted from 0, as
+ *   jt_cfg_at counts (the line and column in each message locate the item anyway).
+ * - Aliases ("*name", and so the merge key "<<: *name") are rejected with their location: a
+ *   shared node would have two paths, and copies hide which line a value came from. Anchors alone
+ *   are harmless and ignored.
+ * - Duplicate keys are an error at the second occurrence; YAML forbids them and libyaml does not
+ *   check.
+ * - An empty file, or one holding only comments or "---", gives an empty map as root.
+ * - Quoted scalars are read like plain ones by the typed getters ("'5'" is 5): the files are
+ *   written by people, and the type wanted is known from the key.
+ * - A NULL map (an optional section that is absent) has no keys: getters see every key absent. */
+#include "jettison/config.h"
+#include "core/util.h"
+
+#include <ctype.h>
+#include <limits.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <yaml.h>
+
+enum {
+    MAX_DEPTH = 64,    /* deeper nesting is certainly a mistake, and recursion must stay bounded */
+    MAX_KEY_EDIT = 64, /* keys longer than this get no "did you mean" suggestion */
+};
+
+struct jt_cfg_node {
+    jt_cfg_kind kind;
+    int line, column;
+    char *scalar; /* scalars only */
+    char *field;  /* dotted path, "" for the root */
+    const char *file;
+    int n, cap;
+    jt_cfg_node **items; /* sequence items or map values, in file order */
+    jt_cfg_node **keys;  /* maps only: the key scalars, parallel to items */
+};
+
+struct jt_cfg {
+    char *path;
+    char *text;
+    size_t len;
+    jt_cfg_node *root;
+};
+
+typedef struct builder {
+    yaml_parser_t parser;
+    jt_cfg *cfg;
+    jt_error *err;
+} builder;
+
+/* ---- nodes ------------------------------------------------------------------------------- */
+
+static char *str_dup_n(const char *s, size_t n)
+{
+    char *d = malloc(n + 1);
+    if (d != NULL) {
+        memcpy(d, s, n);
+        d[n] = '\0';
+    }
+    return d;
+}
+
+static void node_free(jt_cfg_node *n)
+{
+    if (n == NULL) {
+        return;
+    }
+    for (int i = 0; i < n->n; i++) {
+        node_free(n->items[i]);
+        if (n->keys != NULL) {
+            node_free(n->keys[i]);
+        }
+    }
+    free(n->items);
+    free(n->keys);
+    free(n->scalar);
+    free(n->field);
+    free(n);
+}
+
+static jt_status no_memory(builder *b)
+{
+    return jt_fail(b->err, JT_ERR_NOMEM, b->cfg->path, 0, "", "out of memory reading YAML");
+}
+
+/* A node at mark m; takes ownership of field (freed on failure). */
+static jt_cfg_node *node_new(builder *b, jt_cfg_kind kind, yaml_mark_t m, char *field)
+{
+    jt_cfg_node *n = field != NULL ? calloc(1, sizeof *n) : NULL;
+    if (n == NULL) {
+        free(field);
+        return NULL;
+    }
+    n->kind = kind;
+    n->line = (int)m.line + 1;
+    n->column = (int)m.column + 1;
+    n->field = field;
+    n->file = b->cfg->path;
+    return n;
+}
+
+static bool node_push(jt_cfg_node *parent, jt_cfg_node *key, jt_cfg_node *value)
+{
+    if (parent->n == parent->cap) {
+        int cap = parent->cap > 0 ? 2 * parent->cap : 8;
+        jt_cfg_node **items = realloc(parent->items, (size_t)cap * sizeof *items);
+        if (items == NULL) {
+            return false;
+        }
+        parent->items = items;
+        if (parent->kind == JT_CFG_MAP) {
+            jt_cfg_node **keys = realloc(parent->keys, (size_t)cap * sizeof *keys);
+            if (keys == NULL) {
+                return false;
+            }
+            parent->keys = keys;
+        }
+        parent->cap = cap;
+    }
+    parent->items[parent->n] = value;
+    if (parent->kind == JT_CFG_MAP) {
+        parent->keys[parent->n] = key;
+    }
+    parent->n++;
+    return true;
+}
+
+/* "parent.key", or "key" at the root. */
+static char *field_key(const char *parent, const char *key)
+{
+    size_t n = strlen(parent) + strlen(key) + 2;
+    char *f = malloc(n);
+    if (f != NULL) {
+        snprintf(f, n, "%s%s%s", parent, parent[0] != '\0' ? "." : "", key);
+    }
+    return f;
+}
+
+/* "parent[i]" */
+static char *field_index(const char *parent, int i)
+{
+    size_t n = strlen(parent) + 16;
+    char *f = malloc(n);
+    if (f != NULL) {
+        snprintf(f, n, "%s[%d]", parent, i);
+    }
+    return f;
+}
+
+/* ---- parsing ----------------------------------------------------------------------------- */
+
+static jt_status syntax_error(builder *b)
+{
+    const yaml_parser_t *p = &b->parser;
+    if (p->error == YAML_MEMORY_ERROR) {
+        return no_memory(b);
+    }
+    const char *problem = p->problem != NULL ? p->problem : "unknown problem";
+    if (p->error == YAML_READER_ERROR) {
+        return jt_fail(b->err, JT_ERR_FORMAT, b->cfg->path, 0, "",
+                       "YAML cannot be read at byte %zu: %s (files must be UTF-8)",
+                       p->problem_offset, problem);
+    }
+    int line = (int)p->problem_mark.line + 1, col = (int)p->problem_mark.column + 1;
+    if (p->context != NULL) {
+        return jt_fail_col(b->err, JT_ERR_FORMAT, b->cfg->path, line, col, "",
+                           "YAML syntax error: %s %s (from line %d, column %d)", problem,
+                           p->context, (int)p->context_mark.line + 1,
+                           (int)p->context_mark.column + 1);
+    }
+    return jt_fail_col(b->err, JT_ERR_FORMAT, b->cfg->path, line, col, "", "YAML syntax error: %s",
+                       problem);
+}
+
+static jt_status next_event(builder *b, yaml_event_t *ev)
+{
+    if (!yaml_parser_parse(&b->parser, ev)) {
+        return syntax_error(b);
+    }
+    return JT_OK;
+}
+
+static jt_status fail_at_mark(builder *b, yaml_mark_t m, const char *field, const char *fmt,
+                              const char *arg)
+{
+    return jt_fail_col(b->err, JT_ERR_INPUT, b->cfg->path, (int)m.line + 1, (int)m.column + 1,
+                       field, fmt, arg);
+}
+
+static jt_status parse_node(builder *b, const yaml_event_t *ev, char *field, int depth,
+                            jt_cfg_node **out);
+
+static jt_status parse_scalar(builder *b, const yaml_event_t *ev, char *field, jt_cfg_node **out)
+{
+    jt_cfg_node *n = node_new(b, JT_CFG_SCALAR, ev->start_mark, field);
+    if (n == NULL) {
+        return no_memory(b);
+    }
+    n->scalar = str_dup_n((const char *)ev->data.scalar.value, ev->data.scalar.length);
+    if (n->scalar == NULL) {
+        node_free(n);
+        return no_memory(b);
+    }
+    *out = n;
+    return JT_OK;
+}
+
+/* The next item of a sequence or value of a map; *done when the collection's end came instead. */
+static jt_status parse_child(builder *b, yaml_event_type_t end, char *field, int depth,
+                             jt_cfg_node **out, bool *done)
+{
+    yaml_event_t ev;
+    jt_status st = next_event(b, &ev);
+    if (st != JT_OK) {
+        free(field);
+        return st;
+    }
+    *done = ev.type == end;
+    if (*done) {
+        free(field);
+    } else {
+        st = parse_node(b, &ev, field, depth, out);
+    }
+    yaml_event_delete(&ev);
+    return st;
+}
+
+static jt_status parse_seq(builder *b, const yaml_event_t *ev, char *field, int depth,
+                           jt_cfg_node **out)
+{
+    jt_cfg_node *n = node_new(b, JT_CFG_SEQ, ev->start_mark, field);
+    if (n == NULL) {
+        return no_memory(b);
+    }
+    for (;;) {
+        char *item_field = field_index(n->field, n->n);
+        if (item_field == NULL) {
+            node_free(n);
+            return no_memory(b);
+        }
+        jt_cfg_node *item = NULL;
+        bool done = false;
+        jt_status st = parse_child(b, YAML_SEQUENCE_END_EVENT, item_field, depth + 1, &item, &done);
+        if (st == JT_OK && !done && !node_push(n, NULL, item)) {
+            node_free(item);
+            st = no_memory(b);
+        }
+        if (st != JT_OK) {
+            node_free(n);
+            return st;
+        }
+        if (done) {
+            break;
+        }
+    }
+    *out = n;
+    return JT_OK;
+}
+
+static const jt_cfg_node *find_key(const jt_cfg_node *map, const char *key)
+{
+    for (int i = 0; i < map->n; i++) {
+        if (strcmp(map->keys[i]->scalar, key) == 0) {
+            return map->keys[i];
+        }
+    }
+    return NULL;
+}
+
+/* Reads one key; *done at the end of the map. Keys must be scalars and unique. */
+static jt_status parse_key(builder *b, const jt_cfg_node *map, jt_cfg_node **key, bool *done)
+{
+    yaml_event_t ev;
+    jt_status st = next_event(b, &ev);
+    if (st != JT_OK) {
+        return st;
+    }
+    *done = ev.type == YAML_MAPPING_END_EVENT;
+    if (*done) {
+        yaml_event_delete(&ev);
+        return JT_OK;
+    }
+    if (ev.type != YAML_SCALAR_EVENT) {
+        st = fail_at_mark(b, ev.start_mark, map->field, "%s", "a map key must be a plain name");
+    } else {
+        char *kf = field_key(map->field, (const char *)ev.data.scalar.value);
+        st = kf != NULL ? parse_scalar(b, &ev, kf, key) : no_memory(b);
+    }
+    yaml_event_delete(&ev);
+    const jt_cfg_node *first = st == JT_OK ? find_key(map, (*key)->scalar) : NULL;
+    if (first != NULL) {
+        st = jt_fail_col(b->err, JT_ERR_INPUT, b->cfg->path, (*key)->line, (*key)->column,
+                         (*key)->field, "duplicate key '%s' (first given at line %d, column %d)",
+                         (*key)->scalar, first->line, first->column);
+        node_free(*key);
+        *key = NULL;
+    }
+    return st;
+}
+
+static jt_status parse_map(builder *b, const yaml_event_t *ev, char *field, int depth,
+                           jt_cfg_node **out)
+{
+    jt_cfg_node *n = node_new(b, JT_CFG_MAP, ev->start_mark, field);
+    if (n == NULL) {
+        return no_memory(b);
+    }
+    for (;;) {
+        jt_cfg_node *key = NULL, *value = NULL;
+        bool done = false;
+        jt_status st = parse_key(b, n, &key, &done);
+        if (st == JT_OK && !done) {
+            char *vf = str_dup_n(key->field, strlen(key->field));
+            st = vf != NULL ? parse_child(b, YAML_MAPPING_END_EVENT, vf, depth + 1, &value, &done)
+                            : no_memory(b);
+            if (st == JT_OK && done) { /* libyaml always gives a value, if only an empty one */
+                st = jt_fail(b->err, JT_ERR_INTERNAL, b->cfg->path, key->line, key->field,
+                             "YAML map ended after a key");
+            }
+            if (st == JT_OK && !node_push(n, key, value)) {
+                node_free(value);
+                st = no_memory(b);
+            }
+            if (st != JT_OK) {
+                node_free(key);
+            }
+        }
+        if (st != JT_OK) {
+            node_free(n);
+            return st;
+        }
+        if (done) {
+            break;
+        }
+    }
+    *out = n;
+    return JT_OK;
+}
+
+/* Builds the node that starts with event ev; takes ownership of field. */
+static jt_status parse_node(builder *b, const yaml_event_t *ev, char *field, int depth,
+                            jt_cfg_node **out)
+{
+    if (depth > MAX_DEPTH) {
+        jt_status st = jt_fail_col(b->err, JT_ERR_INPUT, b->cfg->path, (int)ev->start_mark.line + 1,
+                                   (int)ev->start_mark.column + 1, field,
+                                   "maps and lists nested deeper than %d levels", MAX_DEPTH);
+        free(field);
+        return st;
+    }
+    switch (ev->type) {
+    case YAML_SCALAR_EVENT:
+        return parse_scalar(b, ev, field, out);
+    case YAML_SEQUENCE_START_EVENT:
+        return parse_seq(b, ev, field, depth, out);
+    case YAML_MAPPING_START_EVENT:
+        return parse_map(b, ev, field, depth, out);
+    case YAML_ALIAS_EVENT: {
+        jt_status st = fail_at_mark(b, ev->start_mark, field,
+                                    "YAML aliases (*%s) are not supported; write the value out",
+                                    (const char *)ev->data.alias.anchor);
+        free(field);
+        return st;
+    }
+    default:
+        free(field);
+        return jt_fail_col(b->err, JT_ERR_INTERNAL, b->cfg->path, (int)ev->start_mark.line + 1,
+                           (int)ev->start_mark.column + 1, "", "unexpected YAML event %d",
+                           (int)ev->type);
+    }
+}
+
+/* ---- documents --------------------------------------------------------------------------- */
+
+static jt_status empty_root(builder *b, yaml_mark_t m)
+{
+    char *field = str_dup_n("", 0);
+    b->cfg->root = node_new(b, JT_CFG_MAP, m, field);
+    return b->cfg->root != NULL ? JT_OK : no_memory(b);
+}
+
+/* "---" alone, or "key:"-less empty content, is an empty plain scalar: treat it as {}. */
+static bool is_empty_plain(const yaml_event_t *ev)
+{
+    return ev->type == YAML_SCALAR_EVENT && ev->data.scalar.length == 0 &&
+           ev->data.scalar.style == YAML_PLAIN_SCALAR_STYLE;
+}
+
+static jt_status parse_root(builder *b)
+{
+    yaml_event_t ev;
+    jt_status st = next_event(b, &ev);
+    if (st != JT_OK) {
+        return st;
+    }
+    if (is_empty_plain(&ev)) {
+        st = empty_root(b, ev.start_mark);
+    } else {
+        char *field = str_dup_n("", 0);
+        st = field != NULL ? parse_node(b, &ev, field, 0, &b->cfg->root) : no_memory(b);
+    }
+    yaml_event_delete(&ev);
+    return st;
+}
+
+/* After the document: its end, then the stream's end; a second document is refused. */
+static jt_status parse_tail(builder *b)
+{
+    for (int i = 0; i < 2; i++) {
+        yaml_event_t ev;
+        jt_status st = next_event(b, &ev);
+        if (st != JT_OK) {
+            return st;
+        }
+        if (ev.type == YAML_DOCUMENT_START_EVENT) {
+            st = fail_at_mark(b, ev.start_mark, "", "%s",
+                              "a second YAML document ('---'); a configuration file holds one");
+        }
+        yaml_event_delete(&ev);
+        if (st != JT_OK) {
+            return st;
+        }
+    }
+    return JT_OK;
+}
+
+static jt_status parse_stream(builder *b)
+{
+    yaml_event_t ev;
+    for (int i = 0; i < 2; i++) { /* STREAM-START, then DOCUMENT-START or STREAM-END */
+        jt_status st = next_event(b, &ev);
+        if (st != JT_OK) {
+            return st;
+        }
+        yaml_event_type_t type = ev.type;
+        yaml_mark_t m = ev.start_mark;
+        yaml_event_delete(&ev);
+        if (type == YAML_STREAM_END_EVENT) {
+            m.line = 0;
+            m.column = 0;
+            return empty_root(b, m);
+        }
+    }
+    jt_status st = parse_root(b);
+    return st == JT_OK ? parse_tail(b) : st;
+}
+
+jt_status jt_cfg_parse(const char *text, size_t len, const char *name, jt_cfg **out,
+                       jt_error *err)
+{
+    *out = NULL;
+    jt_cfg *cfg = calloc(1, sizeof *cfg);
+    if (cfg != NULL) {
+        cfg->path = str_dup_n(name != NULL ? name : "", name != NULL ? strlen(name) : 0);
+        cfg->text = str_dup_n(text, len);
+        cfg->len = len;
+    }
+    if (cfg == NULL || cfg->path == NULL || cfg->text == NULL) {
+        jt_cfg_destroy(cfg);
+        return jt_fail(err, JT_ERR_NOMEM, name, 0, "", "out of memory reading YAML");
+    }
+    builder b = {.cfg = cfg, .err = err};
+    if (!yaml_parser_initialize(&b.parser)) {
+        jt_cfg_destroy(cfg);
+        return jt_fail(err, JT_ERR_NOMEM, name, 0, "", "cannot start the YAML parser");
+    }
+    yaml_parser_set_input_string(&b.parser, (const unsigned char *)cfg->text, len);
+    jt_status st = parse_stream(&b);
+    yaml_parser_delete(&b.parser);
+    if (st != JT_OK) {
+        jt_cfg_destroy(cfg);
+        return st;
+    }
+    *out = cfg;
+    return JT_OK;
+}
+
+jt_status jt_cfg_load(const char *path, jt_cfg **out, jt_error *err)
+{
+    *out = NULL;
+    jt_text t;
+    jt_status st = jt_text_read(path, 0, &t, err);
+    if (st != JT_OK) {
+        return st;
+    }
+    st = jt_cfg_parse(t.data, t.len, path, out, err);
+    jt_text_free(&t);
+    return st;
+}
+
+void jt_cfg_destroy(jt_cfg *cfg)
+{
+    if (cfg == NULL) {
+        return;
+    }
+    node_free(cfg->root);
+    free(cfg->text);
+    free(cfg->path);
+    free(cfg);
+}
+
+/* ---- accessors --------------------------------------------------------------------------- */
+
+const jt_cfg_node *jt_cfg_root(const jt_cfg *cfg) { return cfg != NULL ? cfg->root : NULL; }
+const char *jt_cfg_path(const jt_cfg *cfg) { return cfg != NULL ? cfg->path : ""; }
+
+const char *jt_cfg_text(const jt_cfg *cfg, size_t *len)
+{
+    if (len != NULL) {
+        *len = cfg != NULL ? cfg->len : 0;
+    }
+    return cfg != NULL ? cfg->text : NULL;
+}
+
+/* NULL-safe, so a caller may ask about an optional node it did not find. */
+jt_cfg_kind jt_cfg_node_kind(const jt_cfg_node *n) { return n != NULL ? n->kind : JT_CFG_MAP; }
+int jt_cfg_node_line(const jt_cfg_node *n) { return n != NULL ? n->line : 0; }
+int jt_cfg_node_column(const jt_cfg_node *n) { return n != NULL ? n->column : 0; }
+const char *jt_cfg_node_field(const jt_cfg_node *n) { return n != NULL ? n->field : ""; }
+const char *jt_cfg_node_file(const jt_cfg_node *n) { return n != NULL ? n->file : ""; }
+const char *jt_cfg_node_scalar(const jt_cfg_node *n)
+{
+    return n != NULL && n->kind == JT_CFG_SCALAR ? n->scalar : NULL;
+}
+
+const jt_cfg_node *jt_cfg_get(const jt_cfg_node *map, const char *key)
+{
+    if (map == NULL || map->kind != JT_CFG_MAP) {
+        return NULL;
+    }
+    for (int i = 0; i < map->n; i++) {
+        if (strcmp(map->keys[i]->scalar, key) == 0) {
+            return map->items[i];
+        }
+    }
+    return NULL;
+}
+
+int jt_cfg_size(const jt_cfg_node *n)
+{
+    return n != NULL && n->kind != JT_CFG_SCALAR ? n->n : 0;
+}
+
+const jt_cfg_node *jt_cfg_at(const jt_cfg_node *n, int i)
+{
+    if (n == NULL || n->kind == JT_CFG_SCALAR || i < 0 || i >= n->n) {
+        return NULL;
+    }
+    return n->items[i];
+}
+
+const char *jt_cfg_key_at(const jt_cfg_node *map, int i)
+{
+    if (map == NULL || map->kind != JT_CFG_MAP || i < 0 || i >= map->n) {
+        return NULL;
+    }
+    return map->keys[i]->scalar;
+}
+
+jt_status jt_cfg_fail(const jt_cfg_node *n, jt_error *err, const char *fmt, ...)
+{
+    char message[sizeof err->message];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(message, sizeof message, fmt, ap);
+    va_end(ap);
+    if (n == NULL) {
+        return jt_fail(err, JT_ERR_INPUT, "", 0, "", "%s", message);
+    }
+    return jt_fail_col(err, JT_ERR_INPUT, n->file, n->line, n->column, n->field, "%s", message);
+}
+
+/* ---- key checking ------------------------------------------------------------------------ */
+
+/* Levenshtein distance, or INT_MAX for keys too long to bother with. */
+static int edit_distance(const char *a, const char *b)
+{
+    size_t na = strlen(a), nb = strlen(b);
+    if (na > MAX_KEY_EDIT || nb > MAX_KEY_EDIT) {
+        return INT_MAX;
+    }
+    int row[MAX_KEY_EDIT + 1];
+    for (size_t j = 0; j <= nb; j++) {
+        row[j] = (int)j;
+    }
+    for (size_t i = 1; i <= na; i++) {
+        int diag = row[0];
+        row[0] = (int)i;
+        for (size_t j = 1; j <= nb; j++) {
+            int up = row[j];
+            int best = diag + (a[i - 1] != b[j - 1]);
+            best = up + 1 < best ? up + 1 : best;
+            best = row[j - 1] + 1 < best ? row[j - 1] + 1 : best;
+            row[j] = best;
+            diag = up;
+        }
+    }
+    return row[nb];
+}
+
+/* The closest name to word, if it is close enough to be a plausible typo; else NULL. */
+static const char *closest_name(const char *word, const char *const *names)
+{
+    const char *best = NULL;
+    int best_d = INT_MAX;
+    for (int i = 0; names[i] != NULL; i++) {
+        int d = edit_distance(word, names[i]);
+        if (d < best_d) {
+            best_d = d;
+            best = names[i];
+        }
+    }
+    int limit = strlen(word) <= 4 ? 1 : 2;
+    return best_d <= limit ? best : NULL;
+}
+
+/* "a, b, c" followed by "; did you mean 'b'?" when one name is close to word. */
+static void describe_choices(const char *word, const char *const *names, char *buf, size_t size)
+{
+    size_t used = 0;
+    buf[0] = '\0';
+    for (int i = 0; names[i] != NULL && used < size; i++) {
+        int n = snprintf(buf + used, size - used, "%s%s", i > 0 ? ", " : "", names[i]);
+        used = n > 0 ? used + (size_t)n : used;
+    }
+    const char *near = closest_name(word, names);
+    if (near != NULL && used < size) {
+        snprintf(buf + used, size - used, "; did you mean '%s'?", near);
+    }
+}
+
+static bool name_listed(const char *name, const char *const *names)
+{
+    for (int i = 0; names[i] != NULL; i++) {
+        if (strcmp(names[i], name) == 0) {
+            return true;
+        }
+    }
+    return false;
+}
+
+static const char *kind_name(jt_cfg_kind k)
+{
+    return k == JT_CFG_MAP ? "a map" : (k == JT_CFG_SEQ ? "a sequence" : "a single value");
+}
+
+jt_status jt_cfg_check_keys(const jt_cfg_node *map, const char *const *allowed, jt_error *err)
+{
+    if (map == NULL) {
+        return JT_OK; /* an absent optional section has no unknown keys */
+    }
+    if (map->kind != JT_CFG_MAP) {
+        return jt_cfg_fail(map, err, "expected a map of keys, found %s", kind_name(map->kind));
+    }
+    for (int i = 0; i < map->n; i++) {
+        const jt_cfg_node *key = map->keys[i];
+        if (!name_listed(key->scalar, allowed)) {
+            char choices[400];
+            describe_choices(key->scalar, allowed, choices, sizeof choices);
+            return jt_cfg_fail(key, err, "unknown key '%s'; expected one of: %s", key->scalar,
+                               choices);
+        }
+    }
+    return JT_OK;
+}
+
+/* ---- typed getters ----------------------------------------------------------------------- */
+
+/* map[key] as *v; *v NULL (and JT_OK) when absent and not required. */
+static jt_status lookup(const jt_cfg_node *map, const char *key, bool required,
+                        const jt_cfg_node **v, jt_error *err)
+{
+    *v = NULL;
+    if (map != NULL && map->kind != JT_CFG_MAP) {
+        return jt_cfg_fail(map, err, "expected a map with key '%s', found %s", key,
+                           kind_name(map->kind));
+    }
+    *v = jt_cfg_get(map, key);
+    if (*v != NULL || !required) {
+        return JT_OK;
+    }
+    if (map == NULL) {
+        return jt_fail(err, JT_ERR_INPUT, "", 0, key, "missing required key '%s'", key);
+    }
+    char field[sizeof err->field];
+    snprintf(field, sizeof field, "%s%s%s", map->field, map->field[0] != '\0' ? "." : "", key);
+    return jt_fail_col(err, JT_ERR_INPUT, map->file, map->line, map->column, field,
+                       "missing required key '%s'", key);
+}
+
+/* map[key] as a scalar's text; *text NULL when absent and not required. */
+static jt_status lookup_scalar(const jt_cfg_node *map, const char *key, bool required,
+                               const char *wanted, const jt_cfg_node **v, jt_error *err)
+{
+    jt_status st = lookup(map, key, required, v, err);
+    if (st != JT_OK || *v == NULL) {
+        return st;
+    }
+    if ((*v)->kind != JT_CFG_SCALAR) {
+        return jt_cfg_fail(*v, err, "expected %s, found %s", wanted, kind_name((*v)->kind));
+    }
+    return JT_OK;
+}
+
+jt_status jt_cfg_string(const jt_cfg_node *map, const char *key, bool required, const char **out,
+                        jt_error *err)
+{
+    const jt_cfg_node *v = NULL;
+    jt_status st = lookup_scalar(map, key, required, "a text value", &v, err);
+    if (st == JT_OK && v != NULL) {
+        *out = v->scalar;
+    }
+    return st;
+}
+
+/* Scalar text without surrounding blanks, for number parsing. */
+static void trimmed(const char *s, char *buf, size_t size)
+{
+    while (isspace((unsigned char)*s)) {
+        s++;
+    }
+    snprintf(buf, size, "%s", s);
+    size_t n = strlen(buf);
+    while (n > 0 && isspace((unsigned char)buf[n - 1])) {
+        buf[--n] = '\0';
+    }
+}
+
+static jt_status node_double(const jt_cfg_node *v, double *out, jt_error *err)
+{
+    char buf[128];
+    trimmed(v->scalar, buf, sizeof buf);
+    double d = 0.0;
+    if (buf[0] == '\0') {
+        return jt_cfg_fail(v, err, "expected a number, found an empty value");
+    }
+    if (strlen(v->scalar) >= sizeof buf || !jt_parse_double(buf, &d)) {
+        return jt_cfg_fail(v, err, "expected a number, found '%s'", v->scalar);
+    }
+    if (!isfinite(d)) {
+        return jt_cfg_fail(v, err, "expected a finite number, found '%s'", v->scalar);
+    }
+    *out = d;
+    return JT_OK;
+}
+
+jt_status jt_cfg_double(const jt_cfg_node *map, const char *key, bool required, double *out,
+                        jt_error *err)
+{
+    const jt_cfg_node *v = NULL;
+    jt_status st = lookup_scalar(map, key, required, "a number", &v, err);
+    if (st == JT_OK && v != NULL) {
+        st = node_double(v, out, err);
+    }
+    return st;
+}
+
+jt_status jt_cfg_int(const jt_cfg_node *map, const char *key, bool required, int *out,
+                     jt_error *err)
+{
+    const jt_cfg_node *v = NULL;
+    jt_status st = lookup_scalar(map, key, required, "an integer", &v, err);
+    if (st != JT_OK || v == NULL) {
+        return st;
+    }
+    char buf[64];
+    trimmed(v->scalar, buf, sizeof buf);
+    long n = 0;
+    if (strlen(v->scalar) >= sizeof buf || !jt_parse_int(buf, &n)) {
+        return jt_cfg_fail(v, err, "expected an integer, found '%s'", v->scalar);
+    }
+    if (n < INT_MIN || n > INT_MAX) {
+        return jt_cfg_fail(v, err, "integer %ld is out of range", n);
+    }
+    *out = (int)n;
+    return JT_OK;
+}
+
+jt_status jt_cfg_bool(const jt_cfg_node *map, const char *key, bool required, bool *out,
+                      jt_error *err)
+{
+    static const char *const yes[] = {"true", "yes", "on"};
+    static const char *const no[] = {"false", "no", "off"};
+    const jt_cfg_node *v = NULL;
+    jt_status st = lookup_scalar(map, key, required, "true or false", &v, err);
+    if (st != JT_OK || v == NULL) {
+        return st;
+    }
+    for (int i = 0; i < 3; i++) {
+        if (jt_str_ieq(v->scalar, yes[i]) || jt_str_ieq(v->scalar, no[i])) {
+            *out = jt_str_ieq(v->scalar, yes[i]);
+            return JT_OK;
+        }
+    }
+    return jt_cfg_fail(v, err, "expected true or false (or yes/no, on/off), found '%s'",
+                       v->scalar);
+}
+
+jt_status jt_cfg_enum(const jt_cfg_node *map, const char *key, bool required,
+                      const char *const *names, int *out, jt_error *err)
+{
+    const jt_cfg_node *v = NULL;
+    jt_status st = lookup_scalar(map, key, required, "a name", &v, err);
+    if (st != JT_OK || v == NULL) {
+        return st;
+    }
+    for (int i = 0; names[i] != NULL; i++) {
+        if (strcmp(names[i], v->scalar) == 0) {
+            *out = i;
+            return JT_OK;
+        }
+    }
+    char choices[400];
+    describe_choices(v->scalar, names, choices, sizeof choices);
+    return jt_cfg_fail(v, err, "unknown value '%s'; expected one of: %s", v->scalar, choices);
+}
+
+/* Units errors know the text but not where it was: put the node's place on them. */
+static jt_status node_quantity(const jt_cfg_node *v, const jt_units *u, const char *si_unit,
+                               const char *default_unit, double *out, jt_error *err)
+{
+    if (v->kind != JT_CFG_SCALAR) {
+        return jt_cfg_fail(v, err, "expected a number with an optional unit, found %s",
+                           kind_name(v->kind));
+    }
+    jt_error local;
+    jt_error_clear(&local);
+    jt_status st = jt_units_parse(u, v->scalar, si_unit, default_unit, out, &local);
+    if (st == JT_OK) {
+        return JT_OK;
+    }
+    if (err != NULL) {
+        jt_fail_at(err, local.origin, st, v->file, v->line, v->column, v->field, "%s",
+                   local.message);
+    }
+    return st;
+}
+
+jt_status jt_cfg_quantity(const jt_cfg_node *map, const char *key, bool required,
+                          const jt_units *u, const char *si_unit, const char *default_unit,
+                          double *out, jt_error *err)
+{
+    const jt_cfg_node *v = NULL;
+    jt_status st = lookup(map, key, required, &v, err);
+    if (st == JT_OK && v != NULL) {
+        st = node_quantity(v, u, si_unit, default_unit, out, err);
+    }
+    return st;
+}
+
+jt_status jt_cfg_quantity_array(const jt_cfg_node *map, const char *key, bool required,
+                                const jt_units *u, const char *si_unit, const char *default_unit,
+                                double *out, int n, jt_error *err)
+{
+    const jt_cfg_node *v = NULL;
+    jt_status st = lookup(map, key, required, &v, err);
+    if (st != JT_OK || v == NULL) {
+        return st;
+    }
+    if (v->kind != JT_CFG_SEQ || v->n != n) {
+        return v->kind != JT_CFG_SEQ
+                   ? jt_cfg_fail(v, err, "expected a list of %d values, found %s", n,
+                                 kind_name(v->kind))
+                   : jt_cfg_fail(v, err, "expected a list of %d values, found %d", n, v->n);
+    }
+    double *tmp = malloc((size_t)(n > 0 ? n : 1) * sizeof *tmp);
+    if (tmp == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, v->file, v->line, v->field, "out of memory");
+    }
+    for (int i = 0; i < n && st == JT_OK; i++) {
+        st = node_quantity(v->items[i], u, si_unit, default_unit, &tmp[i], err);
+    }
+    if (st == JT_OK) {
+        memcpy(out, tmp, (size_t)n * sizeof *out);
+    }
+    free(tmp);
+    return st;
+}

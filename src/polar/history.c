@@ -1,0 +1,551 @@
+/* Importing one CFD case's force history: finding the result files, then concatenating them.
+ *
+ * Design: the per-format readers (import_openfoam.c, import_su2.c) each turn ONE file (or one
+ * force/moment pair) into a jt_history and know nothing about folders. This file finds those
+ * files: OpenFOAM writes postProcessing/<function object>/<start time>/<name>.dat and, when a
+ * restart finds that file already there, <name>_<time>.dat beside it. Time folders are sorted by
+ * their numeric value (0, 50, 100 -- a lexical sort would put 100 before 50), files inside a
+ * folder by the time in their name. Rows are then appended in that order; a row whose time is not
+ * after the last kept one is a restart repeating history and is dropped, with one warning per
+ * case. With JT_CFD_AUTO the format follows from the file names found. */
+#define _POSIX_C_SOURCE 200809L
+#include "polar/history_impl.h"
+
+#include "core/util.h"
+
+#include <dirent.h>
+#include <stdlib.h>
+#include <string.h>
+
+jt_import_opts jt_import_opts_default(void)
+{
+    jt_import_opts o;
+    memset(&o, 0, sizeof o);
+    o.format = JT_CFD_AUTO;
+    o.function_object = NULL;
+    o.file = NULL;
+    o.part = JT_PART_TOTAL;
+    return o;
+}
+
+const char *jt_cfd_format_name(jt_cfd_format f)
+{
+    static const char *const names[JT_CFD_FORMAT_COUNT] = {"auto", "openfoam", "openfoam-org",
+                                                            "openfoam-coeffs", "su2"};
+    if ((int)f < 0 || f >= JT_CFD_FORMAT_COUNT) {
+        return "unknown";
+    }
+    return names[f];
+}
+
+void jt_history_free(jt_history *h)
+{
+    if (h == NULL) {
+        return;
+    }
+    free(h->t);
+    free(h->y);
+    for (int i = 0; i < h->n_files; i++) {
+        free(h->files[i]);
+    }
+    free(h->files);
+    memset(h, 0, sizeof *h);
+}
+
+/* ---- helpers shared with the readers ------------------------------------------------------ */
+
+jt_status jt_history_push_row(jt_history *h, int *cap, double t, const double y[6], jt_error *err)
+{
+    if (h->n >= *cap) {
+        int cap_t = *cap, cap_y = *cap;
+        void *pt = h->t, *py = h->y;
+        jt_status st = jt_grow(&pt, &cap_t, h->n + 1, sizeof *h->t, err);
+        h->t = pt;
+        if (st != JT_OK) {
+            return st;
+        }
+        st = jt_grow(&py, &cap_y, h->n + 1, sizeof *h->y, err);
+        h->y = py;
+        if (st != JT_OK) {
+            return st;
+        }
+        *cap = cap_t < cap_y ? cap_t : cap_y;
+    }
+    h->t[h->n] = t;
+    memcpy(h->y[h->n], y, sizeof h->y[h->n]);
+    h->n++;
+    return JT_OK;
+}
+
+jt_status jt_history_add_file(jt_history *h, const char *path, jt_error *err)
+{
+    char **files = realloc(h->files, (size_t)(h->n_files + 1) * sizeof *files);
+    if (files == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, path, 0, "", "out of memory");
+    }
+    h->files = files;
+    size_t len = strlen(path) + 1;
+    files[h->n_files] = malloc(len);
+    if (files[h->n_files] == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, path, 0, "", "out of memory");
+    }
+    memcpy(files[h->n_files], path, len);
+    h->n_files++;
+    return JT_OK;
+}
+
+int jt_split_tokens(char *s, const char *seps, char **tok, int max)
+{
+    int n = 0;
+    char *p = s;
+    for (;;) {
+        p += strspn(p, seps);
+        if (*p == '\0') {
+            return n;
+        }
+        if (n >= max) {
+            return -1;
+        }
+        tok[n++] = p;
+        p += strcspn(p, seps);
+        if (*p != '\0') {
+            *p++ = '\0';
+        }
+    }
+}
+
+/* ---- finding result files ------------------------------------------------------------------ */
+
+typedef struct result_file {
+    double folder_t, file_t; /* start time of the folder; time in the name (or folder_t) */
+    char path[512];
+} result_file;
+
+typedef struct file_list {
+    int n, cap;
+    result_file *v;
+} file_list;
+
+static int cmp_result_file(const void *a, const void *b)
+{
+    const result_file *x = a, *y = b;
+    if (x->folder_t != y->folder_t) {
+        return x->folder_t < y->folder_t ? -1 : 1;
+    }
+    if (x->file_t != y->file_t) {
+        return x->file_t < y->file_t ? -1 : 1;
+    }
+    return strcmp(x->path, y->path);
+}
+
+/* name is base.ext (time = dflt) or base_<number>.ext (time = number); base<other>.ext when
+ * loose (SU2's history*.csv, ordered after history.csv by name). */
+static bool match_name(const char *name, const char *base, const char *ext, bool loose,
+                       double dflt, double *t)
+{
+    size_t nb = strlen(base), ne = strlen(ext), n = strlen(name);
+    if (n < nb + ne || strncmp(name, base, nb) != 0 || strcmp(name + n - ne, ext) != 0) {
+        return false;
+    }
+    if (n == nb + ne) {
+        *t = dflt;
+        return true;
+    }
+    char mid[64];
+    size_t nm = n - nb - ne;
+    if (nm >= sizeof mid) {
+        return false;
+    }
+    memcpy(mid, name + nb, nm);
+    mid[nm] = '\0';
+    if (mid[0] == '_' && jt_parse_double(mid + 1, t) && isfinite(*t)) {
+        return true;
+    }
+    *t = dflt + 1.0;
+    return loose;
+}
+
+static jt_status list_push(file_list *l, double folder_t, double file_t, const char *dir,
+                           const char *name, jt_error *err)
+{
+    void *p = l->v;
+    jt_status st = jt_grow(&p, &l->cap, l->n + 1, sizeof *l->v, err);
+    l->v = p;
+    if (st != JT_OK) {
+        return st;
+    }
+    result_file *f = &l->v[l->n];
+    f->folder_t = folder_t;
+    f->file_t = file_t;
+    st = jt_path_join(dir, name, f->path, sizeof f->path, err);
+    if (st == JT_OK) {
+        l->n++;
+    }
+    return st;
+}
+
+/* Adds the files of dir matching base/ext to l. */
+static jt_status scan_dir(const char *dir, double folder_t, const char *base, const char *ext,
+                          bool loose, file_list *l, jt_error *err)
+{
+    DIR *d = opendir(dir);
+    if (d == NULL) {
+        return JT_OK;
+    }
+    jt_status st = JT_OK;
+    struct dirent *e;
+    while (st == JT_OK && (e = readdir(d)) != NULL) {
+        double t;
+        if (match_name(e->d_name, base, ext, loose, folder_t, &t)) {
+            st = list_push(l, folder_t, t, dir, e->d_name, err);
+        }
+    }
+    closedir(d);
+    return st;
+}
+
+/* Adds base[_<time>].dat of every numeric time folder of fo_dir to l. */
+static jt_status scan_function_object(const char *fo_dir, const char *base, file_list *l,
+                                      jt_error *err)
+{
+    DIR *d = opendir(fo_dir);
+    if (d == NULL) {
+        return JT_OK;
+    }
+    jt_status st = JT_OK;
+    struct dirent *e;
+    while (st == JT_OK && (e = readdir(d)) != NULL) {
+        double t;
+        char sub[512];
+        if (!jt_parse_double(e->d_name, &t) || !isfinite(t)) {
+            continue;
+        }
+        st = jt_path_join(fo_dir, e->d_name, sub, sizeof sub, err);
+        if (st == JT_OK && jt_path_is_dir(sub)) {
+            st = scan_dir(sub, t, base, ".dat", false, l, err);
+        }
+    }
+    closedir(d);
+    return st;
+}
+
+static const char *const base_of_format[JT_CFD_FORMAT_COUNT][2] = {
+    {NULL, NULL}, {"force", NULL}, {"forces", NULL}, {"coefficient", "forceCoeffs"}, {NULL, NULL}};
+
+/* The files of fo_dir for format f, or for the first OpenFOAM format found when f is AUTO. */
+static jt_status scan_openfoam(const char *fo_dir, jt_cfd_format f, jt_cfd_format *found,
+                               file_list *l, jt_error *err)
+{
+    *found = JT_CFD_AUTO;
+    for (int k = JT_CFD_OPENFOAM; k <= JT_CFD_OPENFOAM_COEFFS; k++) {
+        if (f != JT_CFD_AUTO && (int)f != k) {
+            continue;
+        }
+        for (int b = 0; b < 2 && base_of_format[k][b] != NULL; b++) {
+            jt_status st = scan_function_object(fo_dir, base_of_format[k][b], l, err);
+            if (st != JT_OK) {
+                return st;
+            }
+            if (l->n > 0) {
+                *found = (jt_cfd_format)k;
+                return JT_OK;
+            }
+        }
+    }
+    return JT_OK;
+}
+
+/* ---- choosing the function object ----------------------------------------------------------- */
+
+typedef struct search {
+    const char *case_dir;
+    const jt_import_opts *opts;
+    jt_cfd_format format; /* decided */
+    file_list files;
+    char looked[1024];    /* what was looked for, for the error */
+} search;
+
+static void append_text(char *buf, size_t size, const char *text)
+{
+    size_t n = strlen(buf);
+    if (n + 1 < size) {
+        snprintf(buf + n, size - n, "%s", text);
+    }
+}
+
+/* Lists the function objects of pp with results in the wanted format; takes the only one. */
+static jt_status choose_function_object(search *s, const char *pp, jt_error *err)
+{
+    DIR *d = opendir(pp);
+    if (d == NULL) {
+        return JT_OK;
+    }
+    char names[512] = "";
+    int n_found = 0;
+    jt_status st = JT_OK;
+    struct dirent *e;
+    while (st == JT_OK && (e = readdir(d)) != NULL) {
+        char fo[512];
+        file_list l = {0, 0, NULL};
+        jt_cfd_format f;
+        if (e->d_name[0] == '.' ||
+            (s->opts->function_object != NULL && strcmp(e->d_name, s->opts->function_object))) {
+            continue;
+        }
+        st = jt_path_join(pp, e->d_name, fo, sizeof fo, err);
+        if (st == JT_OK && jt_path_is_dir(fo)) {
+            st = scan_openfoam(fo, s->opts->format, &f, &l, err);
+        }
+        if (st == JT_OK && l.n > 0) {
+            char item[320];
+            snprintf(item, sizeof item, "%s%s (%s)", n_found > 0 ? ", " : "", e->d_name,
+                     jt_cfd_format_name(f));
+            append_text(names, sizeof names, item);
+            if (n_found++ == 0) {
+                s->files = l;
+                s->format = f;
+                l.v = NULL;
+            }
+        }
+        free(l.v);
+    }
+    closedir(d);
+    if (st == JT_OK && n_found > 1) {
+        free(s->files.v);
+        s->files = (file_list){0, 0, NULL};
+        return jt_fail(err, JT_ERR_INPUT, pp, 0, "function_object",
+                       "several function objects have results: %s; choose one with the "
+                       "function_object option",
+                       names);
+    }
+    return st;
+}
+
+static jt_status find_openfoam(search *s, jt_error *err)
+{
+    char pp[512];
+    jt_status st = jt_path_join(s->case_dir, "postProcessing", pp, sizeof pp, err);
+    if (st != JT_OK) {
+        return st;
+    }
+    const char *what = s->opts->format == JT_CFD_OPENFOAM       ? "force[_<time>].dat"
+                       : s->opts->format == JT_CFD_OPENFOAM_ORG ? "forces[_<time>].dat"
+                       : s->opts->format == JT_CFD_OPENFOAM_COEFFS
+                           ? "coefficient.dat or forceCoeffs.dat"
+                           : "force.dat, forces.dat, coefficient.dat or forceCoeffs.dat";
+    snprintf(s->looked, sizeof s->looked, "%s in %s/%s/<time>/", what, pp,
+             s->opts->function_object != NULL ? s->opts->function_object : "<function object>");
+    return choose_function_object(s, pp, err);
+}
+
+static jt_status find_su2(search *s, jt_error *err)
+{
+    append_text(s->looked, sizeof s->looked, s->looked[0] != '\0' ? "; " : "");
+    append_text(s->looked, sizeof s->looked, "history*.csv in the case folder");
+    jt_status st = scan_dir(s->case_dir, 0.0, "history", ".csv", true, &s->files, err);
+    if (st == JT_OK && s->files.n > 0) {
+        s->format = JT_CFD_SU2;
+    }
+    return st;
+}
+
+/* The format of an explicitly named file, from its name. */
+static jt_cfd_format format_of_name(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    const char *name = slash != NULL ? slash + 1 : path;
+    double t;
+    for (int k = JT_CFD_OPENFOAM; k <= JT_CFD_OPENFOAM_COEFFS; k++) {
+        for (int b = 0; b < 2 && base_of_format[k][b] != NULL; b++) {
+            if (match_name(name, base_of_format[k][b], ".dat", false, 0.0, &t)) {
+                return (jt_cfd_format)k;
+            }
+        }
+    }
+    return match_name(name, "history", ".csv", true, 0.0, &t) ? JT_CFD_SU2 : JT_CFD_AUTO;
+}
+
+static jt_status find_explicit(search *s, jt_error *err)
+{
+    char path[512];
+    jt_status st = jt_path_join(s->case_dir, s->opts->file, path, sizeof path, err);
+    if (st != JT_OK) {
+        return st;
+    }
+    if (!jt_path_is_file(path)) {
+        return jt_fail(err, JT_ERR_IO, path, 0, "file", "result file not found");
+    }
+    s->format = s->opts->format != JT_CFD_AUTO ? s->opts->format : format_of_name(path);
+    if (s->format == JT_CFD_AUTO) {
+        return jt_fail(err, JT_ERR_INPUT, path, 0, "format",
+                       "cannot tell the format from the file name (expected force*.dat, "
+                       "forces*.dat, coefficient*.dat, forceCoeffs*.dat or history*.csv); give "
+                       "the format");
+    }
+    return list_push(&s->files, 0.0, 0.0, "", path, err);
+}
+
+static jt_status find_files(search *s, jt_error *err)
+{
+    if (!jt_path_is_dir(s->case_dir)) {
+        return jt_fail(err, JT_ERR_IO, s->case_dir, 0, "", "case folder not found");
+    }
+    if (s->opts->file != NULL) {
+        return find_explicit(s, err);
+    }
+    jt_status st = JT_OK;
+    if (s->opts->format != JT_CFD_SU2) {
+        st = find_openfoam(s, err);
+    }
+    if (st == JT_OK && s->files.n == 0 &&
+        (s->opts->format == JT_CFD_AUTO || s->opts->format == JT_CFD_SU2)) {
+        st = find_su2(s, err);
+    }
+    if (st == JT_OK && s->files.n == 0) {
+        return jt_fail(err, JT_ERR_INPUT, s->case_dir, 0, "",
+                       "no CFD result files (format %s): looked for %s",
+                       jt_cfd_format_name(s->opts->format), s->looked);
+    }
+    if (st == JT_OK) {
+        qsort(s->files.v, (size_t)s->files.n, sizeof *s->files.v, cmp_result_file);
+    }
+    return st;
+}
+
+/* ---- reading and concatenating --------------------------------------------------------------- */
+
+/* moment[_<time>].dat beside force[_<time>].dat */
+static jt_status moment_path_of(const char *force_path, char *out, size_t size, jt_error *err)
+{
+    char dir[512];
+    const char *slash = strrchr(force_path, '/');
+    const char *name = slash != NULL ? slash + 1 : force_path;
+    jt_path_dirname(force_path, dir, sizeof dir);
+    char mname[256];
+    snprintf(mname, sizeof mname, "moment%s", name + strlen("force"));
+    return jt_path_join(slash != NULL ? dir : "", mname, out, size, err);
+}
+
+static jt_status read_one(const search *s, const char *path, jt_history *part, jt_error *err)
+{
+    const jt_import_opts *o = s->opts;
+    switch (s->format) {
+    case JT_CFD_OPENFOAM: {
+        char mpath[512];
+        jt_status st = moment_path_of(path, mpath, sizeof mpath, err);
+        if (st == JT_OK && !jt_path_is_file(mpath)) {
+            st = jt_fail(err, JT_ERR_IO, mpath, 0, "",
+                         "moment file missing: %s needs its moment file beside it", path);
+        }
+        return st == JT_OK ? jt_import_openfoam_com(path, mpath, o->part, part, err) : st;
+    }
+    case JT_CFD_OPENFOAM_ORG:
+        return jt_import_openfoam_org(path, o->part, part, err);
+    case JT_CFD_OPENFOAM_COEFFS:
+        return jt_import_openfoam_coeffs(path, &o->sink, part, err);
+    case JT_CFD_SU2:
+        return jt_import_su2(path, &o->sink, part, err);
+    default:
+        return jt_fail(err, JT_ERR_USAGE, path, 0, "format", "unknown CFD format %d",
+                       (int)s->format);
+    }
+}
+
+typedef struct merge_state {
+    int cap;
+    bool first;
+    int dropped;
+    double dropped_t;
+    char dropped_file[512];
+} merge_state;
+
+static bool same_vec(jt_vec3 a, jt_vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
+
+static jt_status merge_part(jt_history *out, merge_state *m, const jt_history *part,
+                            const char *path, jt_error *err)
+{
+    if (m->first) {
+        out->coeffs = part->coeffs;
+        out->cfd_area = part->cfd_area;
+        out->cfd_length = part->cfd_length;
+        out->has_cofr = part->has_cofr;
+        out->cofr_cfd = part->cofr_cfd;
+        m->first = false;
+    } else if (part->has_cofr != out->has_cofr || !same_vec(part->cofr_cfd, out->cofr_cfd) ||
+               part->coeffs != out->coeffs || part->cfd_area != out->cfd_area ||
+               part->cfd_length != out->cfd_length) {
+        return jt_fail(err, JT_ERR_INPUT, path, 0, "CofR",
+                       "restart file has a different CofR or reference values than %s",
+                       out->files[0]);
+    }
+    out->partial = out->partial || part->partial;
+    for (int i = 0; i < part->n; i++) {
+        if (out->n > 0 && part->t[i] <= out->t[out->n - 1]) {
+            if (m->dropped++ == 0) {
+                m->dropped_t = part->t[i];
+                snprintf(m->dropped_file, sizeof m->dropped_file, "%s", path);
+            }
+            continue;
+        }
+        jt_status st = jt_history_push_row(out, &m->cap, part->t[i], part->y[i], err);
+        if (st != JT_OK) {
+            return st;
+        }
+    }
+    return JT_OK;
+}
+
+static jt_status read_all(const search *s, jt_history *out, jt_error *err)
+{
+    merge_state m = {0, true, 0, 0.0, ""};
+    jt_status st = JT_OK;
+    for (int i = 0; st == JT_OK && i < s->files.n; i++) {
+        jt_history part;
+        memset(&part, 0, sizeof part);
+        st = read_one(s, s->files.v[i].path, &part, err);
+        for (int k = 0; st == JT_OK && k < part.n_files; k++) {
+            st = jt_history_add_file(out, part.files[k], err);
+        }
+        if (st == JT_OK) {
+            st = merge_part(out, &m, &part, s->files.v[i].path, err);
+        }
+        jt_history_free(&part);
+    }
+    if (st == JT_OK && out->n == 0) {
+        return jt_fail(err, JT_ERR_INPUT, s->files.v[0].path, 0, "", "no data rows");
+    }
+    if (st == JT_OK && m.dropped > 0) {
+        jt_warn(&s->opts->sink, m.dropped_file, 0, "",
+                "restart overlap in %s: dropped %d row(s) whose time was already read, the "
+                "first at t = %g",
+                s->case_dir, m.dropped, m.dropped_t);
+    }
+    return st;
+}
+
+jt_status jt_history_import(const char *case_dir, const jt_import_opts *opts, jt_history *out,
+                            jt_error *err)
+{
+    jt_import_opts dflt = jt_import_opts_default();
+    memset(out, 0, sizeof *out);
+    if (case_dir == NULL) {
+        return jt_fail(err, JT_ERR_USAGE, "", 0, "", "no case folder given");
+    }
+    search s;
+    memset(&s, 0, sizeof s);
+    s.case_dir = case_dir;
+    s.opts = opts != NULL ? opts : &dflt;
+    if ((int)s.opts->format < 0 || s.opts->format >= JT_CFD_FORMAT_COUNT) {
+        return jt_fail(err, JT_ERR_USAGE, case_dir, 0, "format", "unknown CFD format %d",
+                       (int)s.opts->format);
+    }
+    jt_status st = find_files(&s, err);
+    if (st == JT_OK) {
+        st = read_all(&s, out, err);
+    }
+    free(s.files.v);
+    if (st != JT_OK) {
+        jt_history_free(out);
+    }
+    return st;
+}

@@ -1,0 +1,419 @@
+/* Ordinary / universal Kriging on the sphere with correlations of the chordal distance, and
+ * the correlation length fitted per coefficient by maximum likelihood.
+ *
+ * Approach. Per coefficient, Y = F beta + Z with F = 1 (ordinary) or [1 x y z] (universal,
+ * linear trend) and Z a Gaussian process with correlation R = corr(theta, |u_i - u_j|) + nugget I
+ * (nugget relative to the process variance). Given theta, beta and sigma2 have closed forms
+ * (generalised least squares), leaving the concentrated objective
+ *     n ln sigma2 + ln det R,   ln det R = 2 sum ln L_ii  (R = L L^T, LAPACK dpotrf),
+ * minimised over log theta in [theta_min, theta_max] (and log nugget with fit_nugget) by NLopt's
+ * BOBYQA from opts->multistart deterministic, log-spaced starting points; the best end point
+ * wins. The predictor is y(u) = f(u) beta + r(u)^T R^-1 (Y - F beta); gamma = R^-1 (Y - F beta)
+ * is stored, so an evaluation costs one correlation per sample and coefficient, no allocation.
+ *
+ * Choices and rejected alternatives:
+ *  - Correlations Gaussian exp(-theta r^2), Matern 3/2 and 5/2 of the chordal distance r: positive
+ *    definite in R^3, hence on the sphere. A Gaussian of the great-circle distance is not positive
+ *    definite on the sphere and is deliberately not offered.
+ *  - NLopt's global algorithms (GN_*, MLSL, CRS) draw from NLopt's process-wide random generator:
+ *    neither deterministic across runs nor thread-safe, so multistart uses fixed starting points.
+ *  - A zero-variance coefficient (CY of a symmetric body sampled only in its plane, or data that
+ *    the trend fits exactly) makes ln sigma2 -> -inf; it is detected up front by an ordinary
+ *    least-squares fit of the trend and predicted by the trend alone (gamma = 0, LOO error 0).
+ *  - An anisotropic theta per axis (SMT's default) buys little on the sphere, where the three
+ *    axes are not independent inputs, and multiplies the likelihood search cost.
+ * Leave-one-out for fixed hyperparameters in closed form (Dubrule 1983): e_i = gamma_i / (K^-1)_ii
+ * with K = [R F; F^T 0], which also re-estimates beta without sample i. */
+#include "polar/model_impl.h"
+
+#include <float.h>
+#include <lapacke.h>
+#include <nlopt.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SIGMA2_FLOOR 1e-300
+#define MAX_EVALS_PER_START 200
+
+typedef struct krig_work {
+    int n, p;
+    const double *dist; /* n x n chord distances */
+    const double *F;    /* n x p trend basis */
+    double *y;          /* n values of the coefficient being fitted */
+    jt_kriging_corr corr;
+    bool fit_nugget;
+    double nugget;      /* when not fitted */
+    double *R;          /* n x n, factored in place */
+    double *X;          /* n x (p + 1): R^-1 [F y] */
+    int n_evals;
+} krig_work;
+
+static double corr_fn(jt_kriging_corr c, double theta, double r)
+{
+    switch (c) {
+    case JT_CORR_GAUSSIAN: return exp(-theta * r * r);
+    case JT_CORR_MATERN32: {
+        double a = sqrt(3.0) * theta * r;
+        return (1.0 + a) * exp(-a);
+    }
+    case JT_CORR_MATERN52: {
+        double a = sqrt(5.0) * theta * r;
+        return (1.0 + a + a * a / 3.0) * exp(-a);
+    }
+    }
+    return 0.0;
+}
+
+static int trend_terms(jt_kriging_trend t) { return t == JT_TREND_LINEAR ? 4 : 1; }
+
+int jt_kriging_min_samples(const jt_interp_opts *opts) { return trend_terms(opts->trend) + 2; }
+
+static void trend_row(jt_vec3 u, int p, double *row)
+{
+    const double f[4] = {1.0, u.x, u.y, u.z};
+    for (int l = 0; l < p; l++) {
+        row[l] = f[l];
+    }
+}
+
+/* Solves the p x p SPD system A b = r in place (b in r); false when singular. */
+static bool small_spd_solve(int p, double *A, double *r)
+{
+    return LAPACKE_dposv(LAPACK_ROW_MAJOR, 'L', p, 1, A, p, r, 1) == 0;
+}
+
+/* The concentrated objective at (theta, nugget); fills beta, sigma2 and (when gamma is not
+ * NULL) gamma. +HUGE_VAL when R or F^T R^-1 F is not positive definite. */
+static double objective(krig_work *w, double theta, double nugget, double *beta, double *sigma2,
+                        double *gamma)
+{
+    int n = w->n, p = w->p, q = p + 1;
+    w->n_evals++;
+    for (int i = 0; i < n; i++) {
+        for (int j = 0; j <= i; j++) {
+            double c = corr_fn(w->corr, theta, w->dist[(size_t)i * (size_t)n + (size_t)j]);
+            w->R[(size_t)i * (size_t)n + (size_t)j] = c;
+        }
+        w->R[(size_t)i * (size_t)n + (size_t)i] = 1.0 + nugget;
+    }
+    if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', n, w->R, n) != 0) {
+        return HUGE_VAL;
+    }
+    double logdet = 0.0;
+    for (int i = 0; i < n; i++) {
+        logdet += 2.0 * log(w->R[(size_t)i * (size_t)n + (size_t)i]);
+    }
+    for (int i = 0; i < n; i++) {
+        memcpy(w->X + (size_t)i * (size_t)q, w->F + (size_t)i * (size_t)p, (size_t)p * sizeof(double));
+        w->X[(size_t)i * (size_t)q + (size_t)p] = w->y[i];
+    }
+    LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'L', n, q, w->R, n, w->X, q);
+    double A[16] = {0}, b[4] = {0};
+    for (int i = 0; i < n; i++) {
+        const double *f = w->F + (size_t)i * (size_t)p, *x = w->X + (size_t)i * (size_t)q;
+        for (int a = 0; a < p; a++) {
+            for (int c = 0; c < p; c++) {
+                A[a * p + c] += f[a] * x[c];
+            }
+            b[a] += f[a] * x[p];
+        }
+    }
+    if (!small_spd_solve(p, A, b)) {
+        return HUGE_VAL;
+    }
+    double ss = 0.0;
+    for (int i = 0; i < n; i++) {
+        const double *f = w->F + (size_t)i * (size_t)p, *x = w->X + (size_t)i * (size_t)q;
+        double fb = 0.0, g = x[p];
+        for (int a = 0; a < p; a++) {
+            fb += f[a] * b[a];
+            g -= x[a] * b[a];
+        }
+        ss += (w->y[i] - fb) * g;
+        if (gamma != NULL) {
+            gamma[i] = g;
+        }
+    }
+    double s2 = ss / n;
+    if (beta != NULL) {
+        memcpy(beta, b, (size_t)p * sizeof *b);
+    }
+    if (sigma2 != NULL) {
+        *sigma2 = s2 > 0.0 ? s2 : 0.0;
+    }
+    return n * log(fmax(s2, SIGMA2_FLOOR)) + logdet;
+}
+
+static double nlopt_objective(unsigned dim, const double *x, double *grad, void *data)
+{
+    (void)grad;
+    krig_work *w = data;
+    double nugget = dim > 1 ? exp(x[1]) : w->nugget;
+    double f = objective(w, exp(x[0]), nugget, NULL, NULL, NULL);
+    return isfinite(f) ? f : 1e300; /* BOBYQA needs finite values: a wall, not an infinity */
+}
+
+/* True when the trend alone fits the values to round-off (least squares, normal equations). */
+static bool trend_fits_exactly(const krig_work *w, double *beta)
+{
+    int n = w->n, p = w->p;
+    double A[16] = {0}, b[4] = {0}, ymax = 0.0;
+    for (int i = 0; i < n; i++) {
+        const double *f = w->F + (size_t)i * (size_t)p;
+        for (int a = 0; a < p; a++) {
+            for (int c = 0; c < p; c++) {
+                A[a * p + c] += f[a] * f[c];
+            }
+            b[a] += f[a] * w->y[i];
+        }
+        ymax = fmax(ymax, fabs(w->y[i]));
+    }
+    if (!small_spd_solve(p, A, b)) {
+        return false;
+    }
+    double rmax = 0.0;
+    for (int i = 0; i < n; i++) {
+        double fb = 0.0;
+        for (int a = 0; a < p; a++) {
+            fb += w->F[(size_t)i * (size_t)p + (size_t)a] * b[a];
+        }
+        rmax = fmax(rmax, fabs(w->y[i] - fb));
+    }
+    memcpy(beta, b, (size_t)p * sizeof *b);
+    return rmax <= 1e-12 * ymax;
+}
+
+/* Runs BOBYQA from every deterministic start; returns the best point in best[]. */
+static jt_status search(krig_work *w, const jt_interp_opts *o, double best[2], double *fbest,
+                        jt_error *err)
+{
+    unsigned dim = w->fit_nugget ? 2u : 1u;
+    double lb[2] = {log(o->theta_min), log(fmax(o->nugget, 1e-12))};
+    double ub[2] = {log(o->theta_max), 0.0};
+    *fbest = HUGE_VAL;
+    best[0] = 0.5 * (lb[0] + ub[0]);
+    best[1] = log(fmax(o->nugget, 1e-12));
+    if (lb[0] == ub[0] && !w->fit_nugget) {
+        *fbest = nlopt_objective(1, best, NULL, w);
+        return JT_OK;
+    }
+    nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, dim);
+    if (opt == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "cannot create the NLopt optimiser");
+    }
+    nlopt_set_lower_bounds(opt, lb);
+    nlopt_set_upper_bounds(opt, ub);
+    nlopt_set_min_objective(opt, nlopt_objective, w);
+    nlopt_set_xtol_abs1(opt, 1e-7);
+    nlopt_set_maxeval(opt, MAX_EVALS_PER_START);
+    int M = o->multistart;
+    double step[2] = {fmax((ub[0] - lb[0]) / (2.0 * M), 1e-3), 0.25 * (ub[1] - lb[1])};
+    nlopt_set_initial_step(opt, step);
+    for (int s = 0; s < M; s++) {
+        /* theta log-spaced over the bounds; nugget on a golden-ratio sequence over its bounds */
+        double x[2] = {lb[0] + (ub[0] - lb[0]) * (s + 0.5) / M,
+                       lb[1] + (ub[1] - lb[1]) * fmod(0.5 + 0.6180339887498949 * s, 1.0)};
+        double f = HUGE_VAL;
+        nlopt_result r = nlopt_optimize(opt, x, &f);
+        if (r > 0 || r == NLOPT_ROUNDOFF_LIMITED) {
+            if (f < *fbest) {
+                *fbest = f;
+                best[0] = x[0];
+                best[1] = x[1];
+            }
+        }
+    }
+    nlopt_destroy(opt);
+    return JT_OK;
+}
+
+static jt_status fit_one(const jt_model *m, krig_work *w, int k, jt_kriging_coef *kc,
+                         jt_error *err)
+{
+    const jt_interp_opts *o = &m->opts;
+    for (int i = 0; i < m->n; i++) {
+        w->y[i] = m->y[i][k];
+    }
+    w->n_evals = 0;
+    kc->gamma = calloc((size_t)m->n, sizeof *kc->gamma);
+    if (kc->gamma == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "out of memory");
+    }
+    kc->nugget = o->nugget;
+    kc->theta = sqrt(o->theta_min * o->theta_max);
+    if (trend_fits_exactly(w, kc->beta)) {
+        kc->trend_only = true;
+        return JT_OK;
+    }
+    double best[2], fbest;
+    jt_status st = search(w, o, best, &fbest, err);
+    if (st == JT_OK && !(fbest < 1e300)) {
+        st = jt_fail(err, JT_ERR_NUMERIC, "", 0, jt_coef_name(k),
+                     "kriging: the correlation matrix of %s is not positive definite for any "
+                     "theta tried in [%g, %g]; raise the nugget or theta_min",
+                     jt_coef_name(k), o->theta_min, o->theta_max);
+    }
+    if (st != JT_OK) {
+        return st;
+    }
+    kc->theta = exp(best[0]);
+    kc->nugget = w->fit_nugget ? exp(best[1]) : o->nugget;
+    kc->objective = objective(w, kc->theta, kc->nugget, kc->beta, &kc->sigma2, kc->gamma);
+    kc->at_bound = o->theta_min < o->theta_max &&
+                   (best[0] - log(o->theta_min) < 1e-4 || log(o->theta_max) - best[0] < 1e-4);
+    kc->n_evals = w->n_evals;
+    return JT_OK;
+}
+
+static void work_free(krig_work *w)
+{
+    free((void *)w->dist);
+    free((void *)w->F);
+    free(w->y);
+    free(w->R);
+    free(w->X);
+}
+
+static jt_status work_init(const jt_model *m, krig_work *w, jt_error *err)
+{
+    int n = m->n, p = trend_terms(m->opts.trend);
+    memset(w, 0, sizeof *w);
+    w->n = n;
+    w->p = p;
+    w->corr = m->opts.corr;
+    w->fit_nugget = m->opts.fit_nugget;
+    w->nugget = m->opts.nugget;
+    double *dist = malloc((size_t)n * (size_t)n * sizeof *dist);
+    double *F = malloc((size_t)n * (size_t)p * sizeof *F);
+    w->dist = dist;
+    w->F = F;
+    w->y = malloc((size_t)n * sizeof *w->y);
+    w->R = malloc((size_t)n * (size_t)n * sizeof *w->R);
+    w->X = malloc((size_t)n * (size_t)(p + 1) * sizeof *w->X);
+    if (dist == NULL || F == NULL || w->y == NULL || w->R == NULL || w->X == NULL) {
+        work_free(w);
+        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "out of memory for kriging (%d samples)", n);
+    }
+    for (int i = 0; i < n; i++) {
+        for (int j = 0; j < n; j++) {
+            dist[(size_t)i * (size_t)n + (size_t)j] = jt_vec3_dist(m->u[i], m->u[j]);
+        }
+        trend_row(m->u[i], p, F + (size_t)i * (size_t)p);
+    }
+    return JT_OK;
+}
+
+jt_status jt_kriging_fit(jt_model *m, jt_error *err)
+{
+    krig_work w;
+    jt_status st = work_init(m, &w, err);
+    if (st != JT_OK) {
+        return st;
+    }
+    m->krg.p = w.p;
+    for (int k = 0; k < JT_NCOEF && st == JT_OK; k++) {
+        st = fit_one(m, &w, k, &m->krg.k[k], err);
+    }
+    work_free(&w);
+    return st;
+}
+
+double jt_kriging_objective(const jt_model *m, int k, double theta, double nugget)
+{
+    krig_work w;
+    if (work_init(m, &w, NULL) != JT_OK) {
+        return NAN;
+    }
+    for (int i = 0; i < m->n; i++) {
+        w.y[i] = m->y[i][k];
+    }
+    double f = objective(&w, theta, nugget, NULL, NULL, NULL);
+    work_free(&w);
+    return f;
+}
+
+jt_coeffs jt_kriging_eval(const jt_model *m, jt_vec3 u)
+{
+    const jt_kriging_part *K = &m->krg;
+    double f[4];
+    trend_row(u, K->p, f);
+    jt_coeffs out;
+    for (int k = 0; k < JT_NCOEF; k++) {
+        const jt_kriging_coef *kc = &K->k[k];
+        double s = 0.0;
+        for (int l = 0; l < K->p; l++) {
+            s += f[l] * kc->beta[l];
+        }
+        if (!kc->trend_only) {
+            for (int j = 0; j < m->n; j++) {
+                s += corr_fn(m->opts.corr, kc->theta, jt_vec3_dist(u, m->u[j])) * kc->gamma[j];
+            }
+        }
+        out.c[k] = s;
+    }
+    return out;
+}
+
+/* K = [R F; F^T 0] for coefficient k (full, row-major). */
+static void build_saddle(const jt_model *m, const krig_work *w, const jt_kriging_coef *kc,
+                         double *K)
+{
+    int n = m->n, p = w->p, N = n + p;
+    memset(K, 0, (size_t)N * (size_t)N * sizeof *K);
+    for (int i = 0; i < n; i++) {
+        for (int j = 0; j < n; j++) {
+            K[(size_t)i * (size_t)N + (size_t)j] =
+                corr_fn(w->corr, kc->theta, w->dist[(size_t)i * (size_t)n + (size_t)j]);
+        }
+        K[(size_t)i * (size_t)N + (size_t)i] = 1.0 + kc->nugget;
+        for (int l = 0; l < p; l++) {
+            double f = w->F[(size_t)i * (size_t)p + (size_t)l];
+            K[(size_t)i * (size_t)N + (size_t)(n + l)] = f;
+            K[(size_t)(n + l) * (size_t)N + (size_t)i] = f;
+        }
+    }
+}
+
+jt_status jt_kriging_cross_validate(const jt_model *m, jt_cv_report *out, jt_error *err)
+{
+    int n = m->n;
+    krig_work w;
+    jt_status st = work_init(m, &w, err);
+    if (st != JT_OK) {
+        return st;
+    }
+    int N = n + w.p;
+    double *K = malloc((size_t)N * (size_t)N * sizeof *K);
+    double *diag = malloc((size_t)n * sizeof *diag);
+    double(*e)[JT_NCOEF] = calloc((size_t)n, sizeof *e);
+    if (K == NULL || diag == NULL || e == NULL) {
+        st = jt_fail(err, JT_ERR_NOMEM, "", 0, "", "out of memory for cross-validation");
+    }
+    for (int k = 0; k < JT_NCOEF && st == JT_OK; k++) {
+        const jt_kriging_coef *kc = &m->krg.k[k];
+        if (kc->trend_only) {
+            continue; /* the trend reproduces every left-out value: error 0 */
+        }
+        build_saddle(m, &w, kc, K);
+        st = jt_saddle_inverse_diag(N, K, n, diag, err);
+        for (int i = 0; i < n && st == JT_OK; i++) {
+            e[i][k] = kc->gamma[i] / diag[i];
+        }
+    }
+    if (st == JT_OK) {
+        jt_model_cv_summarise(n, (const double(*)[JT_NCOEF])e, NULL, out);
+    }
+    free(K);
+    free(diag);
+    free(e);
+    work_free(&w);
+    return st;
+}
+
+void jt_kriging_free(jt_model *m)
+{
+    for (int k = 0; k < JT_NCOEF; k++) {
+        free(m->krg.k[k].gamma);
+        m->krg.k[k].gamma = NULL;
+    }
+}

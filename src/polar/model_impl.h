@@ -1,0 +1,87 @@
+/* Private layout of jt_model, shared by model.c (dispatch, validation, cross-validation) and the
+ * three methods: interp_linear.c, interp_rbf.c, interp_kriging.c. Tests and the benchmark read
+ * the fitted hyperparameters and work counters from here. */
+#ifndef JETTISON_MODEL_IMPL_H
+#define JETTISON_MODEL_IMPL_H
+
+#include "jettison/polar.h"
+
+/* Spherical Delaunay triangulation: triangles (a, b, c) ordered so that det[a, b, c] > 0, with
+ * the cross products b x c, c x a, a x b kept for the barycentric weights of a ray. */
+typedef struct jt_linear_part {
+    int ntri;
+    int (*tri)[3];
+    jt_vec3 (*cross)[3];
+} jt_linear_part;
+
+/* s(u) = sum_j w_j phi(|u - u_j|) + c . (1, x, y, z)[0..m) */
+typedef struct jt_rbf_part {
+    int m;          /* polynomial terms: 0, 1 or 4 */
+    double *w;      /* n x JT_NCOEF, row-major */
+    double c[4][JT_NCOEF];
+} jt_rbf_part;
+
+/* y(u) = f(u) beta + r(u)^T gamma, gamma = R^-1 (Y - F beta); one per coefficient */
+typedef struct jt_kriging_coef {
+    double theta, nugget;
+    double sigma2;     /* process variance estimate */
+    double objective;  /* n ln sigma2 + ln det R at the optimum */
+    double beta[4];
+    bool trend_only;   /* zero residual variance: the trend fits exactly; gamma = 0 */
+    bool at_bound;     /* theta ended on theta_min or theta_max */
+    int n_evals;       /* likelihood evaluations spent */
+    double *gamma;     /* n */
+} jt_kriging_coef;
+
+typedef struct jt_kriging_part {
+    int p; /* trend terms: 1 or 4 */
+    jt_kriging_coef k[JT_NCOEF];
+} jt_kriging_part;
+
+struct jt_model {
+    jt_interp_opts opts;
+    int n;
+    jt_vec3 *u;              /* unit directions */
+    double (*y)[JT_NCOEF];   /* values */
+    jt_linear_part lin;
+    jt_rbf_part rbf;
+    jt_kriging_part krg;
+};
+
+/* Builds a model from arrays (copied); labels (may be NULL) name samples in errors. The public
+ * jt_model_fit validates and then calls this; cross-validation refits through it. */
+jt_status jt_model_fit_arrays(int n, const jt_vec3 *u, const double (*y)[JT_NCOEF],
+                              const jt_interp_opts *opts, const jt_samples *labels,
+                              jt_model **out, jt_error *err);
+/* "name" of sample i, or "sample #i" when labels is NULL */
+const char *jt_model_label(const jt_samples *labels, int i, char *buf, size_t size);
+/* Fills the report from per-sample leave-one-out errors e (n x JT_NCOEF); rows with skip[i]
+ * (skip may be NULL) are left out. */
+void jt_model_cv_summarise(int n, const double (*e)[JT_NCOEF], const bool *skip,
+                           jt_cv_report *out);
+/* Diagonal of the inverse of the symmetric saddle-point matrix M (size n + m, row-major, full),
+ * first n entries; M is overwritten. JT_ERR_NUMERIC when singular. */
+jt_status jt_saddle_inverse_diag(int size, double *M, int n, double *diag, jt_error *err);
+
+/* the methods: fit fills m->lin / m->rbf / m->krg from m->u, m->y, m->opts */
+jt_status jt_linear_fit(jt_model *m, const jt_samples *labels, jt_error *err);
+jt_coeffs jt_linear_eval(const jt_model *m, jt_vec3 u);
+jt_status jt_linear_cross_validate(const jt_model *m, jt_cv_report *out, jt_error *err);
+void jt_linear_free(jt_model *m);
+
+jt_status jt_rbf_fit(jt_model *m, jt_error *err);
+jt_coeffs jt_rbf_eval(const jt_model *m, jt_vec3 u);
+jt_status jt_rbf_cross_validate(const jt_model *m, jt_cv_report *out, jt_error *err);
+void jt_rbf_free(jt_model *m);
+int jt_rbf_min_samples(const jt_interp_opts *opts);
+
+jt_status jt_kriging_fit(jt_model *m, jt_error *err);
+jt_coeffs jt_kriging_eval(const jt_model *m, jt_vec3 u);
+jt_status jt_kriging_cross_validate(const jt_model *m, jt_cv_report *out, jt_error *err);
+void jt_kriging_free(jt_model *m);
+int jt_kriging_min_samples(const jt_interp_opts *opts);
+/* The concentrated likelihood objective n ln sigma2 + ln det R of coefficient k of m's data at
+ * (theta, nugget); +HUGE_VAL when R is not positive definite. For tests. */
+double jt_kriging_objective(const jt_model *m, int k, double theta, double nugget);
+
+#endif

@@ -1,0 +1,1288 @@
+/* Polar files: the grid, its metadata and the samples it was built from, in HDF5
+ * (layout in docs/polar-file.md).
+ *
+ * Writing. The file is written under a temporary name beside the target (jt_atomic_temp_name),
+ * closed, then renamed over it (jt_atomic_rename), so a reader never sees a half-written polar;
+ * on any failure the temporary file is removed. Bytes are deterministic: every group and dataset
+ * is created with object time tracking off (H5Pset_obj_track_times), nothing else carries a
+ * clock, strings are fixed-length in zero-filled buffers and the write order is fixed, so the
+ * same polar saved twice gives identical files (tests/polar/test_polar_file.c checks it).
+ *
+ * Reading validates what lookups rely on: the format attribute, a format_version this code knows,
+ * every dataset present with the shape the grid implies, and finite numbers. Errors name the file
+ * and, in field, the dataset path ("/coefficients/Cm") or the attribute ("/grid@step_deg").
+ * Coefficients are stored as IEEE doubles, so a loaded polar answers lookups bit-identically to
+ * the one that was saved.
+ *
+ * HDF5's global state. The Debian build of HDF5 is serial, not thread-safe: all calls into it from
+ * this file are made holding h5_lock, the one file-static mutable object in libjettison, which
+ * protects the third-party library's global state (two threads saving polars would otherwise
+ * corrupt it). HDF5 also prints error stacks to stderr by default and the library must never
+ * print. The choices were: (a) switch printing off once, for the whole process - but that
+ * silences HDF5 for an application that uses it itself; (b) pass a private error stack - HDF5
+ * has no such argument on ordinary calls; (c) save the automatic-printing handler, switch it off,
+ * and restore it around every entry into this file, while holding h5_lock. (c) is the least bad:
+ * the caller's setting is unchanged whenever control is outside this file, and the only party
+ * that could observe the switched-off handler is another thread calling HDF5 at the same moment,
+ * which the serial library does not allow anyway. We read HDF5's own message (the innermost error
+ * of the stack) into jt_error instead of printing it. */
+#define _POSIX_C_SOURCE 200809L
+#include "core/util.h"
+#include "polar/polar_impl.h"
+
+#include <errno.h>
+#include <hdf5.h>
+#include <pthread.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+enum { FORMAT_VERSION = 1 };
+static const char FORMAT_NAME[] = "jettison-polar";
+static const char FRAME_TEXT[] = "store body axes: x forward, y right, z down (docs/frames.md)";
+
+/* Protects HDF5's global state (see the note above); never held outside this file's calls. */
+static pthread_mutex_t h5_lock = PTHREAD_MUTEX_INITIALIZER;
+
+typedef struct h5_quiet {
+    H5E_auto2_t fn;
+    void *data;
+} h5_quiet;
+
+static void h5_enter(h5_quiet *q)
+{
+    pthread_mutex_lock(&h5_lock);
+    q->fn = NULL;
+    q->data = NULL;
+    (void)H5Eget_auto2(H5E_DEFAULT, &q->fn, &q->data);
+    (void)H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+}
+
+static void h5_leave(const h5_quiet *q)
+{
+    (void)H5Eset_auto2(H5E_DEFAULT, q->fn, q->data);
+    pthread_mutex_unlock(&h5_lock);
+}
+
+typedef struct reason {
+    char text[200];
+} reason;
+
+static herr_t take_innermost(unsigned n, const H5E_error2_t *e, void *ctx)
+{
+    reason *r = ctx;
+    if (n == 0 && e != NULL && e->desc != NULL) {
+        snprintf(r->text, sizeof r->text, "%s", e->desc);
+    }
+    return 0;
+}
+
+/* HDF5's innermost error message, or "" (call right after the failing call). */
+static reason h5_reason(void)
+{
+    reason r = {""};
+    (void)H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, take_innermost, &r);
+    (void)H5Eclear2(H5E_DEFAULT);
+    return r;
+}
+
+/* One open file and where errors go. */
+typedef struct h5f {
+    hid_t file;
+    const char *path;
+    jt_error *err;
+} h5f;
+
+static jt_status h5_fail(const h5f *f, jt_status st, const char *field, const char *what)
+{
+    reason r = h5_reason();
+    return jt_fail(f->err, st, f->path, 0, field, "%s%s%s", what, r.text[0] ? ": HDF5 says " : "",
+                   r.text);
+}
+
+static void close_ids(hid_t a, hid_t b, hid_t c)
+{
+    hid_t ids[3] = {a, b, c};
+    for (int i = 0; i < 3; i++) {
+        if (ids[i] >= 0) {
+            (void)H5Idec_ref(ids[i]);
+        }
+    }
+}
+
+/* ==== writing ============================================================================ */
+
+static hid_t untimed_plist(hid_t cls)
+{
+    hid_t pl = H5Pcreate(cls);
+    if (pl >= 0 && H5Pset_obj_track_times(pl, 0) < 0) {
+        (void)H5Pclose(pl);
+        return -1;
+    }
+    return pl;
+}
+
+static jt_status put_group(const h5f *f, const char *name)
+{
+    hid_t gcpl = untimed_plist(H5P_GROUP_CREATE);
+    hid_t g = gcpl < 0 ? -1 : H5Gcreate2(f->file, name, H5P_DEFAULT, gcpl, H5P_DEFAULT);
+    jt_status st = g < 0 ? h5_fail(f, JT_ERR_IO, name, "cannot create the group") : JT_OK;
+    close_ids(g, gcpl, -1);
+    return st;
+}
+
+static hid_t make_space(int rank, const hsize_t *dims)
+{
+    return rank == 0 ? H5Screate(H5S_SCALAR) : H5Screate_simple(rank, dims, NULL);
+}
+
+static hsize_t count_of(int rank, const hsize_t *dims)
+{
+    hsize_t n = 1;
+    for (int i = 0; i < rank; i++) {
+        n *= dims[i];
+    }
+    return n;
+}
+
+static jt_status put_data(const h5f *f, const char *name, hid_t ftype, hid_t mtype, int rank,
+                          const hsize_t *dims, const void *data)
+{
+    hid_t space = make_space(rank, dims);
+    hid_t dcpl = untimed_plist(H5P_DATASET_CREATE);
+    hid_t d = (space < 0 || dcpl < 0)
+                  ? -1
+                  : H5Dcreate2(f->file, name, ftype, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+    bool ok = d >= 0 && (count_of(rank, dims) == 0 ||
+                         H5Dwrite(d, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) >= 0);
+    jt_status st = ok ? JT_OK : h5_fail(f, JT_ERR_IO, name, "cannot write the dataset");
+    close_ids(d, dcpl, space);
+    return st;
+}
+
+static jt_status put_doubles(const h5f *f, const char *name, int rank, const hsize_t *dims,
+                             const double *v)
+{
+    return put_data(f, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, rank, dims, v);
+}
+
+static jt_status put_double(const h5f *f, const char *name, double v)
+{
+    return put_doubles(f, name, 0, NULL, &v);
+}
+
+/* A fixed-length, NUL-terminated UTF-8 string type of width bytes. */
+static hid_t string_type(size_t width)
+{
+    hid_t t = H5Tcopy(H5T_C_S1);
+    if (t >= 0 && (H5Tset_size(t, width) < 0 || H5Tset_strpad(t, H5T_STR_NULLTERM) < 0 ||
+                   H5Tset_cset(t, H5T_CSET_UTF8) < 0)) {
+        (void)H5Tclose(t);
+        return -1;
+    }
+    return t;
+}
+
+/* n strings at first, first + stride, ... as one [n] dataset (n = -1: a scalar) */
+static jt_status put_strings(const h5f *f, const char *name, int n, const char *first,
+                             size_t stride)
+{
+    int count = n < 0 ? 1 : n;
+    size_t width = 1;
+    for (int i = 0; i < count; i++) {
+        size_t len = strlen(first + (size_t)i * stride) + 1;
+        width = len > width ? len : width;
+    }
+    char *buf = calloc((size_t)count * width + 1, 1); /* zero-filled: deterministic padding */
+    if (buf == NULL) {
+        return jt_fail(f->err, JT_ERR_NOMEM, f->path, 0, name, "out of memory");
+    }
+    for (int i = 0; i < count; i++) {
+        memcpy(buf + (size_t)i * width, first + (size_t)i * stride,
+               strlen(first + (size_t)i * stride));
+    }
+    hid_t t = string_type(width);
+    hsize_t dims[1] = {(hsize_t)count};
+    jt_status st = t < 0 ? h5_fail(f, JT_ERR_IO, name, "cannot make a string type")
+                         : put_data(f, name, t, t, n < 0 ? 0 : 1, dims, buf);
+    close_ids(t, -1, -1);
+    free(buf);
+    return st;
+}
+
+static jt_status put_string(const h5f *f, const char *name, const char *s)
+{
+    return put_strings(f, name, -1, s != NULL ? s : "", 0);
+}
+
+static jt_status put_attr(const h5f *f, const char *obj, const char *name, hid_t ftype,
+                          hid_t mtype, const void *v)
+{
+    hid_t space = H5Screate(H5S_SCALAR);
+    hid_t a = space < 0 ? -1
+                        : H5Acreate_by_name(f->file, obj, name, ftype, space, H5P_DEFAULT,
+                                            H5P_DEFAULT, H5P_DEFAULT);
+    bool ok = a >= 0 && H5Awrite(a, mtype, v) >= 0;
+    char field[160];
+    snprintf(field, sizeof field, "%s@%s", obj, name);
+    jt_status st = ok ? JT_OK : h5_fail(f, JT_ERR_IO, field, "cannot write the attribute");
+    close_ids(a, space, -1);
+    return st;
+}
+
+static jt_status put_attr_str(const h5f *f, const char *obj, const char *name, const char *s)
+{
+    hid_t t = string_type(strlen(s) + 1);
+    if (t < 0) {
+        return h5_fail(f, JT_ERR_IO, obj, "cannot make a string type");
+    }
+    jt_status st = put_attr(f, obj, name, t, t, s);
+    close_ids(t, -1, -1);
+    return st;
+}
+
+static jt_status put_attr_double(const h5f *f, const char *obj, const char *name, double v)
+{
+    return put_attr(f, obj, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &v);
+}
+
+static jt_status put_attr_int(const h5f *f, const char *obj, const char *name, int v)
+{
+    return put_attr(f, obj, name, H5T_STD_I32LE, H5T_NATIVE_INT, &v);
+}
+
+static const char *const TREND_NAMES[] = {"constant", "linear"};
+static const char *const CORR_NAMES[] = {"gaussian", "matern32", "matern52"};
+enum { N_TREND = 2, N_CORR = 3 };
+
+static jt_status write_root(const h5f *f, const jt_polar *p)
+{
+    jt_status st = put_attr_str(f, "/", "format", FORMAT_NAME);
+    if (st == JT_OK) {
+        st = put_attr_int(f, "/", "format_version", FORMAT_VERSION);
+    }
+    if (st == JT_OK) {
+        st = put_attr_str(f, "/", "name", p->name);
+    }
+    if (st == JT_OK) {
+        st = put_attr_str(f, "/", "program_version", p->version);
+    }
+    return st;
+}
+
+static jt_status write_grid(const h5f *f, const jt_polar *p)
+{
+    hsize_t na[1] = {(hsize_t)p->n_alpha}, nb[1] = {(hsize_t)p->n_beta};
+    jt_status st = put_group(f, "/grid");
+    if (st == JT_OK) {
+        st = put_attr_double(f, "/grid", "step_deg", p->step_deg);
+    }
+    if (st == JT_OK) {
+        st = put_doubles(f, "/grid/alpha_deg", 1, na, p->alpha_deg);
+    }
+    if (st == JT_OK) {
+        st = put_attr_str(f, "/grid/alpha_deg", "units", "deg");
+    }
+    if (st == JT_OK) {
+        st = put_doubles(f, "/grid/beta_deg", 1, nb, p->beta_deg);
+    }
+    if (st == JT_OK) {
+        st = put_attr_str(f, "/grid/beta_deg", "units", "deg");
+    }
+    return st;
+}
+
+static const char *const COEF_TEXT[JT_NCOEF] = {
+    "force coefficient along store x (forward): Fx / (q S_ref)",
+    "force coefficient along store y (right): Fy / (q S_ref)",
+    "force coefficient along store z (down): Fz / (q S_ref)",
+    "rolling moment coefficient about store x, right-hand rule: Mx / (q S_ref l_ref)",
+    "pitching moment coefficient about store y, right-hand rule: My / (q S_ref l_ref)",
+    "yawing moment coefficient about store z, right-hand rule: Mz / (q S_ref l_ref)"};
+
+static jt_status write_coefficients(const h5f *f, const jt_polar *p)
+{
+    hsize_t dims[2] = {(hsize_t)p->n_alpha, (hsize_t)p->n_beta};
+    jt_status st = put_group(f, "/coefficients");
+    for (int k = 0; k < JT_NCOEF && st == JT_OK; k++) {
+        char name[64];
+        snprintf(name, sizeof name, "/coefficients/%s", jt_coef_name(k));
+        st = put_doubles(f, name, 2, dims, p->values[k]);
+        if (st == JT_OK) {
+            st = put_attr_str(f, name, "units", "1");
+        }
+        if (st == JT_OK) {
+            st = put_attr_str(f, name, "description", COEF_TEXT[k]);
+        }
+    }
+    return st;
+}
+
+static jt_status write_reference(const h5f *f, const jt_polar *p)
+{
+    hsize_t d3[1] = {3}, d33[2] = {3, 3};
+    double r[3] = {p->ref_point_cfd.x, p->ref_point_cfd.y, p->ref_point_cfd.z};
+    jt_status st = put_group(f, "/reference");
+    if (st == JT_OK) {
+        st = put_attr_str(f, "/reference", "frame", FRAME_TEXT);
+    }
+    if (st == JT_OK) {
+        st = put_double(f, "/reference/area_m2", p->area);
+    }
+    if (st == JT_OK) {
+        st = put_double(f, "/reference/length_m", p->length);
+    }
+    if (st == JT_OK) {
+        st = put_doubles(f, "/reference/moment_reference_cfd_m", 1, d3, r);
+    }
+    if (st == JT_OK) {
+        st = put_doubles(f, "/reference/store_from_cfd", 2, d33, &p->store_from_cfd.m[0][0]);
+    }
+    return st;
+}
+
+static const char *name_or(const char *const *names, int n, int i)
+{
+    return (i >= 0 && i < n) ? names[i] : "?";
+}
+
+static jt_status write_model(const h5f *f, const jt_polar *p)
+{
+    const jt_interp_opts *o = &p->interp;
+    const char *g = "/model";
+    jt_status st = put_group(f, g);
+    if (st == JT_OK) {
+        st = put_attr_str(f, g, "method", jt_interp_name(o->method));
+    }
+    if (st == JT_OK) {
+        st = put_attr_str(f, g, "kernel", jt_rbf_kernel_name(o->rbf_kernel));
+    }
+    if (st == JT_OK) {
+        st = put_attr_double(f, g, "epsilon", o->rbf_epsilon);
+    }
+    if (st == JT_OK) {
+        st = put_attr_double(f, g, "smoothing", o->rbf_smoothing);
+    }
+    if (st == JT_OK) {
+        st = put_attr_int(f, g, "degree", o->rbf_degree);
+    }
+    if (st == JT_OK) {
+        st = put_attr_str(f, g, "trend", name_or(TREND_NAMES, N_TREND, (int)o->trend));
+    }
+    if (st == JT_OK) {
+        st = put_attr_str(f, g, "correlation", name_or(CORR_NAMES, N_CORR, (int)o->corr));
+    }
+    if (st == JT_OK) {
+        st = put_attr_double(f, g, "nugget", o->nugget);
+    }
+    if (st == JT_OK) {
+        st = put_attr_int(f, g, "fit_nugget", o->fit_nugget ? 1 : 0);
+    }
+    if (st == JT_OK) {
+        st = put_attr_int(f, g, "multistart", o->multistart);
+    }
+    if (st == JT_OK) {
+        st = put_attr_double(f, g, "theta_min", o->theta_min);
+    }
+    if (st == JT_OK) {
+        st = put_attr_double(f, g, "theta_max", o->theta_max);
+    }
+    if (st == JT_OK) {
+        st = put_strings(f, "/model/model_description", JT_NCOEF, p->model_desc[0],
+                         sizeof p->model_desc[0]);
+    }
+    return st;
+}
+
+static jt_status write_cv(const h5f *f, const jt_polar *p)
+{
+    hsize_t d6[1] = {JT_NCOEF};
+    jt_status st = put_group(f, "/cross_validation");
+    if (st == JT_OK) {
+        st = put_doubles(f, "/cross_validation/loo_rms", 1, d6, p->cv.rms);
+    }
+    if (st == JT_OK) {
+        st = put_doubles(f, "/cross_validation/loo_max_abs", 1, d6, p->cv.max_abs);
+    }
+    if (st == JT_OK) {
+        st = put_data(f, "/cross_validation/worst_sample", H5T_STD_I32LE, H5T_NATIVE_INT, 1, d6,
+                      p->cv.worst_sample);
+    }
+    if (st == JT_OK) {
+        st = put_group(f, "/coverage");
+    }
+    if (st == JT_OK) {
+        st = put_double(f, "/coverage/max_gap_deg", p->max_gap_deg);
+    }
+    if (st == JT_OK) {
+        st = put_double(f, "/coverage/gap_alpha_deg", p->gap_alpha_deg);
+    }
+    if (st == JT_OK) {
+        st = put_double(f, "/coverage/gap_beta_deg", p->gap_beta_deg);
+    }
+    return st;
+}
+
+/* The per-sample numbers, gathered into arrays in sample order. */
+typedef struct sample_cols {
+    double *alpha, *beta, *c, *std, *drift;
+    int *n_avg;
+    unsigned char *converged, *mirrored;
+} sample_cols;
+
+static void cols_free(sample_cols *c)
+{
+    free(c->alpha);
+    free(c->beta);
+    free(c->c);
+    free(c->std);
+    free(c->drift);
+    free(c->n_avg);
+    free(c->converged);
+    free(c->mirrored);
+}
+
+static bool cols_alloc(sample_cols *c, int n)
+{
+    size_t m = n > 0 ? (size_t)n : 1;
+    c->alpha = malloc(m * sizeof *c->alpha);
+    c->beta = malloc(m * sizeof *c->beta);
+    c->c = malloc(m * JT_NCOEF * sizeof *c->c);
+    c->std = malloc(m * JT_NCOEF * sizeof *c->std);
+    c->drift = malloc(m * JT_NCOEF * sizeof *c->drift);
+    c->n_avg = malloc(m * sizeof *c->n_avg);
+    c->converged = malloc(m);
+    c->mirrored = malloc(m);
+    return c->alpha && c->beta && c->c && c->std && c->drift && c->n_avg && c->converged &&
+           c->mirrored;
+}
+
+static void cols_gather(sample_cols *c, const jt_samples *s)
+{
+    for (int i = 0; i < s->n; i++) {
+        const jt_sample *v = &s->v[i];
+        c->alpha[i] = v->alpha_deg;
+        c->beta[i] = v->beta_deg;
+        memcpy(c->c + (size_t)i * JT_NCOEF, v->c, sizeof v->c);
+        memcpy(c->std + (size_t)i * JT_NCOEF, v->std, sizeof v->std);
+        memcpy(c->drift + (size_t)i * JT_NCOEF, v->drift, sizeof v->drift);
+        c->n_avg[i] = v->n_avg;
+        c->converged[i] = v->converged ? 1 : 0;
+        c->mirrored[i] = v->mirrored ? 1 : 0;
+    }
+}
+
+static jt_status write_cols(const h5f *f, const sample_cols *c, int n)
+{
+    hsize_t d1[1] = {(hsize_t)n}, d6[2] = {(hsize_t)n, JT_NCOEF};
+    jt_status st = put_doubles(f, "/samples/alpha_deg", 1, d1, c->alpha);
+    if (st == JT_OK) {
+        st = put_doubles(f, "/samples/beta_deg", 1, d1, c->beta);
+    }
+    if (st == JT_OK) {
+        st = put_doubles(f, "/samples/values", 2, d6, c->c);
+    }
+    if (st == JT_OK) {
+        st = put_doubles(f, "/samples/std", 2, d6, c->std);
+    }
+    if (st == JT_OK) {
+        st = put_doubles(f, "/samples/drift", 2, d6, c->drift);
+    }
+    if (st == JT_OK) {
+        st = put_data(f, "/samples/n_avg", H5T_STD_I32LE, H5T_NATIVE_INT, 1, d1, c->n_avg);
+    }
+    if (st == JT_OK) {
+        st = put_data(f, "/samples/converged", H5T_STD_U8LE, H5T_NATIVE_UCHAR, 1, d1,
+                      c->converged);
+    }
+    if (st == JT_OK) {
+        st = put_data(f, "/samples/mirrored", H5T_STD_U8LE, H5T_NATIVE_UCHAR, 1, d1, c->mirrored);
+    }
+    return st;
+}
+
+static jt_status write_samples(const h5f *f, const jt_polar *p)
+{
+    const jt_samples *s = &p->samples;
+    jt_status st = put_group(f, "/samples");
+    if (st == JT_OK) {
+        st = put_strings(f, "/samples/name", s->n, s->n > 0 ? s->v[0].name : "",
+                         sizeof(jt_sample));
+    }
+    if (st != JT_OK) {
+        return st;
+    }
+    sample_cols c = {0};
+    if (!cols_alloc(&c, s->n)) {
+        cols_free(&c);
+        return jt_fail(f->err, JT_ERR_NOMEM, f->path, 0, "/samples", "out of memory");
+    }
+    cols_gather(&c, s);
+    st = write_cols(f, &c, s->n);
+    cols_free(&c);
+    return st;
+}
+
+static jt_status write_provenance(const h5f *f, const jt_polar *p)
+{
+    const jt_samples *s = &p->samples;
+    bool any = s->n_inputs > 0;
+    jt_status st = put_group(f, "/provenance");
+    if (st == JT_OK) {
+        st = put_strings(f, "/provenance/input_path", s->n_inputs,
+                         any ? s->inputs[0].path : "", sizeof(jt_input_file));
+    }
+    if (st == JT_OK) {
+        st = put_strings(f, "/provenance/input_sha256", s->n_inputs,
+                         any ? s->inputs[0].sha256 : "", sizeof(jt_input_file));
+    }
+    if (st == JT_OK) {
+        st = put_string(f, "/provenance/config_text", p->config_text);
+    }
+    if (st == JT_OK) {
+        st = put_string(f, "/provenance/config_path", p->config_path);
+    }
+    return st;
+}
+
+static jt_status write_all(const h5f *f, const jt_polar *p)
+{
+    jt_status (*const parts[])(const h5f *, const jt_polar *) = {
+        write_root, write_grid, write_coefficients, write_reference, write_model,
+        write_cv, write_samples, write_provenance};
+    jt_status st = JT_OK;
+    for (size_t i = 0; i < sizeof parts / sizeof parts[0] && st == JT_OK; i++) {
+        st = parts[i](f, p);
+    }
+    return st;
+}
+
+/* Creates tmp, writes p into it and closes it. Called holding h5_lock. */
+static jt_status write_file(const char *tmp, const char *path, const jt_polar *p, jt_error *err)
+{
+    h5f f = {-1, path, err};
+    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    if (fapl < 0 || H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG) < 0) {
+        close_ids(fapl, -1, -1);
+        return h5_fail(&f, JT_ERR_INTERNAL, "", "cannot set up HDF5 file access");
+    }
+    f.file = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    (void)H5Pclose(fapl);
+    if (f.file < 0) {
+        return h5_fail(&f, JT_ERR_IO, "", "cannot create the HDF5 file (temporary name beside it)");
+    }
+    jt_status st = write_all(&f, p);
+    if (H5Fclose(f.file) < 0 && st == JT_OK) {
+        st = h5_fail(&f, JT_ERR_IO, "", "cannot finish writing the HDF5 file");
+    }
+    return st;
+}
+
+jt_status jt_polar_save(const jt_polar *p, const char *path, jt_error *err)
+{
+    if (p == NULL || path == NULL) {
+        return jt_fail(err, JT_ERR_USAGE, path != NULL ? path : "", 0, "",
+                       "jt_polar_save needs a polar and a path");
+    }
+    char tmp[600];
+    jt_status st = jt_atomic_temp_name(path, tmp, sizeof tmp, err);
+    if (st != JT_OK) {
+        return st;
+    }
+    h5_quiet q;
+    h5_enter(&q);
+    st = write_file(tmp, path, p, err);
+    h5_leave(&q);
+    if (st != JT_OK) {
+        unlink(tmp);
+        return st;
+    }
+    return jt_atomic_rename(tmp, path, err);
+}
+
+/* ==== reading ============================================================================ */
+
+/* Fails unless every group on the way to name and name itself exist. */
+static jt_status need(const h5f *f, const char *name, const char *what)
+{
+    char part[160];
+    size_t len = strlen(name);
+    if (len >= sizeof part) {
+        return jt_fail(f->err, JT_ERR_INTERNAL, f->path, 0, name, "path too long");
+    }
+    for (size_t i = 1; i <= len; i++) {
+        if (name[i] != '/' && name[i] != '\0') {
+            continue;
+        }
+        memcpy(part, name, i);
+        part[i] = '\0';
+        if (H5Lexists(f->file, part, H5P_DEFAULT) <= 0) {
+            (void)H5Eclear2(H5E_DEFAULT);
+            return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, name,
+                           "missing %s %s; expected a polar file written by jettison", what,
+                           part);
+        }
+    }
+    return JT_OK;
+}
+
+/* Opens dataset name after checking that its shape is exactly rank x dims. */
+static jt_status open_shaped(const h5f *f, const char *name, int rank, const hsize_t *dims,
+                             hid_t *out)
+{
+    *out = -1;
+    jt_status st = need(f, name, "dataset");
+    if (st != JT_OK) {
+        return st;
+    }
+    hid_t d = H5Dopen2(f->file, name, H5P_DEFAULT);
+    if (d < 0) {
+        return h5_fail(f, JT_ERR_FORMAT, name, "is not a readable dataset");
+    }
+    hid_t sp = H5Dget_space(d);
+    hsize_t got[4] = {0, 0, 0, 0};
+    int r = sp < 0 ? -1 : H5Sget_simple_extent_ndims(sp);
+    bool ok = r == rank && rank <= 4 && H5Sget_simple_extent_dims(sp, got, NULL) >= 0;
+    for (int i = 0; ok && i < rank; i++) {
+        ok = got[i] == dims[i];
+    }
+    close_ids(sp, -1, -1);
+    if (!ok) {
+        close_ids(d, -1, -1);
+        return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, name,
+                       "wrong shape: rank %d [%llu, %llu], expected rank %d [%llu, %llu]", r,
+                       (unsigned long long)got[0], (unsigned long long)got[1], rank,
+                       (unsigned long long)(rank > 0 ? dims[0] : 0),
+                       (unsigned long long)(rank > 1 ? dims[1] : 0));
+    }
+    *out = d;
+    return JT_OK;
+}
+
+/* The length of the 1-d dataset name. */
+static jt_status length_of(const h5f *f, const char *name, int *n)
+{
+    jt_status st = need(f, name, "dataset");
+    if (st != JT_OK) {
+        return st;
+    }
+    hid_t d = H5Dopen2(f->file, name, H5P_DEFAULT);
+    if (d < 0) {
+        return h5_fail(f, JT_ERR_FORMAT, name, "is not a readable dataset");
+    }
+    hid_t sp = H5Dget_space(d);
+    hsize_t len = 0;
+    bool ok = sp >= 0 && H5Sget_simple_extent_ndims(sp) == 1 &&
+              H5Sget_simple_extent_dims(sp, &len, NULL) >= 0 && len <= 100000000;
+    close_ids(sp, d, -1);
+    if (!ok) {
+        return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, name,
+                       "expected a 1-d dataset of at most 1e8 entries");
+    }
+    *n = (int)len;
+    return JT_OK;
+}
+
+static jt_status get_data(const h5f *f, const char *name, hid_t mtype, int rank,
+                          const hsize_t *dims, void *out)
+{
+    hid_t d;
+    jt_status st = open_shaped(f, name, rank, dims, &d);
+    if (st != JT_OK) {
+        return st;
+    }
+    if (count_of(rank, dims) > 0 && H5Dread(d, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0) {
+        st = h5_fail(f, JT_ERR_FORMAT, name, "cannot read the dataset as numbers");
+    }
+    close_ids(d, -1, -1);
+    return st;
+}
+
+static jt_status get_doubles(const h5f *f, const char *name, int rank, const hsize_t *dims,
+                             double *out)
+{
+    jt_status st = get_data(f, name, H5T_NATIVE_DOUBLE, rank, dims, out);
+    hsize_t n = count_of(rank, dims);
+    for (hsize_t i = 0; st == JT_OK && i < n; i++) {
+        if (!isfinite(out[i])) {
+            return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, name,
+                           "non-finite value %g at element %llu; expected finite numbers",
+                           out[i], (unsigned long long)i);
+        }
+    }
+    return st;
+}
+
+static jt_status get_double(const h5f *f, const char *name, double *out)
+{
+    return get_doubles(f, name, 0, NULL, out);
+}
+
+/* Reads n strings (fixed or variable length) of the dataset or attribute id into a zero-filled
+ * buffer of n slots of *width bytes (malloc'd). */
+static jt_status read_string_slots(const h5f *f, const char *field, hid_t id, bool is_attr,
+                                   size_t n, char **out, size_t *width)
+{
+    *out = NULL;
+    hid_t ft = is_attr ? H5Aget_type(id) : H5Dget_type(id);
+    if (ft < 0 || H5Tget_class(ft) != H5T_STRING) {
+        close_ids(ft, -1, -1);
+        return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, field, "expected text");
+    }
+    bool vlen = H5Tis_variable_str(ft) > 0;
+    size_t w = vlen ? sizeof(char *) : H5Tget_size(ft) + 1;
+    hid_t mt = H5Tcopy(ft); /* same character set: HDF5 does not convert between them */
+    close_ids(ft, -1, -1);
+    if (mt >= 0 && !vlen && (H5Tset_size(mt, w) < 0 || H5Tset_strpad(mt, H5T_STR_NULLTERM) < 0)) {
+        close_ids(mt, -1, -1);
+        mt = -1;
+    }
+    char *raw = calloc(n * w + 1, 1);
+    herr_t rc = (mt < 0 || raw == NULL) ? -1
+                : is_attr                 ? H5Aread(id, mt, raw)
+                                          : H5Dread(id, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, raw);
+    jt_status st = rc < 0 ? h5_fail(f, JT_ERR_FORMAT, field, "cannot read the text") : JT_OK;
+    if (st == JT_OK && vlen) {
+        char **v = (char **)(void *)raw;
+        size_t maxw = 1;
+        for (size_t i = 0; i < n; i++) {
+            size_t len = v[i] != NULL ? strlen(v[i]) + 1 : 1;
+            maxw = len > maxw ? len : maxw;
+        }
+        char *packed = calloc(n * maxw + 1, 1);
+        for (size_t i = 0; packed != NULL && i < n; i++) {
+            if (v[i] != NULL) {
+                memcpy(packed + i * maxw, v[i], strlen(v[i]));
+            }
+            if (v[i] != NULL) {
+                H5free_memory(v[i]);
+            }
+        }
+        free(raw);
+        raw = packed;
+        w = maxw;
+        if (raw == NULL) {
+            st = jt_fail(f->err, JT_ERR_NOMEM, f->path, 0, field, "out of memory");
+        }
+    }
+    close_ids(mt, -1, -1);
+    if (st != JT_OK) {
+        free(raw);
+        return st;
+    }
+    *out = raw;
+    *width = w;
+    return JT_OK;
+}
+
+/* Copies n slots into first, first + stride, ... (each size bytes). */
+static jt_status unpack_strings(const h5f *f, const char *field, const char *slots,
+                                size_t width, int n, char *first, size_t stride, size_t size)
+{
+    for (int i = 0; i < n; i++) {
+        const char *s = slots + (size_t)i * width;
+        size_t len = strnlen(s, width);
+        if (len >= size) {
+            return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, field,
+                           "text %d is %zu characters long; at most %zu fit", i, len, size - 1);
+        }
+        memcpy(first + (size_t)i * stride, s, len);
+        first[(size_t)i * stride + len] = '\0';
+    }
+    return JT_OK;
+}
+
+/* The [n] string dataset name into fields of size bytes at first, first + stride, ... */
+static jt_status get_strings(const h5f *f, const char *name, int n, char *first, size_t stride,
+                             size_t size)
+{
+    hsize_t dims[1] = {(hsize_t)n};
+    hid_t d;
+    jt_status st = open_shaped(f, name, 1, dims, &d);
+    if (st != JT_OK) {
+        return st;
+    }
+    char *slots = NULL;
+    size_t width = 0;
+    st = n > 0 ? read_string_slots(f, name, d, false, (size_t)n, &slots, &width) : JT_OK;
+    close_ids(d, -1, -1);
+    if (st == JT_OK && n > 0) {
+        st = unpack_strings(f, name, slots, width, n, first, stride, size);
+    }
+    free(slots);
+    return st;
+}
+
+/* The scalar string dataset name, malloc'd. */
+static jt_status get_string_alloc(const h5f *f, const char *name, char **out)
+{
+    hid_t d;
+    jt_status st = open_shaped(f, name, 0, NULL, &d);
+    if (st != JT_OK) {
+        return st;
+    }
+    size_t width = 0;
+    st = read_string_slots(f, name, d, false, 1, out, &width);
+    close_ids(d, -1, -1);
+    return st;
+}
+
+static jt_status open_attr(const h5f *f, const char *obj, const char *name, char *field,
+                           size_t fsize, hid_t *out)
+{
+    snprintf(field, fsize, "%s@%s", obj, name);
+    *out = -1;
+    if (H5Aexists_by_name(f->file, obj, name, H5P_DEFAULT) <= 0) {
+        (void)H5Eclear2(H5E_DEFAULT);
+        return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, field,
+                       "missing attribute %s of %s; expected a polar file written by jettison",
+                       name, obj);
+    }
+    *out = H5Aopen_by_name(f->file, obj, name, H5P_DEFAULT, H5P_DEFAULT);
+    return *out < 0 ? h5_fail(f, JT_ERR_FORMAT, field, "cannot open the attribute") : JT_OK;
+}
+
+static jt_status get_attr_str(const h5f *f, const char *obj, const char *name, char *buf,
+                              size_t size)
+{
+    char field[160];
+    hid_t a;
+    jt_status st = open_attr(f, obj, name, field, sizeof field, &a);
+    char *slots = NULL;
+    size_t width = 0;
+    if (st == JT_OK) {
+        st = read_string_slots(f, field, a, true, 1, &slots, &width);
+    }
+    close_ids(a, -1, -1);
+    if (st == JT_OK) {
+        st = unpack_strings(f, field, slots, width, 1, buf, 0, size);
+    }
+    free(slots);
+    return st;
+}
+
+static jt_status get_attr_num(const h5f *f, const char *obj, const char *name, hid_t mtype,
+                              void *out)
+{
+    char field[160];
+    hid_t a;
+    jt_status st = open_attr(f, obj, name, field, sizeof field, &a);
+    if (st == JT_OK) {
+        hid_t t = H5Aget_type(a);
+        H5T_class_t c = t < 0 ? H5T_NO_CLASS : H5Tget_class(t);
+        close_ids(t, -1, -1);
+        if (c != H5T_INTEGER && c != H5T_FLOAT) {
+            st = jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, field, "expected a number");
+        } else if (H5Aread(a, mtype, out) < 0) {
+            st = h5_fail(f, JT_ERR_FORMAT, field, "cannot read the number");
+        }
+    }
+    close_ids(a, -1, -1);
+    return st;
+}
+
+static jt_status get_attr_double(const h5f *f, const char *obj, const char *name, double *out)
+{
+    jt_status st = get_attr_num(f, obj, name, H5T_NATIVE_DOUBLE, out);
+    if (st == JT_OK && !isfinite(*out)) {
+        char field[160];
+        snprintf(field, sizeof field, "%s@%s", obj, name);
+        return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, field,
+                       "attribute %s of %s is not finite", name, obj);
+    }
+    return st;
+}
+
+static jt_status get_attr_int(const h5f *f, const char *obj, const char *name, int *out)
+{
+    return get_attr_num(f, obj, name, H5T_NATIVE_INT, out);
+}
+
+static jt_status check_format(const h5f *f)
+{
+    char format[64];
+    int version = 0;
+    jt_status st = get_attr_str(f, "/", "format", format, sizeof format);
+    if (st == JT_OK && strcmp(format, FORMAT_NAME) != 0) {
+        return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, "/@format",
+                       "format is '%s'; expected '%s' (an HDF5 file, but not a Jettison polar)",
+                       format, FORMAT_NAME);
+    }
+    if (st == JT_OK) {
+        st = get_attr_int(f, "/", "format_version", &version);
+    }
+    if (st == JT_OK && version > FORMAT_VERSION) {
+        return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, "/@format_version",
+                       "format_version %d is newer than this Jettison (%s) reads (%d); "
+                       "upgrade Jettison or rebuild the polar",
+                       version, jt_version(), FORMAT_VERSION);
+    }
+    if (st == JT_OK && version < 1) {
+        return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, "/@format_version",
+                       "format_version %d is not valid; expected 1 to %d", version,
+                       FORMAT_VERSION);
+    }
+    return st;
+}
+
+/* Reads the step, allocates the polar and checks the axes against it. */
+static jt_status read_grid(const h5f *f, jt_polar **out)
+{
+    double step;
+    jt_status st = get_attr_double(f, "/grid", "step_deg", &step);
+    if (st != JT_OK) {
+        return st;
+    }
+    jt_polar *p;
+    if (jt_polar_alloc(step, &p, f->err) != JT_OK) {
+        return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, "/grid@step_deg",
+                       "grid step %g deg does not divide 90 deg", step);
+    }
+    *out = p;
+    const char *names[2] = {"/grid/alpha_deg", "/grid/beta_deg"};
+    const double *want[2] = {p->alpha_deg, p->beta_deg};
+    int n[2] = {p->n_alpha, p->n_beta};
+    for (int a = 0; a < 2; a++) {
+        hsize_t dims[1] = {(hsize_t)n[a]};
+        double *got = malloc((size_t)n[a] * sizeof *got);
+        st = got == NULL ? jt_fail(f->err, JT_ERR_NOMEM, f->path, 0, names[a], "out of memory")
+                         : get_doubles(f, names[a], 1, dims, got);
+        for (int i = 0; st == JT_OK && i < n[a]; i++) {
+            if (fabs(got[i] - want[a][i]) > 1e-9) {
+                st = jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, names[a],
+                             "node %d is %.17g deg; a grid of step %g deg has %.17g there", i,
+                             got[i], p->step_deg, want[a][i]);
+            }
+        }
+        free(got);
+        if (st != JT_OK) {
+            return st;
+        }
+    }
+    return JT_OK;
+}
+
+static jt_status read_coefficients(const h5f *f, jt_polar *p)
+{
+    hsize_t dims[2] = {(hsize_t)p->n_alpha, (hsize_t)p->n_beta};
+    jt_status st = JT_OK;
+    for (int k = 0; k < JT_NCOEF && st == JT_OK; k++) {
+        char name[64];
+        snprintf(name, sizeof name, "/coefficients/%s", jt_coef_name(k));
+        st = get_doubles(f, name, 2, dims, p->values[k]);
+    }
+    return st;
+}
+
+static jt_status read_reference(const h5f *f, jt_polar *p)
+{
+    hsize_t d3[1] = {3}, d33[2] = {3, 3};
+    double r[3];
+    jt_status st = get_double(f, "/reference/area_m2", &p->area);
+    if (st == JT_OK) {
+        st = get_double(f, "/reference/length_m", &p->length);
+    }
+    if (st == JT_OK) {
+        st = get_doubles(f, "/reference/moment_reference_cfd_m", 1, d3, r);
+    }
+    if (st == JT_OK) {
+        p->ref_point_cfd = jt_vec3_make(r[0], r[1], r[2]);
+        st = get_doubles(f, "/reference/store_from_cfd", 2, d33, &p->store_from_cfd.m[0][0]);
+    }
+    return st;
+}
+
+/* The index of text in the n names that fn gives, or a format error. */
+static jt_status parse_name(const h5f *f, const char *attr, const char *text,
+                            const char *(*fn)(int), int n, int *out)
+{
+    for (int i = 0; i < n; i++) {
+        if (strcmp(fn(i), text) == 0) {
+            *out = i;
+            return JT_OK;
+        }
+    }
+    char field[64];
+    snprintf(field, sizeof field, "/model@%s", attr);
+    return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, field, "unknown %s '%s'", attr, text);
+}
+
+static const char *interp_name_i(int i) { return jt_interp_name((jt_interp)i); }
+static const char *kernel_name_i(int i) { return jt_rbf_kernel_name((jt_rbf_kernel)i); }
+static const char *trend_name_i(int i) { return TREND_NAMES[i]; }
+static const char *corr_name_i(int i) { return CORR_NAMES[i]; }
+
+static jt_status read_model_names(const h5f *f, jt_interp_opts *o)
+{
+    static const char *const attrs[4] = {"method", "kernel", "trend", "correlation"};
+    const char *(*const fns[4])(int) = {interp_name_i, kernel_name_i, trend_name_i, corr_name_i};
+    const int counts[4] = {JT_INTERP_KRIGING + 1, JT_RBF_KERNEL_COUNT, N_TREND, N_CORR};
+    int idx[4] = {0, 0, 0, 0};
+    jt_status st = JT_OK;
+    for (int a = 0; a < 4 && st == JT_OK; a++) {
+        char text[64];
+        st = get_attr_str(f, "/model", attrs[a], text, sizeof text);
+        if (st == JT_OK) {
+            st = parse_name(f, attrs[a], text, fns[a], counts[a], &idx[a]);
+        }
+    }
+    o->method = (jt_interp)idx[0];
+    o->rbf_kernel = (jt_rbf_kernel)idx[1];
+    o->trend = (jt_kriging_trend)idx[2];
+    o->corr = (jt_kriging_corr)idx[3];
+    return st;
+}
+
+static jt_status read_model(const h5f *f, jt_polar *p)
+{
+    jt_interp_opts *o = &p->interp;
+    const char *g = "/model";
+    int fit_nugget = 0;
+    jt_status st = read_model_names(f, o);
+    if (st == JT_OK) {
+        st = get_attr_double(f, g, "epsilon", &o->rbf_epsilon);
+    }
+    if (st == JT_OK) {
+        st = get_attr_double(f, g, "smoothing", &o->rbf_smoothing);
+    }
+    if (st == JT_OK) {
+        st = get_attr_int(f, g, "degree", &o->rbf_degree);
+    }
+    if (st == JT_OK) {
+        st = get_attr_double(f, g, "nugget", &o->nugget);
+    }
+    if (st == JT_OK) {
+        st = get_attr_int(f, g, "fit_nugget", &fit_nugget);
+    }
+    if (st == JT_OK) {
+        st = get_attr_int(f, g, "multistart", &o->multistart);
+    }
+    if (st == JT_OK) {
+        st = get_attr_double(f, g, "theta_min", &o->theta_min);
+    }
+    if (st == JT_OK) {
+        st = get_attr_double(f, g, "theta_max", &o->theta_max);
+    }
+    o->fit_nugget = fit_nugget != 0;
+    if (st == JT_OK) {
+        st = get_strings(f, "/model/model_description", JT_NCOEF, p->model_desc[0],
+                         sizeof p->model_desc[0], sizeof p->model_desc[0]);
+    }
+    return st;
+}
+
+static jt_status read_cv(const h5f *f, jt_polar *p)
+{
+    hsize_t d6[1] = {JT_NCOEF};
+    jt_status st = get_doubles(f, "/cross_validation/loo_rms", 1, d6, p->cv.rms);
+    if (st == JT_OK) {
+        st = get_doubles(f, "/cross_validation/loo_max_abs", 1, d6, p->cv.max_abs);
+    }
+    if (st == JT_OK) {
+        st = get_data(f, "/cross_validation/worst_sample", H5T_NATIVE_INT, 1, d6,
+                      p->cv.worst_sample);
+    }
+    if (st == JT_OK) {
+        st = get_double(f, "/coverage/max_gap_deg", &p->max_gap_deg);
+    }
+    if (st == JT_OK) {
+        st = get_double(f, "/coverage/gap_alpha_deg", &p->gap_alpha_deg);
+    }
+    if (st == JT_OK) {
+        st = get_double(f, "/coverage/gap_beta_deg", &p->gap_beta_deg);
+    }
+    return st;
+}
+
+static jt_status read_cols(const h5f *f, sample_cols *c, int n)
+{
+    hsize_t d1[1] = {(hsize_t)n}, d6[2] = {(hsize_t)n, JT_NCOEF};
+    jt_status st = get_doubles(f, "/samples/alpha_deg", 1, d1, c->alpha);
+    if (st == JT_OK) {
+        st = get_doubles(f, "/samples/beta_deg", 1, d1, c->beta);
+    }
+    if (st == JT_OK) {
+        st = get_doubles(f, "/samples/values", 2, d6, c->c);
+    }
+    if (st == JT_OK) {
+        st = get_doubles(f, "/samples/std", 2, d6, c->std);
+    }
+    if (st == JT_OK) {
+        st = get_doubles(f, "/samples/drift", 2, d6, c->drift);
+    }
+    if (st == JT_OK) {
+        st = get_data(f, "/samples/n_avg", H5T_NATIVE_INT, 1, d1, c->n_avg);
+    }
+    if (st == JT_OK) {
+        st = get_data(f, "/samples/converged", H5T_NATIVE_UCHAR, 1, d1, c->converged);
+    }
+    if (st == JT_OK) {
+        st = get_data(f, "/samples/mirrored", H5T_NATIVE_UCHAR, 1, d1, c->mirrored);
+    }
+    return st;
+}
+
+static void cols_scatter(const sample_cols *c, jt_samples *s)
+{
+    for (int i = 0; i < s->n; i++) {
+        jt_sample *v = &s->v[i];
+        v->alpha_deg = c->alpha[i];
+        v->beta_deg = c->beta[i];
+        memcpy(v->c, c->c + (size_t)i * JT_NCOEF, sizeof v->c);
+        memcpy(v->std, c->std + (size_t)i * JT_NCOEF, sizeof v->std);
+        memcpy(v->drift, c->drift + (size_t)i * JT_NCOEF, sizeof v->drift);
+        v->n_avg = c->n_avg[i];
+        v->converged = c->converged[i] != 0;
+        v->mirrored = c->mirrored[i] != 0;
+    }
+}
+
+static jt_status read_samples(const h5f *f, jt_polar *p)
+{
+    jt_samples *s = &p->samples;
+    int n = 0;
+    jt_status st = length_of(f, "/samples/name", &n);
+    if (st != JT_OK) {
+        return st;
+    }
+    s->v = calloc(n > 0 ? (size_t)n : 1, sizeof *s->v);
+    sample_cols c = {0};
+    if (s->v == NULL || !cols_alloc(&c, n)) {
+        cols_free(&c);
+        return jt_fail(f->err, JT_ERR_NOMEM, f->path, 0, "/samples", "out of memory");
+    }
+    s->n = s->cap = n;
+    st = get_strings(f, "/samples/name", n, s->v[0].name, sizeof(jt_sample),
+                     sizeof s->v[0].name);
+    if (st == JT_OK) {
+        st = read_cols(f, &c, n);
+    }
+    if (st == JT_OK) {
+        cols_scatter(&c, s);
+    }
+    cols_free(&c);
+    return st;
+}
+
+static jt_status read_provenance(const h5f *f, jt_polar *p)
+{
+    jt_samples *s = &p->samples;
+    int n = 0;
+    jt_status st = length_of(f, "/provenance/input_path", &n);
+    if (st != JT_OK) {
+        return st;
+    }
+    s->inputs = calloc(n > 0 ? (size_t)n : 1, sizeof *s->inputs);
+    if (s->inputs == NULL) {
+        return jt_fail(f->err, JT_ERR_NOMEM, f->path, 0, "/provenance", "out of memory");
+    }
+    s->n_inputs = s->cap_inputs = n;
+    st = get_strings(f, "/provenance/input_path", n, s->inputs[0].path, sizeof(jt_input_file),
+                     sizeof s->inputs[0].path);
+    if (st == JT_OK) {
+        st = get_strings(f, "/provenance/input_sha256", n, s->inputs[0].sha256,
+                         sizeof(jt_input_file), sizeof s->inputs[0].sha256);
+    }
+    char *path = NULL;
+    if (st == JT_OK) {
+        st = get_string_alloc(f, "/provenance/config_text", &p->config_text);
+    }
+    if (st == JT_OK) {
+        st = get_string_alloc(f, "/provenance/config_path", &path);
+    }
+    if (st == JT_OK) {
+        st = unpack_strings(f, "/provenance/config_path", path, strlen(path) + 1, 1,
+                            p->config_path, 0, sizeof p->config_path);
+    }
+    free(path);
+    if (st == JT_OK && p->config_text != NULL && p->config_text[0] == '\0') {
+        free(p->config_text); /* "" in the file is "no configuration" */
+        p->config_text = NULL;
+    }
+    return st;
+}
+
+static jt_status read_all(const h5f *f, jt_polar **out)
+{
+    jt_status st = check_format(f);
+    jt_polar *p = NULL;
+    if (st == JT_OK) {
+        st = read_grid(f, &p);
+    }
+    if (st == JT_OK) {
+        st = get_attr_str(f, "/", "name", p->name, sizeof p->name);
+    }
+    if (st == JT_OK) {
+        st = get_attr_str(f, "/", "program_version", p->version, sizeof p->version);
+    }
+    if (st == JT_OK) {
+        st = read_coefficients(f, p);
+    }
+    if (st == JT_OK) {
+        st = read_reference(f, p);
+    }
+    if (st == JT_OK) {
+        st = read_model(f, p);
+    }
+    if (st == JT_OK) {
+        st = read_cv(f, p);
+    }
+    if (st == JT_OK) {
+        st = read_samples(f, p);
+    }
+    if (st == JT_OK) {
+        st = read_provenance(f, p);
+    }
+    if (st != JT_OK) {
+        jt_polar_destroy(p);
+        return st;
+    }
+    *out = p;
+    return JT_OK;
+}
+
+/* Opens and reads path. Called holding h5_lock. */
+static jt_status read_file(const char *path, jt_polar **out, jt_error *err)
+{
+    h5f f = {-1, path, err};
+#if H5_VERSION_GE(1, 12, 0)
+    htri_t is = H5Fis_accessible(path, H5P_DEFAULT);
+#else
+    htri_t is = H5Fis_hdf5(path);
+#endif
+    if (is <= 0) {
+        (void)H5Eclear2(H5E_DEFAULT);
+        return jt_fail(err, JT_ERR_FORMAT, path, 0, "",
+                       "not an HDF5 file; expected a polar written by jettison (.h5)");
+    }
+    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    if (fapl < 0 || H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG) < 0) {
+        close_ids(fapl, -1, -1);
+        return h5_fail(&f, JT_ERR_INTERNAL, "", "cannot set up HDF5 file access");
+    }
+    f.file = H5Fopen(path, H5F_ACC_RDONLY, fapl);
+    (void)H5Pclose(fapl);
+    if (f.file < 0) {
+        return h5_fail(&f, JT_ERR_FORMAT, "", "cannot open the HDF5 file (damaged or truncated?)");
+    }
+    jt_status st = read_all(&f, out);
+    (void)H5Fclose(f.file);
+    return st;
+}
+
+jt_status jt_polar_load(const char *path, jt_polar **out, jt_error *err)
+{
+    *out = NULL;
+    if (path == NULL) {
+        return jt_fail(err, JT_ERR_USAGE, "", 0, "", "jt_polar_load needs a path");
+    }
+    if (access(path, R_OK) != 0) {
+        return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot read the polar file: %s",
+                       strerror(errno));
+    }
+    h5_quiet q;
+    h5_enter(&q);
+    jt_status st = read_file(path, out, err);
+    h5_leave(&q);
+    return st;
+}

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages Jettison builds, tests and benchmarks with (as root, or via
+# sudo). Does nothing when they are all there already.
+set -euo pipefail
+PACKAGES=(
+  build-essential cmake pkg-config
+  libhdf5-dev libyaml-dev libudunits2-dev libqhull-dev libnlopt-dev
+  liblapacke-dev libopenblas-dev
+  libcmocka-dev python3 python3-numpy python3-scipy   # tests: cmocka, SciPy RBF cross-check
+)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update
+$SUDO apt-get install -y --no-install-recommends "${missing[@]}"

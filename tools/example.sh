@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Builds Jettison (Release) and runs the example case end to end: the fuel tank's polar from 40
+# OpenFOAM force histories, then queries and exports it. Outputs go to build/example/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/deps.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"
+out=build/example
+mkdir -p "$out"
+./build/jettison polar build examples/tank/polar.yaml -o "$out/tank.h5"
+./build/jettison polar info "$out/tank.h5"
+echo "--- polar lookup at alpha 20 deg, beta -30 deg:"
+./build/jettison polar lookup "$out/tank.h5" --alpha 20 --beta -30 --json
+./build/jettison polar export "$out/tank.h5" -o "$out/tank.csv"
