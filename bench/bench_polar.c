@@ -1,7 +1,7 @@
 /* Benchmark of the interpolation models on the sphere: 40 samples on a Fibonacci sphere of a
  * smooth analytic field -> fit, evaluation of the 5-degree alpha/beta grid (37 x 73 points) and
  * leave-one-out cross-validation, timed separately for linear, rbf (thin-plate) and kriging
- * (Gaussian, multistart 8). Prints machine, compiler, build type, the median and minimum of
+ * (Gaussian, multistart 8), and kriging again on 80 samples (a mirrored campaign). Prints machine, compiler, build type, the median and minimum of
  * N = 7 runs, work counters, and the grid error against the analytic field as a sanity figure.
  * A program, not a test: nothing here asserts. */
 #define _DEFAULT_SOURCE /* sysconf(_SC_NPROCESSORS_ONLN), uname */
@@ -35,23 +35,23 @@ static void field(jt_vec3 u, double c[JT_NCOEF])
     c[5] = 0.3 * y + 0.2 * tanh(2.0 * (z + x));
 }
 
-static void make_samples(jt_samples *s)
+static void make_samples(jt_samples *s, int n)
 {
     memset(s, 0, sizeof *s);
-    s->v = calloc(NSAMP, sizeof *s->v);
+    s->v = calloc((size_t)n, sizeof *s->v);
     if (s->v == NULL) {
         exit(1);
     }
     const double golden = JT_PI * (3.0 - sqrt(5.0));
-    for (int i = 0; i < NSAMP; i++) {
-        double z = 1.0 - (2.0 * i + 1.0) / NSAMP, r = sqrt(1.0 - z * z);
+    for (int i = 0; i < n; i++) {
+        double z = 1.0 - (2.0 * i + 1.0) / n, r = sqrt(1.0 - z * z);
         jt_vec3 u = {r * cos(golden * i), r * sin(golden * i), z};
         jt_sample *v = &s->v[i];
         jt_dir_to_angles_deg(u, &v->alpha_deg, &v->beta_deg);
         snprintf(v->name, sizeof v->name, "fib%d", i);
         field(jt_dir_from_angles_deg(v->alpha_deg, v->beta_deg), v->c);
     }
-    s->n = s->cap = NSAMP;
+    s->n = s->cap = n;
 }
 
 static int cmp_double(const void *a, const void *b)
@@ -174,7 +174,7 @@ int main(void)
     printf("samples %d (Fibonacci sphere), grid 37 x 73, %d runs each (median, min)\n", NSAMP,
            RUNS);
     jt_samples s;
-    make_samples(&s);
+    make_samples(&s, NSAMP);
     int bad = 0;
     jt_interp_opts o = jt_interp_opts_default();
     o.method = JT_INTERP_LINEAR;
@@ -187,6 +187,11 @@ int main(void)
     o.method = JT_INTERP_KRIGING;
     o.corr = JT_CORR_GAUSSIAN;
     o.multistart = 8;
+    bad |= run_method(&s, &o, "kriging gaussian ms8");
+    free(s.v);
+    /* the size after mirroring a 40-case campaign about a symmetry plane */
+    make_samples(&s, 2 * NSAMP);
+    printf("samples %d (as after mirroring):\n", 2 * NSAMP);
     bad |= run_method(&s, &o, "kriging gaussian ms8");
     free(s.v);
     return bad;

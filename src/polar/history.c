@@ -5,9 +5,9 @@
  * files: OpenFOAM writes postProcessing/<function object>/<start time>/<name>.dat and, when a
  * restart finds that file already there, <name>_<time>.dat beside it. Time folders are sorted by
  * their numeric value (0, 50, 100 -- a lexical sort would put 100 before 50), files inside a
- * folder by the time in their name. Rows are then appended in that order; a row whose time is not
- * after the last kept one is a restart repeating history and is dropped, with one warning per
- * case. With JT_CFD_AUTO the format follows from the file names found. */
+ * folder by the time in their name. Rows are then appended in that order; where a restart starts
+ * at or before the last kept time, the earlier rows from its start time on are dropped (the
+ * restart recomputed them from the fields saved at that time), with one warning per case. With JT_CFD_AUTO the format follows from the file names found. */
 #define _POSIX_C_SOURCE 200809L
 #include "polar/history_impl.h"
 
@@ -16,6 +16,22 @@
 #include <dirent.h>
 #include <stdlib.h>
 #include <string.h>
+
+jt_status jt_cfd_text_read(const char *path, jt_text *t, jt_error *err)
+{
+    jt_status st = jt_text_read(path, 0, t, err);
+    if (st != JT_OK || t->len == 0 || t->data[t->len - 1] == '\n') {
+        return st;
+    }
+    int lines = 1;
+    for (size_t i = 0; i < t->len; i++) {
+        lines += t->data[i] == '\n';
+    }
+    jt_text_free(t);
+    return jt_fail(err, JT_ERR_FORMAT, path, lines, "",
+                   "last line has no end of line: the file was cut while being written (is the "
+                   "run still going?); rerun or remove the incomplete line");
+}
 
 jt_import_opts jt_import_opts_default(void)
 {
@@ -479,13 +495,25 @@ static jt_status merge_part(jt_history *out, merge_state *m, const jt_history *p
                        out->files[0]);
     }
     out->partial = out->partial || part->partial;
+    /* A restart recomputes from its start time on: its rows supersede the earlier run's rows
+     * from that time (the earlier run went on past the time it was restarted from, but the
+     * later rows are the ones that continue). */
+    int keep = out->n;
+    while (part->n > 0 && keep > 0 && out->t[keep - 1] >= part->t[0]) {
+        keep--;
+    }
+    if (keep < out->n) {
+        if (m->dropped == 0) {
+            m->dropped_t = out->t[keep];
+            snprintf(m->dropped_file, sizeof m->dropped_file, "%s", path);
+        }
+        m->dropped += out->n - keep;
+        out->n = keep;
+    }
     for (int i = 0; i < part->n; i++) {
         if (out->n > 0 && part->t[i] <= out->t[out->n - 1]) {
-            if (m->dropped++ == 0) {
-                m->dropped_t = part->t[i];
-                snprintf(m->dropped_file, sizeof m->dropped_file, "%s", path);
-            }
-            continue;
+            return jt_fail(err, JT_ERR_FORMAT, path, 0, "Time",
+                           "time does not increase (%g after %g)", part->t[i], out->t[out->n - 1]);
         }
         jt_status st = jt_history_push_row(out, &m->cap, part->t[i], part->y[i], err);
         if (st != JT_OK) {
@@ -516,8 +544,8 @@ static jt_status read_all(const search *s, jt_history *out, jt_error *err)
     }
     if (st == JT_OK && m.dropped > 0) {
         jt_warn(&s->opts->sink, m.dropped_file, 0, "",
-                "restart overlap in %s: dropped %d row(s) whose time was already read, the "
-                "first at t = %g",
+                "restart in %s: %d earlier row(s) from t = %g on are superseded by this "
+                "restart's rows",
                 s->case_dir, m.dropped, m.dropped_t);
     }
     return st;

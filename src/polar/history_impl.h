@@ -6,6 +6,8 @@
 
 #include "jettison/polar.h"
 
+#include "core/util.h"
+
 enum { JT_MAX_COLUMNS = 512 }; /* columns of one row in any CFD text file */
 
 /* Appends one row; *cap is the shared capacity of h->t and h->y (start at 0). */
@@ -13,6 +15,11 @@ jt_status jt_history_push_row(jt_history *h, int *cap, double t, const double y[
                               jt_error *err);
 /* Appends a copy of path to h->files. */
 jt_status jt_history_add_file(jt_history *h, const char *path, jt_error *err);
+
+/* jt_text_read for a CFD output file: CFD codes end every row with a newline, so a file whose
+ * last line has none was cut while being written (a run still going, a full disk) and its last
+ * number may be short; that is an error naming the line, never a silently wrong value. */
+jt_status jt_cfd_text_read(const char *path, jt_text *t, jt_error *err);
 
 /* Splits s in place at any character of seps (runs count as one); returns the token count, or
  * -1 when there are more than max. */

@@ -252,7 +252,7 @@ static jt_status com_row(char *line, const com_layout *lay, vec_file *f, const c
 static jt_status read_vec_file(const char *path, jt_force_part part, vec_file *f, jt_error *err)
 {
     jt_text t;
-    jt_status st = jt_text_read(path, 0, &t, err);
+    jt_status st = jt_cfd_text_read(path, &t, err);
     if (st != JT_OK) {
         return st;
     }
@@ -375,7 +375,7 @@ jt_status jt_import_openfoam_org(const char *path, jt_force_part part, jt_histor
 {
     memset(out, 0, sizeof *out);
     jt_text t;
-    jt_status st = jt_text_read(path, 0, &t, err);
+    jt_status st = jt_cfd_text_read(path, &t, err);
     if (st != JT_OK) {
         return st;
     }
@@ -547,7 +547,7 @@ jt_status jt_import_openfoam_coeffs(const char *path, const jt_sink *sink, jt_hi
 {
     memset(out, 0, sizeof *out);
     jt_text t;
-    jt_status st = jt_text_read(path, 0, &t, err);
+    jt_status st = jt_cfd_text_read(path, &t, err);
     if (st != JT_OK) {
         return st;
     }

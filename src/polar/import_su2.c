@@ -258,7 +258,7 @@ jt_status jt_import_su2(const char *path, const jt_sink *sink, jt_history *out, 
 {
     memset(out, 0, sizeof *out);
     jt_text t;
-    jt_status st = jt_text_read(path, 0, &t, err);
+    jt_status st = jt_cfd_text_read(path, &t, err);
     if (st != JT_OK) {
         return st;
     }

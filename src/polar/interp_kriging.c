@@ -183,6 +183,22 @@ static bool trend_fits_exactly(const krig_work *w, double *beta)
     return rmax <= 1e-12 * ymax;
 }
 
+/* F^T F positive definite: the trend is identifiable from the samples. */
+static bool trend_has_full_rank(const krig_work *w)
+{
+    int p = w->p;
+    double A[16] = {0}, b[4] = {0};
+    for (int i = 0; i < w->n; i++) {
+        const double *f = w->F + (size_t)i * (size_t)p;
+        for (int a = 0; a < p; a++) {
+            for (int c = 0; c < p; c++) {
+                A[a * p + c] += f[a] * f[c];
+            }
+        }
+    }
+    return small_spd_solve(p, A, b);
+}
+
 /* Runs BOBYQA from every deterministic start; returns the best point in best[]. */
 static jt_status search(krig_work *w, const jt_interp_opts *o, double best[2], double *fbest,
                         jt_error *err)
@@ -311,6 +327,13 @@ jt_status jt_kriging_fit(jt_model *m, jt_error *err)
         return st;
     }
     m->krg.p = w.p;
+    if (!trend_has_full_rank(&w)) {
+        work_free(&w);
+        return jt_fail(err, JT_ERR_INPUT, "", 0, "interp.trend",
+                       "kriging with a linear trend needs samples that do not all lie on one "
+                       "plane through the origin (one great circle); add cases off it or use "
+                       "the constant trend");
+    }
     for (int k = 0; k < JT_NCOEF && st == JT_OK; k++) {
         st = fit_one(m, &w, k, &m->krg.k[k], err);
     }

@@ -65,24 +65,34 @@ static void h5_leave(const h5_quiet *q)
 }
 
 typedef struct reason {
-    char text[200];
+    char text[256];
+    char outer[100], inner[100]; /* second entry from the API call down, and the deepest */
 } reason;
 
-static herr_t take_innermost(unsigned n, const H5E_error2_t *e, void *ctx)
+static herr_t take_messages(unsigned n, const H5E_error2_t *e, void *ctx)
 {
     reason *r = ctx;
-    if (n == 0 && e != NULL && e->desc != NULL) {
-        snprintf(r->text, sizeof r->text, "%s", e->desc);
+    if (e != NULL && e->desc != NULL) {
+        if (n <= 1) {
+            snprintf(r->outer, sizeof r->outer, "%s", e->desc);
+        }
+        snprintf(r->inner, sizeof r->inner, "%s", e->desc);
     }
     return 0;
 }
 
-/* HDF5's innermost error message, or "" (call right after the failing call). */
+/* HDF5's own account of the last failure, "what failed (deepest cause)", or "" (call right
+ * after the failing call: any further HDF5 call clears the stack). */
 static reason h5_reason(void)
 {
-    reason r = {""};
-    (void)H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, take_innermost, &r);
+    reason r = {"", "", ""};
+    (void)H5Ewalk2(H5E_DEFAULT, H5E_WALK_DOWNWARD, take_messages, &r);
     (void)H5Eclear2(H5E_DEFAULT);
+    if (strcmp(r.outer, r.inner) == 0 || r.inner[0] == '\0') {
+        snprintf(r.text, sizeof r.text, "%s", r.outer);
+    } else {
+        snprintf(r.text, sizeof r.text, "%s (%s)", r.outer, r.inner);
+    }
     return r;
 }
 
@@ -567,11 +577,14 @@ static jt_status write_file(const char *tmp, const char *path, const jt_polar *p
         return h5_fail(&f, JT_ERR_INTERNAL, "", "cannot set up HDF5 file access");
     }
     f.file = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    jt_status st = f.file < 0 ? h5_fail(&f, JT_ERR_IO, "",
+                                        "cannot create the HDF5 file (temporary name beside it)")
+                              : JT_OK;
     (void)H5Pclose(fapl);
-    if (f.file < 0) {
-        return h5_fail(&f, JT_ERR_IO, "", "cannot create the HDF5 file (temporary name beside it)");
+    if (st != JT_OK) {
+        return st;
     }
-    jt_status st = write_all(&f, p);
+    st = write_all(&f, p);
     if (H5Fclose(f.file) < 0 && st == JT_OK) {
         st = h5_fail(&f, JT_ERR_IO, "", "cannot finish writing the HDF5 file");
     }
@@ -1261,11 +1274,14 @@ static jt_status read_file(const char *path, jt_polar **out, jt_error *err)
         return h5_fail(&f, JT_ERR_INTERNAL, "", "cannot set up HDF5 file access");
     }
     f.file = H5Fopen(path, H5F_ACC_RDONLY, fapl);
-    (void)H5Pclose(fapl);
-    if (f.file < 0) {
-        return h5_fail(&f, JT_ERR_FORMAT, "", "cannot open the HDF5 file (damaged or truncated?)");
+    jt_status st = f.file < 0 ? h5_fail(&f, JT_ERR_FORMAT, "",
+                                        "cannot open the HDF5 file (damaged or truncated?)")
+                              : JT_OK;
+    (void)H5Pclose(fapl); /* after h5_fail: any HDF5 call clears the error stack */
+    if (st != JT_OK) {
+        return st;
     }
-    jt_status st = read_all(&f, out);
+    st = read_all(&f, out);
     (void)H5Fclose(f.file);
     return st;
 }
@@ -1279,6 +1295,9 @@ jt_status jt_polar_load(const char *path, jt_polar **out, jt_error *err)
     if (access(path, R_OK) != 0) {
         return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot read the polar file: %s",
                        strerror(errno));
+    }
+    if (!jt_path_is_file(path)) {
+        return jt_fail(err, JT_ERR_IO, path, 0, "", "is not a file; expected a polar file (.h5)");
     }
     h5_quiet q;
     h5_enter(&q);

@@ -4,11 +4,13 @@
  * of a); brute-force leave-one-out refits for the closed-form (Rippa, Dubrule) figures; the
  * likelihood itself for the fitted Kriging theta (no lower value at theta * 1.1 and theta / 1.1).
  * A conformance suite: every method runs the same checks. */
+#define _POSIX_C_SOURCE 200809L
 #include "jt_test.h"
 #include "polar/model_impl.h"
 #include "interp_fixtures.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <string.h>
 
 static const int SIZES[4] = {20, 40, 80, 160};
@@ -402,6 +404,57 @@ static void test_linear_loo_skips(void **state)
     samples_release(&s);
 }
 
+/* Evaluation is pure: threads sharing one model get bit-identical results to a serial loop;
+ * fitting twice gives bit-identical models (deterministic multistart, no random numbers). */
+enum { GRID_N = 37 * 73 };
+typedef struct eval_job {
+    const jt_model *m;
+    jt_coeffs *out;
+} eval_job;
+
+static void *eval_grid_job(void *arg)
+{
+    eval_job *j = arg;
+    for (int i = 0; i < GRID_N; i++) {
+        j->out[i] = at(j->m, -90.0 + 5.0 * (i / 73), -180.0 + 5.0 * (i % 73));
+    }
+    return NULL;
+}
+
+static void test_threads_and_determinism(void **state)
+{
+    (void)state;
+    jt_samples s = fib_samples(40, -2.0, field_smooth);
+    for (int meth = 0; meth < 3; meth++) {
+        jt_interp_opts o = method_opts((jt_interp)meth);
+        jt_model *m = fit_ok(&s, &o), *m2 = fit_ok(&s, &o);
+        jt_coeffs *serial = calloc(GRID_N, sizeof *serial), *again = calloc(GRID_N, sizeof *again);
+        eval_job js = {m2, again};
+        eval_grid_job(&js);
+        js.m = m;
+        js.out = serial;
+        eval_grid_job(&js);
+        assert_memory_equal(serial, again, GRID_N * sizeof *serial);
+        enum { NT = 4 };
+        pthread_t th[NT];
+        eval_job jobs[NT];
+        for (int t = 0; t < NT; t++) {
+            jobs[t] = (eval_job){m, calloc(GRID_N, sizeof(jt_coeffs))};
+            assert_int_equal(pthread_create(&th[t], NULL, eval_grid_job, &jobs[t]), 0);
+        }
+        for (int t = 0; t < NT; t++) {
+            pthread_join(th[t], NULL);
+            assert_memory_equal(serial, jobs[t].out, GRID_N * sizeof *serial);
+            free(jobs[t].out);
+        }
+        free(serial);
+        free(again);
+        jt_model_destroy(m);
+        jt_model_destroy(m2);
+    }
+    samples_release(&s);
+}
+
 static void test_names(void **state)
 {
     (void)state;
@@ -432,6 +485,7 @@ int main(void)
         cmocka_unit_test(test_kriging_constant_coefficient),
         cmocka_unit_test(test_input_errors),
         cmocka_unit_test(test_linear_loo_skips),
+        cmocka_unit_test(test_threads_and_determinism),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -19,6 +19,7 @@
 #include <dirent.h>
 #include <sys/stat.h>
 #include <fcntl.h>
+#include <pthread.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -500,6 +501,51 @@ static void test_csv_export(void **state)
     jt_polar_destroy(p);
 }
 
+/* Several threads saving and loading at once: the HDF5 calls are serialised inside the library.
+ * No cmocka asserts in the workers (not thread-safe); they count failures. */
+typedef struct worker {
+    const jt_polar *p;
+    int id, failures;
+} worker;
+
+static void *save_load(void *arg)
+{
+    worker *w = arg;
+    size_t nodes = (size_t)w->p->n_alpha * (size_t)w->p->n_beta;
+    for (int r = 0; r < 8; r++) {
+        char path[600];
+        snprintf(path, sizeof path, "%s/thread%d_%d.h5", g_dir, w->id, r);
+        jt_polar *q = NULL;
+        jt_error err;
+        if (jt_polar_save(w->p, path, &err) != JT_OK || jt_polar_load(path, &q, &err) != JT_OK ||
+            memcmp(q->values[JT_CM], w->p->values[JT_CM], nodes * sizeof(double)) != 0) {
+            w->failures++;
+        }
+        jt_polar_destroy(q);
+        jt_coeffs c = jt_polar_lookup(w->p, 10.0 * r, -33.0 * w->id);
+        w->failures += isfinite(c.c[0]) ? 0 : 1;
+    }
+    return NULL;
+}
+
+static void test_threads(void **state)
+{
+    (void)state;
+    jt_polar *p = make_full_polar();
+    enum { NT = 4 };
+    pthread_t t[NT];
+    worker w[NT];
+    for (int i = 0; i < NT; i++) {
+        w[i] = (worker){p, i, 0};
+        assert_int_equal(pthread_create(&t[i], NULL, save_load, &w[i]), 0);
+    }
+    for (int i = 0; i < NT; i++) {
+        pthread_join(t[i], NULL);
+        assert_int_equal(w[i].failures, 0);
+    }
+    jt_polar_destroy(p);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -512,6 +558,7 @@ int main(void)
         cmocka_unit_test(test_wrong_format_and_version),
         cmocka_unit_test(test_wrong_shape_and_nan),
         cmocka_unit_test(test_csv_export),
+        cmocka_unit_test(test_threads),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
