@@ -470,9 +470,14 @@ static int cmd_info(polar_cli *c, const char *cmd)
            in.area, in.length, in.ref_point_cfd.x, in.ref_point_cfd.y, in.ref_point_cfd.z);
     printf("coverage      largest gap %.2f deg at alpha %.1f, beta %.1f\n", in.max_gap_deg,
            in.gap_alpha_deg, in.gap_beta_deg);
-    printf("leave-one-out rms / max\n");
+    printf("coefficient   leave-one-out rms / max     model\n");
     for (int k = 0; k < JT_NCOEF; k++) {
-        printf("  %-3s  %-12.4g %-12.4g\n", jt_coef_name(k), in.cv.rms[k], in.cv.max_abs[k]);
+        printf("  %-3s         %-12.4g %-12.4g   %s\n", jt_coef_name(k), in.cv.rms[k],
+               in.cv.max_abs[k], in.model[k]);
+    }
+    printf("inputs        %d files\n", in.n_inputs);
+    for (int i = 0; i < in.n_inputs; i++) {
+        printf("  %s  %s\n", in.inputs[i].sha256, in.inputs[i].path);
     }
     jt_polar_destroy(p);
     return EXIT_OK;

@@ -10,7 +10,7 @@ foreach(src ${JT_TEST_SOURCES})
   get_filename_component(dir ${src} DIRECTORY)
   get_filename_component(stage ${dir} NAME)
   add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/jt_test.c)
-  target_link_libraries(${name} PRIVATE jettison PkgConfig::CMOCKA)
+  target_link_libraries(${name} PRIVATE jettison PkgConfig::CMOCKA PkgConfig::HDF5)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/support
                              ${CMAKE_BINARY_DIR}/generated)
   target_compile_definitions(${name} PRIVATE

@@ -285,7 +285,12 @@ typedef struct jt_polar_info {
     double area, length;
     jt_vec3 ref_point_cfd;
     const char *name;
-} jt_polar_info;
+    const char *model[JT_NCOEF]; /* fitted hyperparameters per coefficient (jt_model_describe) */
+    jt_interp_opts interp;       /* the options the model was fitted with */
+    int n_inputs;                /* provenance: input files and their SHA-256 */
+    const jt_input_file *inputs;
+    const jt_sample *samples;    /* the n_samples samples the model was fitted to */
+} jt_polar_info; /* pointers borrowed from the polar: valid while it lives */
 
 JT_API jt_status jt_polar_build(const jt_samples *s, const jt_polar_opts *opts,
                                 const jt_polar_meta *meta, jt_polar **out, jt_error *err);

@@ -8,6 +8,7 @@
 #include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 static jt_status make_temp(const char *path, char *tmp, size_t size, int *fd, jt_error *err)
@@ -21,6 +22,9 @@ static jt_status make_temp(const char *path, char *tmp, size_t size, int *fd, jt
         return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot create a temporary file beside it: %s",
                        strerror(errno));
     }
+    /* mkstemp makes the file private (0600); results are meant to be shared like any file the
+     * user writes. Reading the umask would mean setting it (process-global), so use 0644. */
+    (void)fchmod(*fd, 0644);
     return JT_OK;
 }
 

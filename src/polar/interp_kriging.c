@@ -22,6 +22,9 @@
  *    least-squares fit of the trend and predicted by the trend alone (gamma = 0, LOO error 0).
  *  - An anisotropic theta per axis (SMT's default) buys little on the sphere, where the three
  *    axes are not independent inputs, and multiplies the likelihood search cost.
+ *  - theta for which cond(R) > 1e10 are infeasible (MIN_RCOND): the fit stays where the solve
+ *    keeps its digits, at the cost of sometimes stopping at that wall instead of the unconstrained
+ *    likelihood optimum (reported by jt_model_describe as at_bound).
  * Leave-one-out for fixed hyperparameters in closed form (Dubrule 1983): e_i = gamma_i / (K^-1)_ii
  * with K = [R F; F^T 0], which also re-estimates beta without sample i. */
 #include "polar/model_impl.h"
@@ -34,6 +37,11 @@
 
 #define SIGMA2_FLOOR 1e-300
 #define MAX_EVALS_PER_START 200
+/* Correlation lengths far beyond the sphere's size make R nearly a matrix of ones: the
+ * likelihood often prefers them (a smooth field with a huge variance), but then R^-1 (Y - F beta)
+ * loses all its digits and the predictor stops interpolating (seen: 1% misses at the samples
+ * with cond(R) ~ 1e14). Such theta are treated as infeasible, like SMT's conditioning guard. */
+#define MIN_RCOND 1e-10
 
 typedef struct krig_work {
     int n, p;
@@ -82,6 +90,21 @@ static bool small_spd_solve(int p, double *A, double *r)
     return LAPACKE_dposv(LAPACK_ROW_MAJOR, 'L', p, 1, A, p, r, 1) == 0;
 }
 
+/* 1-norm of the symmetric matrix whose lower triangle A holds (row-major), for dpocon. */
+static double lower_one_norm(const double *A, int n)
+{
+    double best = 0.0;
+    for (int j = 0; j < n; j++) {
+        double col = 0.0;
+        for (int i = 0; i < n; i++) {
+            col += fabs(i >= j ? A[(size_t)i * (size_t)n + (size_t)j]
+                               : A[(size_t)j * (size_t)n + (size_t)i]);
+        }
+        best = fmax(best, col);
+    }
+    return best;
+}
+
 /* The concentrated objective at (theta, nugget); fills beta, sigma2 and (when gamma is not
  * NULL) gamma. +HUGE_VAL when R or F^T R^-1 F is not positive definite. */
 static double objective(krig_work *w, double theta, double nugget, double *beta, double *sigma2,
@@ -96,7 +119,10 @@ static double objective(krig_work *w, double theta, double nugget, double *beta,
         }
         w->R[(size_t)i * (size_t)n + (size_t)i] = 1.0 + nugget;
     }
-    if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', n, w->R, n) != 0) {
+    double anorm = lower_one_norm(w->R, n), rcond = 0.0;
+    if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', n, w->R, n) != 0 ||
+        LAPACKE_dpocon(LAPACK_ROW_MAJOR, 'L', n, w->R, n, anorm, &rcond) != 0 ||
+        !(rcond >= MIN_RCOND)) {
         return HUGE_VAL;
     }
     double logdet = 0.0;
@@ -199,13 +225,38 @@ static bool trend_has_full_rank(const krig_work *w)
     return small_spd_solve(p, A, b);
 }
 
-/* Runs BOBYQA from every deterministic start; returns the best point in best[]. */
+/* The smallest log theta in [lo, hi] at which R is well conditioned (MIN_RCOND), by bisection:
+ * longer correlation lengths only make R closer to singular. Keeps the likelihood search inside
+ * a box where the objective is finite, so BOBYQA's quadratic models never meet a wall. */
+static double feasible_log_theta(krig_work *w, double lo, double hi, double nugget)
+{
+    if (isfinite(objective(w, exp(lo), nugget, NULL, NULL, NULL))) {
+        return lo;
+    }
+    if (!isfinite(objective(w, exp(hi), nugget, NULL, NULL, NULL))) {
+        return hi;
+    }
+    for (int it = 0; it < 40 && hi - lo > 1e-6; it++) {
+        double mid = 0.5 * (lo + hi);
+        if (isfinite(objective(w, exp(mid), nugget, NULL, NULL, NULL))) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    return hi;
+}
+
+/* Runs BOBYQA from every deterministic start; returns the best point in best[] and the lower
+ * bound of log theta actually used (raised where R would be ill-conditioned) in *log_lb. */
 static jt_status search(krig_work *w, const jt_interp_opts *o, double best[2], double *fbest,
-                        jt_error *err)
+                        double *log_lb, jt_error *err)
 {
     unsigned dim = w->fit_nugget ? 2u : 1u;
     double lb[2] = {log(o->theta_min), log(fmax(o->nugget, 1e-12))};
     double ub[2] = {log(o->theta_max), 0.0};
+    lb[0] = feasible_log_theta(w, lb[0], ub[0], exp(lb[1]));
+    *log_lb = lb[0];
     *fbest = HUGE_VAL;
     best[0] = 0.5 * (lb[0] + ub[0]);
     best[1] = log(fmax(o->nugget, 1e-12));
@@ -220,7 +271,7 @@ static jt_status search(krig_work *w, const jt_interp_opts *o, double best[2], d
     nlopt_set_lower_bounds(opt, lb);
     nlopt_set_upper_bounds(opt, ub);
     nlopt_set_min_objective(opt, nlopt_objective, w);
-    nlopt_set_xtol_abs1(opt, 1e-7);
+    nlopt_set_xtol_abs1(opt, 1e-5); /* theta to 1e-5 relative */
     nlopt_set_maxeval(opt, MAX_EVALS_PER_START);
     int M = o->multistart;
     double step[2] = {fmax((ub[0] - lb[0]) / (2.0 * M), 1e-3), 0.25 * (ub[1] - lb[1])};
@@ -261,8 +312,8 @@ static jt_status fit_one(const jt_model *m, krig_work *w, int k, jt_kriging_coef
         kc->trend_only = true;
         return JT_OK;
     }
-    double best[2], fbest;
-    jt_status st = search(w, o, best, &fbest, err);
+    double best[2], fbest, log_lb;
+    jt_status st = search(w, o, best, &fbest, &log_lb, err);
     if (st == JT_OK && !(fbest < 1e300)) {
         st = jt_fail(err, JT_ERR_NUMERIC, "", 0, jt_coef_name(k),
                      "kriging: the correlation matrix of %s is not positive definite for any "
@@ -276,7 +327,7 @@ static jt_status fit_one(const jt_model *m, krig_work *w, int k, jt_kriging_coef
     kc->nugget = w->fit_nugget ? exp(best[1]) : o->nugget;
     kc->objective = objective(w, kc->theta, kc->nugget, kc->beta, &kc->sigma2, kc->gamma);
     kc->at_bound = o->theta_min < o->theta_max &&
-                   (best[0] - log(o->theta_min) < 1e-4 || log(o->theta_max) - best[0] < 1e-4);
+                   (best[0] - log_lb < 1e-4 || log(o->theta_max) - best[0] < 1e-4);
     kc->n_evals = w->n_evals;
     return JT_OK;
 }

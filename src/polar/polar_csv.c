@@ -37,8 +37,7 @@ static void write_header(FILE *fp, const jt_polar *p)
         fprintf(fp, " %s=%.6g", jt_coef_name(k), p->cv.rms[k]);
     }
     fputs("\n# max_coverage_gap_deg:", fp);
-    fprintf(fp, " %.6g at alpha %g, beta %g\n", p->max_gap_deg, p->gap_alpha_deg,
-            p->gap_beta_deg);
+    fprintf(fp, " %.6g at alpha %g, beta %g\n", p->max_gap_deg, p->gap_alpha_deg, p->gap_beta_deg);
     fputs("alpha_deg,beta_deg", fp);
     for (int k = 0; k < JT_NCOEF; k++) {
         fprintf(fp, ",%s", jt_coef_name(k));

@@ -154,8 +154,8 @@ static void copy_node(jt_polar *p, int i_to, int j_to, int i_from, int j_from)
 /* Evaluates every distinct direction once, then copies it to the nodes naming it again. */
 static jt_status tabulate(jt_polar *p, const jt_model *m, jt_error *err)
 {
-    int n = (p->n_alpha - 1) / 2; /* steps per 90 deg */
-    int nb1 = p->n_beta - 1;      /* index of beta = +180 */
+    int n = (p->n_alpha - 1) / 2;                                      /* steps per 90 deg */
+    int nb1 = p->n_beta - 1;                                           /* index of beta = +180 */
     jt_coeffs pole_s = jt_model_eval(m, jt_vec3_make(0.0, -1.0, 0.0)); /* beta = -90 */
     jt_coeffs pole_n = jt_model_eval(m, jt_vec3_make(0.0, 1.0, 0.0));  /* beta = +90 */
     for (int i = 0; i < p->n_alpha - 1; i++) {
@@ -236,8 +236,8 @@ static jt_status coverage(jt_polar *p, const jt_samples *s, const jt_polar_opts 
     p->max_gap_deg = -1.0;
     for (int i = 0; i < p->n_alpha; i++) {
         for (int j = 0; j < p->n_beta; j++) {
-            double g = nearest_deg(jt_dir_from_angles_deg(p->alpha_deg[i], p->beta_deg[j]), d,
-                                   s->n);
+            double g =
+                nearest_deg(jt_dir_from_angles_deg(p->alpha_deg[i], p->beta_deg[j]), d, s->n);
             if (g > p->max_gap_deg) {
                 p->max_gap_deg = g;
                 p->gap_alpha_deg = p->alpha_deg[i];
@@ -345,8 +345,8 @@ static jt_status fill_from_model(jt_polar *p, const jt_samples *s, const jt_pola
     return st;
 }
 
-jt_status jt_polar_build(const jt_samples *s, const jt_polar_opts *opts,
-                         const jt_polar_meta *meta, jt_polar **out, jt_error *err)
+jt_status jt_polar_build(const jt_samples *s, const jt_polar_opts *opts, const jt_polar_meta *meta,
+                         jt_polar **out, jt_error *err)
 {
     *out = NULL;
     if (s == NULL || s->n < 1) {
@@ -403,6 +403,13 @@ jt_polar_info jt_polar_get_info(const jt_polar *p)
     info.length = p->length;
     info.ref_point_cfd = p->ref_point_cfd;
     info.name = p->name;
+    for (int k = 0; k < JT_NCOEF; k++) {
+        info.model[k] = p->model_desc[k];
+    }
+    info.interp = p->interp;
+    info.n_inputs = p->samples.n_inputs;
+    info.inputs = p->samples.inputs;
+    info.samples = p->samples.v;
     return info;
 }
 

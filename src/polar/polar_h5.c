@@ -225,8 +225,8 @@ static jt_status put_string(const h5f *f, const char *name, const char *s)
     return put_strings(f, name, -1, s != NULL ? s : "", 0);
 }
 
-static jt_status put_attr(const h5f *f, const char *obj, const char *name, hid_t ftype,
-                          hid_t mtype, const void *v)
+static jt_status put_attr(const h5f *f, const char *obj, const char *name, hid_t ftype, hid_t mtype,
+                          const void *v)
 {
     hid_t space = H5Screate(H5S_SCALAR);
     hid_t a = space < 0 ? -1
@@ -502,8 +502,7 @@ static jt_status write_cols(const h5f *f, const sample_cols *c, int n)
         st = put_data(f, "/samples/n_avg", H5T_STD_I32LE, H5T_NATIVE_INT, 1, d1, c->n_avg);
     }
     if (st == JT_OK) {
-        st = put_data(f, "/samples/converged", H5T_STD_U8LE, H5T_NATIVE_UCHAR, 1, d1,
-                      c->converged);
+        st = put_data(f, "/samples/converged", H5T_STD_U8LE, H5T_NATIVE_UCHAR, 1, d1, c->converged);
     }
     if (st == JT_OK) {
         st = put_data(f, "/samples/mirrored", H5T_STD_U8LE, H5T_NATIVE_UCHAR, 1, d1, c->mirrored);
@@ -516,8 +515,7 @@ static jt_status write_samples(const h5f *f, const jt_polar *p)
     const jt_samples *s = &p->samples;
     jt_status st = put_group(f, "/samples");
     if (st == JT_OK) {
-        st = put_strings(f, "/samples/name", s->n, s->n > 0 ? s->v[0].name : "",
-                         sizeof(jt_sample));
+        st = put_strings(f, "/samples/name", s->n, s->n > 0 ? s->v[0].name : "", sizeof(jt_sample));
     }
     if (st != JT_OK) {
         return st;
@@ -539,12 +537,12 @@ static jt_status write_provenance(const h5f *f, const jt_polar *p)
     bool any = s->n_inputs > 0;
     jt_status st = put_group(f, "/provenance");
     if (st == JT_OK) {
-        st = put_strings(f, "/provenance/input_path", s->n_inputs,
-                         any ? s->inputs[0].path : "", sizeof(jt_input_file));
+        st = put_strings(f, "/provenance/input_path", s->n_inputs, any ? s->inputs[0].path : "",
+                         sizeof(jt_input_file));
     }
     if (st == JT_OK) {
-        st = put_strings(f, "/provenance/input_sha256", s->n_inputs,
-                         any ? s->inputs[0].sha256 : "", sizeof(jt_input_file));
+        st = put_strings(f, "/provenance/input_sha256", s->n_inputs, any ? s->inputs[0].sha256 : "",
+                         sizeof(jt_input_file));
     }
     if (st == JT_OK) {
         st = put_string(f, "/provenance/config_text", p->config_text);
@@ -558,8 +556,8 @@ static jt_status write_provenance(const h5f *f, const jt_polar *p)
 static jt_status write_all(const h5f *f, const jt_polar *p)
 {
     jt_status (*const parts[])(const h5f *, const jt_polar *) = {
-        write_root, write_grid, write_coefficients, write_reference, write_model,
-        write_cv, write_samples, write_provenance};
+        write_root,  write_grid, write_coefficients, write_reference,
+        write_model, write_cv,   write_samples,      write_provenance};
     jt_status st = JT_OK;
     for (size_t i = 0; i < sizeof parts / sizeof parts[0] && st == JT_OK; i++) {
         st = parts[i](f, p);
@@ -632,8 +630,7 @@ static jt_status need(const h5f *f, const char *name, const char *what)
         if (H5Lexists(f->file, part, H5P_DEFAULT) <= 0) {
             (void)H5Eclear2(H5E_DEFAULT);
             return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, name,
-                           "missing %s %s; expected a polar file written by jettison", what,
-                           part);
+                           "missing %s %s; expected a polar file written by jettison", what, part);
         }
     }
     return JT_OK;
@@ -719,8 +716,8 @@ static jt_status get_doubles(const h5f *f, const char *name, int rank, const hsi
     for (hsize_t i = 0; st == JT_OK && i < n; i++) {
         if (!isfinite(out[i])) {
             return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, name,
-                           "non-finite value %g at element %llu; expected finite numbers",
-                           out[i], (unsigned long long)i);
+                           "non-finite value %g at element %llu; expected finite numbers", out[i],
+                           (unsigned long long)i);
         }
     }
     return st;
@@ -752,8 +749,8 @@ static jt_status read_string_slots(const h5f *f, const char *field, hid_t id, bo
     }
     char *raw = calloc(n * w + 1, 1);
     herr_t rc = (mt < 0 || raw == NULL) ? -1
-                : is_attr                 ? H5Aread(id, mt, raw)
-                                          : H5Dread(id, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, raw);
+                : is_attr               ? H5Aread(id, mt, raw)
+                                        : H5Dread(id, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, raw);
     jt_status st = rc < 0 ? h5_fail(f, JT_ERR_FORMAT, field, "cannot read the text") : JT_OK;
     if (st == JT_OK && vlen) {
         char **v = (char **)(void *)raw;
@@ -789,8 +786,8 @@ static jt_status read_string_slots(const h5f *f, const char *field, hid_t id, bo
 }
 
 /* Copies n slots into first, first + stride, ... (each size bytes). */
-static jt_status unpack_strings(const h5f *f, const char *field, const char *slots,
-                                size_t width, int n, char *first, size_t stride, size_t size)
+static jt_status unpack_strings(const h5f *f, const char *field, const char *slots, size_t width,
+                                int n, char *first, size_t stride, size_t size)
 {
     for (int i = 0; i < n; i++) {
         const char *s = slots + (size_t)i * width;
@@ -900,8 +897,8 @@ static jt_status get_attr_double(const h5f *f, const char *obj, const char *name
     if (st == JT_OK && !isfinite(*out)) {
         char field[160];
         snprintf(field, sizeof field, "%s@%s", obj, name);
-        return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, field,
-                       "attribute %s of %s is not finite", name, obj);
+        return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, field, "attribute %s of %s is not finite",
+                       name, obj);
     }
     return st;
 }
@@ -932,8 +929,7 @@ static jt_status check_format(const h5f *f)
     }
     if (st == JT_OK && version < 1) {
         return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, "/@format_version",
-                       "format_version %d is not valid; expected 1 to %d", version,
-                       FORMAT_VERSION);
+                       "format_version %d is not valid; expected 1 to %d", version, FORMAT_VERSION);
     }
     return st;
 }
@@ -1020,10 +1016,22 @@ static jt_status parse_name(const h5f *f, const char *attr, const char *text,
     return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, field, "unknown %s '%s'", attr, text);
 }
 
-static const char *interp_name_i(int i) { return jt_interp_name((jt_interp)i); }
-static const char *kernel_name_i(int i) { return jt_rbf_kernel_name((jt_rbf_kernel)i); }
-static const char *trend_name_i(int i) { return TREND_NAMES[i]; }
-static const char *corr_name_i(int i) { return CORR_NAMES[i]; }
+static const char *interp_name_i(int i)
+{
+    return jt_interp_name((jt_interp)i);
+}
+static const char *kernel_name_i(int i)
+{
+    return jt_rbf_kernel_name((jt_rbf_kernel)i);
+}
+static const char *trend_name_i(int i)
+{
+    return TREND_NAMES[i];
+}
+static const char *corr_name_i(int i)
+{
+    return CORR_NAMES[i];
+}
 
 static jt_status read_model_names(const h5f *f, jt_interp_opts *o)
 {
@@ -1165,8 +1173,7 @@ static jt_status read_samples(const h5f *f, jt_polar *p)
         return jt_fail(f->err, JT_ERR_NOMEM, f->path, 0, "/samples", "out of memory");
     }
     s->n = s->cap = n;
-    st = get_strings(f, "/samples/name", n, s->v[0].name, sizeof(jt_sample),
-                     sizeof s->v[0].name);
+    st = get_strings(f, "/samples/name", n, s->v[0].name, sizeof(jt_sample), sizeof s->v[0].name);
     if (st == JT_OK) {
         st = read_cols(f, &c, n);
     }
@@ -1204,8 +1211,8 @@ static jt_status read_provenance(const h5f *f, jt_polar *p)
         st = get_string_alloc(f, "/provenance/config_path", &path);
     }
     if (st == JT_OK) {
-        st = unpack_strings(f, "/provenance/config_path", path, strlen(path) + 1, 1,
-                            p->config_path, 0, sizeof p->config_path);
+        st = unpack_strings(f, "/provenance/config_path", path, strlen(path) + 1, 1, p->config_path,
+                            0, sizeof p->config_path);
     }
     free(path);
     if (st == JT_OK && p->config_text != NULL && p->config_text[0] == '\0') {

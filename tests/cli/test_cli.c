@@ -169,11 +169,14 @@ static void test_example_matches_model_at_cases(void **state)
     }
 }
 
-/* Between the cases the polar stays close to the smooth model it samples. */
+/* Between the cases the polar stays close to the model it samples. Away from the store's axis,
+ * that is: the model's normal force turns with the cross-flow direction, a cone-shaped kink at
+ * the nose and tail directions that no smooth interpolant follows (errors ~0.1 within 15 deg). */
 static void test_example_between_cases(void **state)
 {
     (void)state;
-    static const double points[][2] = {{20, -30}, {-40, 100}, {10, 170}, {-75, -45}};
+    static const double points[][2] = {{20, -30}, {-40, 100}, {-75, -45},
+                                       {45, 45},  {-20, -120}, {70, 10}};
     for (size_t i = 0; i < sizeof points / sizeof points[0]; i++) {
         char a[16], b[16];
         snprintf(a, sizeof a, "%g", points[i][0]);
@@ -182,7 +185,7 @@ static void test_example_between_cases(void **state)
         lookup(a, b, got);
         tank_model(points[i][0], points[i][1], want);
         for (int k = 0; k < 6; k++) {
-            assert_close(got[k], want[k], 0.15 * fabs(want[k]) + 0.05);
+            assert_close(got[k], want[k], 0.06 * fabs(want[k]) + 0.03);
         }
     }
 }

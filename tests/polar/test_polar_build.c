@@ -73,8 +73,8 @@ static void test_edges_every_method(void **state)
     for (size_t m = 0; m < sizeof methods / sizeof methods[0]; m++) {
         jt_polar_opts o = jt_polar_opts_default();
         o.interp.method = methods[m];
-        jt_polar_meta meta = {.name = "fib40", .area = 0.5, .length = 2.0,
-                              .store_from_cfd = jt_mat3_identity()};
+        jt_polar_meta meta = {
+            .name = "fib40", .area = 0.5, .length = 2.0, .store_from_cfd = jt_mat3_identity()};
         jt_polar *p = NULL;
         jt_error err;
         char buf[1200];

@@ -6,15 +6,7 @@
 #include "jt_test.h"
 #include "polar/polar_impl.h"
 
-#if defined(__has_include)
-#if __has_include(<hdf5.h>)
 #include <hdf5.h>
-#else
-#include <hdf5/serial/hdf5.h> /* Debian's serial HDF5 outside the default include path */
-#endif
-#else
-#include <hdf5.h>
-#endif
 
 #include <dirent.h>
 #include <sys/stat.h>
