@@ -20,6 +20,8 @@ foreach(src ${JT_TEST_SOURCES})
     JT_CLI_PATH="$<TARGET_FILE:jettison_cli>"
     JT_PYTHON="/usr/bin/python3"
     JT_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  # test paths are built with snprintf into fixed buffers sized for the temp folders they use
+  target_compile_options(${name} PRIVATE -Wno-format-truncation)
   add_test(NAME ${stage}.${name} COMMAND ${name})
   set_tests_properties(${stage}.${name} PROPERTIES LABELS "unit;${stage}"
                        ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout")

@@ -45,7 +45,7 @@ jt_status jt_atomic_open(jt_atomic_file *f, const char *path, jt_error *err)
     if (jt_str_copy(f->path, sizeof f->path, path, err) != JT_OK) {
         return jt_error_locate(err, path, 0, "");
     }
-    int fd;
+    int fd = -1;
     jt_status st = make_temp(path, f->tmp_path, sizeof f->tmp_path, &fd, err);
     if (st != JT_OK) {
         return st;
@@ -103,7 +103,7 @@ void jt_atomic_abort(jt_atomic_file *f)
 
 jt_status jt_atomic_temp_name(const char *path, char *tmp, size_t size, jt_error *err)
 {
-    int fd;
+    int fd = -1;
     jt_status st = make_temp(path, tmp, size, &fd, err);
     if (st == JT_OK) {
         close(fd); /* the name is reserved; the writer (HDF5) truncates and reopens it */

@@ -70,6 +70,22 @@ jt_status jt_error_locate(jt_error *err, const char *path, int line, const char 
     return err->status;
 }
 
+/* Appends to buf (of size bytes, used so far *used), truncating quietly. */
+static void append(char *buf, size_t size, size_t *used, const char *fmt, ...) JT_PRINTF(4, 5);
+static void append(char *buf, size_t size, size_t *used, const char *fmt, ...)
+{
+    if (*used + 1 >= size) {
+        return;
+    }
+    va_list ap;
+    va_start(ap, fmt);
+    int n = vsnprintf(buf + *used, size - *used, fmt, ap);
+    va_end(ap);
+    if (n > 0) {
+        *used = (size_t)n < size - *used ? *used + (size_t)n : size - 1;
+    }
+}
+
 char *jt_error_format(const jt_error *err, char *buf, size_t size)
 {
     if (size == 0) {
@@ -80,28 +96,21 @@ char *jt_error_format(const jt_error *err, char *buf, size_t size)
         return buf;
     }
     size_t used = 0;
-#define APPEND(...)                                                                      \
-    do {                                                                                 \
-        int n_ = snprintf(buf + used, size - used, __VA_ARGS__);                         \
-        if (n_ > 0) {                                                                    \
-            used = (size_t)n_ < size - used ? used + (size_t)n_ : size - 1;              \
-        }                                                                                \
-    } while (0)
     if (err->path[0] != '\0') {
-        APPEND("%s:", err->path);
+        append(buf, size, &used, "%s:", err->path);
         if (err->line > 0) {
-            APPEND("%d:", err->line);
+            append(buf, size, &used, "%d:", err->line);
             if (err->column > 0) {
-                APPEND("%d:", err->column);
+                append(buf, size, &used, "%d:", err->column);
             }
         }
-        APPEND(" ");
+        append(buf, size, &used, " ");
     }
     if (err->field[0] != '\0') {
-        APPEND("%s: ", err->field);
+        append(buf, size, &used, "%s: ", err->field);
     }
-    APPEND("%s", err->message[0] != '\0' ? err->message : jt_status_name(err->status));
-#undef APPEND
+    append(buf, size, &used, "%s",
+           err->message[0] != '\0' ? err->message : jt_status_name(err->status));
     return buf;
 }
 
