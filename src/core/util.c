@@ -138,6 +138,41 @@ jt_status jt_str_copy(char *dst, size_t size, const char *src, jt_error *err)
     return JT_OK;
 }
 
+int jt_csv_split(char *s, char **f, int max)
+{
+    int n = 0;
+    for (;;) {
+        if (n >= max) {
+            return -1;
+        }
+        char *comma = strchr(s, ',');
+        if (comma != NULL) {
+            *comma = '\0';
+        }
+        char *v = jt_str_trim(s);
+        size_t len = strlen(v);
+        if (len >= 2 && v[0] == '"' && v[len - 1] == '"') {
+            v[len - 1] = '\0';
+            v = jt_str_trim(v + 1);
+        }
+        f[n++] = v;
+        if (comma == NULL) {
+            return n;
+        }
+        s = comma + 1;
+    }
+}
+
+int jt_csv_column(char *const *names, int n, const char *want)
+{
+    for (int i = 0; i < n; i++) {
+        if (strcmp(names[i], want) == 0) {
+            return i;
+        }
+    }
+    return -1;
+}
+
 /* A token strtod would accept in the C locale: sign, digits, one '.', exponent; or inf/nan. */
 static bool looks_numeric(const char *s)
 {

@@ -32,6 +32,12 @@ bool jt_str_ends_with(const char *s, const char *suffix);
 /* snprintf into dst; JT_ERR_INPUT when truncated. */
 jt_status jt_str_copy(char *dst, size_t size, const char *src, jt_error *err);
 
+/* Splits a CSV line in place at ',' (empty fields kept), trimming spaces and one pair of double
+ * quotes around each field. Returns the number of fields, or -1 when there are more than max. */
+int jt_csv_split(char *line, char **fields, int max);
+/* Index of the field named want (exact match), or -1. */
+int jt_csv_column(char *const *names, int n, const char *want);
+
 /* Parses a whole token as a finite or non-finite double (C locale, whatever setlocale says).
  * Returns false when the token is not entirely a number. NaN and Inf parse (callers reject). */
 bool jt_parse_double(const char *s, double *out);

@@ -14,57 +14,21 @@
 
 enum { MAX_FIELDS = 256 };
 
-/* Splits a CSV line at ',' (empty fields kept), trimming spaces and double quotes. */
-static int split_fields(char *s, char **f, int max)
-{
-    int n = 0;
-    for (;;) {
-        if (n >= max) {
-            return -1;
-        }
-        char *comma = strchr(s, ',');
-        if (comma != NULL) {
-            *comma = '\0';
-        }
-        char *v = jt_str_trim(s);
-        size_t len = strlen(v);
-        if (len >= 2 && v[0] == '"' && v[len - 1] == '"') {
-            v[len - 1] = '\0';
-            v = jt_str_trim(v + 1);
-        }
-        f[n++] = v;
-        if (comma == NULL) {
-            return n;
-        }
-        s = comma + 1;
-    }
-}
-
 typedef struct table_cols {
     int n;
     int dir, alpha, beta;
 } table_cols;
 
-static int column_of(char **names, int n, const char *want)
-{
-    for (int i = 0; i < n; i++) {
-        if (strcmp(names[i], want) == 0) {
-            return i;
-        }
-    }
-    return -1;
-}
-
 static jt_status read_header(char *line, table_cols *c, const char *path, int ln, jt_error *err)
 {
     char *names[MAX_FIELDS];
-    c->n = split_fields(line, names, MAX_FIELDS);
+    c->n = jt_csv_split(line, names, MAX_FIELDS);
     if (c->n < 0) {
         return jt_fail(err, JT_ERR_FORMAT, path, ln, "", "more than %d columns", MAX_FIELDS);
     }
-    c->dir = column_of(names, c->n, "case_dir");
-    c->alpha = column_of(names, c->n, "alpha_deg");
-    c->beta = column_of(names, c->n, "beta_deg");
+    c->dir = jt_csv_column(names, c->n, "case_dir");
+    c->alpha = jt_csv_column(names, c->n, "alpha_deg");
+    c->beta = jt_csv_column(names, c->n, "beta_deg");
     const char *missing = c->dir < 0 ? "case_dir" : (c->alpha < 0 ? "alpha_deg" : "beta_deg");
     if (c->dir < 0 || c->alpha < 0 || c->beta < 0) {
         return jt_fail(err, JT_ERR_FORMAT, path, ln, missing,
@@ -104,7 +68,7 @@ static jt_status read_row(char *line, const table_cols *c, const char *base, jt_
                           int *cap, int ln, jt_error *err)
 {
     char *f[MAX_FIELDS];
-    int n = split_fields(line, f, MAX_FIELDS);
+    int n = jt_csv_split(line, f, MAX_FIELDS);
     if (n != c->n) {
         return jt_fail(err, JT_ERR_FORMAT, t->path, ln, "",
                        "expected %d comma-separated columns as in the header, found %d", c->n,

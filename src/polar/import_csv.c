@@ -32,41 +32,6 @@ typedef struct csv_ctx {
     jt_samples *out;
 } csv_ctx;
 
-static int split_fields(char *s, char **f, int max)
-{
-    int n = 0;
-    for (;;) {
-        if (n >= max) {
-            return -1;
-        }
-        char *comma = strchr(s, ',');
-        if (comma != NULL) {
-            *comma = '\0';
-        }
-        char *v = jt_str_trim(s);
-        size_t len = strlen(v);
-        if (len >= 2 && v[0] == '"' && v[len - 1] == '"') {
-            v[len - 1] = '\0';
-            v = jt_str_trim(v + 1);
-        }
-        f[n++] = v;
-        if (comma == NULL) {
-            return n;
-        }
-        s = comma + 1;
-    }
-}
-
-static int column_of(char **names, int n, const char *want)
-{
-    for (int i = 0; i < n; i++) {
-        if (strcmp(names[i], want) == 0) {
-            return i;
-        }
-    }
-    return -1;
-}
-
 /* Finds the six columns of set; returns how many were found, first missing in *missing. */
 static int find_set(char **names, int n, const char *const set[JT_NCOEF], int col[JT_NCOEF],
                     const char **missing)
@@ -74,7 +39,7 @@ static int find_set(char **names, int n, const char *const set[JT_NCOEF], int co
     int found = 0;
     *missing = NULL;
     for (int k = 0; k < JT_NCOEF; k++) {
-        col[k] = column_of(names, n, set[k]);
+        col[k] = jt_csv_column(names, n, set[k]);
         found += col[k] >= 0;
         if (col[k] < 0 && *missing == NULL) {
             *missing = set[k];
@@ -88,13 +53,13 @@ static jt_status read_header(char *line, csv_cols *c, const csv_ctx *x, int ln, 
     char *names[MAX_FIELDS];
     int fc[JT_NCOEF];
     const char *miss_c, *miss_f;
-    c->n = split_fields(line, names, MAX_FIELDS);
+    c->n = jt_csv_split(line, names, MAX_FIELDS);
     if (c->n < 0) {
         return jt_fail(err, JT_ERR_FORMAT, x->path, ln, "", "more than %d columns", MAX_FIELDS);
     }
-    c->alpha = column_of(names, c->n, "alpha_deg");
-    c->beta = column_of(names, c->n, "beta_deg");
-    c->name = column_of(names, c->n, "case");
+    c->alpha = jt_csv_column(names, c->n, "alpha_deg");
+    c->beta = jt_csv_column(names, c->n, "beta_deg");
+    c->name = jt_csv_column(names, c->n, "case");
     if (c->alpha < 0 || c->beta < 0) {
         return jt_fail(err, JT_ERR_FORMAT, x->path, ln, c->alpha < 0 ? "alpha_deg" : "beta_deg",
                        "header needs alpha_deg and beta_deg columns");
@@ -176,7 +141,7 @@ static jt_status read_row(char *line, const csv_cols *c, const csv_ctx *x, int l
     jt_sample s;
     double y[6];
     memset(&s, 0, sizeof s);
-    if (split_fields(line, f, MAX_FIELDS) != c->n) {
+    if (jt_csv_split(line, f, MAX_FIELDS) != c->n) {
         return jt_fail(err, JT_ERR_FORMAT, x->path, ln, "",
                        "expected %d comma-separated columns as in the header", c->n);
     }

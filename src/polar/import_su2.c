@@ -33,32 +33,6 @@ typedef struct su2_layout {
     double aoa, beta; /* deg, when fixed_angles */
 } su2_layout;
 
-/* Splits at ',' keeping empty fields; trims spaces and quotes. -1 when more than max. */
-static int split_csv(char *s, char **tok, int max)
-{
-    int n = 0;
-    for (;;) {
-        if (n >= max) {
-            return -1;
-        }
-        char *comma = strchr(s, ',');
-        if (comma != NULL) {
-            *comma = '\0';
-        }
-        char *f = jt_str_trim(s);
-        size_t len = strlen(f);
-        if (len >= 2 && f[0] == '"' && f[len - 1] == '"') {
-            f[len - 1] = '\0';
-            f = jt_str_trim(f + 1);
-        }
-        tok[n++] = f;
-        if (comma == NULL) {
-            return n;
-        }
-        s = comma + 1;
-    }
-}
-
 static int find_col(const su2_layout *l, const char *name)
 {
     for (int i = 0; i < l->n_names; i++) {
@@ -71,7 +45,7 @@ static int find_col(const su2_layout *l, const char *name)
 
 static jt_status su2_header(char *line, su2_layout *l, const char *path, int ln, jt_error *err)
 {
-    l->n_names = split_csv(line, l->names, MAX_COLS);
+    l->n_names = jt_csv_split(line, l->names, MAX_COLS);
     if (l->n_names < 0) {
         return jt_fail(err, JT_ERR_FORMAT, path, ln, "", "more than %d columns", MAX_COLS);
     }
@@ -218,7 +192,7 @@ static jt_status su2_row(char *line, const su2_layout *l, jt_history *out, int *
 {
     char *tok[MAX_COLS];
     double v[N_WANT];
-    int n = split_csv(line, tok, MAX_COLS);
+    int n = jt_csv_split(line, tok, MAX_COLS);
     if (n != l->n_names) {
         return jt_fail(err, JT_ERR_FORMAT, path, ln, "",
                        "expected %d comma-separated columns as in the header, found %d",
