@@ -220,8 +220,10 @@ typedef struct jt_interp_opts {
                                    default 1; polyharmonic kernels need 1 */
     /* kriging */
     jt_kriging_trend trend;     /* default JT_TREND_CONSTANT */
-    jt_kriging_corr corr;       /* default JT_CORR_GAUSSIAN */
-    double nugget;              /* relative to the process variance; default 1e-10 (numerical) */
+    jt_kriging_corr corr;       /* default JT_CORR_MATERN52: far better conditioned than the
+                                   Gaussian on dense sample sets */
+    double nugget;              /* relative to the process variance; default 1e-10; with the
+                                   Gaussian and hundreds of samples use ~1e-8 */
     bool fit_nugget;            /* also estimate the nugget by maximum likelihood (noisy data) */
     int multistart;             /* starting points for the likelihood search; default 8 */
     double theta_min, theta_max; /* bounds of the correlation parameter; default 1e-2, 1e3 */

@@ -32,7 +32,7 @@ jt_interp_opts jt_interp_opts_default(void)
                             .rbf_smoothing = 0.0,
                             .rbf_degree = 1,
                             .trend = JT_TREND_CONSTANT,
-                            .corr = JT_CORR_GAUSSIAN,
+                            .corr = JT_CORR_MATERN52,
                             .nugget = 1e-10,
                             .fit_nugget = false,
                             .multistart = 8,
