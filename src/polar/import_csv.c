@@ -59,6 +59,9 @@ static jt_status read_header(char *line, csv_cols *c, const csv_ctx *x, int ln, 
     }
     c->alpha = jt_csv_column(names, c->n, "alpha_deg");
     c->beta = jt_csv_column(names, c->n, "beta_deg");
+    /* "alpha"/"beta" are common spellings of the same columns (still degrees) */
+    c->alpha = c->alpha >= 0 ? c->alpha : jt_csv_column(names, c->n, "alpha");
+    c->beta = c->beta >= 0 ? c->beta : jt_csv_column(names, c->n, "beta");
     c->name = jt_csv_column(names, c->n, "case");
     if (c->alpha < 0 || c->beta < 0) {
         return jt_fail(err, JT_ERR_FORMAT, x->path, ln, c->alpha < 0 ? "alpha_deg" : "beta_deg",

@@ -6,9 +6,10 @@
  * (nugget relative to the process variance). Given theta, beta and sigma2 have closed forms
  * (generalised least squares), leaving the concentrated objective
  *     n ln sigma2 + ln det R,   ln det R = 2 sum ln L_ii  (R = L L^T, LAPACK dpotrf),
- * minimised over log theta in [theta_min, theta_max] (and log nugget with fit_nugget) by NLopt's
- * BOBYQA from opts->multistart deterministic, log-spaced starting points; the best end point
- * wins. The predictor is y(u) = f(u) beta + r(u)^T R^-1 (Y - F beta); gamma = R^-1 (Y - F beta)
+ * minimised over log theta in [theta_min, theta_max] by NLopt's BOBYQA, started from the best
+ * opts->multistart local minima of a scan of the objective at 4 * multistart log-spaced theta
+ * (one Cholesky factorisation per scan point serves all six coefficients); the best end point
+ * wins. With fit_nugget (2-D: log theta, log nugget) BOBYQA starts from multistart fixed points. The predictor is y(u) = f(u) beta + r(u)^T R^-1 (Y - F beta); gamma = R^-1 (Y - F beta)
  * is stored, so an evaluation costs one correlation per sample and coefficient, no allocation.
  *
  * Choices and rejected alternatives:
@@ -105,12 +106,11 @@ static double lower_one_norm(const double *A, int n)
     return best;
 }
 
-/* The concentrated objective at (theta, nugget); fills beta, sigma2 and (when gamma is not
- * NULL) gamma. +HUGE_VAL when R or F^T R^-1 F is not positive definite. */
-static double objective(krig_work *w, double theta, double nugget, double *beta, double *sigma2,
-                        double *gamma)
+/* Builds R = corr + nugget I and factors it in place; false when R is not positive definite
+ * or too ill-conditioned to solve (MIN_RCOND). *logdet = ln det R. */
+static bool factor_corr(krig_work *w, double theta, double nugget, double *logdet)
 {
-    int n = w->n, p = w->p, q = p + 1;
+    int n = w->n;
     w->n_evals++;
     for (int i = 0; i < n; i++) {
         for (int j = 0; j <= i; j++) {
@@ -123,12 +123,21 @@ static double objective(krig_work *w, double theta, double nugget, double *beta,
     if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'L', n, w->R, n) != 0 ||
         LAPACKE_dpocon(LAPACK_ROW_MAJOR, 'L', n, w->R, n, anorm, &rcond) != 0 ||
         !(rcond >= MIN_RCOND)) {
-        return HUGE_VAL;
+        return false;
     }
-    double logdet = 0.0;
+    *logdet = 0.0;
     for (int i = 0; i < n; i++) {
-        logdet += 2.0 * log(w->R[(size_t)i * (size_t)n + (size_t)i]);
+        *logdet += 2.0 * log(w->R[(size_t)i * (size_t)n + (size_t)i]);
     }
+    return true;
+}
+
+/* The concentrated objective n ln sigma2 + ln det R for the values w->y, with R factored by
+ * factor_corr; fills beta, sigma2 and (when not NULL) gamma = R^-1 (y - F beta). */
+static double concentrated(krig_work *w, double logdet, double *beta, double *sigma2,
+                           double *gamma)
+{
+    int n = w->n, p = w->p, q = p + 1;
     for (int i = 0; i < n; i++) {
         memcpy(w->X + (size_t)i * (size_t)q, w->F + (size_t)i * (size_t)p, (size_t)p * sizeof(double));
         w->X[(size_t)i * (size_t)q + (size_t)p] = w->y[i];
@@ -168,6 +177,16 @@ static double objective(krig_work *w, double theta, double nugget, double *beta,
         *sigma2 = s2 > 0.0 ? s2 : 0.0;
     }
     return n * log(fmax(s2, SIGMA2_FLOOR)) + logdet;
+}
+
+/* The concentrated objective at (theta, nugget); fills beta, sigma2 and (when gamma is not
+ * NULL) gamma. +HUGE_VAL when R or F^T R^-1 F is not positive definite. */
+static double objective(krig_work *w, double theta, double nugget, double *beta, double *sigma2,
+                        double *gamma)
+{
+    double logdet;
+    return factor_corr(w, theta, nugget, &logdet) ? concentrated(w, logdet, beta, sigma2, gamma)
+                                                  : HUGE_VAL;
 }
 
 static double nlopt_objective(unsigned dim, const double *x, double *grad, void *data)
@@ -247,15 +266,78 @@ static double feasible_log_theta(krig_work *w, double lo, double hi, double nugg
     return hi;
 }
 
-/* Runs BOBYQA from every deterministic start; returns the best point in best[] and the lower
- * bound of log theta actually used (raised where R would be ill-conditioned) in *log_lb. */
-static jt_status search(krig_work *w, const jt_interp_opts *o, double best[2], double *fbest,
-                        double *log_lb, jt_error *err)
+/* The likelihood of every coefficient on a log-spaced theta grid. One factorisation of R per
+ * grid point serves all six coefficients, so a global look at the objective costs about as much
+ * as one coefficient's local search; BOBYQA then refines from the grid's local minima. */
+enum { SCAN_MAX = 64 };
+typedef struct scan_table {
+    int g;           /* grid points */
+    double log_lb;   /* lowest well-conditioned log theta */
+    double step;     /* grid spacing in log theta */
+    double x[SCAN_MAX];
+    double f[JT_NCOEF][SCAN_MAX];
+} scan_table;
+
+static void scan_all(const jt_model *m, krig_work *w, scan_table *t)
+{
+    const jt_interp_opts *o = &m->opts;
+    double hi = log(o->theta_max);
+    t->log_lb = feasible_log_theta(w, log(o->theta_min), hi, o->nugget);
+    int g = 4 * o->multistart;
+    t->g = hi > t->log_lb ? (g < 16 ? 16 : (g > SCAN_MAX ? SCAN_MAX : g)) : 1;
+    t->step = t->g > 1 ? (hi - t->log_lb) / (t->g - 1) : 0.0;
+    for (int a = 0; a < t->g; a++) {
+        t->x[a] = t->g > 1 ? t->log_lb + a * t->step : t->log_lb;
+        double logdet = 0.0;
+        bool ok = factor_corr(w, exp(t->x[a]), o->nugget, &logdet);
+        for (int k = 0; k < JT_NCOEF; k++) {
+            t->f[k][a] = HUGE_VAL;
+            if (ok) {
+                for (int i = 0; i < m->n; i++) {
+                    w->y[i] = m->y[i][k];
+                }
+                t->f[k][a] = concentrated(w, logdet, NULL, NULL, NULL);
+            }
+        }
+    }
+}
+
+/* Up to max local minima of coefficient k's scanned objective, best first, into x[]. */
+static int scan_starts(const scan_table *t, int k, int max, double *x)
+{
+    int idx[SCAN_MAX], n = 0;
+    const double *f = t->f[k];
+    for (int a = 0; a < t->g; a++) {
+        bool left = a == 0 || f[a] <= f[a - 1], right = a == t->g - 1 || f[a] <= f[a + 1];
+        if (isfinite(f[a]) && left && right) {
+            idx[n++] = a;
+        }
+    }
+    for (int a = 1; a < n; a++) { /* insertion sort: n is small */
+        int v = idx[a], b = a;
+        for (; b > 0 && f[idx[b - 1]] > f[v]; b--) {
+            idx[b] = idx[b - 1];
+        }
+        idx[b] = v;
+    }
+    n = n < max ? n : max;
+    for (int a = 0; a < n; a++) {
+        x[a] = t->x[idx[a]];
+    }
+    return n;
+}
+
+/* Runs BOBYQA from deterministic starts and returns the best point in best[] and the lower bound
+ * of log theta actually used (raised where R would be ill-conditioned) in *log_lb. With a scan
+ * (1-D, nugget fixed) the starts are its local minima; otherwise theta is log-spaced over the
+ * bounds and the nugget follows a golden-ratio sequence. */
+static jt_status search(krig_work *w, const jt_interp_opts *o, const scan_table *scan, int k,
+                        double best[2], double *fbest, double *log_lb, jt_error *err)
 {
     unsigned dim = w->fit_nugget ? 2u : 1u;
     double lb[2] = {log(o->theta_min), log(fmax(o->nugget, 1e-12))};
     double ub[2] = {log(o->theta_max), 0.0};
-    lb[0] = feasible_log_theta(w, lb[0], ub[0], exp(lb[1]));
+    lb[0] = scan != NULL ? scan->log_lb : feasible_log_theta(w, lb[0], ub[0], exp(lb[1]));
     *log_lb = lb[0];
     *fbest = HUGE_VAL;
     best[0] = 0.5 * (lb[0] + ub[0]);
@@ -264,6 +346,9 @@ static jt_status search(krig_work *w, const jt_interp_opts *o, double best[2], d
         *fbest = nlopt_objective(1, best, NULL, w);
         return JT_OK;
     }
+    int M = o->multistart;
+    double starts[SCAN_MAX];
+    int n_starts = scan != NULL ? scan_starts(scan, k, M < SCAN_MAX ? M : SCAN_MAX, starts) : M;
     nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, dim);
     if (opt == NULL) {
         return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "cannot create the NLopt optimiser");
@@ -273,29 +358,27 @@ static jt_status search(krig_work *w, const jt_interp_opts *o, double best[2], d
     nlopt_set_min_objective(opt, nlopt_objective, w);
     nlopt_set_xtol_abs1(opt, 1e-5); /* theta to 1e-5 relative */
     nlopt_set_maxeval(opt, MAX_EVALS_PER_START);
-    int M = o->multistart;
-    double step[2] = {fmax((ub[0] - lb[0]) / (2.0 * M), 1e-3), 0.25 * (ub[1] - lb[1])};
+    double step[2] = {scan != NULL ? fmax(0.5 * scan->step, 1e-3)
+                                   : fmax((ub[0] - lb[0]) / (2.0 * M), 1e-3),
+                      0.25 * (ub[1] - lb[1])};
     nlopt_set_initial_step(opt, step);
-    for (int s = 0; s < M; s++) {
-        /* theta log-spaced over the bounds; nugget on a golden-ratio sequence over its bounds */
-        double x[2] = {lb[0] + (ub[0] - lb[0]) * (s + 0.5) / M,
+    for (int s = 0; s < n_starts; s++) {
+        double x[2] = {scan != NULL ? starts[s] : lb[0] + (ub[0] - lb[0]) * (s + 0.5) / M,
                        lb[1] + (ub[1] - lb[1]) * fmod(0.5 + 0.6180339887498949 * s, 1.0)};
         double f = HUGE_VAL;
         nlopt_result r = nlopt_optimize(opt, x, &f);
-        if (r > 0 || r == NLOPT_ROUNDOFF_LIMITED) {
-            if (f < *fbest) {
-                *fbest = f;
-                best[0] = x[0];
-                best[1] = x[1];
-            }
+        if ((r > 0 || r == NLOPT_ROUNDOFF_LIMITED) && f < *fbest) {
+            *fbest = f;
+            best[0] = x[0];
+            best[1] = x[1];
         }
     }
     nlopt_destroy(opt);
     return JT_OK;
 }
 
-static jt_status fit_one(const jt_model *m, krig_work *w, int k, jt_kriging_coef *kc,
-                         jt_error *err)
+static jt_status fit_one(const jt_model *m, krig_work *w, const scan_table *scan, int k,
+                         jt_kriging_coef *kc, jt_error *err)
 {
     const jt_interp_opts *o = &m->opts;
     for (int i = 0; i < m->n; i++) {
@@ -313,7 +396,7 @@ static jt_status fit_one(const jt_model *m, krig_work *w, int k, jt_kriging_coef
         return JT_OK;
     }
     double best[2], fbest, log_lb;
-    jt_status st = search(w, o, best, &fbest, &log_lb, err);
+    jt_status st = search(w, o, scan, k, best, &fbest, &log_lb, err);
     if (st == JT_OK && !(fbest < 1e300)) {
         st = jt_fail(err, JT_ERR_NUMERIC, "", 0, jt_coef_name(k),
                      "kriging: the correlation matrix of %s is not positive definite for any "
@@ -385,9 +468,19 @@ jt_status jt_kriging_fit(jt_model *m, jt_error *err)
                        "plane through the origin (one great circle); add cases off it or use "
                        "the constant trend");
     }
-    for (int k = 0; k < JT_NCOEF && st == JT_OK; k++) {
-        st = fit_one(m, &w, k, &m->krg.k[k], err);
+    scan_table *scan = NULL;
+    if (!m->opts.fit_nugget) {
+        scan = malloc(sizeof *scan);
+        if (scan == NULL) {
+            work_free(&w);
+            return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "out of memory");
+        }
+        scan_all(m, &w, scan);
     }
+    for (int k = 0; k < JT_NCOEF && st == JT_OK; k++) {
+        st = fit_one(m, &w, scan, k, &m->krg.k[k], err);
+    }
+    free(scan);
     work_free(&w);
     return st;
 }
