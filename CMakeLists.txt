@@ -56,6 +56,15 @@ set_target_properties(jettison_cli PROPERTIES OUTPUT_NAME jettison)
 target_link_libraries(jettison_cli PRIVATE jettison)
 target_include_directories(jettison_cli PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 
+include(GNUInstallDirs)
+install(TARGETS jettison jettison_cli
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/jettison DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES docs/frames.md docs/polar.md docs/polar-file.md docs/cli.md docs/api.md
+        DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
 if(JT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,0 +1,11 @@
+/* libjettison: the whole public API. Include this, or only the stage headers you use.
+ * Conventions (errors, ownership, threads): docs/api.md. Frames and signs: docs/frames.md. */
+#ifndef JETTISON_H
+#define JETTISON_H
+
+#include "jettison/core.h"   /* vectors, quaternions, inflow directions, errors, warnings */
+#include "jettison/units.h"  /* unit strings at the edges */
+#include "jettison/config.h" /* the YAML configuration loader */
+#include "jettison/polar.h"  /* step 1: CFD results -> spherical polars */
+
+#endif
