@@ -4,7 +4,7 @@
  * d(a, b) = (cos a cos b, sin b, sin a cos b) with its edge conditions (docs/frames.md). */
 #include "jt_test.h"
 
-#include "jettison/core.h"
+#include "jettison/jettison.h" /* the umbrella header compiles on its own */
 
 #include <math.h>
 
