@@ -18,13 +18,13 @@ static const char polar_help[] =
     "Subcommands:\n"
     "  build   CONFIG [--name NAME] [-o OUT.h5]     import, average, transform, mirror,\n"
     "                                               interpolate, write the HDF5 polar\n"
-    "  build   --samples FILE.csv --method linear|rbf|kriging [--step DEG]\n"
+    "  build   --samples FILE.csv [--method linear|rbf|kriging] [--step DEG]\n"
     "          [--symmetry none|xz|xy] -o OUT.h5    the same from a plain CSV of coefficients\n"
     "  eval    CONFIG|--samples FILE.csv --at A,B [--at A,B ...] [--json]\n"
     "                                               the interpolation model at any angles\n"
     "  lookup  POLAR.h5 --alpha A --beta B [--json] the polar file at any angles (bilinear)\n"
     "  export  POLAR.h5 [-o OUT.csv]                the grid as CSV\n"
-    "  info    POLAR.h5                             method, cross-validation, coverage, inputs\n"
+    "  info    POLAR.h5 [--config]                  method, cross-validation, coverage, inputs\n"
     "\n"
     "Angles are in degrees. CONFIG is YAML (docs/polar.md); the polar file is described in\n"
     "docs/polar-file.md. Run 'jettison polar SUBCOMMAND --help' for details.\n";
@@ -66,10 +66,11 @@ static const char export_help[] =
     "The default output is POLAR.csv beside the polar file.\n";
 
 static const char info_help[] =
-    "Usage: jettison polar info POLAR.h5\n"
+    "Usage: jettison polar info POLAR.h5 [--config]\n"
     "\n"
     "Prints what the polar file says about itself: grid, method and fitted hyperparameters,\n"
-    "leave-one-out errors, coverage, samples and the SHA-256 of every input.\n";
+    "leave-one-out errors, coverage, samples and the SHA-256 of every input. --config also\n"
+    "prints the configuration it was built from (for --samples builds, the equivalent one).\n";
 
 enum { MAX_POINTS = 4096 };
 
@@ -153,8 +154,8 @@ static int parse_options(cli_args *a, polar_cli *c, const char *help)
         if (r == -1) {
             return cli_usage_error(a->command, "option %s needs a value", arg);
         }
-        if (strcmp(arg, "--json") == 0) {
-            c->json = true;
+        if (strcmp(arg, "--json") == 0 || strcmp(arg, "--config") == 0) {
+            c->json = true; /* --config for info, which has no JSON form */
         } else if (strcmp(arg, "--quiet") == 0 || strcmp(arg, "-q") == 0) {
             c->quiet = true;
         } else if (arg[0] == '-' && arg[1] != '\0') {
@@ -190,10 +191,11 @@ static int flag_job(const polar_cli *c, const char *cmd, jt_polar_job **job)
         sym = (jt_symmetry)s;
     }
     if (c->step != NULL) {
-        bool ok = cli_parse_number(c->step, &opts.grid_step_deg) && opts.grid_step_deg > 0;
+        bool ok = cli_parse_number(c->step, &opts.grid_step_deg) && opts.grid_step_deg >= 0.1;
         double k = ok ? 90.0 / opts.grid_step_deg : 0.5;
         if (!ok || fabs(k - nearbyint(k)) > 1e-9) {
-            return cli_usage_error(cmd, "--step expects degrees that divide 90, found '%s'",
+            return cli_usage_error(cmd, "--step expects degrees >= 0.1 that divide 90, "
+                                        "found '%s'",
                                    c->step);
         }
     }
@@ -230,6 +232,10 @@ static void print_build_report(const jt_polar *p, const char *path)
     for (int k = 0; k < JT_NCOEF; k++) {
         printf("    %-4s              %-12.4g %-12.4g\n", jt_coef_name(k), in.cv.rms[k],
                in.cv.max_abs[k]);
+    }
+    if (in.cv.n_skipped > 0) {
+        printf("  (%d samples could not be left out: without them the sphere is not covered)\n",
+               in.cv.n_skipped);
     }
     printf("  largest coverage gap  %.1f deg at alpha %.1f, beta %.1f\n", in.max_gap_deg,
            in.gap_alpha_deg, in.gap_beta_deg);
@@ -270,7 +276,8 @@ static int build_from_config(const polar_cli *c, const char *cmd)
             rc = cli_usage_error(cmd, "%s holds %d polars: -o needs --name", c->config, n);
         }
     }
-    int count = c->name != NULL ? 1 : n;
+    /* with no polar in the file, one attempt reports why (no 'polar:' or 'polars:' map) */
+    int count = c->name != NULL || n == 0 ? 1 : n;
     for (int i = 0; i < count && rc == EXIT_OK; i++) {
         jt_polar_job *job = NULL;
         const char *name = c->name != NULL ? c->name : (n > 1 ? names[i] : NULL);
@@ -339,7 +346,7 @@ static void print_points(const polar_cli *c, const jt_coeffs *v, bool keyed_by_a
     }
     if (!keyed_by_angle && c->n_points == 1) {
         for (int k = 0; k < JT_NCOEF; k++) {
-            printf("%-3s = %.10g\n", jt_coef_name(k), v[0].c[k]);
+            printf("%-3s = %.17g\n", jt_coef_name(k), v[0].c[k]);
         }
         return;
     }
@@ -474,6 +481,11 @@ static int cmd_info(polar_cli *c, const char *cmd)
     for (int k = 0; k < JT_NCOEF; k++) {
         printf("  %-3s         %-12.4g %-12.4g   %s\n", jt_coef_name(k), in.cv.rms[k],
                in.cv.max_abs[k], in.model[k]);
+    }
+    printf("config        %s\n", in.config_path[0] != '\0' ? in.config_path
+                                                            : "(command-line options)");
+    if (c->json) { /* --config: the configuration text kept in the file */
+        printf("%s", in.config_text);
     }
     printf("inputs        %d files\n", in.n_inputs);
     for (int i = 0; i < in.n_inputs; i++) {

@@ -292,6 +292,8 @@ typedef struct jt_polar_info {
     int n_inputs;                /* provenance: input files and their SHA-256 */
     const jt_input_file *inputs;
     const jt_sample *samples;    /* the n_samples samples the model was fitted to */
+    const char *config_text;     /* the configuration that built it ("" if none was kept) */
+    const char *config_path;
 } jt_polar_info; /* pointers borrowed from the polar: valid while it lives */
 
 JT_API jt_status jt_polar_build(const jt_samples *s, const jt_polar_opts *opts,

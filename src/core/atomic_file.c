@@ -20,7 +20,7 @@ static jt_status make_temp(const char *path, char *tmp, size_t size, int *fd, jt
     *fd = mkstemp(tmp);
     if (*fd < 0) {
         return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot create a temporary file beside it: %s",
-                       strerror(errno));
+                       JT_ERRNO_TEXT(errno));
     }
     /* mkstemp makes the file private (0600); results are meant to be shared like any file the
      * user writes. Reading the umask would mean setting it (process-global), so use 0644. */
@@ -55,7 +55,7 @@ jt_status jt_atomic_open(jt_atomic_file *f, const char *path, jt_error *err)
         close(fd);
         unlink(f->tmp_path);
         return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot open the temporary file: %s",
-                       strerror(errno));
+                       JT_ERRNO_TEXT(errno));
     }
     return JT_OK;
 }
@@ -84,7 +84,7 @@ jt_status jt_atomic_commit(jt_atomic_file *f, jt_error *err)
     if (step != NULL) {
         unlink(f->tmp_path);
         return jt_fail(err, JT_ERR_IO, f->path, 0, "", "%s failed: %s; the previous file is kept",
-                       step, strerror(saved));
+                       step, JT_ERRNO_TEXT(saved));
     }
     fsync_dir_of(f->path);
     return JT_OK;
@@ -119,14 +119,14 @@ jt_status jt_atomic_rename(const char *tmp, const char *path, jt_error *err)
         close(fd);
         if (rc != 0) {
             unlink(tmp);
-            return jt_fail(err, JT_ERR_IO, path, 0, "", "fsync failed: %s", strerror(errno));
+            return jt_fail(err, JT_ERR_IO, path, 0, "", "fsync failed: %s", JT_ERRNO_TEXT(errno));
         }
     }
     if (rename(tmp, path) != 0) {
         int saved = errno;
         unlink(tmp);
         return jt_fail(err, JT_ERR_IO, path, 0, "", "rename failed: %s; the previous file is kept",
-                       strerror(saved));
+                       JT_ERRNO_TEXT(saved));
     }
     fsync_dir_of(path);
     return JT_OK;

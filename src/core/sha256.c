@@ -125,7 +125,7 @@ jt_status jt_sha256_file(const char *path, char hex[65], jt_error *err)
 {
     FILE *fp = fopen(path, "rb");
     if (fp == NULL) {
-        return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot open: %s", strerror(errno));
+        return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot open: %s", JT_ERRNO_TEXT(errno));
     }
     jt_sha256 c;
     jt_sha256_init(&c);

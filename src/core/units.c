@@ -70,7 +70,7 @@ static jt_status load_failure(ut_status st, int errnum, jt_error *err)
                        "the udunits2 database is not valid udunits2 XML");
     case UT_OS:
         return jt_fail(err, JT_ERR_IO, "", 0, "", "cannot load the udunits2 database: %s",
-                       strerror(errnum));
+                       JT_ERRNO_TEXT(errnum));
     default:
         return jt_fail(err, JT_ERR_INTERNAL, "", 0, "",
                        "cannot load the udunits2 database (udunits status %d)", (int)st);

@@ -24,7 +24,7 @@ jt_status jt_text_read(const char *path, size_t max_bytes, jt_text *out, jt_erro
     }
     FILE *fp = fopen(path, "rb");
     if (fp == NULL) {
-        return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot open: %s", strerror(errno));
+        return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot open: %s", JT_ERRNO_TEXT(errno));
     }
     size_t cap = 65536, len = 0;
     char *buf = malloc(cap);
@@ -98,6 +98,15 @@ void jt_text_free(jt_text *t)
         t->data = NULL;
         t->len = 0;
     }
+}
+
+const char *jt_errno_text(int errnum, char *buf, size_t size)
+{
+    /* the XSI strerror_r (returns int) is what _POSIX_C_SOURCE 200809L declares */
+    if (strerror_r(errnum, buf, size) != 0) {
+        snprintf(buf, size, "error %d", errnum);
+    }
+    return buf;
 }
 
 char *jt_str_trim(char *s)
@@ -280,6 +289,17 @@ bool jt_path_is_file(const char *path)
 {
     struct stat st;
     return stat(path, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+double *jt_alloc_doubles(size_t n)
+{
+    size_t bytes = (n > 0 ? n : 1) * sizeof(double);
+    bytes = (bytes + 63) / 64 * 64;
+    double *p = aligned_alloc(64, bytes);
+    if (p != NULL) {
+        memset(p, 0, bytes);
+    }
+    return p;
 }
 
 jt_status jt_grow(void **ptr, int *cap, int need, size_t elem, jt_error *err)

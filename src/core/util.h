@@ -24,6 +24,11 @@ jt_status jt_text_read(const char *path, size_t max_bytes, jt_text *out, jt_erro
 char *jt_text_next_line(jt_text *t, size_t *len);
 void jt_text_free(jt_text *t);
 
+/* strerror's text for errnum, thread-safe (strerror_r into buf). Returns buf. */
+const char *jt_errno_text(int errnum, char *buf, size_t size);
+/* Use in a format argument: a buffer that lives until the end of the enclosing block. */
+#define JT_ERRNO_TEXT(e) jt_errno_text((e), (char[128]){0}, 128)
+
 /* Trims leading and trailing white space in place; returns the new start. */
 char *jt_str_trim(char *s);
 /* Case-insensitive equality. */
@@ -83,6 +88,10 @@ bool jt_path_is_dir(const char *path);
 bool jt_path_is_file(const char *path);
 
 /* ---- memory ---- */
+/* n doubles, zeroed, on a 64-byte boundary; release with free(). Matrices handed to LAPACK/BLAS
+ * come from here: optimised BLAS kernels may take different code paths (and round differently)
+ * depending on an array's alignment, and malloc's alignment varies from run to run. */
+double *jt_alloc_doubles(size_t n);
 /* Grows *ptr (of *cap elements of elem bytes) to hold at least need; JT_ERR_NOMEM on failure. */
 jt_status jt_grow(void **ptr, int *cap, int need, size_t elem, jt_error *err);
 

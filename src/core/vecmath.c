@@ -134,6 +134,10 @@ jt_quat jt_quat_from_euler321(double psi, double theta, double phi)
 /* angle = 90 k + r with r in [-45, 45]; returns r and sets *quadrant = k mod 4 */
 static double reduce_deg(double deg, int *quadrant)
 {
+    if (!isfinite(deg)) {
+        *quadrant = 0;
+        return NAN; /* sin and cos of NaN or Inf are NaN; no integer conversion of them */
+    }
     double k = nearbyint(deg / 90.0);
     double r = deg - 90.0 * k;
     long q = (long)fmod(k, 4.0);

@@ -154,10 +154,11 @@ static int cmp_result_file(const void *a, const void *b)
     return strcmp(x->path, y->path);
 }
 
-/* name is base.ext (time = dflt) or base_<number>.ext (time = number); base<other>.ext when
- * loose (SU2's history*.csv, ordered after history.csv by name). */
-static bool match_name(const char *name, const char *base, const char *ext, bool loose,
-                       double dflt, double *t)
+/* name is base.ext (time = dflt) or base_<number>.ext (time = number). Nothing else: SU2 names
+ * restarts history_<iteration>.csv, and another history*.csv (a backup copy, say) must not be
+ * joined in as if it were a restart. */
+static bool match_name(const char *name, const char *base, const char *ext, double dflt,
+                       double *t)
 {
     size_t nb = strlen(base), ne = strlen(ext), n = strlen(name);
     if (n < nb + ne || strncmp(name, base, nb) != 0 || strcmp(name + n - ne, ext) != 0) {
@@ -177,8 +178,7 @@ static bool match_name(const char *name, const char *base, const char *ext, bool
     if (mid[0] == '_' && jt_parse_double(mid + 1, t) && isfinite(*t)) {
         return true;
     }
-    *t = dflt + 1.0;
-    return loose;
+    return false;
 }
 
 static jt_status list_push(file_list *l, double folder_t, double file_t, const char *dir,
@@ -202,7 +202,7 @@ static jt_status list_push(file_list *l, double folder_t, double file_t, const c
 
 /* Adds the files of dir matching base/ext to l. */
 static jt_status scan_dir(const char *dir, double folder_t, const char *base, const char *ext,
-                          bool loose, file_list *l, jt_error *err)
+                          file_list *l, jt_error *err)
 {
     DIR *d = opendir(dir);
     if (d == NULL) {
@@ -212,7 +212,7 @@ static jt_status scan_dir(const char *dir, double folder_t, const char *base, co
     struct dirent *e;
     while (st == JT_OK && (e = readdir(d)) != NULL) {
         double t;
-        if (match_name(e->d_name, base, ext, loose, folder_t, &t)) {
+        if (match_name(e->d_name, base, ext, folder_t, &t)) {
             st = list_push(l, folder_t, t, dir, e->d_name, err);
         }
     }
@@ -238,7 +238,7 @@ static jt_status scan_function_object(const char *fo_dir, const char *base, file
         }
         st = jt_path_join(fo_dir, e->d_name, sub, sizeof sub, err);
         if (st == JT_OK && jt_path_is_dir(sub)) {
-            st = scan_dir(sub, t, base, ".dat", false, l, err);
+            st = scan_dir(sub, t, base, ".dat", l, err);
         }
     }
     closedir(d);
@@ -358,7 +358,7 @@ static jt_status find_su2(search *s, jt_error *err)
 {
     append_text(s->looked, sizeof s->looked, s->looked[0] != '\0' ? "; " : "");
     append_text(s->looked, sizeof s->looked, "history*.csv in the case folder");
-    jt_status st = scan_dir(s->case_dir, 0.0, "history", ".csv", true, &s->files, err);
+    jt_status st = scan_dir(s->case_dir, 0.0, "history", ".csv", &s->files, err);
     if (st == JT_OK && s->files.n > 0) {
         s->format = JT_CFD_SU2;
     }
@@ -373,12 +373,12 @@ static jt_cfd_format format_of_name(const char *path)
     double t;
     for (int k = JT_CFD_OPENFOAM; k <= JT_CFD_OPENFOAM_COEFFS; k++) {
         for (int b = 0; b < 2 && base_of_format[k][b] != NULL; b++) {
-            if (match_name(name, base_of_format[k][b], ".dat", false, 0.0, &t)) {
+            if (match_name(name, base_of_format[k][b], ".dat", 0.0, &t)) {
                 return (jt_cfd_format)k;
             }
         }
     }
-    return match_name(name, "history", ".csv", true, 0.0, &t) ? JT_CFD_SU2 : JT_CFD_AUTO;
+    return match_name(name, "history", ".csv", 0.0, &t) ? JT_CFD_SU2 : JT_CFD_AUTO;
 }
 
 static jt_status find_explicit(search *s, jt_error *err)

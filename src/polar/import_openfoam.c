@@ -221,6 +221,35 @@ static jt_status com_header(char *line, com_layout *lay, vec_file *f, jt_force_p
     return JT_OK;
 }
 
+/* Every innermost "( ... )" of the row holds exactly three numbers and the parentheses nest
+ * properly: a row like "(1 2 3 1)\t(2 3)" has the right count of numbers and of parentheses
+ * but is damaged, and would otherwise be read shifted. */
+static bool vectors_well_formed(const char *line)
+{
+    int depth = 0, words = 0;
+    bool in_word = false, innermost = false;
+    for (const char *c = line; *c != '\0'; c++) {
+        if (*c == '(') {
+            depth++;
+            words = 0;
+            innermost = true;
+            in_word = false;
+        } else if (*c == ')') {
+            if (--depth < 0 || (innermost && words != 3)) {
+                return false;
+            }
+            innermost = false;
+            in_word = false;
+        } else if (*c == ' ' || *c == '\t') {
+            in_word = false;
+        } else if (!in_word) {
+            in_word = true;
+            words += depth > 0 ? 1 : 0;
+        }
+    }
+    return depth == 0;
+}
+
 static jt_status com_row(char *line, const com_layout *lay, vec_file *f, const char *path,
                          int ln, jt_error *err)
 {
@@ -229,6 +258,10 @@ static jt_status com_row(char *line, const com_layout *lay, vec_file *f, const c
     if (count_char(line, '(') != count_char(line, ')')) {
         return jt_fail(err, JT_ERR_FORMAT, path, ln, "",
                        "unbalanced parentheses: truncated or damaged row");
+    }
+    if (!vectors_well_formed(line)) {
+        return jt_fail(err, JT_ERR_FORMAT, path, ln, "",
+                       "damaged row: expected vectors of three numbers, '(x y z)'");
     }
     int n = jt_split_tokens(line, SEP_PAREN, tok, MAX_TOK);
     bool ok = lay->n_names > 0 ? n == lay->n_names : (n == 10 || n == 13);
@@ -350,6 +383,10 @@ static jt_status org_row(char *line, int *k, jt_force_part part, jt_history *out
     if (count_char(line, '(') != count_char(line, ')')) {
         return jt_fail(err, JT_ERR_FORMAT, path, ln, "",
                        "unbalanced parentheses: truncated or damaged row");
+    }
+    if (!vectors_well_formed(line)) {
+        return jt_fail(err, JT_ERR_FORMAT, path, ln, "",
+                       "damaged row: expected vectors of three numbers, '(x y z)'");
     }
     int n = jt_split_tokens(line, SEP_PAREN, tok, MAX_TOK);
     int kk = n > 1 && (n - 1) % 6 == 0 ? (n - 1) / 6 : 0;

@@ -9,7 +9,10 @@
  *   L = (-sin a,        0,      cos a)
  * is a rotation, so CF = R^T (CD, CSF, CL). The angles come from AOA / SIDESLIP_ANGLE columns
  * when the history has them, else from the case's *.cfg (AOA= required there; SIDESLIP_ANGLE=
- * defaults to 0 as in SU2). CMx CMy CMz are body-axis in SU2 in both cases. */
+ * defaults to 0 as in SU2). CMx CMy CMz are body-axis in SU2 in both cases. The first *.cfg
+ * of the case folder (by name) also gives REF_AREA, REF_LENGTH and REF_ORIGIN_MOMENT_X/Y/Z, the
+ * reference values the coefficients were made with, so that they can be rescaled to the
+ * polar's and their moments moved to the store's reference point. */
 #define _POSIX_C_SOURCE 200809L
 #include "polar/history_impl.h"
 
@@ -76,13 +79,41 @@ static int cmp_str(const void *a, const void *b)
     return strcmp(*(char *const *)a, *(char *const *)b);
 }
 
-/* AOA= and SIDESLIP_ANGLE= of one cfg file ('%' starts a comment). */
-static jt_status cfg_read(const char *path, bool *has_aoa, double *aoa, double *beta,
-                          jt_error *err)
+/* What Jettison takes from a case's SU2 configuration. */
+typedef struct su2_cfg {
+    char path[1024];  /* the .cfg read; "" when the case has none */
+    bool has_aoa;
+    double aoa, beta; /* deg; SIDESLIP_ANGLE defaults to 0 as in SU2 */
+    double area, length; /* REF_AREA, REF_LENGTH; 0 = not given (SU2: 0 area = computed) */
+    bool has_origin;
+    jt_vec3 origin;   /* REF_ORIGIN_MOMENT_X/Y/Z: the moment reference point (grid axes, m) */
+} su2_cfg;
+
+static double *cfg_slot(su2_cfg *c, const char *key, bool *is_origin)
+{
+    static const char *const origin_keys[3] = {"REF_ORIGIN_MOMENT_X", "REF_ORIGIN_MOMENT_Y",
+                                               "REF_ORIGIN_MOMENT_Z"};
+    *is_origin = false;
+    for (int k = 0; k < 3; k++) {
+        if (strcmp(key, origin_keys[k]) == 0) {
+            *is_origin = true;
+            return k == 0 ? &c->origin.x : (k == 1 ? &c->origin.y : &c->origin.z);
+        }
+    }
+    return strcmp(key, "AOA") == 0              ? &c->aoa
+           : strcmp(key, "SIDESLIP_ANGLE") == 0 ? &c->beta
+           : strcmp(key, "REF_AREA") == 0       ? &c->area
+           : strcmp(key, "REF_LENGTH") == 0     ? &c->length
+                                                : NULL;
+}
+
+/* The keys above from one cfg file ('%' starts a comment, KEY= VALUE lines). */
+static jt_status cfg_read(const char *path, su2_cfg *c, jt_error *err)
 {
     jt_text t;
     jt_status st = jt_text_read(path, 0, &t, err);
     char *line;
+    snprintf(c->path, sizeof c->path, "%s", path);
     while (st == JT_OK && (line = jt_text_next_line(&t, NULL)) != NULL) {
         char *pct = strchr(line, '%'), *eq = strchr(line, '=');
         if (pct != NULL) {
@@ -93,14 +124,14 @@ static jt_status cfg_read(const char *path, bool *has_aoa, double *aoa, double *
         }
         *eq = '\0';
         char *key = jt_str_trim(line), *val = jt_str_trim(eq + 1);
-        double *dst = strcmp(key, "AOA") == 0 ? aoa
-                      : strcmp(key, "SIDESLIP_ANGLE") == 0 ? beta
-                                                           : NULL;
+        bool is_origin;
+        double *dst = cfg_slot(c, key, &is_origin);
         if (dst != NULL && (!jt_parse_double(val, dst) || !isfinite(*dst))) {
             st = jt_fail(err, JT_ERR_FORMAT, path, t.line, key,
-                         "expected a finite angle in degrees, found '%.40s'", val);
+                         "expected a finite number, found '%.40s'", val);
         }
-        *has_aoa = *has_aoa || dst == aoa;
+        c->has_aoa = c->has_aoa || dst == &c->aoa;
+        c->has_origin = c->has_origin || is_origin;
     }
     jt_text_free(&t);
     return st;
@@ -129,31 +160,23 @@ static int cfg_list(const char *dir, char **names)
     return n;
 }
 
-static jt_status cfg_angles(const char *hist_path, su2_layout *l, jt_error *err)
+/* The first *.cfg (by name) beside the history, if any. */
+static jt_status cfg_find(const char *hist_path, su2_cfg *c, int *n_found, jt_error *err)
 {
     char dir[512], *names[MAX_CFG];
     jt_path_dirname(hist_path, dir, sizeof dir);
     int n = cfg_list(dir, names);
     jt_status st = JT_OK;
-    bool has_aoa = false;
+    memset(c, 0, sizeof *c);
     for (int i = 0; i < n; i++) {
         char path[1024];
-        double aoa = 0.0, beta = 0.0;
         snprintf(path, sizeof path, "%s/%s", dir, names[i]);
-        if (st == JT_OK && !has_aoa) {
-            st = cfg_read(path, &has_aoa, &aoa, &beta, err);
-            l->aoa = aoa;
-            l->beta = beta;
+        if (st == JT_OK && i == 0) {
+            st = cfg_read(path, c, err);
         }
         free(names[i]);
     }
-    if (st == JT_OK && !has_aoa) {
-        return jt_fail(err, JT_ERR_INPUT, hist_path, 0, "AOA",
-                       "CD/CL/CSF need the inflow angles: no AOA column in this file and no "
-                       "'AOA=' in any *.cfg of %s (%d found)",
-                       dir, n);
-    }
-    l->fixed_angles = true;
+    *n_found = n;
     return st;
 }
 
@@ -215,17 +238,41 @@ static jt_status su2_row(char *line, const su2_layout *l, jt_history *out, int *
     return jt_history_push_row(out, cap, v[C_TIME], y, err);
 }
 
-static jt_status su2_layout_done(su2_layout *l, const jt_sink *sink, jt_history *out,
-                                 const char *path, jt_error *err)
+static jt_status su2_layout_done(su2_layout *l, const su2_cfg *cfg, int n_cfg,
+                                 const jt_sink *sink, jt_history *out, const char *path,
+                                 jt_error *err)
 {
     if (l->col[C_MX] < 0 || l->col[C_MY] < 0 || l->col[C_MZ] < 0) {
         out->partial = true;
         jt_warn(sink, path, 0, "CMx", "no CMx, CMy or CMz column: missing moments set to 0");
     }
     if (!l->body && l->col[C_AOA] < 0) {
-        return cfg_angles(path, l, err);
+        if (!cfg->has_aoa) {
+            char dir[512];
+            jt_path_dirname(path, dir, sizeof dir);
+            return jt_fail(err, JT_ERR_INPUT, path, 0, "AOA",
+                           "CD/CL/CSF need the inflow angles: no AOA column in this file and no "
+                           "'AOA=' in the first *.cfg of %s (%d found)",
+                           dir, n_cfg);
+        }
+        l->aoa = cfg->aoa;
+        l->beta = cfg->beta;
+        l->fixed_angles = true;
     }
     return JT_OK;
+}
+
+/* SU2's reference values, so that its coefficients can be rescaled and their moments moved. */
+static jt_status apply_cfg(const su2_cfg *cfg, jt_history *out, jt_error *err)
+{
+    if (cfg->path[0] == '\0') {
+        return JT_OK;
+    }
+    out->cfd_area = cfg->area > 0 ? cfg->area : 0.0;
+    out->cfd_length = cfg->length > 0 ? cfg->length : 0.0;
+    out->has_cofr = cfg->has_origin;
+    out->cofr_cfd = cfg->origin;
+    return jt_history_add_file(out, cfg->path, err);
 }
 
 jt_status jt_import_su2(const char *path, const jt_sink *sink, jt_history *out, jt_error *err)
@@ -241,7 +288,9 @@ jt_status jt_import_su2(const char *path, const jt_sink *sink, jt_history *out, 
         jt_text_free(&t);
         return jt_fail(err, JT_ERR_NOMEM, path, 0, "", "out of memory");
     }
-    int cap = 0;
+    int cap = 0, n_cfg = 0;
+    su2_cfg cfg;
+    st = cfg_find(path, &cfg, &n_cfg, err);
     char *line;
     while (st == JT_OK && (line = jt_text_next_line(&t, NULL)) != NULL) {
         char *s = jt_str_trim(line);
@@ -250,7 +299,7 @@ jt_status jt_import_su2(const char *path, const jt_sink *sink, jt_history *out, 
         }
         if (l->n_names == 0) {
             st = su2_header(s, l, path, t.line, err);
-            st = st == JT_OK ? su2_layout_done(l, sink, out, path, err) : st;
+            st = st == JT_OK ? su2_layout_done(l, &cfg, n_cfg, sink, out, path, err) : st;
         } else {
             st = su2_row(s, l, out, &cap, path, t.line, err);
         }
@@ -258,5 +307,6 @@ jt_status jt_import_su2(const char *path, const jt_sink *sink, jt_history *out, 
     jt_text_free(&t);
     free(l);
     out->coeffs = true;
-    return st == JT_OK ? jt_history_add_file(out, path, err) : st;
+    st = st == JT_OK ? jt_history_add_file(out, path, err) : st;
+    return st == JT_OK ? apply_cfg(&cfg, out, err) : st;
 }

@@ -30,6 +30,8 @@
  * with K = [R F; F^T 0], which also re-estimates beta without sample i. */
 #include "polar/model_impl.h"
 
+#include "core/util.h"
+
 #include <float.h>
 #include <lapacke.h>
 #include <nlopt.h>
@@ -438,8 +440,8 @@ static jt_status work_init(const jt_model *m, krig_work *w, jt_error *err)
     w->dist = dist;
     w->F = F;
     w->y = malloc((size_t)n * sizeof *w->y);
-    w->R = malloc((size_t)n * (size_t)n * sizeof *w->R);
-    w->X = malloc((size_t)n * (size_t)(p + 1) * sizeof *w->X);
+    w->R = jt_alloc_doubles((size_t)n * (size_t)n);
+    w->X = jt_alloc_doubles((size_t)n * (size_t)(p + 1));
     if (dist == NULL || F == NULL || w->y == NULL || w->R == NULL || w->X == NULL) {
         work_free(w);
         return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "out of memory for kriging (%d samples)", n);
@@ -550,7 +552,7 @@ jt_status jt_kriging_cross_validate(const jt_model *m, jt_cv_report *out, jt_err
         return st;
     }
     int N = n + w.p;
-    double *K = malloc((size_t)N * (size_t)N * sizeof *K);
+    double *K = jt_alloc_doubles((size_t)N * (size_t)N);
     double *diag = malloc((size_t)n * sizeof *diag);
     double(*e)[JT_NCOEF] = calloc((size_t)n, sizeof *e);
     if (K == NULL || diag == NULL || e == NULL) {

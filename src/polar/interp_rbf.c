@@ -19,6 +19,8 @@
  * matrix (smoothing included); one factorisation and inverse instead of n refits. */
 #include "polar/model_impl.h"
 
+#include "core/util.h"
+
 #include <float.h>
 #include <lapacke.h>
 #include <stdlib.h>
@@ -60,7 +62,7 @@ int jt_rbf_min_samples(const jt_interp_opts *opts) { return opts->rbf_degree >= 
 static double *build_matrix(const jt_model *m, int mm)
 {
     int n = m->n, N = n + mm;
-    double *M = calloc((size_t)N * (size_t)N, sizeof *M);
+    double *M = jt_alloc_doubles((size_t)N * (size_t)N);
     if (M == NULL) {
         return NULL;
     }
@@ -116,7 +118,7 @@ jt_status jt_rbf_fit(jt_model *m, jt_error *err)
                        m->opts.rbf_degree, mm);
     }
     double *M = build_matrix(m, mm);
-    double *B = calloc((size_t)N * JT_NCOEF, sizeof *B);
+    double *B = jt_alloc_doubles((size_t)N * JT_NCOEF);
     if (M == NULL || B == NULL) {
         free(M);
         free(B);

@@ -249,7 +249,7 @@ static jt_status coverage(jt_polar *p, const jt_samples *s, const jt_polar_opts 
     if (p->max_gap_deg > opts->coverage_warn_deg) {
         jt_warn(&opts->sink, "", 0, "polar.coverage",
                 "the grid point alpha %g, beta %g deg is %.1f deg from the nearest CFD sample "
-                "(more than coverage_warn_deg %g): the polar is extrapolated there; add cases "
+                "(more than the coverage warning, %g deg): the polar is extrapolated there; add cases "
                 "near that direction",
                 p->gap_alpha_deg, p->gap_beta_deg, p->max_gap_deg, opts->coverage_warn_deg);
     }
@@ -410,6 +410,8 @@ jt_polar_info jt_polar_get_info(const jt_polar *p)
     info.n_inputs = p->samples.n_inputs;
     info.inputs = p->samples.inputs;
     info.samples = p->samples.v;
+    info.config_text = p->config_text != NULL ? p->config_text : "";
+    info.config_path = p->config_path;
     return info;
 }
 

@@ -1095,9 +1095,13 @@ static jt_status read_model(const h5f *f, jt_polar *p)
 static jt_status read_cv(const h5f *f, jt_polar *p)
 {
     hsize_t d6[1] = {JT_NCOEF};
-    jt_status st = get_doubles(f, "/cross_validation/loo_rms", 1, d6, p->cv.rms);
+    /* NaN is allowed here: it says no sample could be left out (linear interpolation on a set
+     * where removing any one sample uncovers the sphere) */
+    jt_status st =
+        get_data(f, "/cross_validation/loo_rms", H5T_NATIVE_DOUBLE, 1, d6, p->cv.rms);
     if (st == JT_OK) {
-        st = get_doubles(f, "/cross_validation/loo_max_abs", 1, d6, p->cv.max_abs);
+        st = get_data(f, "/cross_validation/loo_max_abs", H5T_NATIVE_DOUBLE, 1, d6,
+                      p->cv.max_abs);
     }
     if (st == JT_OK) {
         st = get_data(f, "/cross_validation/worst_sample", H5T_NATIVE_INT, 1, d6,
@@ -1301,7 +1305,7 @@ jt_status jt_polar_load(const char *path, jt_polar **out, jt_error *err)
     }
     if (access(path, R_OK) != 0) {
         return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot read the polar file: %s",
-                       strerror(errno));
+                       JT_ERRNO_TEXT(errno));
     }
     if (!jt_path_is_file(path)) {
         return jt_fail(err, JT_ERR_IO, path, 0, "", "is not a file; expected a polar file (.h5)");

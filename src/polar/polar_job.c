@@ -8,7 +8,7 @@
  *   angle table -> jt_history_import -> jt_history_to_coefficients -> jt_history_average
  *   -> jt_samples_mirror -> jt_samples_check_directions -> jt_polar_build.
  * Schema and examples: docs/polar.md. */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* realpath, strdup */
 #include "jettison/config.h"
 #include "jettison/polar.h"
 #include "jettison/units.h"
@@ -84,7 +84,7 @@ static jt_status get_path(const jt_polar_job *job, const jt_cfg_node *map, const
     if (st != JT_OK || rel == NULL) {
         return st;
     }
-    if (rel[0] == '\0') {
+    if (rel[0] == '\0' || strcmp(rel, "~") == 0 || jt_str_ieq(rel, "null")) {
         return jt_cfg_fail(jt_cfg_get(map, key), err, "expected a file name, found nothing");
     }
     st = jt_path_join(job->base_dir, rel, out, size, err);
@@ -358,8 +358,9 @@ static jt_status read_kriging(jt_interp_opts *o, const jt_cfg_node *n, jt_error 
     }
     o->trend = (jt_kriging_trend)trend;
     o->corr = (jt_kriging_corr)corr;
-    if (st == JT_OK && !(o->nugget >= 0)) {
-        st = jt_cfg_fail(jt_cfg_get(n, "nugget"), err, "expected nugget >= 0");
+    if (st == JT_OK && !(o->nugget >= 0 && o->nugget < 1)) {
+        st = jt_cfg_fail(jt_cfg_get(n, "nugget"), err,
+                         "expected a nugget in [0, 1) (relative to the process variance)");
     }
     if (st == JT_OK && (o->multistart < 1 || o->multistart > 1000)) {
         st = jt_cfg_fail(jt_cfg_get(n, "multistart"), err, "expected 1 to 1000 starting points");
@@ -389,6 +390,13 @@ static jt_status read_model(jt_polar_job *job, const jt_cfg_node *n, const jt_un
     if (st == JT_OK) {
         st = jt_cfg_double(n, "duplicate_tolerance", false, &job->duplicate_tol, err);
     }
+    if (st == JT_OK && !(job->duplicate_tol >= 0)) {
+        st = jt_cfg_fail(jt_cfg_get(n, "duplicate_tolerance"), err,
+                         "expected a tolerance >= 0 (coefficient units)");
+    }
+    if (st == JT_OK && !(o->coverage_warn_deg > 0)) {
+        st = jt_cfg_fail(jt_cfg_get(n, "coverage_warning"), err, "expected an angle > 0");
+    }
     if (st == JT_OK && jt_cfg_get(n, "rbf") != NULL) {
         st = read_rbf(&o->interp, jt_cfg_get(n, "rbf"), err);
     }
@@ -403,10 +411,11 @@ static jt_status read_model(jt_polar_job *job, const jt_cfg_node *n, const jt_un
         /* round to the nearest 1e-9 deg so that "5 deg" converted through radians divides 90 */
         o->grid_step_deg = nearbyint(o->grid_step_deg * 1e9) / 1e9;
         double k = 90.0 / o->grid_step_deg;
-        if (!(o->grid_step_deg > 0) || fabs(k - nearbyint(k)) > 1e-9) {
+        if (!(o->grid_step_deg >= 0.1) || fabs(k - nearbyint(k)) > 1e-9) {
             st = jt_cfg_fail(jt_cfg_get(n, "grid_step"), err,
-                             "expected a step that divides 90 deg (e.g. 1, 2.5, 5, 10), found %g "
-                             "deg", o->grid_step_deg);
+                             "expected a step of at least 0.1 deg that divides 90 deg (e.g. 1, "
+                             "2.5, 5, 10), found %g deg",
+                             o->grid_step_deg);
         }
     }
     return st;
@@ -452,10 +461,17 @@ static jt_status read_job(jt_polar_job *job, const jt_cfg_node *n, const jt_unit
 }
 
 /* The polar map inside the document: root.polar, or root.polars.<name>. */
+/* The sections a configuration file may hold; later pipeline stages add theirs here. */
+static const char *const file_sections[] = {"polar", "polars", NULL};
+
 static jt_status find_polar_node(const jt_cfg *cfg, const char *name, const jt_cfg_node **out,
                                  const char **out_name, jt_error *err)
 {
     const jt_cfg_node *root = jt_cfg_root(cfg);
+    jt_status st = jt_cfg_check_keys(root, file_sections, err);
+    if (st != JT_OK) {
+        return st;
+    }
     const jt_cfg_node *single = jt_cfg_get(root, "polar"), *many = jt_cfg_get(root, "polars");
     *out_name = NULL;
     if (single != NULL && (name == NULL || many == NULL)) {
@@ -564,6 +580,38 @@ jt_status jt_polar_job_list(const char *path, char ***names, int *n, jt_error *e
     return JT_OK;
 }
 
+/* The configuration a job made from options amounts to, for the polar file's provenance: the
+ * same polar can be rebuilt from it with `jettison polar build`. */
+static char *flags_as_config(const jt_polar_job *job)
+{
+    const jt_interp_opts *o = &job->opts.interp;
+    char *abs = realpath(job->csv_path, NULL); /* so the text works from any folder */
+    const char *csv = abs != NULL ? abs : job->csv_path;
+    size_t size = 2048 + strlen(csv);
+    char *text = malloc(size);
+    if (text != NULL) {
+        snprintf(text, size,
+                 "# made by jettison from command-line options\n"
+                 "polar:\n"
+                 "  name: \"%s\"\n"
+                 "  source: {csv: \"%s\"}\n"
+                 "  symmetry: %s\n"
+                 "  method: %s\n"
+                 "  rbf: {kernel: %s, epsilon: %.17g, smoothing: %.17g, degree: %d}\n"
+                 "  kriging: {trend: %s, correlation: %s, nugget: %.17g, fit_nugget: %s,\n"
+                 "            multistart: %d, theta_min: %.17g, theta_max: %.17g}\n"
+                 "  grid_step: %.17g deg\n"
+                 "  coverage_warning: %.17g deg\n",
+                 job->name, csv, symmetry_names[job->symmetry],
+                 method_names[o->method], kernel_names[o->rbf_kernel], o->rbf_epsilon,
+                 o->rbf_smoothing, o->rbf_degree, trend_names[o->trend], corr_names[o->corr],
+                 o->nugget, o->fit_nugget ? "true" : "false", o->multistart, o->theta_min,
+                 o->theta_max, job->opts.grid_step_deg, job->opts.coverage_warn_deg);
+    }
+    free(abs);
+    return text;
+}
+
 jt_status jt_polar_job_from_csv(const char *csv_path, const jt_polar_opts *opts, jt_symmetry sym,
                                 jt_polar_job **out, jt_error *err)
 {
@@ -584,6 +632,11 @@ jt_status jt_polar_job_from_csv(const char *csv_path, const jt_polar_opts *opts,
         job->opts = *opts;
     }
     job->symmetry = sym;
+    job->config_text = flags_as_config(job);
+    if (job->config_text == NULL) {
+        jt_polar_job_destroy(job);
+        return jt_fail(err, JT_ERR_NOMEM, csv_path, 0, "", "out of memory");
+    }
     *out = job;
     return JT_OK;
 }
@@ -715,6 +768,16 @@ jt_status jt_polar_job_samples(const jt_polar_job *job, const jt_sink *sink, jt_
     return samples_with_ref(job, sink, out, &ref, err);
 }
 
+/* A fit or grid failure is about the samples as a whole: name the file they came from. */
+static jt_status locate_in_source(const jt_polar_job *job, jt_status st, jt_error *err)
+{
+    if (st == JT_OK || err == NULL) {
+        return st;
+    }
+    return jt_error_locate(err, job->source == SOURCE_CSV ? job->csv_path : job->angles_path, 0,
+                           NULL);
+}
+
 jt_status jt_polar_job_build(const jt_polar_job *job, const jt_sink *sink, jt_polar **out,
                              jt_error *err)
 {
@@ -740,7 +803,7 @@ jt_status jt_polar_job_build(const jt_polar_job *job, const jt_sink *sink, jt_po
     };
     st = jt_polar_build(&s, &opts, &meta, out, err);
     jt_samples_free(&s);
-    return st;
+    return locate_in_source(job, st, err);
 }
 
 jt_status jt_polar_job_fit(const jt_polar_job *job, const jt_sink *sink, jt_model **out,
@@ -754,7 +817,7 @@ jt_status jt_polar_job_fit(const jt_polar_job *job, const jt_sink *sink, jt_mode
     }
     st = jt_model_fit(&s, &job->opts.interp, out, err);
     jt_samples_free(&s);
-    return st;
+    return locate_in_source(job, st, err);
 }
 
 const char *jt_polar_job_name(const jt_polar_job *job) { return job->name; }

@@ -12,6 +12,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #define DATA JT_TEST_DATA_DIR
 #define QA (0.5 * 1.225 * 10.0 * 10.0 * 0.25)
@@ -331,6 +332,68 @@ static void test_su2_round_trip(void **state)
     free(text);
 }
 
+/* The case's SU2 configuration gives the reference values the coefficients were made with
+ * (REF_AREA, REF_LENGTH, REF_ORIGIN_MOMENT_*), and a backup history beside the real one is not
+ * mistaken for a restart. */
+static void test_su2_reference_values(void **state)
+{
+    (void)state;
+    char dir[256], path[320], cfg[320], backup[320];
+    jt_test_mkdtemp(dir, sizeof dir);
+    snprintf(path, sizeof path, "%s/history.csv", dir);
+    snprintf(cfg, sizeof cfg, "%s/case.cfg", dir);
+    snprintf(backup, sizeof backup, "%s/history_old.csv", dir);
+    jt_test_write_file(path, "\"Inner_Iter\",\"CFx\",\"CFy\",\"CFz\",\"CMx\",\"CMy\",\"CMz\"\n"
+                             "1, 0.5, 0.1, -0.2, 0.01, 0.02, 0.03\n"
+                             "2, 0.6, 0.1, -0.2, 0.01, 0.02, 0.03\n");
+    jt_test_write_file(backup, "\"Inner_Iter\",\"CFx\",\"CFy\",\"CFz\",\"CMx\",\"CMy\",\"CMz\"\n"
+                               "1, 9, 9, 9, 9, 9, 9\n");
+    jt_test_write_file(cfg, "% a comment\nREF_AREA= 2.5\nREF_LENGTH= 1.5 % chord\n"
+                            "REF_ORIGIN_MOMENT_X= 0.25\nREF_ORIGIN_MOMENT_Y = 0\n"
+                            "REF_ORIGIN_MOMENT_Z= -0.1\n");
+    jt_history h;
+    jt_error e;
+    assert_ok(import_fo(dir, NULL, JT_PART_TOTAL, &h, &e, NULL), &e);
+    assert_int_equal(h.n, 2);
+    assert_true(h.y[1][0] == 0.6);
+    assert_true(h.coeffs && h.cfd_area == 2.5 && h.cfd_length == 1.5 && h.has_cofr);
+    assert_true(h.cofr_cfd.x == 0.25 && h.cofr_cfd.y == 0.0 && h.cofr_cfd.z == -0.1);
+    jt_history_free(&h);
+    jt_test_rmtree(dir);
+}
+
+/* Right count of numbers and of parentheses, wrong grouping: damaged, not read shifted. */
+static void test_misplaced_parentheses(void **state)
+{
+    (void)state;
+    char dir[256], sub[400], force[450], moment[450];
+    jt_test_mkdtemp(dir, sizeof dir);
+    snprintf(sub, sizeof sub, "%s/postProcessing", dir);
+    assert_int_equal(mkdir(sub, 0700), 0);
+    snprintf(sub, sizeof sub, "%s/postProcessing/forces", dir);
+    assert_int_equal(mkdir(sub, 0700), 0);
+    snprintf(sub, sizeof sub, "%s/postProcessing/forces/0", dir);
+    assert_int_equal(mkdir(sub, 0700), 0);
+    snprintf(force, sizeof force, "%s/force.dat", sub);
+    snprintf(moment, sizeof moment, "%s/moment.dat", sub);
+    const char *head = "# Force\n# Time\t(total_x total_y total_z)\t(pressure_x pressure_y "
+                       "pressure_z)\t(viscous_x viscous_y viscous_z)\n";
+    char text[512];
+    snprintf(text, sizeof text, "%s1\t(1 2 3)\t(1 2 3)\t(0 0 0)\n2\t(1 2 3 1)\t(2 3)\t(0 0 0)\n",
+             head);
+    jt_test_write_file(force, text);
+    snprintf(text, sizeof text, "%s1\t(1 2 3)\t(1 2 3)\t(0 0 0)\n2\t(1 2 3)\t(1 2 3)\t(0 0 0)\n",
+             head);
+    jt_test_write_file(moment, text);
+    jt_history h;
+    jt_error e;
+    assert_int_equal(import_fo(dir, NULL, JT_PART_TOTAL, &h, &e, NULL), JT_ERR_FORMAT);
+    assert_int_equal(e.line, 4);
+    assert_non_null(strstr(e.path, "force.dat"));
+    assert_non_null(strstr(e.message, "three numbers"));
+    jt_test_rmtree(dir);
+}
+
 /* ---- restarts ---------------------------------------------------------------------------------- */
 
 static void test_restart_concatenation(void **state)
@@ -434,6 +497,8 @@ int main(void)
         cmocka_unit_test(test_conformance_coefficients),
         cmocka_unit_test(test_conformance_su2),
         cmocka_unit_test(test_su2_round_trip),
+        cmocka_unit_test(test_su2_reference_values),
+        cmocka_unit_test(test_misplaced_parentheses),
         cmocka_unit_test(test_restart_concatenation),
         cmocka_unit_test(test_bad_fixtures),
         cmocka_unit_test(test_formats_by_name),

@@ -11,6 +11,7 @@
 #include "jettison/polar.h"
 #include "jettison/units.h"
 
+#include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -249,6 +250,46 @@ static void test_force_csv_reference_values(void **state)
     jt_polar_job_destroy(job);
 }
 
+/* A --samples build keeps the configuration it amounts to; building from that text gives the
+ * same polar, bit for bit. */
+static void test_flags_config_rebuilds_same_polar(void **state)
+{
+    (void)state;
+    char csv[400];
+    snprintf(csv, sizeof csv, "%s/fib.csv", tmp);
+    FILE *fp = fopen(csv, "w");
+    assert_non_null(fp);
+    fprintf(fp, "alpha_deg,beta_deg,CX,CY,CZ,Cl,Cm,Cn\n");
+    for (int i = 0; i < 30; i++) {
+        double z = 1 - 2 * (i + 0.5) / 30, r = sqrt(1 - z * z), ph = 2.399963229728653 * i;
+        jt_vec3 u = {r * cos(ph), r * sin(ph), z};
+        double a, b;
+        jt_dir_to_angles_deg(u, &a, &b);
+        fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", a, b, u.x, u.y, u.z,
+                u.x * u.y, u.y * u.z, u.z * u.x);
+    }
+    fclose(fp);
+    jt_polar_opts opts = jt_polar_opts_default();
+    opts.interp.method = JT_INTERP_RBF;
+    opts.interp.rbf_kernel = JT_RBF_GAUSSIAN;
+    opts.interp.rbf_epsilon = 1.5;
+    opts.grid_step_deg = 10;
+    jt_polar_job *job = NULL;
+    jt_polar *a = NULL, *b = NULL;
+    jt_error err = {0};
+    assert_int_equal(jt_polar_job_from_csv(csv, &opts, JT_SYM_XY, &job, &err), JT_OK);
+    assert_int_equal(jt_polar_job_build(job, NULL, &a, &err), JT_OK);
+    jt_polar_job_destroy(job);
+    const char *cfg = write_config("flags.yaml", jt_polar_get_info(a).config_text);
+    assert_int_equal(load(cfg, NULL, &job, &err), JT_OK);
+    assert_int_equal(jt_polar_job_symmetry(job), JT_SYM_XY);
+    assert_int_equal(jt_polar_job_build(job, NULL, &b, &err), JT_OK);
+    assert_same_grid(a, b);
+    jt_polar_job_destroy(job);
+    jt_polar_destroy(a);
+    jt_polar_destroy(b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -257,6 +298,7 @@ int main(void)
         cmocka_unit_test(test_config_errors_are_located),
         cmocka_unit_test(test_named_polars),
         cmocka_unit_test(test_force_csv_reference_values),
+        cmocka_unit_test(test_flags_config_rebuilds_same_polar),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
