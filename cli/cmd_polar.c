@@ -22,6 +22,7 @@ static const char polar_help[] =
     "          [--symmetry none|xz|xy] -o OUT.h5    the same from a plain CSV of coefficients\n"
     "  eval    CONFIG|--samples FILE.csv --at A,B [--at A,B ...] [--json]\n"
     "                                               the interpolation model at any angles\n"
+    "  cv      CONFIG|--samples FILE.csv            leave-one-out errors of every method\n"
     "  lookup  POLAR.h5 --alpha A --beta B [--json] the polar file at any angles (bilinear)\n"
     "  export  POLAR.h5 [-o OUT.csv]                the grid as CSV\n"
     "  info    POLAR.h5 [--config]                  method, cross-validation, coverage, inputs\n"
@@ -49,6 +50,15 @@ static const char eval_help[] =
     "Fits the interpolation model of CONFIG (no grid) and evaluates it at each alpha,beta\n"
     "pair (degrees). Prints CSV (alpha_deg,beta_deg,CX,CY,CZ,Cl,Cm,Cn) or, with --json, one\n"
     "object per point (a single object for a single point).\n";
+
+static const char cv_help[] =
+    "Usage: jettison polar cv CONFIG [--name NAME]\n"
+    "       jettison polar cv --samples FILE.csv [--symmetry none|xz|xy]\n"
+    "\n"
+    "Leave-one-out cross-validation of every interpolation method on the same samples: for\n"
+    "each coefficient, the rms and the largest error of predicting each sample from all the\n"
+    "others, to choose a method by. The rbf and kriging options are those of CONFIG (or the\n"
+    "defaults). Nothing is written.\n";
 
 static const char lookup_help[] =
     "Usage: jettison polar lookup POLAR.h5 --alpha A --beta B [--json]\n"
@@ -391,6 +401,57 @@ static int cmd_eval(polar_cli *c, const char *cmd)
     return st == JT_OK ? EXIT_OK : cli_report(&err);
 }
 
+static void print_cv_row(jt_interp m, const jt_cv_report *cv)
+{
+    printf("%-8s", jt_interp_name(m));
+    for (int k = 0; k < JT_NCOEF; k++) {
+        printf("  %10.4g %10.4g", cv->rms[k], cv->max_abs[k]);
+    }
+    printf(cv->n_skipped > 0 ? "  (%d samples not left out)\n" : "\n", cv->n_skipped);
+}
+
+static int cmd_cv(polar_cli *c, const char *cmd)
+{
+    if ((c->config == NULL) == (c->samples == NULL)) {
+        return cli_usage_error(cmd, "expected a CONFIG file or --samples FILE.csv (one of them)");
+    }
+    jt_polar_job *job = NULL;
+    int rc = c->config != NULL ? config_job(c, cmd, c->name, &job) : flag_job(c, cmd, &job);
+    if (rc != EXIT_OK) {
+        return rc;
+    }
+    jt_error err = {0};
+    jt_sink sink = cli_warning_sink();
+    jt_samples s = {0};
+    jt_status st = jt_polar_job_samples(job, &sink, &s, &err);
+    if (st == JT_OK) {
+        printf("%d samples; leave-one-out error per coefficient (rms, max)\n%-8s", s.n, "method");
+        for (int k = 0; k < JT_NCOEF; k++) {
+            printf("  %10s %10s", jt_coef_name(k), "");
+        }
+        printf("\n");
+    }
+    for (int m = 0; st == JT_OK && m < 3; m++) {
+        jt_interp_opts o = jt_polar_job_opts(job).interp;
+        o.method = (jt_interp)m;
+        jt_model *model = NULL;
+        jt_cv_report cv;
+        jt_error merr = {0};
+        if (jt_model_fit(&s, &o, &model, &merr) == JT_OK &&
+            jt_model_cross_validate(model, &cv, &merr) == JT_OK) {
+            print_cv_row((jt_interp)m, &cv);
+        } else { /* one method failing (too few samples for it) does not hide the others */
+            char buf[1024];
+            printf("%-8s  cannot be used: %s\n", jt_interp_name((jt_interp)m),
+                   jt_error_format(&merr, buf, sizeof buf));
+        }
+        jt_model_destroy(model);
+    }
+    jt_samples_free(&s);
+    jt_polar_job_destroy(job);
+    return st == JT_OK ? EXIT_OK : cli_report(&err);
+}
+
 static int load_polar(const polar_cli *c, const char *cmd, jt_polar **p)
 {
     if (c->config == NULL) {
@@ -503,6 +564,7 @@ typedef struct subcommand {
 
 static const subcommand subcommands[] = {
     {"build", build_help, cmd_build},    {"eval", eval_help, cmd_eval},
+    {"cv", cv_help, cmd_cv},
     {"lookup", lookup_help, cmd_lookup}, {"export", export_help, cmd_export},
     {"info", info_help, cmd_info},
 };

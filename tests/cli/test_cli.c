@@ -333,6 +333,26 @@ static void test_samples_flags_and_eval(void **state)
     }
 }
 
+/* cv: every method's leave-one-out errors on the example; kriging and rbf beat linear on CX,
+ * a smooth coefficient (the oracle: piecewise-linear interpolation is first order). */
+static void test_cv_compares_methods(void **state)
+{
+    (void)state;
+    const char *argv[] = {cli, "polar", "cv", JT_EXAMPLES_DIR "/tank/polar.yaml", NULL};
+    run_result r = run(argv);
+    assert_int_equal(r.code, 0);
+    double rms[3];
+    static const char *const rows[] = {"\nlinear", "\nrbf", "\nkriging"};
+    for (int m = 0; m < 3; m++) {
+        const char *p = strstr(r.out, rows[m]);
+        assert_non_null(p);
+        rms[m] = strtod(p + strlen(rows[m]), NULL);
+    }
+    assert_true(rms[1] < rms[0] && rms[2] < rms[0]);
+    assert_non_null(strstr(r.out, "65 samples"));
+    run_free(&r);
+}
+
 static void test_lookup_bad_file(void **state)
 {
     (void)state;
@@ -358,6 +378,7 @@ int main(void)
         cmocka_unit_test(test_config_error_located),
         cmocka_unit_test(test_missing_case_writes_nothing),
         cmocka_unit_test(test_samples_flags_and_eval),
+        cmocka_unit_test(test_cv_compares_methods),
         cmocka_unit_test(test_lookup_bad_file),
     };
     return cmocka_run_group_tests(tests, setup_example, teardown_example);
