@@ -10,6 +10,8 @@ out=build/example
 mkdir -p "$out"
 ./build/jettison polar build examples/tank/polar.yaml -o "$out/tank.h5"
 ./build/jettison polar info "$out/tank.h5"
+echo "--- leave-one-out errors of every method on the same samples:"
+./build/jettison polar cv examples/tank/polar.yaml 2>/dev/null
 echo "--- polar lookup at alpha 20 deg, beta -30 deg:"
 ./build/jettison polar lookup "$out/tank.h5" --alpha 20 --beta -30 --json
 ./build/jettison polar export "$out/tank.h5" -o "$out/tank.csv"
