@@ -240,6 +240,10 @@ static void print_build_report(const jt_polar *p, const char *path)
            in.step_deg);
     printf("  leave-one-out error   rms          max\n");
     for (int k = 0; k < JT_NCOEF; k++) {
+        if (isnan(in.cv.rms[k])) {
+            printf("    %-4s              n/a          n/a\n", jt_coef_name(k));
+            continue;
+        }
         printf("    %-4s              %-12.4g %-12.4g\n", jt_coef_name(k), in.cv.rms[k],
                in.cv.max_abs[k]);
     }
