@@ -53,7 +53,8 @@ target_link_libraries(jettison
 file(GLOB JT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.c)
 add_executable(jettison_cli ${JT_CLI_SOURCES})
 set_target_properties(jettison_cli PROPERTIES OUTPUT_NAME jettison)
-target_link_libraries(jettison_cli PRIVATE jettison)
+# The program runs OpenBLAS on one thread (cli/main.c), so it links it directly too.
+target_link_libraries(jettison_cli PRIVATE jettison PkgConfig::OPENBLAS)
 target_include_directories(jettison_cli PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 
 include(GNUInstallDirs)

@@ -1,6 +1,7 @@
 /* jettison: the command-line program over libjettison. */
 #include "cli.h"
 
+#include <cblas.h>
 #include <string.h>
 
 static void print_help(FILE *fp)
@@ -28,6 +29,12 @@ static void print_help(FILE *fp)
 
 int main(int argc, char **argv)
 {
+    /* OpenBLAS splits larger products across its own threads, and the split changes the last
+     * bits of the results: a polar built on a 2-core laptop and on a 64-core node would differ.
+     * The program wants bit-identical outputs on every machine, and Jettison's matrices are
+     * small, so OpenBLAS works on one thread. (A process-wide setting: the program may make
+     * it, the library may not.) */
+    openblas_set_num_threads(1);
     if (argc < 2) {
         print_help(stderr);
         return EXIT_USAGE;

@@ -5,7 +5,7 @@
  * pipeline, and the polar built from the histories must give it back at the CFD directions
  * (through import, moment transfer, axes rotation, averaging, mirroring, Kriging, the grid, the
  * HDF5 file and the lookup) and close to it in between. Exit codes are those of docs/cli.md. */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* M_PI, setenv */
 #include "jt_test.h"
 
 #include <math.h>
@@ -353,6 +353,51 @@ static void test_cv_compares_methods(void **state)
     run_free(&r);
 }
 
+/* Bit-identical files whatever OpenBLAS's thread count (the program pins it to one thread):
+ * 120 samples are enough for OpenBLAS to split its products when allowed to. */
+static void test_same_bytes_any_blas_threads(void **state)
+{
+    (void)state;
+    char csv[400], out[2][400];
+    snprintf(csv, sizeof csv, "%s/fib120.csv", tmp);
+    FILE *fp = fopen(csv, "w");
+    assert_non_null(fp);
+    fprintf(fp, "alpha_deg,beta_deg,CX,CY,CZ,Cl,Cm,Cn\n");
+    for (int i = 0; i < 120; i++) {
+        double z = 1 - 2 * (i + 0.5) / 120, r = sqrt(1 - z * z), ph = 2.399963229728653 * i;
+        double x = r * cos(ph), y = r * sin(ph);
+        double a = atan2(z, fabs(x)) * 180 / M_PI, b = asin(y) * 180 / M_PI;
+        if (x < 0) { /* past the poles: beta beyond +-90 (docs/frames.md) */
+            a = -a;
+            b = b >= 0 ? 180 - b : -180 - b;
+        }
+        fprintf(fp, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", a, b, x, y, z, x * y,
+                y * z, z * x * y);
+    }
+    fclose(fp);
+    static const char *const threads[2] = {"1", "2"};
+    for (int t = 0; t < 2; t++) {
+        snprintf(out[t], sizeof out[t], "%s/blas%d.h5", tmp, t);
+        setenv("OPENBLAS_NUM_THREADS", threads[t], 1);
+        const char *argv[] = {cli, "polar", "build", "--samples", csv, "--method", "rbf",
+                              "-o", out[t], "-q", NULL};
+        run_result r = run(argv);
+        unsetenv("OPENBLAS_NUM_THREADS");
+        assert_int_equal(r.code, 0);
+        run_free(&r);
+    }
+    char *a = jt_test_read_file(out[0]), *b = jt_test_read_file(out[1]);
+    assert_non_null(a);
+    assert_non_null(b);
+    struct stat sa, sb;
+    assert_int_equal(stat(out[0], &sa), 0);
+    assert_int_equal(stat(out[1], &sb), 0);
+    assert_int_equal(sa.st_size, sb.st_size);
+    assert_memory_equal(a, b, (size_t)sa.st_size);
+    free(a);
+    free(b);
+}
+
 static void test_lookup_bad_file(void **state)
 {
     (void)state;
@@ -379,6 +424,7 @@ int main(void)
         cmocka_unit_test(test_missing_case_writes_nothing),
         cmocka_unit_test(test_samples_flags_and_eval),
         cmocka_unit_test(test_cv_compares_methods),
+        cmocka_unit_test(test_same_bytes_any_blas_threads),
         cmocka_unit_test(test_lookup_bad_file),
     };
     return cmocka_run_group_tests(tests, setup_example, teardown_example);
