@@ -251,15 +251,16 @@ static bool trend_has_full_rank(const krig_work *w)
  * a box where the objective is finite, so BOBYQA's quadratic models never meet a wall. */
 static double feasible_log_theta(krig_work *w, double lo, double hi, double nugget)
 {
-    if (isfinite(objective(w, exp(lo), nugget, NULL, NULL, NULL))) {
+    double logdet; /* only whether R factors well matters here, not any coefficient's values */
+    if (factor_corr(w, exp(lo), nugget, &logdet)) {
         return lo;
     }
-    if (!isfinite(objective(w, exp(hi), nugget, NULL, NULL, NULL))) {
+    if (!factor_corr(w, exp(hi), nugget, &logdet)) {
         return hi;
     }
     for (int it = 0; it < 40 && hi - lo > 1e-6; it++) {
         double mid = 0.5 * (lo + hi);
-        if (isfinite(objective(w, exp(mid), nugget, NULL, NULL, NULL))) {
+        if (factor_corr(w, exp(mid), nugget, &logdet)) {
             hi = mid;
         } else {
             lo = mid;
