@@ -14,6 +14,7 @@ option(JT_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(JT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(JT_BUILD_TESTS "Build the tests" ON)
 option(JT_BUILD_BENCH "Build the benchmarks" ON)
+option(JT_VALGRIND "Run every test under valgrind memcheck (reads of uninitialised memory)" OFF)
 
 # Bit-identical results across builds and machines: no contraction into FMA, no fast-math.
 add_compile_options(-Wall -Wextra -Wpedantic -Wvla -Wshadow -Wstrict-prototypes -ffp-contract=off)

@@ -20,7 +20,7 @@ static const char polar_help[] =
     "                                               interpolate, write the HDF5 polar\n"
     "  build   --samples FILE.csv [--method linear|rbf|kriging] [--step DEG]\n"
     "          [--symmetry none|xz|xy] -o OUT.h5    the same from a plain CSV of coefficients\n"
-    "  eval    CONFIG|--samples FILE.csv --at A,B [--at A,B ...] [--json]\n"
+    "  eval    CONFIG|POLAR.h5|--samples FILE.csv --at A,B [--at A,B ...] [--json]\n"
     "                                               the interpolation model at any angles\n"
     "  cv      CONFIG|--samples FILE.csv            leave-one-out errors of every method\n"
     "  lookup  POLAR.h5 --alpha A --beta B [--json] the polar file at any angles (bilinear)\n"
@@ -45,9 +45,11 @@ static const char build_help[] =
 
 static const char eval_help[] =
     "Usage: jettison polar eval CONFIG [--name NAME] --at A,B [--at A,B ...] [--json]\n"
+    "       jettison polar eval POLAR.h5 --at A,B [--at A,B ...] [--json]\n"
     "       jettison polar eval --samples FILE.csv [--method M] [--symmetry S] --at A,B ...\n"
     "\n"
-    "Fits the interpolation model of CONFIG (no grid) and evaluates it at each alpha,beta\n"
+    "Fits the interpolation model of CONFIG (no grid), or refits the one a polar file was\n"
+    "built with from the samples and options it keeps, and evaluates it at each alpha,beta\n"
     "pair (degrees). Prints CSV (alpha_deg,beta_deg,CX,CY,CZ,Cl,Cm,Cn) or, with --json, one\n"
     "object per point (a single object for a single point).\n";
 
@@ -374,13 +376,49 @@ static void print_points(const polar_cli *c, const jt_coeffs *v, bool keyed_by_a
     }
 }
 
+/* The model a polar file was built with, refitted from the samples and options it keeps
+ * (deterministic, so it is the same model). */
+static jt_status fit_from_polar(const char *path, jt_model **m, jt_error *err)
+{
+    jt_polar *p = NULL;
+    jt_samples s = {0};
+    jt_status st = jt_polar_load(path, &p, err);
+    if (st == JT_OK) {
+        jt_polar_info in = jt_polar_get_info(p);
+        for (int i = 0; st == JT_OK && i < in.n_samples; i++) {
+            st = jt_samples_push(&s, &in.samples[i], err);
+        }
+        st = st == JT_OK ? jt_model_fit(&s, &in.interp, m, err) : st;
+    }
+    jt_samples_free(&s);
+    jt_polar_destroy(p);
+    return st;
+}
+
 static int cmd_eval(polar_cli *c, const char *cmd)
 {
     if ((c->config == NULL) == (c->samples == NULL)) {
-        return cli_usage_error(cmd, "expected a CONFIG file or --samples FILE.csv (one of them)");
+        return cli_usage_error(cmd, "expected a CONFIG file, a POLAR.h5 or --samples FILE.csv "
+                                    "(one of them)");
     }
     if (c->n_points == 0) {
         return cli_usage_error(cmd, "give at least one --at ALPHA,BETA");
+    }
+    if (c->config != NULL && jt_str_ends_with(c->config, ".h5")) {
+        jt_error err = {0};
+        jt_model *m = NULL;
+        jt_coeffs *v = calloc((size_t)c->n_points, sizeof *v);
+        jt_status st = v == NULL ? jt_fail(&err, JT_ERR_NOMEM, "", 0, "", "out of memory")
+                                 : fit_from_polar(c->config, &m, &err);
+        for (int i = 0; st == JT_OK && i < c->n_points; i++) {
+            v[i] = jt_model_eval(m, jt_dir_from_angles_deg(c->points[i][0], c->points[i][1]));
+        }
+        if (st == JT_OK) {
+            print_points(c, v, true);
+        }
+        jt_model_destroy(m);
+        free(v);
+        return st == JT_OK ? EXIT_OK : cli_report(&err);
     }
     jt_polar_job *job = NULL;
     int rc = c->config != NULL ? config_job(c, cmd, c->name, &job) : flag_job(c, cmd, &job);

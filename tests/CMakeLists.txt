@@ -22,6 +22,11 @@ foreach(src ${JT_TEST_SOURCES})
     JT_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   # test paths are built with snprintf into fixed buffers sized for the temp folders they use
   target_compile_options(${name} PRIVATE -Wno-format-truncation)
+  if(JT_VALGRIND)
+    # AddressSanitizer does not see reads of uninitialised memory; memcheck does
+    set_property(TARGET ${name} PROPERTY CROSSCOMPILING_EMULATOR
+                 valgrind --error-exitcode=99 --track-origins=yes --leak-check=no -q)
+  endif()
   add_test(NAME ${stage}.${name} COMMAND ${name})
   set_tests_properties(${stage}.${name} PROPERTIES LABELS "unit;${stage}"
                        ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout")

@@ -6,7 +6,7 @@ PACKAGES=(
   build-essential cmake pkg-config
   libhdf5-dev libyaml-dev libudunits2-dev libqhull-dev libnlopt-dev
   liblapacke-dev libopenblas-dev
-  libcmocka-dev python3 python3-numpy python3-scipy   # tests: cmocka, SciPy RBF cross-check
+  libcmocka-dev python3 python3-numpy python3-scipy valgrind  # tests: cmocka, SciPy, memcheck
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
