@@ -398,6 +398,23 @@ static void test_same_bytes_any_blas_threads(void **state)
     free(b);
 }
 
+/* eval on the polar file refits the model it was built with: the same numbers, to the bit, as
+ * eval on the configuration (oracle: the fit is a pure function of samples and options). */
+static void test_eval_from_polar_file(void **state)
+{
+    (void)state;
+    const char *from_cfg[] = {cli,     "polar", "eval", JT_EXAMPLES_DIR "/tank/polar.yaml",
+                              "--at", "20,-30", "--at", "-45,120", NULL};
+    const char *from_h5[] = {cli,  "polar",  "eval", polar_path, "--at",
+                             "20,-30", "--at", "-45,120", NULL};
+    run_result a = run(from_cfg), b = run(from_h5);
+    assert_int_equal(a.code, 0);
+    assert_int_equal(b.code, 0);
+    assert_string_equal(a.out, b.out);
+    run_free(&a);
+    run_free(&b);
+}
+
 static void test_lookup_bad_file(void **state)
 {
     (void)state;
@@ -425,6 +442,7 @@ int main(void)
         cmocka_unit_test(test_samples_flags_and_eval),
         cmocka_unit_test(test_cv_compares_methods),
         cmocka_unit_test(test_same_bytes_any_blas_threads),
+        cmocka_unit_test(test_eval_from_polar_file),
         cmocka_unit_test(test_lookup_bad_file),
     };
     return cmocka_run_group_tests(tests, setup_example, teardown_example);
