@@ -395,6 +395,25 @@ static jt_status fit_from_polar(const char *path, jt_model **m, jt_error *err)
     return st;
 }
 
+/* Evaluates m at every --at point and prints them; takes m. */
+static int eval_points(const polar_cli *c, jt_model *m, jt_status st, const jt_error *err)
+{
+    jt_coeffs *v = st == JT_OK ? calloc((size_t)c->n_points, sizeof *v) : NULL;
+    if (st == JT_OK && v == NULL) {
+        jt_model_destroy(m);
+        return EXIT_INTERNAL;
+    }
+    for (int i = 0; st == JT_OK && i < c->n_points; i++) {
+        v[i] = jt_model_eval(m, jt_dir_from_angles_deg(c->points[i][0], c->points[i][1]));
+    }
+    if (st == JT_OK) {
+        print_points(c, v, true);
+    }
+    jt_model_destroy(m);
+    free(v);
+    return st == JT_OK ? EXIT_OK : cli_report(err);
+}
+
 static int cmd_eval(polar_cli *c, const char *cmd)
 {
     if ((c->config == NULL) == (c->samples == NULL)) {
@@ -404,43 +423,21 @@ static int cmd_eval(polar_cli *c, const char *cmd)
     if (c->n_points == 0) {
         return cli_usage_error(cmd, "give at least one --at ALPHA,BETA");
     }
+    jt_error err = {0};
+    jt_model *m = NULL;
     if (c->config != NULL && jt_str_ends_with(c->config, ".h5")) {
-        jt_error err = {0};
-        jt_model *m = NULL;
-        jt_coeffs *v = calloc((size_t)c->n_points, sizeof *v);
-        jt_status st = v == NULL ? jt_fail(&err, JT_ERR_NOMEM, "", 0, "", "out of memory")
-                                 : fit_from_polar(c->config, &m, &err);
-        for (int i = 0; st == JT_OK && i < c->n_points; i++) {
-            v[i] = jt_model_eval(m, jt_dir_from_angles_deg(c->points[i][0], c->points[i][1]));
-        }
-        if (st == JT_OK) {
-            print_points(c, v, true);
-        }
-        jt_model_destroy(m);
-        free(v);
-        return st == JT_OK ? EXIT_OK : cli_report(&err);
+        jt_status st = fit_from_polar(c->config, &m, &err);
+        return eval_points(c, m, st, &err);
     }
     jt_polar_job *job = NULL;
     int rc = c->config != NULL ? config_job(c, cmd, c->name, &job) : flag_job(c, cmd, &job);
     if (rc != EXIT_OK) {
         return rc;
     }
-    jt_error err = {0};
     jt_sink sink = cli_warning_sink();
-    jt_model *m = NULL;
-    jt_coeffs *v = calloc((size_t)c->n_points, sizeof *v);
-    jt_status st = v == NULL ? jt_fail(&err, JT_ERR_NOMEM, "", 0, "", "out of memory")
-                             : jt_polar_job_fit(job, &sink, &m, &err);
-    if (st == JT_OK) {
-        for (int i = 0; i < c->n_points; i++) {
-            v[i] = jt_model_eval(m, jt_dir_from_angles_deg(c->points[i][0], c->points[i][1]));
-        }
-        print_points(c, v, true);
-    }
-    jt_model_destroy(m);
+    jt_status st = jt_polar_job_fit(job, &sink, &m, &err);
     jt_polar_job_destroy(job);
-    free(v);
-    return st == JT_OK ? EXIT_OK : cli_report(&err);
+    return eval_points(c, m, st, &err);
 }
 
 static void print_cv_row(jt_interp m, const jt_cv_report *cv)
