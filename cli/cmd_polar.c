@@ -24,7 +24,7 @@ static const char polar_help[] =
     "                                               the interpolation model at any angles\n"
     "  cv      CONFIG|--samples FILE.csv            leave-one-out errors of every method\n"
     "  lookup  POLAR.h5 --alpha A --beta B [--json] the polar file at any angles (bilinear)\n"
-    "  export  POLAR.h5 [-o OUT.csv]                the grid as CSV\n"
+    "  export  POLAR.h5 [--format csv|jsbsim] [-o OUT]  the grid as CSV or JSBSim tables\n"
     "  info    POLAR.h5 [--config]                  method, cross-validation, coverage, inputs\n"
     "\n"
     "Angles are in degrees. CONFIG is YAML (docs/polar.md); the polar file is described in\n"
@@ -71,11 +71,14 @@ static const char lookup_help[] =
     "{\"CX\": ..., \"CY\": ..., \"CZ\": ..., \"Cl\": ..., \"Cm\": ..., \"Cn\": ...}.\n";
 
 static const char export_help[] =
-    "Usage: jettison polar export POLAR.h5 [-o OUT.csv]\n"
+    "Usage: jettison polar export POLAR.h5 [--format csv|jsbsim] [-o OUT]\n"
     "\n"
-    "Writes the grid as CSV: comment lines with the metadata, then\n"
-    "alpha_deg,beta_deg,CX,CY,CZ,Cl,Cm,Cn, one row per grid node (round-trip exact).\n"
-    "The default output is POLAR.csv beside the polar file.\n";
+    "csv (the default): comment lines with the metadata, then\n"
+    "alpha_deg,beta_deg,CX,CY,CZ,Cl,Cm,Cn, one row per grid node.\n"
+    "jsbsim: JSBSim <function><table> XML, one table per coefficient (rows aero/alpha-deg,\n"
+    "columns aero/beta-deg) inside an <aerodynamics> element.\n"
+    "Numbers round-trip exactly. The default output is POLAR.csv or POLAR.xml beside the\n"
+    "polar file.\n";
 
 static const char info_help[] =
     "Usage: jettison polar info POLAR.h5 [--config]\n"
@@ -87,7 +90,7 @@ static const char info_help[] =
 enum { MAX_POINTS = 4096 };
 
 typedef struct polar_cli {
-    const char *config, *name, *samples, *output, *method, *step, *symmetry;
+    const char *config, *name, *samples, *output, *method, *step, *symmetry, *format;
     bool json, quiet, have_alpha, have_beta;
     double alpha, beta;
     int n_points;
@@ -141,6 +144,7 @@ static int parse_options(cli_args *a, polar_cli *c, const char *help)
         OPT("--method", c->method)
         OPT("--step", c->step)
         OPT("--symmetry", c->symmetry)
+        OPT("--format", c->format)
 #undef OPT
         if (r == 0 && (r = cli_option(a, arg, "--at", &v)) == 1) {
             int rc = add_point(c, a->command, v);
@@ -539,16 +543,22 @@ static int cmd_export(polar_cli *c, const char *cmd)
     if (rc != EXIT_OK) {
         return rc;
     }
+    bool jsbsim = c->format != NULL && strcmp(c->format, "jsbsim") == 0;
+    if (c->format != NULL && !jsbsim && strcmp(c->format, "csv") != 0) {
+        jt_polar_destroy(p);
+        return cli_usage_error(cmd, "--format expects csv or jsbsim, found '%s'", c->format);
+    }
     char path[1024];
     if (c->output != NULL) {
         snprintf(path, sizeof path, "%s", c->output);
     } else {
         size_t n = strlen(c->config);
         int keep = jt_str_ends_with(c->config, ".h5") ? (int)n - 3 : (int)n;
-        snprintf(path, sizeof path, "%.*s.csv", keep, c->config);
+        snprintf(path, sizeof path, "%.*s.%s", keep, c->config, jsbsim ? "xml" : "csv");
     }
     jt_error err = {0};
-    jt_status st = jt_polar_export_csv(p, path, &err);
+    jt_status st = jsbsim ? jt_polar_export_jsbsim(p, path, &err)
+                          : jt_polar_export_csv(p, path, &err);
     jt_polar_destroy(p);
     if (st != JT_OK) {
         return cli_report(&err);

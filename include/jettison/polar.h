@@ -302,6 +302,9 @@ JT_API jt_status jt_polar_load(const char *path, jt_polar **out, jt_error *err);
 /* Writes to a temporary file beside path, then renames: never a half-written polar. */
 JT_API jt_status jt_polar_save(const jt_polar *p, const char *path, jt_error *err);
 JT_API jt_status jt_polar_export_csv(const jt_polar *p, const char *path, jt_error *err);
+/* JSBSim <function><table> XML, one table per coefficient (rows alpha, columns beta, both
+ * aero/alpha-deg and aero/beta-deg), inside an <aerodynamics> element; round-trip exact. */
+JT_API jt_status jt_polar_export_jsbsim(const jt_polar *p, const char *path, jt_error *err);
 JT_API void jt_polar_destroy(jt_polar *p);
 JT_API jt_polar_info jt_polar_get_info(const jt_polar *p);
 

@@ -1,0 +1,110 @@
+/* A polar's grid as JSBSim function tables, one <function> per coefficient.
+ *
+ * JSBSim (the open-source flight dynamics model) reads 2-D tables as
+ *   <table> <independentVar lookup="row">aero/alpha-deg</independentVar>
+ *           <independentVar lookup="column">aero/beta-deg</independentVar>
+ *           <tableData> beta breakpoints on the first line, then one line per alpha </tableData>
+ * and interpolates them bilinearly, as jt_polar_lookup does, so the exported tables give the
+ * same numbers inside the grid. JSBSim's alpha = atan2(w, u) and beta = asin(v / V) are
+ * Jettison's (docs/frames.md); its body axes are x forward, y right, z down, like the store's.
+ * The functions sit in an <aerodynamics> element, ready to be referenced from an aircraft's
+ * <axis> definitions (each is a coefficient: the user multiplies by qbar and S_ref, and l_ref).
+ * Numbers are printed with %.17g, so the tables round-trip the grid to the bit; the file is
+ * written through jt_atomic_open/commit. */
+#include "core/util.h"
+#include "polar/polar_impl.h"
+
+#include <string.h>
+
+/* s with XML's five special characters escaped; "--" (not allowed in comments) never arises
+ * because the text goes into attributes and elements only. */
+static void put_xml_text(FILE *fp, const char *s)
+{
+    for (; *s != '\0'; s++) {
+        switch (*s) {
+        case '&': fputs("&amp;", fp); break;
+        case '<': fputs("&lt;", fp); break;
+        case '>': fputs("&gt;", fp); break;
+        case '"': fputs("&quot;", fp); break;
+        case '\'': fputs("&apos;", fp); break;
+        default: fputc((unsigned char)*s < 0x20 ? ' ' : *s, fp);
+        }
+    }
+}
+
+/* A JSBSim property name may hold letters, digits, '_' and '-'; anything else becomes '_'. */
+static void put_property_word(FILE *fp, const char *s)
+{
+    for (; *s != '\0'; s++) {
+        char c = *s;
+        bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                  c == '_' || c == '-';
+        fputc(ok ? c : '_', fp);
+    }
+}
+
+static void write_table(FILE *fp, const jt_polar *p, int k)
+{
+    static const char *const meaning[JT_NCOEF] = {
+        "force coefficient along x, positive forward",
+        "force coefficient along y, positive right",
+        "force coefficient along z, positive down",
+        "rolling moment coefficient, positive right side down",
+        "pitching moment coefficient, positive nose up",
+        "yawing moment coefficient, positive nose right"};
+    fputs("  <function name=\"aero/coefficient/", fp);
+    put_property_word(fp, p->name);
+    fprintf(fp, "/%s\">\n    <description>", jt_coef_name(k));
+    put_xml_text(fp, p->name);
+    fprintf(fp, " %s: %s, store body axes, about the moment reference point</description>\n",
+            jt_coef_name(k), meaning[k]);
+    fputs("    <table>\n"
+          "      <independentVar lookup=\"row\">aero/alpha-deg</independentVar>\n"
+          "      <independentVar lookup=\"column\">aero/beta-deg</independentVar>\n"
+          "      <tableData>\n               ",
+          fp);
+    for (int j = 0; j < p->n_beta; j++) {
+        fprintf(fp, " %.17g", p->beta_deg[j]);
+    }
+    fputc('\n', fp);
+    for (int i = 0; i < p->n_alpha; i++) {
+        fprintf(fp, "        %.17g", p->alpha_deg[i]);
+        for (int j = 0; j < p->n_beta; j++) {
+            fprintf(fp, " %.17g", p->values[k][i * p->n_beta + j]);
+        }
+        fputc('\n', fp);
+    }
+    fputs("      </tableData>\n    </table>\n  </function>\n", fp);
+}
+
+static void write_document(FILE *fp, const jt_polar *p)
+{
+    fputs("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n", fp);
+    fprintf(fp, "<!-- Jettison %s polar tables: coefficients in store body axes (x forward, y "
+                "right, z down) about the moment reference point; alpha and beta in degrees. -->\n",
+            p->version);
+    fputs("<aerodynamics name=\"", fp);
+    put_xml_text(fp, p->name);
+    fprintf(fp, "\" generator=\"jettison %s\" method=\"%s\" S_ref_m2=\"%.17g\" l_ref_m=\"%.17g\" "
+                "moment_reference_cfd_m=\"%.17g %.17g %.17g\">\n",
+            p->version, jt_interp_name(p->interp.method), p->area, p->length, p->ref_point_cfd.x,
+            p->ref_point_cfd.y, p->ref_point_cfd.z);
+    for (int k = 0; k < JT_NCOEF; k++) {
+        write_table(fp, p, k);
+    }
+    fputs("</aerodynamics>\n", fp);
+}
+
+jt_status jt_polar_export_jsbsim(const jt_polar *p, const char *path, jt_error *err)
+{
+    if (p == NULL || path == NULL) {
+        return jt_fail(err, JT_ERR_USAGE, "", 0, "", "jt_polar_export_jsbsim: NULL argument");
+    }
+    jt_atomic_file f;
+    jt_status st = jt_atomic_open(&f, path, err);
+    if (st != JT_OK) {
+        return st;
+    }
+    write_document(f.fp, p);
+    return jt_atomic_commit(&f, err);
+}
