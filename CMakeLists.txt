@@ -33,6 +33,7 @@ pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
 pkg_check_modules(QHULL REQUIRED IMPORTED_TARGET qhull_r)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo) # output stage: PNG and SVG plots
 find_path(UDUNITS2_INCLUDE_DIR udunits2.h REQUIRED)
 find_library(UDUNITS2_LIBRARY udunits2 REQUIRED)
 find_package(Threads REQUIRED)
@@ -49,7 +50,7 @@ target_include_directories(jettison
 target_link_libraries(jettison
   PUBLIC m Threads::Threads
   PRIVATE PkgConfig::YAML PkgConfig::HDF5 PkgConfig::NLOPT PkgConfig::QHULL
-          PkgConfig::LAPACKE PkgConfig::OPENBLAS ${UDUNITS2_LIBRARY})
+          PkgConfig::LAPACKE PkgConfig::OPENBLAS PkgConfig::CAIRO ${UDUNITS2_LIBRARY})
 
 file(GLOB JT_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cli/*.c)
 add_executable(jettison_cli ${JT_CLI_SOURCES})
@@ -70,6 +71,10 @@ install(FILES docs/frames.md docs/polar.md docs/polar-file.md docs/cli.md docs/a
 if(JT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # the plot test reads its PNGs back with cairo, which the library links privately
+  if(TARGET test_polar_plot)
+    target_link_libraries(test_polar_plot PRIVATE PkgConfig::CAIRO)
+  endif()
 endif()
 if(JT_BUILD_BENCH)
   add_subdirectory(bench)

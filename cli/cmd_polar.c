@@ -1,6 +1,7 @@
-/* jettison polar build | eval | lookup | export | info */
+/* jettison polar build | eval | cv | lookup | export | info | plot */
 #include "cli.h"
 
+#include "jettison/output.h"
 #include "jettison/polar.h"
 #include "jettison/units.h"
 
@@ -26,6 +27,8 @@ static const char polar_help[] =
     "  lookup  POLAR.h5 --alpha A --beta B [--json] the polar file at any angles (bilinear)\n"
     "  export  POLAR.h5 [--format csv|jsbsim] [-o OUT]  the grid as CSV or JSBSim tables\n"
     "  info    POLAR.h5 [--config]                  method, cross-validation, coverage, inputs\n"
+    "  plot    POLAR.h5 -o DIR [--format png|svg|both]  colour maps, Mollweide views and a\n"
+    "                                               cross-validation plot per coefficient\n"
     "\n"
     "Angles are in degrees. CONFIG is YAML (docs/polar.md); the polar file is described in\n"
     "docs/polar-file.md. Run 'jettison polar SUBCOMMAND --help' for details.\n";
@@ -86,6 +89,15 @@ static const char info_help[] =
     "Prints what the polar file says about itself: grid, method and fitted hyperparameters,\n"
     "leave-one-out errors, coverage, samples and the SHA-256 of every input. --config also\n"
     "prints the configuration it was built from (for --samples builds, the equivalent one).\n";
+
+static const char plot_help[] =
+    "Usage: jettison polar plot POLAR.h5 -o DIR [--format png|svg|both] [--quiet]\n"
+    "\n"
+    "Writes into the existing folder DIR, for each coefficient C of CX CY CZ Cl Cm Cn,\n"
+    "NAME_C_map (alpha-beta colour map) and NAME_C_mollweide (equal-area view of the sphere\n"
+    "of inflow directions), with the CFD samples marked (mirrored ones hollow), and NAME_cv:\n"
+    "the model refitted without each sample against the held-out value. NAME is the polar's\n"
+    "name. --format chooses PNG, SVG or both (the default).\n";
 
 enum { MAX_POINTS = 4096 };
 
@@ -605,6 +617,46 @@ static int cmd_info(polar_cli *c, const char *cmd)
     return EXIT_OK;
 }
 
+/* fontconfig, which cairo's text API loads, keeps process-lifetime caches that it never frees;
+ * LeakSanitizer (JT_SANITIZE builds) would report them as leaks of this program. */
+#if defined(__SANITIZE_ADDRESS__)
+/* fontconfig (through cairo's text) keeps caches until exit; not a leak of ours */
+const char *__lsan_default_suppressions(void);
+const char *__lsan_default_suppressions(void) { return "leak:libfontconfig\n"; }
+#endif
+
+static int cmd_plot(polar_cli *c, const char *cmd)
+{
+    if (c->output == NULL) {
+        return cli_usage_error(cmd, "give the output folder with -o DIR");
+    }
+    jt_plot_opts o = jt_plot_opts_default();
+    if (c->format != NULL) {
+        int f = find_name(c->format, (const char *const[]){"png", "svg", "both"}, 3);
+        if (f < 0) {
+            return cli_usage_error(cmd, "--format expects png, svg or both, found '%s'",
+                                   c->format);
+        }
+        o.png = f != 1;
+        o.svg = f != 0;
+    }
+    jt_polar *p = NULL;
+    int rc = load_polar(c, cmd, &p);
+    if (rc != EXIT_OK) {
+        return rc;
+    }
+    jt_error err = {0};
+    jt_status st = jt_polar_plot(p, c->output, &o, &err);
+    jt_polar_destroy(p);
+    if (st != JT_OK) {
+        return cli_report(&err);
+    }
+    if (!c->quiet) {
+        printf("wrote the plots to %s\n", c->output);
+    }
+    return EXIT_OK;
+}
+
 typedef struct subcommand {
     const char *name;
     const char *help;
@@ -615,7 +667,7 @@ static const subcommand subcommands[] = {
     {"build", build_help, cmd_build},    {"eval", eval_help, cmd_eval},
     {"cv", cv_help, cmd_cv},
     {"lookup", lookup_help, cmd_lookup}, {"export", export_help, cmd_export},
-    {"info", info_help, cmd_info},
+    {"info", info_help, cmd_info},       {"plot", plot_help, cmd_plot},
 };
 
 int cmd_polar(int argc, char **argv)

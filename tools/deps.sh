@@ -5,7 +5,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake pkg-config
   libhdf5-dev libyaml-dev libudunits2-dev libqhull-dev libnlopt-dev
-  liblapacke-dev libopenblas-dev
+  liblapacke-dev libopenblas-dev libcairo2-dev
   libcmocka-dev python3 python3-numpy python3-scipy valgrind  # tests: cmocka, SciPy, memcheck
 )
 missing=()
