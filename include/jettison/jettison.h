@@ -7,5 +7,6 @@
 #include "jettison/units.h"  /* unit strings at the edges */
 #include "jettison/config.h" /* the YAML configuration loader */
 #include "jettison/polar.h"  /* step 1: CFD results -> spherical polars */
+#include "jettison/output.h" /* plots */
 
 #endif
