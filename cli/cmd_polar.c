@@ -480,7 +480,14 @@ static int cmd_cv(polar_cli *c, const char *cmd)
     jt_samples s = {0};
     jt_status st = jt_polar_job_samples(job, &sink, &s, &err);
     if (st == JT_OK) {
-        printf("%d samples; leave-one-out error per coefficient (rms, max)\n%-8s", s.n, "method");
+        int mirrored = 0;
+        for (int i = 0; i < s.n; i++) {
+            mirrored += s.v[i].mirrored ? 1 : 0;
+        }
+        printf("%d samples (%d mirrored); leave-one-out error per coefficient (rms, max) over "
+               "the CFD cases%s\n%-8s",
+               s.n, mirrored, mirrored > 0 ? ", each left out with its mirror image" : "",
+               "method");
         for (int k = 0; k < JT_NCOEF; k++) {
             printf("  %10s %10s", jt_coef_name(k), "");
         }

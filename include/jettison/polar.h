@@ -186,6 +186,12 @@ JT_API jt_status jt_samples_mirror(jt_samples *s, jt_symmetry sym, jt_error *err
  * one direction) when their values agree to tol, and fails naming both cases when not. */
 JT_API jt_status jt_samples_check_directions(jt_samples *s, double tol, jt_error *err);
 
+/* Pairs each mirrored sample with the CFD sample it is the mirror image of (the one at its
+ * direction reflected in the x-z or the x-y plane): partner[i] is the other sample's index, or -1.
+ * Cross-validation leaves such a pair out together: leaving out a case while its mirror image
+ * stays would test the model on data it still has. partner holds n entries. */
+JT_API void jt_samples_mirror_pairs(const jt_sample *v, int n, int *partner);
+
 /* ---- interpolation model on the sphere ------------------------------------------------- */
 
 typedef enum jt_interp { JT_INTERP_LINEAR, JT_INTERP_RBF, JT_INTERP_KRIGING } jt_interp;
@@ -241,7 +247,9 @@ JT_API void jt_model_destroy(jt_model *m);
 /* The model at a unit direction (store axes). Pure; safe from many threads. */
 JT_API jt_coeffs jt_model_eval(const jt_model *m, jt_vec3 u_store);
 
-typedef struct jt_cv_report { /* leave-one-out cross-validation, per coefficient */
+typedef struct jt_cv_report { /* leave-one-out cross-validation, per coefficient, over the CFD
+                                 samples: a mirrored pair (jt_samples_mirror_pairs) is left out
+                                 together and counted once */
     double rms[JT_NCOEF];
     double max_abs[JT_NCOEF];
     int worst_sample[JT_NCOEF]; /* index in the samples of the largest error */

@@ -421,13 +421,14 @@ static void cv_free(cv_data *cv)
 
 /* Fits the model without sample i into *m; a method that cannot do without it (linear: the
  * others no longer surround the origin; too few samples; singular) leaves *m NULL. */
-static jt_status fit_without(const jt_polar_info *in, int i, jt_samples *s, jt_model **m,
-                             jt_error *err)
+static jt_status fit_without(const jt_polar_info *in, int i, int pair, jt_samples *s,
+                             jt_model **m, jt_error *err)
 {
     jt_status st = JT_OK;
     s->n = 0; /* reuse the buffer: samples are plain data */
     for (int j = 0; j < in->n_samples && st == JT_OK; j++) {
-        st = j != i ? jt_samples_push(s, &in->samples[j], err) : JT_OK;
+        /* a CFD case leaves with its mirror image, or the mirror would stand in for it */
+        st = j != i && j != pair ? jt_samples_push(s, &in->samples[j], err) : JT_OK;
     }
     if (st != JT_OK) {
         return st;
@@ -455,12 +456,21 @@ static jt_status cv_compute(const jt_polar_info *in, cv_data *cv, jt_error *err)
         cv_free(cv);
         return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for %d samples", n);
     }
+    int *pair = malloc((size_t)(n > 0 ? n : 1) * sizeof *pair);
+    if (pair == NULL) {
+        cv_free(cv);
+        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for %d samples", n);
+    }
+    jt_samples_mirror_pairs(in->samples, n, pair);
     jt_samples s = {0};
     jt_status st = JT_OK;
     double sum2[JT_NCOEF] = {0};
     for (int i = 0; i < n && st == JT_OK; i++) {
         jt_model *m = NULL;
-        st = fit_without(in, i, &s, &m, err);
+        if (pair[i] >= 0 && pair[i] < i) {
+            continue; /* the mirror image of a case already left out (with it) */
+        }
+        st = fit_without(in, i, pair[i], &s, &m, err);
         if (st != JT_OK || m == NULL) {
             continue;
         }
@@ -475,6 +485,7 @@ static jt_status cv_compute(const jt_polar_info *in, cv_data *cv, jt_error *err)
         }
     }
     jt_samples_free(&s);
+    free(pair);
     for (int k = 0; k < JT_NCOEF; k++) {
         cv->rms[k] = cv->n_ok > 0 ? sqrt(sum2[k] / cv->n_ok) : NAN;
     }
@@ -549,7 +560,8 @@ static void draw_cv(cairo_t *cr, const plot_ctx *c)
     background(cr, c);
     char buf[512];
     snprintf(buf, sizeof buf,
-             "%s: leave-one-out cross-validation, %s, %d of %d samples left out in turn",
+             "%s: leave-one-out cross-validation, %s, %d of %d samples left out in turn "
+             "(a case with its mirror image)",
              c->in.name, jt_interp_name(c->in.method), c->cv->n_ok, c->cv->n);
     set_rgb(cr, 0.0, 0.0, 0.0);
     text_at(cr, 0.5 * c->width, 0.5 * MARGIN_TOP - 4.0, 0.5, 0.5, buf);

@@ -27,7 +27,8 @@
  *    keeps its digits, at the cost of sometimes stopping at that wall instead of the unconstrained
  *    likelihood optimum (reported by jt_model_describe as at_bound).
  * Leave-one-out for fixed hyperparameters in closed form (Dubrule 1983): e_i = gamma_i / (K^-1)_ii
- * with K = [R F; F^T 0], which also re-estimates beta without sample i. */
+ * with K = [R F; F^T 0], which also re-estimates beta without sample i; a CFD case and its mirror
+ * image leave together, through the 2 x 2 block of K^-1 (jt_loo_error). */
 #include "polar/model_impl.h"
 
 #include "core/util.h"
@@ -554,9 +555,8 @@ jt_status jt_kriging_cross_validate(const jt_model *m, jt_cv_report *out, jt_err
     }
     int N = n + w.p;
     double *K = jt_alloc_doubles((size_t)N * (size_t)N);
-    double *diag = malloc((size_t)n * sizeof *diag);
     double(*e)[JT_NCOEF] = calloc((size_t)n, sizeof *e);
-    if (K == NULL || diag == NULL || e == NULL) {
+    if (K == NULL || e == NULL) {
         st = jt_fail(err, JT_ERR_NOMEM, "", 0, "", "out of memory for cross-validation");
     }
     for (int k = 0; k < JT_NCOEF && st == JT_OK; k++) {
@@ -565,16 +565,18 @@ jt_status jt_kriging_cross_validate(const jt_model *m, jt_cv_report *out, jt_err
             continue; /* the trend reproduces every left-out value: error 0 */
         }
         build_saddle(m, &w, kc, K);
-        st = jt_saddle_inverse_diag(N, K, n, diag, err);
+        st = jt_saddle_inverse(N, K, err);
         for (int i = 0; i < n && st == JT_OK; i++) {
-            e[i][k] = kc->gamma[i] / diag[i];
+            e[i][k] = jt_loo_error(K, N, m->partner, i, kc->gamma, 1);
         }
     }
+    bool *skip = jt_loo_skip_mirrors(m);
     if (st == JT_OK) {
-        jt_model_cv_summarise(n, (const double(*)[JT_NCOEF])e, NULL, out);
+        jt_model_cv_summarise(n, (const double(*)[JT_NCOEF])e, skip, out);
+        out->n_skipped = 0; /* the closed form leaves every sample out; skip only de-duplicates */
     }
+    free(skip);
     free(K);
-    free(diag);
     free(e);
     work_free(&w);
     return st;

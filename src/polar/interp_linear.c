@@ -254,18 +254,19 @@ jt_coeffs jt_linear_eval(const jt_model *m, jt_vec3 u)
 static jt_status loo_one(const jt_model *m, int i, jt_vec3 *u, double (*y)[JT_NCOEF],
                          double e[JT_NCOEF], bool *skip, jt_error *err)
 {
-    for (int j = 0, k = 0; j < m->n; j++) {
-        if (j != i) {
-            u[k] = m->u[j];
-            memcpy(y[k], m->y[j], sizeof y[k]);
-            k++;
+    int pair = m->partner != NULL ? m->partner[i] : -1, kept = 0;
+    for (int j = 0; j < m->n; j++) {
+        if (j != i && j != pair) { /* a case leaves with its mirror image */
+            u[kept] = m->u[j];
+            memcpy(y[kept], m->y[j], sizeof y[kept]);
+            kept++;
         }
     }
     jt_model *r = NULL;
     jt_error sub;
     jt_error_clear(&sub);
-    jt_status st = jt_model_fit_arrays(m->n - 1, u, (const double(*)[JT_NCOEF])y, &m->opts,
-                                       NULL, &r, &sub);
+    jt_status st = jt_model_fit_arrays(kept, u, (const double(*)[JT_NCOEF])y, &m->opts, NULL,
+                                       &r, &sub);
     *skip = false;
     if (st == JT_ERR_INPUT) {
         *skip = true;
@@ -296,12 +297,23 @@ jt_status jt_linear_cross_validate(const jt_model *m, jt_cv_report *out, jt_erro
     if (u == NULL || y == NULL || e == NULL || skip == NULL) {
         st = jt_fail(err, JT_ERR_NOMEM, "", 0, "", "out of memory for cross-validation");
     }
+    bool *second = jt_loo_skip_mirrors(m);
     for (int i = 0; i < n && st == JT_OK; i++) {
+        if (second != NULL && second[i]) {
+            continue; /* the second of a mirror pair: left out with the first */
+        }
         st = loo_one(m, i, u, y, e[i], &skip[i], err);
+    }
+    int n_second = 0;
+    for (int i = 0; second != NULL && i < n; i++) {
+        n_second += second[i] ? 1 : 0;
+        skip[i] = skip[i] || second[i];
     }
     if (st == JT_OK) {
         jt_model_cv_summarise(n, (const double(*)[JT_NCOEF])e, skip, out);
+        out->n_skipped -= n_second; /* counts only samples that could not be left out */
     }
+    free(second);
     free(u);
     free(y);
     free(e);

@@ -16,7 +16,8 @@
  * great-circle distance (a Gaussian of it is not positive definite on the sphere).
  *
  * Leave-one-out in closed form (Rippa 1999): e_i = w_i / (M^-1)_ii with M the full augmented
- * matrix (smoothing included); one factorisation and inverse instead of n refits. */
+ * matrix (smoothing included); one factorisation and inverse instead of n refits. A CFD case and
+ * its mirror image leave together, through the 2 x 2 block of M^-1 (jt_loo_error). */
 #include "polar/model_impl.h"
 
 #include "core/util.h"
@@ -165,25 +166,26 @@ jt_status jt_rbf_cross_validate(const jt_model *m, jt_cv_report *out, jt_error *
 {
     int n = m->n, mm = m->rbf.m, N = n + mm;
     double *M = build_matrix(m, mm);
-    double *diag = malloc((size_t)n * sizeof *diag);
     double(*e)[JT_NCOEF] = malloc((size_t)n * sizeof *e);
     jt_status st = JT_OK;
-    if (M == NULL || diag == NULL || e == NULL) {
+    if (M == NULL || e == NULL) {
         st = jt_fail(err, JT_ERR_NOMEM, "", 0, "", "out of memory for cross-validation");
     }
     if (st == JT_OK) {
-        st = jt_saddle_inverse_diag(N, M, n, diag, err);
+        st = jt_saddle_inverse(N, M, err);
     }
     for (int i = 0; i < n && st == JT_OK; i++) {
         for (int k = 0; k < JT_NCOEF; k++) {
-            e[i][k] = m->rbf.w[(size_t)i * JT_NCOEF + (size_t)k] / diag[i];
+            e[i][k] = jt_loo_error(M, N, m->partner, i, m->rbf.w + k, JT_NCOEF);
         }
     }
+    bool *skip = jt_loo_skip_mirrors(m);
     if (st == JT_OK) {
-        jt_model_cv_summarise(n, (const double(*)[JT_NCOEF])e, NULL, out);
+        jt_model_cv_summarise(n, (const double(*)[JT_NCOEF])e, skip, out);
+        out->n_skipped = 0; /* the closed form leaves every sample out; skip only de-duplicates */
     }
+    free(skip);
     free(M);
-    free(diag);
     free(e);
     return st;
 }

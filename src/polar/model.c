@@ -199,6 +199,7 @@ void jt_model_destroy(jt_model *m)
     free_parts(m);
     free(m->u);
     free(m->y);
+    free(m->partner);
     free(m);
 }
 
@@ -272,6 +273,16 @@ jt_status jt_model_fit(const jt_samples *s, const jt_interp_opts *opts, jt_model
     st = check_duplicates(s, u, err);
     if (st == JT_OK) {
         st = jt_model_fit_arrays(s->n, u, (const double(*)[JT_NCOEF])y, &o, s, out, err);
+    }
+    if (st == JT_OK) {
+        (*out)->partner = malloc((size_t)s->n * sizeof *(*out)->partner);
+        if ((*out)->partner == NULL) {
+            jt_model_destroy(*out);
+            *out = NULL;
+            st = jt_fail(err, JT_ERR_NOMEM, "", 0, "", "out of memory");
+        } else {
+            jt_samples_mirror_pairs(s->v, s->n, (*out)->partner);
+        }
     }
     free(u);
     free(y);
@@ -385,7 +396,7 @@ char *jt_model_describe(const jt_model *m, int i, char *buf, size_t size)
 
 /* ---- shared linear algebra ------------------------------------------------------------ */
 
-jt_status jt_saddle_inverse_diag(int size, double *M, int n, double *diag, jt_error *err)
+jt_status jt_saddle_inverse(int size, double *M, jt_error *err)
 {
     lapack_int *ipiv = malloc((size_t)size * sizeof *ipiv);
     if (ipiv == NULL) {
@@ -401,8 +412,35 @@ jt_status jt_saddle_inverse_diag(int size, double *M, int n, double *diag, jt_er
                        "the interpolation system is singular (LAPACK info %d): cross-validation "
                        "needs its inverse", (int)info);
     }
-    for (int i = 0; i < n; i++) {
-        diag[i] = M[(size_t)i * (size_t)size + (size_t)i];
-    }
     return JT_OK;
+}
+
+static double upper(const double *B, int size, int i, int j)
+{
+    return i <= j ? B[(size_t)i * (size_t)size + (size_t)j] : B[(size_t)j * (size_t)size + (size_t)i];
+}
+
+double jt_loo_error(const double *B, int size, const int *partner, int i, const double *w,
+                    size_t stride)
+{
+    int p = partner != NULL ? partner[i] : -1;
+    double wi = w[(size_t)i * stride];
+    if (p < 0) {
+        return wi / upper(B, size, i, i);
+    }
+    double a = upper(B, size, i, i), b = upper(B, size, i, p), d = upper(B, size, p, p);
+    double wp = w[(size_t)p * stride];
+    return (d * wi - b * wp) / (a * d - b * b); /* first row of the 2 x 2 inverse */
+}
+
+bool *jt_loo_skip_mirrors(const jt_model *m)
+{
+    if (m->partner == NULL) {
+        return NULL;
+    }
+    bool *skip = calloc((size_t)m->n, sizeof *skip);
+    for (int i = 0; skip != NULL && i < m->n; i++) {
+        skip[i] = m->partner[i] >= 0 && m->partner[i] < i;
+    }
+    return skip;
 }

@@ -43,6 +43,7 @@ struct jt_model {
     int n;
     jt_vec3 *u;              /* unit directions */
     double (*y)[JT_NCOEF];   /* values */
+    int *partner;            /* mirror-image pairs (jt_samples_mirror_pairs), or NULL */
     jt_linear_part lin;
     jt_rbf_part rbf;
     jt_kriging_part krg;
@@ -59,9 +60,18 @@ const char *jt_model_label(const jt_samples *labels, int i, char *buf, size_t si
  * (skip may be NULL) are left out. */
 void jt_model_cv_summarise(int n, const double (*e)[JT_NCOEF], const bool *skip,
                            jt_cv_report *out);
-/* Diagonal of the inverse of the symmetric saddle-point matrix M (size n + m, row-major, full),
- * first n entries; M is overwritten. JT_ERR_NUMERIC when singular. */
-jt_status jt_saddle_inverse_diag(int size, double *M, int n, double *diag, jt_error *err);
+/* Inverse of the symmetric saddle-point matrix M (size n + m, row-major, full), in place: the
+ * upper triangle (row <= column) holds it afterwards. JT_ERR_NUMERIC when singular. */
+jt_status jt_saddle_inverse(int size, double *M, jt_error *err);
+/* Closed-form leave-out error of sample i for one coefficient, from that inverse B and the
+ * interpolation weights w (w[j * stride], j < n): w_i / B_ii (Rippa 1999, Dubrule 1983), or,
+ * when i has a mirror partner p, the first entry of B_gg^-1 (w_i, w_p) for g = {i, p}: both left
+ * out together. */
+double jt_loo_error(const double *B, int size, const int *partner, int i, const double *w,
+                    size_t stride);
+/* Rows the summary skips: the second sample of each mirror pair (its error equals its
+ * partner's); NULL when there are no pairs. Caller frees. */
+bool *jt_loo_skip_mirrors(const jt_model *m);
 
 /* the methods: fit fills m->lin / m->rbf / m->krg from m->u, m->y, m->opts */
 jt_status jt_linear_fit(jt_model *m, const jt_samples *labels, jt_error *err);

@@ -214,3 +214,36 @@ jt_status jt_samples_check_directions(jt_samples *s, double tol, jt_error *err)
     s->n = w;
     return JT_OK;
 }
+
+/* The sample, not mirrored itself, at direction u (chord < 1e-9); -1 when there is none. */
+static int cfd_sample_at(const jt_sample *v, int n, jt_vec3 u)
+{
+    for (int j = 0; j < n; j++) {
+        if (!v[j].mirrored &&
+            jt_vec3_dist(jt_dir_from_angles_deg(v[j].alpha_deg, v[j].beta_deg), u) < 1e-9) {
+            return j;
+        }
+    }
+    return -1;
+}
+
+void jt_samples_mirror_pairs(const jt_sample *v, int n, int *partner)
+{
+    for (int i = 0; i < n; i++) {
+        partner[i] = -1;
+    }
+    for (int i = 0; i < n; i++) {
+        if (!v[i].mirrored) {
+            continue;
+        }
+        jt_vec3 u = jt_dir_from_angles_deg(v[i].alpha_deg, v[i].beta_deg);
+        int j = cfd_sample_at(v, n, (jt_vec3){u.x, -u.y, u.z}); /* x-z plane */
+        if (j < 0) {
+            j = cfd_sample_at(v, n, (jt_vec3){u.x, u.y, -u.z}); /* x-y plane */
+        }
+        if (j >= 0 && partner[j] < 0) {
+            partner[i] = j;
+            partner[j] = i;
+        }
+    }
+}
