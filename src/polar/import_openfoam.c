@@ -250,11 +250,9 @@ static bool vectors_well_formed(const char *line)
     return depth == 0;
 }
 
-static jt_status com_row(char *line, const com_layout *lay, vec_file *f, const char *path,
-                         int ln, jt_error *err)
+/* The parentheses of a row of either line: balanced, and grouping three numbers each. */
+static jt_status check_vectors(const char *line, const char *path, int ln, jt_error *err)
 {
-    char *tok[MAX_TOK];
-    double v[MAX_TOK];
     if (count_char(line, '(') != count_char(line, ')')) {
         return jt_fail(err, JT_ERR_FORMAT, path, ln, "",
                        "unbalanced parentheses: truncated or damaged row");
@@ -262,6 +260,18 @@ static jt_status com_row(char *line, const com_layout *lay, vec_file *f, const c
     if (!vectors_well_formed(line)) {
         return jt_fail(err, JT_ERR_FORMAT, path, ln, "",
                        "damaged row: expected vectors of three numbers, '(x y z)'");
+    }
+    return JT_OK;
+}
+
+static jt_status com_row(char *line, const com_layout *lay, vec_file *f, const char *path,
+                         int ln, jt_error *err)
+{
+    char *tok[MAX_TOK];
+    double v[MAX_TOK];
+    jt_status st = check_vectors(line, path, ln, err);
+    if (st != JT_OK) {
+        return st;
     }
     int n = jt_split_tokens(line, SEP_PAREN, tok, MAX_TOK);
     bool ok = lay->n_names > 0 ? n == lay->n_names : (n == 10 || n == 13);
@@ -274,7 +284,7 @@ static jt_status com_row(char *line, const com_layout *lay, vec_file *f, const c
         return jt_fail(err, JT_ERR_FORMAT, path, ln, "",
                        "expected time and 3 or 4 vectors (10 or 13 numbers), found %d", n);
     }
-    jt_status st = parse_numbers(tok, n, v, lay->names, lay->n_names, path, ln, err);
+    st = parse_numbers(tok, n, v, lay->names, lay->n_names, path, ln, err);
     if (st != JT_OK) {
         return st;
     }
@@ -380,13 +390,9 @@ static jt_status org_row(char *line, int *k, jt_force_part part, jt_history *out
 {
     char *tok[MAX_TOK];
     double v[MAX_TOK];
-    if (count_char(line, '(') != count_char(line, ')')) {
-        return jt_fail(err, JT_ERR_FORMAT, path, ln, "",
-                       "unbalanced parentheses: truncated or damaged row");
-    }
-    if (!vectors_well_formed(line)) {
-        return jt_fail(err, JT_ERR_FORMAT, path, ln, "",
-                       "damaged row: expected vectors of three numbers, '(x y z)'");
+    jt_status st = check_vectors(line, path, ln, err);
+    if (st != JT_OK) {
+        return st;
     }
     int n = jt_split_tokens(line, SEP_PAREN, tok, MAX_TOK);
     int kk = n > 1 && (n - 1) % 6 == 0 ? (n - 1) / 6 : 0;
@@ -398,7 +404,7 @@ static jt_status org_row(char *line, int *k, jt_force_part part, jt_history *out
                        *k == 3 ? "19" : (*k == 2 ? "13" : "13 or 19"), n);
     }
     *k = kk;
-    jt_status st = parse_numbers(tok, n, v, NULL, 0, path, ln, err);
+    st = parse_numbers(tok, n, v, NULL, 0, path, ln, err);
     if (st != JT_OK) {
         return st;
     }

@@ -37,15 +37,6 @@ static jt_history make_history(int n, double t0, double dt)
     return h;
 }
 
-static void free_history(jt_history *h)
-{
-    free(h->t);
-    free(h->y);
-    for (int i = 0; i < h->n_files; i++) {
-        free(h->files[i]);
-    }
-    free(h->files);
-}
 
 static const double ramp_a[6] = {0.5, -1.0, 2.0, 0.0, 3.0, -0.25};
 static const double ramp_b[6] = {1e-3, -2e-3, 0.0, 5e-4, -1e-4, 3e-3};
@@ -87,7 +78,7 @@ static void test_ramp(void **state)
      * 0.02 * 0.0785; the next worst, Cl, is at 45 times */
     assert_false(s.converged);
     assert_int_equal(s.worst, JT_CN);
-    free_history(&h);
+    jt_history_free(&h);
 }
 
 /* Times near 1e6 and a mean near 1e4 with a 1e-8 slope: a one-pass sum of squares would lose all
@@ -108,7 +99,7 @@ static void test_ramp_large_offsets(void **state)
         assert_close(s.drift[k], 1e-8 * 99.0, 1e-10);
     }
     assert_true(s.converged);
-    free_history(&h);
+    jt_history_free(&h);
 }
 
 /* N = 100 rows over m = 3 whole periods, amplitude 0.2 about 0 (and about 1 for CX). */
@@ -136,7 +127,7 @@ static void test_sine_whole_periods(void **state)
      * its tolerance, the others (scale = floor 0.01) 284 times */
     assert_false(s.converged);
     assert_int_not_equal(s.worst, JT_CX);
-    free_history(&h);
+    jt_history_free(&h);
 }
 
 static void test_converged_constant(void **state)
@@ -152,7 +143,7 @@ static void test_converged_constant(void **state)
     jt_case_stats s;
     assert_int_equal(jt_history_average(&h, NULL, &s, NULL), JT_OK);
     assert_true(s.converged);
-    free_history(&h);
+    jt_history_free(&h);
 }
 
 /* t = 0 .. 199; window 49.5 keeps t >= 149.5, i.e. 150 .. 199: the same 50 rows as last_n 50. */
@@ -175,7 +166,7 @@ static void test_window_vs_last_n(void **state)
     o.window = 49.0;
     assert_int_equal(jt_history_average(&h, &o, &a, NULL), JT_OK);
     assert_int_equal(a.n, 50);
-    free_history(&h);
+    jt_history_free(&h);
 }
 
 static void test_too_few_rows(void **state)
@@ -204,7 +195,7 @@ static void test_too_few_rows(void **state)
     assert_non_null(strstr(err.message, "1 of 30 rows"));
     o.window = 0.0;
     assert_int_equal(jt_history_average(&h, &o, &s, &err), JT_ERR_INPUT);
-    free_history(&h);
+    jt_history_free(&h);
 }
 
 static void test_non_finite(void **state)
@@ -224,7 +215,7 @@ static void test_non_finite(void **state)
     assert_int_equal(jt_history_average(&h, NULL, &s, &err), JT_OK);
     h.t[119] = NAN;
     assert_int_equal(jt_history_average(&h, NULL, &s, &err), JT_ERR_INPUT);
-    free_history(&h);
+    jt_history_free(&h);
 }
 
 int main(void)

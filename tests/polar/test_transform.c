@@ -31,15 +31,6 @@ static jt_history make_history(int n, const double row[6], bool coeffs)
     return h;
 }
 
-static void free_history(jt_history *h)
-{
-    free(h->t);
-    free(h->y);
-    for (int i = 0; i < h->n_files; i++) {
-        free(h->files[i]);
-    }
-    free(h->files);
-}
 
 static void assert_row(const jt_history *h, const double want[6], double tol)
 {
@@ -73,7 +64,7 @@ static void test_force_at_offset(void **state)
     assert_close(h.cofr_cfd.x, 1.0, 0.0);
     assert_close(h.cfd_area, 0.5, 0.0);
     assert_close(h.cfd_length, 2.0, 0.0);
-    free_history(&h);
+    jt_history_free(&h);
 }
 
 /* The same statics from the file's cofr and from the transform's override, at general points:
@@ -97,7 +88,7 @@ static void test_cofr_from_file_and_override(void **state)
     h.cofr_cfd = jt_vec3_make(1, 1, 1);
     assert_int_equal(jt_history_to_coefficients(&h, &tr, &err), JT_OK);
     assert_row(&h, want, 1e-13);
-    free_history(&h);
+    jt_history_free(&h);
 
     /* the file claims the origin, the transform says (1, 1, 1): the transform wins */
     h = make_history(2, row, false);
@@ -108,7 +99,7 @@ static void test_cofr_from_file_and_override(void **state)
     assert_int_equal(jt_history_to_coefficients(&h, &tr, &err), JT_OK);
     assert_row(&h, want, 1e-13);
     assert_close(h.cofr_cfd.z, -0.1, 0.0);
-    free_history(&h);
+    jt_history_free(&h);
 }
 
 /* F = (100, -50, 200) N, M = (30, -60, 90) N m about P itself; q = 1000 Pa, S = 0.05 m2:
@@ -125,7 +116,7 @@ static void test_force_to_coefficients(void **state)
     assert_int_equal(jt_history_to_coefficients(&h, &tr, NULL), JT_OK);
     double want[6] = {2, -1, 4, 2, -4, 6};
     assert_row(&h, want, 1e-13);
-    free_history(&h);
+    jt_history_free(&h);
 }
 
 /* CFD axes x aft, y right, z up; store axes x fwd, y right, z down: a 180 deg turn about y,
@@ -144,7 +135,7 @@ static void test_rotation_about_y(void **state)
     assert_int_equal(jt_history_to_coefficients(&h, &tr, NULL), JT_OK);
     double want[6] = {-1, 2, -3, -4, 5, -6};
     assert_row(&h, want, 0.0);
-    free_history(&h);
+    jt_history_free(&h);
 
     h = make_history(2, row, true);
     h.cfd_area = 1.0;
@@ -153,7 +144,7 @@ static void test_rotation_about_y(void **state)
     assert_int_equal(jt_history_to_coefficients(&h, &tr, NULL), JT_OK);
     double want2[6] = {-1, 2, -3, -5, 4.5, -6};
     assert_row(&h, want2, 1e-15);
-    free_history(&h);
+    jt_history_free(&h);
 }
 
 /* CFD coefficients with S_cfd = 2 m2, l_cfd = 3 m; polar S = 4, l = 6:
@@ -175,7 +166,7 @@ static void test_rescale_coefficients(void **state)
     assert_row(&h, want, 1e-15);
     assert_close(h.cfd_area, 4.0, 0.0);
     assert_close(h.cfd_length, 6.0, 0.0);
-    free_history(&h);
+    jt_history_free(&h);
 
     tr = jt_transform_default();
     h = make_history(2, row, true);
@@ -185,7 +176,7 @@ static void test_rescale_coefficients(void **state)
     assert_row(&h, row, 0.0);
     assert_close(h.cfd_area, 2.0, 0.0);
     assert_close(h.cfd_length, 3.0, 0.0);
-    free_history(&h);
+    jt_history_free(&h);
 
     tr.area = 4.0;
     h = make_history(2, row, true);
@@ -194,7 +185,7 @@ static void test_rescale_coefficients(void **state)
     assert_int_equal(jt_history_to_coefficients(&h, &tr, NULL), JT_OK);
     double want3[6] = {0.5, 1, 1.5, 2, 4, 6};
     assert_row(&h, want3, 1e-15);
-    free_history(&h);
+    jt_history_free(&h);
 }
 
 static void test_rejects_bad_input(void **state)
@@ -233,7 +224,7 @@ static void test_rejects_bad_input(void **state)
     assert_int_equal(jt_history_to_coefficients(&h, &tr, &err), JT_ERR_INPUT);
     assert_non_null(strstr(err.message, "reference length"));
     assert_row(&h, row, 0.0);
-    free_history(&h);
+    jt_history_free(&h);
 
     /* coefficients to move with no length known anywhere */
     tr = jt_transform_default();
@@ -241,7 +232,7 @@ static void test_rejects_bad_input(void **state)
     h = make_history(2, row, true);
     assert_int_equal(jt_history_to_coefficients(&h, &tr, &err), JT_ERR_INPUT);
     assert_non_null(strstr(err.message, "reference length"));
-    free_history(&h);
+    jt_history_free(&h);
 }
 
 int main(void)
