@@ -78,7 +78,7 @@ static int time_load(const char *path, const char *label)
             return 1;
         }
         double t1 = bench_now();
-        jt_mass_props p;
+        jt_solid_props p;
         if (jt_mesh_mass_props(m, 1.0, 0, NULL, &p, &err) != JT_OK) {
             fprintf(stderr, "%s: %s\n", path, err.message);
             return 1;

@@ -149,7 +149,7 @@ static void print_report(const jt_mesh *m, const char *file, bool json)
     }
 }
 
-static void print_mass(const jt_mass_props *p, bool json)
+static void print_mass(const jt_solid_props *p, bool json)
 {
     const double (*I)[3] = p->inertia.m;
     if (json) {
@@ -193,7 +193,7 @@ static jt_status run_info(const mesh_args *a, jt_error *err)
     if (st == JT_OK) {
         st = jt_mesh_load(a->file, &opts, &m, err);
     }
-    jt_mass_props p;
+    jt_solid_props p;
     bool want_mass = a->mass != NULL || a->density != NULL;
     if (st == JT_OK && want_mass) {
         st = jt_mesh_mass_props(m, mass, density, &opts.sink, &p, err);

@@ -10,6 +10,7 @@
 #include "jettison/polar.h"  /* step 1: CFD results -> spherical polars */
 #include "jettison/atmosphere.h" /* step 2: the air (US Standard Atmosphere 1976, offsets) */
 #include "jettison/mesh.h"   /* step 3: triangle meshes, their checks and mass properties */
+#include "jettison/clearance.h" /* step 3: exact distance, margin and collision queries */
 #include "jettison/output.h" /* plots */
 
 #endif

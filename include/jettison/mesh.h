@@ -62,6 +62,14 @@ JT_API jt_status jt_mesh_load(const char *path, const jt_mesh_opts *opts, jt_mes
 /* Loads n files into one mesh; parts keep the order of the files, then of each file's groups. */
 JT_API jt_status jt_mesh_load_sources(const jt_mesh_source *src, int n, const jt_mesh_opts *opts,
                                       jt_mesh **out, jt_error *err);
+/* A mesh from arrays (generated geometry, tests): xyz[3 n_vertices] in metres, tri[3
+ * n_triangles] 0-based vertex indices, tri_part[n_triangles] in [0, n_parts) (NULL: all part 0),
+ * part_names[n_parts] (NULL: part0, part1, ...). A triangle's facet is its index in tri; the
+ * same checks and drops as loading a file (the path is "(arrays)"). */
+JT_API jt_status jt_mesh_from_arrays(const double *xyz, int n_vertices, const int *tri,
+                                     int n_triangles, const int *tri_part,
+                                     const char *const *part_names, int n_parts,
+                                     const jt_mesh_opts *opts, jt_mesh **out, jt_error *err);
 JT_API void jt_mesh_destroy(jt_mesh *m);
 
 JT_API const jt_mesh_report *jt_mesh_get_report(const jt_mesh *m);
@@ -81,7 +89,7 @@ JT_API int jt_mesh_triangle_facet(const jt_mesh *m, int i);
 JT_API jt_vec3 jt_mesh_vertex(const jt_mesh *m, int v);
 
 /* Mass properties of a closed mesh of uniform density, in the mesh's frame. */
-typedef struct jt_mass_props {
+typedef struct jt_solid_props {
     double volume;      /* m3 */
     double mass;        /* kg */
     double density;     /* kg/m3 */
@@ -91,13 +99,13 @@ typedef struct jt_mass_props {
     double principal[3]; /* kg m2, ascending */
     jt_mat3 principal_axes; /* column k is the unit axis of principal[k] (right-handed) */
     int flipped_parts;  /* parts that were inside out (negative volume) and were flipped */
-} jt_mass_props;
+} jt_solid_props;
 
 /* Volume, centroid and inertia of the solid the mesh bounds (signed tetrahedra, exact to
  * rounding). Give mass > 0 or density > 0 (the other 0). Every part must be closed and
  * consistently oriented: JT_ERR_INPUT names the part and its open or misoriented edge count. A
  * part that is inside out is flipped, with a warning to sink (may be NULL). */
 JT_API jt_status jt_mesh_mass_props(const jt_mesh *m, double mass, double density,
-                                    const jt_sink *sink, jt_mass_props *out, jt_error *err);
+                                    const jt_sink *sink, jt_solid_props *out, jt_error *err);
 
 #endif

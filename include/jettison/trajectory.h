@@ -213,6 +213,12 @@ typedef struct jt_traj_pose {
  * with its end slopes from the body rates (docs/flight-mechanics.md). Pure. */
 JT_API jt_traj_pose jt_traj_sample_interp(const jt_traj_sample *a, const jt_traj_sample *b,
                                           double t);
+/* Bounds of the interpolated motion between samples a and b: at every t in [a->t, b->t],
+ * |vel_ned| <= *v_max (m/s) and |omega_body| <= *omega_max (rad/s) for the poses of
+ * jt_traj_sample_interp (from the Bezier form of its polynomials; docs/clearance.md,
+ * "Continuous motion"). What conservative advancement needs to step without tunnelling. */
+JT_API void jt_traj_segment_bounds(const jt_traj_sample *a, const jt_traj_sample *b,
+                                   double *v_max, double *omega_max);
 /* The same on a trajectory; t is clamped to [0, last sample]. */
 JT_API jt_traj_pose jt_traj_pose_at(const jt_traj *tr, double t);
 

@@ -329,6 +329,10 @@ jt_status mesh_from_soup(mesh_soup *s, const jt_mesh_opts *opts, jt_mesh **out, 
     if (st == JT_OK) {
         st = count_edges(m, err);
     }
+    if (st == JT_OK) {
+        st = bvh_build(m->vertices, m->triangles, m->tri_part, m->n_triangles, m->n_parts,
+                       &m->tree, err);
+    }
     if (st != JT_OK) {
         jt_mesh_destroy(m);
         return st;
@@ -372,6 +376,58 @@ jt_status jt_mesh_load_sources(const jt_mesh_source *src, int n, const jt_mesh_o
     return mesh_from_soup(&s, opts, out, err);
 }
 
+jt_status jt_mesh_from_arrays(const double *xyz, int n_vertices, const int *tri, int n_triangles,
+                              const int *tri_part, const char *const *part_names, int n_parts,
+                              const jt_mesh_opts *opts, jt_mesh **out, jt_error *err)
+{
+    jt_mesh_opts def = jt_mesh_opts_default();
+    opts = opts != NULL ? opts : &def;
+    *out = NULL;
+    if (xyz == NULL || tri == NULL || n_vertices <= 0 || n_triangles <= 0 || n_parts < 1 ||
+        (n_parts > 1 && tri_part == NULL)) {
+        return jt_fail(err, JT_ERR_USAGE, "", 0, "", "expected vertices, triangles and at least "
+                       "one part, got %d vertices, %d triangles, %d parts", n_vertices,
+                       n_triangles, n_parts);
+    }
+    mesh_soup s = {0};
+    jt_status st = JT_OK;
+    for (int i = 0; i < n_parts && st == JT_OK; i++) {
+        char name[32];
+        snprintf(name, sizeof name, "part%d", i);
+        if (mesh_soup_part(&s, part_names != NULL ? part_names[i] : name, "(arrays)") != i) {
+            st = jt_fail(err, JT_ERR_INPUT, "", 0, "parts", "part %d: no memory or a repeated "
+                         "name", i);
+        }
+    }
+    for (int i = 0; i < n_triangles && st == JT_OK; i++) {
+        int part = tri_part != NULL ? tri_part[i] : 0;
+        jt_vec3 p[3];
+        for (int k = 0; k < 3 && st == JT_OK; k++) {
+            int v = tri[3 * i + k];
+            if (v < 0 || v >= n_vertices || part < 0 || part >= n_parts) {
+                st = jt_fail(err, JT_ERR_INPUT, "", 0, "triangles", "triangle %d: vertex %d of "
+                             "%d or part %d of %d is out of range", i, v, n_vertices, part,
+                             n_parts);
+                break;
+            }
+            p[k] = jt_vec3_make(xyz[3 * v], xyz[3 * v + 1], xyz[3 * v + 2]);
+            if (!isfinite(p[k].x) || !isfinite(p[k].y) || !isfinite(p[k].z) ||
+                fmax(fabs(p[k].x), fmax(fabs(p[k].y), fabs(p[k].z))) > 1e6) {
+                st = jt_fail(err, JT_ERR_INPUT, "", 0, "vertices", "vertex %d: (%g, %g, %g) is "
+                             "not finite or beyond 1e6 m", v, p[k].x, p[k].y, p[k].z);
+            }
+        }
+        if (st == JT_OK) {
+            st = mesh_soup_add(&s, part, i, p, err);
+        }
+    }
+    if (st != JT_OK) {
+        mesh_soup_free(&s);
+        return st;
+    }
+    return mesh_from_soup(&s, opts, out, err);
+}
+
 jt_status jt_mesh_load(const char *path, const jt_mesh_opts *opts, jt_mesh **out, jt_error *err)
 {
     jt_mesh_source src = {.path = path};
@@ -388,6 +444,7 @@ void jt_mesh_destroy(jt_mesh *m)
     free(m->tri_part);
     free(m->tri_facet);
     free(m->parts);
+    bvh_free(&m->tree);
     free(m);
 }
 

@@ -5,6 +5,8 @@
 
 #include "jettison/mesh.h"
 
+#include "clearance/bvh.h"
+
 struct jt_mesh {
     int n_vertices, n_triangles, n_parts;
     double *vertices; /* 3 per vertex */
@@ -12,6 +14,7 @@ struct jt_mesh {
     int *tri_part, *tri_facet;
     jt_mesh_part *parts;
     jt_mesh_report report;
+    bvh tree; /* built on load: the queries' bounding volumes */
 };
 
 /* Triangles as the importer finds them: 9 coordinates each (m, in the mesh's frame). */
@@ -31,6 +34,11 @@ void mesh_soup_free(mesh_soup *s);
 /* Welds, counts edges, fills the report and warns; takes the soup's arrays (the soup is freed
  * either way). */
 jt_status mesh_from_soup(mesh_soup *s, const jt_mesh_opts *opts, jt_mesh **out, jt_error *err);
+
+/* Cyclic Jacobi on a symmetric 3x3 matrix (a is overwritten): eigenvalues ascending, column k
+ * of evec the unit eigenvector of eval[k], right-handed. Small, exact to rounding,
+ * deterministic. */
+void mesh_sym3_eigen(double a[3][3], double eval[3], double evec[3][3]);
 
 /* Reads one source's triangles into the soup (assimp, serialised). */
 jt_status mesh_import(const jt_mesh_source *src, double scale, mesh_soup *s, jt_error *err);

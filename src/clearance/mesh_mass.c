@@ -75,8 +75,7 @@ static jt_status check_closed(const jt_mesh *m, jt_error *err)
     return JT_OK;
 }
 
-/* Cyclic Jacobi on a symmetric 3x3 matrix: small, exact to rounding, deterministic. */
-static void jacobi3(double a[3][3], double eval[3], double evec[3][3])
+void mesh_sym3_eigen(double a[3][3], double eval[3], double evec[3][3])
 {
     double v[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     for (int sweep = 0; sweep < 50; sweep++) {
@@ -133,7 +132,7 @@ static void jacobi3(double a[3][3], double eval[3], double evec[3][3])
     evec[2][2] = c2.z;
 }
 
-static void fill_inertia(const moments *t, const double *o, double rho, jt_mass_props *out)
+static void fill_inertia(const moments *t, const double *o, double rho, jt_solid_props *out)
 {
     double c[3];
     for (int i = 0; i < 3; i++) {
@@ -159,11 +158,11 @@ static void fill_inertia(const moments *t, const double *o, double rho, jt_mass_
         }
     }
     memcpy(out->inertia.m, in, sizeof in);
-    jacobi3(in, out->principal, out->principal_axes.m);
+    mesh_sym3_eigen(in, out->principal, out->principal_axes.m);
 }
 
 jt_status jt_mesh_mass_props(const jt_mesh *m, double mass, double density, const jt_sink *sink,
-                             jt_mass_props *out, jt_error *err)
+                             jt_solid_props *out, jt_error *err)
 {
     memset(out, 0, sizeof *out);
     if (!((mass > 0 && density == 0) || (density > 0 && mass == 0)) || !isfinite(mass) ||

@@ -7,7 +7,7 @@
  * such pair, so an intersection test runs first: Moller's interval test (J. Graphics Tools 2(2),
  * 1997), computed with explicit points on the line where the two planes meet so that it also yields
  * a shared point. Plane sides are decided with a tolerance from the rounding of the inputs
- * (docs/clearance-primitives.md); inside it a vertex counts as on the plane, so touching triangles
+ * (docs/clearance.md ("Exact triangle primitives")); inside it a vertex counts as on the plane, so touching triangles
  * are reported intersecting at distance 0. Coplanar and degenerate triangles are decided by the
  * feature distance itself: they share a point exactly when some vertex-face or edge-edge pair is
  * within the rounding tolerance. Guigue-Devillers' orientation-only test was rejected: it answers
@@ -347,7 +347,7 @@ enum { SIDE_STRADDLE, SIDE_ABOVE, SIDE_BELOW, SIDE_COPLANAR };
 
 /* Signed distances of t's vertices to the plane of the proper triangle p (shape s), snapped to 0
  * within the plane's own rounding uncertainty (its normal is off by about eps |edge| / |n| per
- * unit length, docs/clearance-primitives.md). */
+ * unit length, docs/clearance.md ("Exact triangle primitives")). */
 static int plane_side(const jt_vec3 p[3], const shape *s, const jt_vec3 t[3], double d[3])
 {
     double reach2 = 0.0;

@@ -1,7 +1,7 @@
 /* Exact geometric primitives of the clearance engine (private to src/clearance/): closest points
  * between segments, between a point and a triangle, and between two triangles, with an exact
  * triangle-triangle intersection test. Double precision, pure functions, no allocation, no
- * global state; safe from any number of threads. docs/clearance-primitives.md gives the
+ * global state; safe from any number of threads. docs/clearance.md ("Exact triangle primitives") gives the
  * algorithms, their tolerances and what degenerate input returns.
  *
  * A triangle is three vertices, `const jt_vec3 t[3]`, in any frame, both arguments in the same

@@ -661,3 +661,85 @@ jt_status jt_drop_write_h5(const jt_drop_case *c, const jt_drop_result *r, const
     h5_ctx x = {c, r};
     return jt_h5_save(path, write_traj_h5, &x, err);
 }
+
+/* ---- the store relative to the helicopter (what the clearance check needs) ---- */
+
+typedef struct heli_state {
+    jt_vec3 pos_ned, vel_ned; /* the reference point */
+    jt_quat q_ned_from_heli;
+    jt_vec3 omega_heli;       /* rad/s, helicopter axes */
+    bool steady;              /* unaccelerated: the trimmed motion */
+} heli_state;
+
+static heli_state heli_state_at(const jt_drop_case *c, const jt_drop_result *r, double t)
+{
+    heli_state h = {.vel_ned = r->heli_vel_ned, .steady = true};
+    jt_drop_heli_pose(c, r, t, &h.pos_ned, &h.q_ned_from_heli);
+    if (r->heli_6dof && t > c->delay) {
+        jt_traj_pose p = jt_heli_motion_pose(&r->heli, t - c->delay);
+        h.vel_ned = p.vel_ned;
+        h.omega_heli = p.omega_body;
+        h.steady = false;
+    }
+    return h;
+}
+
+static jt_traj_sample relative_sample(const jt_traj_sample *s, const heli_state *h)
+{
+    jt_mat3 heli_from_ned = jt_mat3_transpose(jt_quat_to_mat3(h->q_ned_from_heli));
+    jt_traj_sample o = {.t = s->t};
+    o.pos_ned = jt_mat3_apply(heli_from_ned, jt_vec3_sub(s->pos_ned, h->pos_ned));
+    o.vel_ned = jt_vec3_sub(jt_mat3_apply(heli_from_ned, jt_vec3_sub(s->vel_ned, h->vel_ned)),
+                            jt_vec3_cross(h->omega_heli, o.pos_ned));
+    o.q_ned_from_body = jt_quat_mul(jt_quat_conj(h->q_ned_from_heli), s->q_ned_from_body);
+    jt_mat3 store_from_heli = jt_mat3_transpose(jt_quat_to_mat3(o.q_ned_from_body));
+    o.omega_body = jt_vec3_sub(s->omega_body, jt_mat3_apply(store_from_heli, h->omega_heli));
+    o.acc_ned = jt_mat3_apply(heli_from_ned, s->acc_ned); /* exact for the steady helicopter */
+    o.omega_dot_body = s->omega_dot_body;
+    return o;
+}
+
+/* A flying helicopter's frame accelerates and turns: the relative rates' derivatives by
+ * differences of the neighbouring samples (the interpolant stays C1 through the samples). */
+static void difference_rates(jt_traj_sample *o, const bool *steady, int n)
+{
+    for (int k = 0; k < n; k++) {
+        if (steady[k] || n < 2) {
+            continue;
+        }
+        int a = k > 0 ? k - 1 : k, b = k < n - 1 ? k + 1 : k;
+        double dt = o[b].t - o[a].t;
+        o[k].acc_ned = jt_vec3_scale(jt_vec3_sub(o[b].vel_ned, o[a].vel_ned), 1.0 / dt);
+        o[k].omega_dot_body =
+            jt_vec3_scale(jt_vec3_sub(o[b].omega_body, o[a].omega_body), 1.0 / dt);
+    }
+}
+
+jt_status jt_drop_relative_motion(const jt_drop_case *c, const jt_drop_result *r, jt_traj *out,
+                                  jt_error *err)
+{
+    memset(out, 0, sizeof *out);
+    int n = r->store.n;
+    out->samples = calloc((size_t)(n > 0 ? n : 1), sizeof *out->samples);
+    bool *steady = calloc((size_t)(n > 0 ? n : 1), sizeof *steady);
+    if (out->samples == NULL || steady == NULL) {
+        free(out->samples);
+        free(steady);
+        out->samples = NULL;
+        return jt_fail(err, JT_ERR_NOMEM, c->path, 0, "", "no memory for %d samples", n);
+    }
+    for (int k = 0; k < n; k++) {
+        heli_state h = heli_state_at(c, r, r->store.samples[k].t);
+        out->samples[k] = relative_sample(&r->store.samples[k], &h);
+        steady[k] = h.steady;
+    }
+    difference_rates(out->samples, steady, n);
+    free(steady);
+    out->n = n;
+    return JT_OK;
+}
+
+jt_mass_props jt_drop_store_mass(const jt_drop_case *c)
+{
+    return c->mass;
+}

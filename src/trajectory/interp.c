@@ -133,3 +133,43 @@ jt_vec3 jt_traj_pose_ref_point(const jt_traj_pose *p, jt_vec3 cg_body)
 {
     return jt_vec3_sub(p->pos_ned, jt_quat_rotate(p->q_ned_from_body, cg_body));
 }
+
+static double max3n(jt_vec3 a, jt_vec3 b, jt_vec3 c)
+{
+    double na = jt_vec3_norm(a), nb = jt_vec3_norm(b), nc = jt_vec3_norm(c);
+    return na > nb ? (na > nc ? na : nc) : (nb > nc ? nb : nc);
+}
+
+/* The interpolants in Bezier form: a curve stays in the convex hull of its control points, so
+ * the largest control point of the derivative bounds the speed. The quintic's control points
+ * are P0 = pa, P1 = pa + h va / 5, P2 = pa + 2 h va / 5 + h^2 aa / 20, and mirrored at b; its
+ * velocity's are 5 (P[i+1] - P[i]) / h. The rotation vector's cubic has Q0 = 0, Q1 = h w0 / 3,
+ * Q2 = th1 - h w1 / 3, Q3 = th1, so theta' lies in the hull of w0, 3 th1 / h - w0 - w1, w1; and
+ * |omega| = |Jr(theta) theta'| <= |theta'| since Jr's singular values are 1 and
+ * |sin(a/2)| / (a/2) <= 1. */
+void jt_traj_segment_bounds(const jt_traj_sample *a, const jt_traj_sample *b, double *v_max,
+                            double *omega_max)
+{
+    double h = b->t - a->t;
+    if (!(h > 0.0)) {
+        *v_max = jt_vec3_norm(a->vel_ned);
+        *omega_max = jt_vec3_norm(a->omega_body);
+        return;
+    }
+    jt_vec3 p0 = a->pos_ned, p5 = b->pos_ned;
+    jt_vec3 p1 = jt_vec3_add(p0, jt_vec3_scale(a->vel_ned, h / 5));
+    jt_vec3 p2 = jt_vec3_add(jt_vec3_add(p0, jt_vec3_scale(a->vel_ned, 2 * h / 5)),
+                             jt_vec3_scale(a->acc_ned, h * h / 20));
+    jt_vec3 p4 = jt_vec3_sub(p5, jt_vec3_scale(b->vel_ned, h / 5));
+    jt_vec3 p3 = jt_vec3_add(jt_vec3_sub(p5, jt_vec3_scale(b->vel_ned, 2 * h / 5)),
+                             jt_vec3_scale(b->acc_ned, h * h / 20));
+    double k = 5.0 / h, v = max3n(a->vel_ned, b->vel_ned, jt_vec3_scale(jt_vec3_sub(p2, p1), k));
+    v = fmax(v, jt_vec3_norm(jt_vec3_scale(jt_vec3_sub(p3, p2), k)));
+    v = fmax(v, jt_vec3_norm(jt_vec3_scale(jt_vec3_sub(p4, p3), k)));
+    jt_vec3 th1 = quat_log(jt_quat_mul(jt_quat_conj(a->q_ned_from_body), b->q_ned_from_body));
+    jt_vec3 w0 = a->omega_body, w1 = jr_inv_apply(th1, b->omega_body);
+    jt_vec3 mid = jt_vec3_sub(jt_vec3_scale(th1, 3.0 / h), jt_vec3_add(w0, w1));
+    /* a relative margin for the rounding of these few operations */
+    *v_max = v * (1.0 + 1e-12);
+    *omega_max = max3n(w0, mid, w1) * (1.0 + 1e-12);
+}

@@ -144,9 +144,9 @@ static void cylinder(tris *t, double r, double h, int n)
     }
 }
 
-static jt_mass_props mass_of(const jt_mesh *m, double mass)
+static jt_solid_props mass_of(const jt_mesh *m, double mass)
 {
-    jt_mass_props p;
+    jt_solid_props p;
     jt_error err = {0};
     jt_status st = jt_mesh_mass_props(m, mass, 0, NULL, &p, &err);
     if (st != JT_OK) {
@@ -227,7 +227,7 @@ static void test_gltf_nodes(void **state)
     for (int i = 0; i < 24; i++) {
         assert_int_equal(jt_mesh_triangle_facet(m, i), i % 12);
     }
-    jt_mass_props p = mass_of(m, 2); /* two unit cubes 5 m apart: 1/6 + 2.5^2 each */
+    jt_solid_props p = mass_of(m, 2); /* two unit cubes 5 m apart: 1/6 + 2.5^2 each */
     assert_close(p.centroid.x, 3, 1e-15);
     assert_close(p.inertia.m[1][1], 2 * (1.0 / 6 + 6.25), 1e-13);
     jt_mesh_destroy(m);
@@ -292,7 +292,7 @@ static void test_open_edges(void **state)
     assert_int_equal(r->open_edges, 4); /* the missing face's rim; its diagonal went with it */
     assert_int_equal(r->nonmanifold_edges, 0);
     assert_int_equal(r->misoriented_edges, 0);
-    jt_mass_props p;
+    jt_solid_props p;
     jt_error err = {0};
     assert_int_equal(jt_mesh_mass_props(m, 1, 0, NULL, &p, &err), JT_ERR_INPUT);
     assert_non_null(strstr(err.message, "4 open edges"));
@@ -362,7 +362,7 @@ static void check_box(double a, double b, double c, double mass, bool flip)
     free(t.p);
     warnings w = {0};
     jt_mesh *m = load(path, &w);
-    jt_mass_props p;
+    jt_solid_props p;
     jt_error err = {0};
     jt_sink sink = {take_warning, &w};
     assert_int_equal(jt_mesh_mass_props(m, mass, 0, &sink, &p, &err), JT_OK);
@@ -390,7 +390,7 @@ static void test_mass_boxes(void **state)
     check_box(2, 1, 0.5, 45, false);
     check_box(2, 1, 0.5, 45, true); /* inside out: flipped, with a warning */
     jt_mesh *m = load(MESHES "cube_ascii.stl", &(warnings){0});
-    jt_mass_props p;
+    jt_solid_props p;
     jt_error err = {0};
     assert_int_equal(jt_mesh_mass_props(m, 0, 800, NULL, &p, &err), JT_OK);
     assert_close(p.mass, 800, 1e-12);
@@ -415,7 +415,7 @@ static void test_mass_moved_box(void **state)
     jt_mesh *m = NULL;
     jt_error err = {0};
     assert_int_equal(jt_mesh_load_sources(&src, 1, NULL, &m, &err), JT_OK);
-    jt_mass_props p = mass_of(m, 45);
+    jt_solid_props p = mass_of(m, 45);
     jt_vec3 c = jt_vec3_add(jt_mat3_apply(r, (jt_vec3){1, 0.5, 0.25}), src.origin);
     assert_close(jt_vec3_dist(p.centroid, c), 0, 1e-12);
     jt_mat3 body = {{{45 * 1.25 / 12, 0, 0}, {0, 45 * 4.25 / 12, 0}, {0, 0, 45 * 5.0 / 12}}};
@@ -448,7 +448,7 @@ static void test_mass_cylinder(void **state)
         free(t.p);
         jt_mesh *m = load(path, &(warnings){0});
         assert_int_equal(jt_mesh_get_report(m)->open_edges, 0);
-        jt_mass_props p = mass_of(m, mass);
+        jt_solid_props p = mass_of(m, mass);
         double k = (1 + 2 * pow(cos(pi / n), 2)) / 6; /* float coordinates: 1e-6 relative */
         assert_close(p.volume / (n * r * r * sin(2 * pi / n) / 2 * h), 1, 1e-6);
         assert_close(p.inertia.m[2][2] / (mass * r * r * k), 1, 1e-6);
@@ -472,7 +472,7 @@ static void test_mass_sphere_converges(void **state)
         jt_mesh *m = load(path, &(warnings){0});
         const jt_mesh_report *rep = jt_mesh_get_report(m);
         assert_int_equal(rep->open_edges + rep->nonmanifold_edges + rep->misoriented_edges, 0);
-        jt_mass_props p = mass_of(m, mass);
+        jt_solid_props p = mass_of(m, mass);
         double ev = fabs(p.volume / (4.0 / 3.0 * pi * r * r * r) - 1);
         double ei = fabs(p.principal[0] / (0.4 * mass * r * r) - 1);
         assert_true(ev < last_v / 3); /* second order: about 4x per doubling */

@@ -1,0 +1,259 @@
+/* Bounding-volume trees of oriented boxes, one per part, built top-down.
+ *
+ * Design. A node's box is fitted to its triangles' vertices along the principal axes of their
+ * covariance (Gottschalk, Lin and Manocha's OBBTree): for the surface patches of a fuselage the
+ * box is flat and tight, where an axis-aligned box of a tilted patch is not. The set is split
+ * across the box's longest axis at the mean of the triangle centroids, which isolates a small
+ * detail far from the rest; when the mean leaves a side empty, or the tree grows deeper than
+ * DEPTH_MEDIAN, at the median instead, so no tree is deeper than DEPTH_MEDIAN + log2(n). Ties
+ * in the median sort break on the triangle's index: the tree does not depend on qsort's order.
+ * Triangles are copied in leaf order next to each other, so a leaf's triangles are one read. */
+#include "clearance/bvh.h"
+
+#include "clearance/mesh_internal.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#define DEPTH_MEDIAN 48
+
+typedef struct item {
+    jt_vec3 centroid;
+    int tri;
+    double key; /* projection on the split axis */
+} item;
+
+typedef struct builder {
+    const double *xyz;
+    const int *tris;
+    item *items;
+    bvh *out;
+} builder;
+
+static jt_vec3 vertex(const builder *b, int tri, int k)
+{
+    const double *p = b->xyz + 3 * b->tris[3 * tri + k];
+    return jt_vec3_make(p[0], p[1], p[2]);
+}
+
+/* Principal axes of the vertices of items[lo, hi) (rows of the result). */
+static jt_mat3 principal_axes(const builder *b, int lo, int hi)
+{
+    double mean[3] = {0, 0, 0}, cov[3][3] = {{0}};
+    int n = 3 * (hi - lo);
+    for (int i = lo; i < hi; i++) {
+        for (int k = 0; k < 3; k++) {
+            jt_vec3 p = vertex(b, b->items[i].tri, k);
+            mean[0] += p.x, mean[1] += p.y, mean[2] += p.z;
+        }
+    }
+    for (int r = 0; r < 3; r++) {
+        mean[r] /= n;
+    }
+    for (int i = lo; i < hi; i++) {
+        for (int k = 0; k < 3; k++) {
+            jt_vec3 p = vertex(b, b->items[i].tri, k);
+            double d[3] = {p.x - mean[0], p.y - mean[1], p.z - mean[2]};
+            for (int r = 0; r < 3; r++) {
+                for (int c = 0; c < 3; c++) {
+                    cov[r][c] += d[r] * d[c];
+                }
+            }
+        }
+    }
+    double eval[3], evec[3][3];
+    mesh_sym3_eigen(cov, eval, evec);
+    jt_mat3 axes;
+    for (int r = 0; r < 3; r++) { /* largest variance first */
+        for (int c = 0; c < 3; c++) {
+            axes.m[r][c] = evec[c][2 - r];
+        }
+    }
+    jt_vec3 a0 = {axes.m[0][0], axes.m[0][1], axes.m[0][2]};
+    jt_vec3 a1 = {axes.m[1][0], axes.m[1][1], axes.m[1][2]};
+    jt_vec3 a2 = jt_vec3_cross(a0, a1); /* right-handed after the reordering */
+    axes.m[2][0] = a2.x, axes.m[2][1] = a2.y, axes.m[2][2] = a2.z;
+    return axes;
+}
+
+/* The box of items[lo, hi) along axes, padded by rounding of the projections. */
+static void fit_box(const builder *b, int lo, int hi, bvh_node *node)
+{
+    jt_mat3 axes = principal_axes(b, lo, hi);
+    double mn[3] = {INFINITY, INFINITY, INFINITY}, mx[3] = {-INFINITY, -INFINITY, -INFINITY};
+    double scale = 0.0;
+    for (int i = lo; i < hi; i++) {
+        for (int k = 0; k < 3; k++) {
+            jt_vec3 p = vertex(b, b->items[i].tri, k);
+            jt_vec3 q = jt_mat3_apply(axes, p);
+            double c[3] = {q.x, q.y, q.z};
+            for (int r = 0; r < 3; r++) {
+                mn[r] = c[r] < mn[r] ? c[r] : mn[r];
+                mx[r] = c[r] > mx[r] ? c[r] : mx[r];
+            }
+            scale = fmax(scale, fmax(fabs(p.x), fmax(fabs(p.y), fabs(p.z))));
+        }
+    }
+    /* axes orthonormal to ~1e-16 and projections rounded: a generous pad keeps every vertex
+     * inside the box as the queries compute it (it only loosens pruning, never a distance) */
+    double pad = 1e-13 * scale + 1e-300;
+    jt_vec3 mid_local = {0.5 * (mn[0] + mx[0]), 0.5 * (mn[1] + mx[1]), 0.5 * (mn[2] + mx[2])};
+    node->axes = axes;
+    node->centre = jt_mat3_apply(jt_mat3_transpose(axes), mid_local);
+    node->half = jt_vec3_make(0.5 * (mx[0] - mn[0]) + pad, 0.5 * (mx[1] - mn[1]) + pad,
+                              0.5 * (mx[2] - mn[2]) + pad);
+    node->radius = jt_vec3_norm(node->half) * (1.0 + 1e-15);
+}
+
+static int by_key(const void *x, const void *y)
+{
+    const item *a = x, *b = y;
+    if (a->key != b->key) {
+        return a->key < b->key ? -1 : 1;
+    }
+    return (a->tri > b->tri) - (a->tri < b->tri);
+}
+
+/* Splits items[lo, hi) across the node's longest axis; returns the first index of the second
+ * half. */
+static int split(builder *b, const bvh_node *node, int lo, int hi, int depth)
+{
+    int ax = 0;
+    double h[3] = {node->half.x, node->half.y, node->half.z};
+    for (int r = 1; r < 3; r++) {
+        ax = h[r] > h[ax] ? r : ax;
+    }
+    jt_vec3 dir = {node->axes.m[ax][0], node->axes.m[ax][1], node->axes.m[ax][2]};
+    double mean = 0.0;
+    for (int i = lo; i < hi; i++) {
+        b->items[i].key = jt_vec3_dot(b->items[i].centroid, dir);
+        mean += b->items[i].key;
+    }
+    mean /= hi - lo;
+    int mid = lo;
+    if (depth < DEPTH_MEDIAN) {
+        for (int i = lo; i < hi; i++) {
+            if (b->items[i].key < mean) {
+                item t = b->items[i];
+                b->items[i] = b->items[mid];
+                b->items[mid++] = t;
+            }
+        }
+    }
+    if (mid == lo || mid == hi) {
+        qsort(b->items + lo, (size_t)(hi - lo), sizeof *b->items, by_key);
+        mid = lo + (hi - lo) / 2;
+    }
+    return mid;
+}
+
+/* Builds the subtree of items[lo, hi) into node index `at`; returns its depth. */
+static int build_node(builder *b, int at, int lo, int hi, int depth)
+{
+    bvh *t = b->out;
+    bvh_node *node = &t->nodes[at];
+    fit_box(b, lo, hi, node);
+    if (hi - lo <= BVH_LEAF_MAX) {
+        node->child = -1;
+        node->first = lo;
+        node->count = hi - lo;
+        return 1;
+    }
+    int mid = split(b, node, lo, hi, depth);
+    int child = t->n_nodes;
+    t->n_nodes += 2;
+    node->child = child;
+    node->first = lo;
+    node->count = hi - lo;
+    int d0 = build_node(b, child, lo, mid, depth + 1);
+    int d1 = build_node(b, child + 1, mid, hi, depth + 1);
+    return 1 + (d0 > d1 ? d0 : d1);
+}
+
+void bvh_free(bvh *b)
+{
+    free(b->nodes);
+    free(b->tri);
+    free(b->tri_index);
+    free(b->tri_slot);
+    free(b->root);
+    memset(b, 0, sizeof *b);
+}
+
+/* Items grouped by part (a counting sort: stable, so each part keeps the file's order). */
+static void group_by_part(const builder *b, const int *tri_part, int n, int n_parts, int *start)
+{
+    memset(start, 0, (size_t)(n_parts + 1) * sizeof *start);
+    for (int i = 0; i < n; i++) {
+        start[tri_part[i] + 1]++;
+    }
+    for (int p = 0; p < n_parts; p++) {
+        start[p + 1] += start[p];
+    }
+    int *fill = malloc((size_t)n_parts * sizeof *fill);
+    if (fill == NULL) {
+        return;
+    }
+    memcpy(fill, start, (size_t)n_parts * sizeof *fill);
+    for (int i = 0; i < n; i++) {
+        item *it = &b->items[fill[tri_part[i]]++];
+        it->tri = i;
+        it->centroid = jt_vec3_scale(
+            jt_vec3_add(jt_vec3_add(vertex(b, i, 0), vertex(b, i, 1)), vertex(b, i, 2)), 1.0 / 3);
+    }
+    free(fill);
+}
+
+jt_status bvh_build(const double *xyz, const int *tris, const int *tri_part, int n_triangles,
+                    int n_parts, bvh *out, jt_error *err)
+{
+    memset(out, 0, sizeof *out);
+    size_t n = (size_t)n_triangles;
+    builder b = {xyz, tris, calloc(n, sizeof(item)), out};
+    int *start = malloc((size_t)(n_parts + 1) * sizeof *start);
+    out->nodes = malloc(2 * n * sizeof *out->nodes);
+    out->tri = malloc(n * sizeof *out->tri);
+    out->tri_index = malloc(n * sizeof *out->tri_index);
+    out->tri_slot = malloc(n * sizeof *out->tri_slot);
+    out->root = malloc((size_t)n_parts * sizeof *out->root);
+    out->n_parts = n_parts;
+    jt_status st = JT_OK;
+    if (b.items == NULL || start == NULL || out->nodes == NULL || out->tri == NULL ||
+        out->tri_index == NULL || out->tri_slot == NULL || out->root == NULL) {
+        st = jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for the bounding volumes of %d "
+                     "triangles", n_triangles);
+    }
+    if (st == JT_OK) {
+        b.items[0].tri = -1;
+        group_by_part(&b, tri_part, n_triangles, n_parts, start);
+        if (b.items[0].tri < 0) {
+            st = jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory to group %d parts", n_parts);
+        }
+    }
+    for (int p = 0; st == JT_OK && p < n_parts; p++) {
+        out->root[p] = -1;
+        if (start[p + 1] > start[p]) {
+            out->root[p] = out->n_nodes++;
+            int d = build_node(&b, out->root[p], start[p], start[p + 1], 1);
+            out->depth = d > out->depth ? d : out->depth;
+        }
+    }
+    for (int k = 0; st == JT_OK && k < n_triangles; k++) {
+        int i = b.items[k].tri;
+        out->tri_index[k] = i;
+        out->tri_slot[i] = k;
+        for (int c = 0; c < 3; c++) {
+            out->tri[k].v[c] = vertex(&b, i, c);
+        }
+    }
+    free(b.items);
+    free(start);
+    if (st == JT_OK) { /* give back the nodes a tree of several triangles per leaf left unused */
+        bvh_node *fit = realloc(out->nodes, (size_t)out->n_nodes * sizeof *fit);
+        out->nodes = fit != NULL ? fit : out->nodes;
+    }
+    if (st != JT_OK) {
+        bvh_free(out);
+    }
+    return st;
+}
