@@ -24,3 +24,17 @@ interaction:
 simulation:
   duration: 3 s
   rate: 100 Hz
+# Step 3: the meshes (python3 tools/make_example_meshes.py meshes), then
+#   jettison drop case.yaml --V 80kt ... -o drop.h5 && jettison clear case.yaml drop.h5
+clearance:
+  helicopter:                     # helicopter axes, metres from its c.g.
+    - {file: meshes/fuselage.stl, name: fuselage}
+    - {file: meshes/tailboom.stl, name: tail boom}
+    - {file: meshes/sponson.stl, name: stub wing}
+    - {file: meshes/pylon.stl, name: pylon}
+    - {file: meshes/gear.stl, name: main gear}
+  store: {file: meshes/tank.stl}  # store axes, metres from the tank's c.g.
+  margin: 0.15 m
+  mount: {part: pylon, exempt_time: 0.05 s, exempt_distance: 0.2 m}   # at least the margin
+  time_tolerance: 0.1 ms
+  distance_tolerance: 1 mm

@@ -130,6 +130,33 @@ JT_API jt_status jt_clear_trajectory(const jt_mesh *a, const jt_mesh *b, const j
                                      jt_clear_traj_result *out, jt_error *err);
 JT_API void jt_clear_traj_result_free(jt_clear_traj_result *r);
 
+/* ---- the case file's `clearance:` section ----------------------------------------------- */
+
+typedef struct jt_units jt_units;
+typedef struct jt_clear_case jt_clear_case; /* immutable once loaded */
+
+/* Reads `clearance:` of a case file (docs/clearance.md, "Case file"): the helicopter's parts
+ * (mesh files in helicopter axes, from its reference point) and the store's mesh (store axes,
+ * from its reference point), margin, mount {part, exempt_time, exempt_distance}, exempt parts,
+ * time_tolerance, distance_tolerance, history. helicopter (may be NULL) replaces the
+ * helicopter's meshes: a mesh file, or another case file whose clearance.helicopter is used.
+ * Mesh warnings go to sink (may be NULL). Errors name the file, line and field. */
+JT_API jt_status jt_clear_case_load(const char *path, const char *helicopter, const jt_units *u,
+                                    const jt_sink *sink, jt_clear_case **out, jt_error *err);
+JT_API void jt_clear_case_destroy(jt_clear_case *c);
+JT_API const jt_mesh *jt_clear_case_helicopter(const jt_clear_case *c);
+JT_API const jt_mesh *jt_clear_case_store(const jt_clear_case *c);
+JT_API bool jt_clear_case_history(const jt_clear_case *c);
+/* The options for jt_clear_trajectory with the store's mass properties and, when the case asks
+ * for a history, its interval. The options borrow the case's arrays. */
+JT_API jt_clear_traj_opts jt_clear_case_opts(const jt_clear_case *c, const jt_mass_props *store,
+                                             double history_dt);
+
+/* The results' distance histories as one CSV (trajectory,time_s,distance_m), labels[k] naming
+ * result k; written through a temporary file renamed over path. */
+JT_API jt_status jt_clear_history_write(const char *path, const jt_clear_traj_result *r, int n,
+                                        const char *const *labels, jt_error *err);
+
 /* B's pose in A's frame at time t of such a motion, for B's c.g. at cg_b (B's mesh frame). */
 JT_API jt_pose jt_clear_motion_pose(const jt_traj *motion, jt_vec3 cg_b, double t);
 

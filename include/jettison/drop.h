@@ -49,6 +49,9 @@ JT_API void jt_drop_heli_pose(const jt_drop_case *c, const jt_drop_result *r, do
  * (jt_traj_free). */
 JT_API jt_status jt_drop_relative_motion(const jt_drop_case *c, const jt_drop_result *r,
                                          jt_traj *out, jt_error *err);
+/* Reads the relative motion back from a file of jt_drop_write_h5 (what `jettison clear`
+ * evaluates). JT_ERR_IO / JT_ERR_FORMAT name the file and the dataset at fault. */
+JT_API jt_status jt_drop_read_motion(const char *path, jt_traj *out, jt_error *err);
 /* The store's mass, c.g. (from its reference point, where its mesh hangs) and inertia. */
 JT_API jt_mass_props jt_drop_store_mass(const jt_drop_case *c);
 
@@ -67,7 +70,10 @@ JT_API jt_status jt_drop_write_csv(const jt_drop_case *c, const jt_drop_result *
  * acc_ned, omega_body, omega_dot_body [n][3], /store/q_ned_from_body [n][4] (w, x, y, z: what
  * Hermite interpolation between samples needs), /store/mount_heli [3]; /helicopter/pos_ned
  * [n][3] and /helicopter/q_ned_from_heli [n][4] at the same times (jt_drop_heli_pose),
- * /helicopter/trim_vel_ned [3], /helicopter/trim_q_ned_from_heli [4]; SI throughout. */
+ * /helicopter/trim_vel_ned [3], /helicopter/trim_q_ned_from_heli [4]; and the motion relative
+ * to the helicopter (jt_drop_relative_motion) as /relative/time [n], pos_heli, vel_heli,
+ * acc_heli, omega_store, omega_dot_store [n][3], q_heli_from_store [n][4]; SI throughout
+ * (format_version 2). */
 JT_API jt_status jt_drop_write_h5(const jt_drop_case *c, const jt_drop_result *r,
                                   const char *path, jt_error *err);
 

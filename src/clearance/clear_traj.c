@@ -29,8 +29,9 @@ typedef struct walker {
     const jt_traj *motion;
     const jt_clear_traj_opts *o;
     double r_max;      /* m: B's farthest vertex from its c.g. */
+    double *u_seg;     /* m/s: per sample interval, the speed bound of any point of B */
     bool *skip;        /* per part of A: the opts' exemptions, and the mount while exempt */
-    double t_mount_clear; /* s: the first check exempt_distance from the mount (or inf) */
+    double t_mount_clear; /* s: when the store is first exempt_distance from the mount */
     int seed_a, seed_b;
     long checks;
 } walker;
@@ -106,88 +107,165 @@ static jt_status query_at(walker *w, double t, const bool *skip, jt_clear_result
     return st;
 }
 
-/* The mount's exemption at t: ignored before the exemption time and before the first check at
- * which the store was exempt_distance from it (probe: look for that check now, at t). */
-static jt_status update_mount(walker *w, double t, bool probe, jt_error *err)
+/* Is the mount checked at t? From the exemption time, once the store has been exempt_distance
+ * from it (t_mount_clear, found before the walk). */
+static void update_mount(walker *w, double t)
 {
     int m = w->o->mount_part;
-    if (m < 0 || (w->o->skip_a != NULL && w->o->skip_a[m])) {
-        return JT_OK;
+    if (m >= 0 && !(w->o->skip_a != NULL && w->o->skip_a[m])) {
+        w->skip[m] = !(t >= w->t_mount_clear && t >= w->o->mount_exempt_time);
     }
-    if (probe && isinf(w->t_mount_clear)) {
-        for (int p = 0; p < w->a->n_parts; p++) { /* the mount alone */
-            w->skip[p] = p != m;
-        }
-        jt_clear_result r;
-        int sa = w->seed_a, sb = w->seed_b;
-        w->seed_a = w->seed_b = -1;
-        jt_status st = query_at(w, t, w->skip, &r, err);
-        w->seed_a = sa, w->seed_b = sb;
-        if (st != JT_OK) {
-            return st;
-        }
-        w->t_mount_clear = !r.colliding && r.distance >= w->o->mount_exempt_distance ? t
-                                                                                     : INFINITY;
-        for (int p = 0; p < w->a->n_parts; p++) {
-            w->skip[p] = w->o->skip_a != NULL && w->o->skip_a[p];
-        }
-    }
-    w->skip[m] = !(t >= w->t_mount_clear && t >= w->o->mount_exempt_time);
-    return JT_OK;
 }
 
 /* A check at t: the mount's status, then the distance query. */
-static jt_status check_at(walker *w, double t, bool probe_mount, jt_clear_result *q,
-                          jt_error *err)
+static jt_status check_at(walker *w, double t, jt_clear_result *q, jt_error *err)
 {
-    jt_status st = update_mount(w, t, probe_mount, err);
-    return st == JT_OK ? query_at(w, t, w->skip, q, err) : st;
+    update_mount(w, t);
+    return query_at(w, t, w->skip, q, err);
 }
 
-/* The speed bound of any point of B over the sample interval holding t, and its end. */
-static double speed_bound(const walker *w, double t, double *seg_end)
+/* The sample interval holding t: k with s[k].t <= t < s[k + 1].t (the last one at the end). */
+static int segment_of(const walker *w, double t)
 {
     const jt_traj_sample *s = w->motion->samples;
-    int n = w->motion->n, k = 0;
-    while (k < n - 2 && s[k + 1].t <= t) {
-        k++;
+    int lo = 0, hi = w->motion->n - 1; /* s[lo].t <= t < s[hi].t */
+    while (hi - lo > 1) {
+        int mid = (lo + hi) / 2;
+        if (s[mid].t <= t) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
     }
-    if (n < 2) {
-        *seg_end = s[0].t;
-        return 0.0;
-    }
-    double v, om;
-    jt_traj_segment_bounds(&s[k], &s[k + 1], &v, &om);
-    *seg_end = s[k + 1].t;
-    return v + om * w->r_max;
+    return lo;
 }
 
-/* The next check time from t at distance d: the higher of 0 (contact) and the margin (until it
- * is crossed) holds for (d - level) / U; never shorter than time_tol, never past the sample
- * interval's end (where the bound changes), the mount's exemption time or the motion's end. */
+/* The speed bound of any point of B over [t0, t1]: the largest of the intervals it spans. */
+static double speed_bound(const walker *w, double t0, double t1)
+{
+    if (w->motion->n < 2) {
+        return 0.0;
+    }
+    double u = 0.0;
+    for (int k = segment_of(w, t0); k < w->motion->n - 1; k++) {
+        u = fmax(u, w->u_seg[k]);
+        if (w->motion->samples[k + 1].t >= t1) {
+            break;
+        }
+    }
+    return u;
+}
+
+static jt_status segment_bounds(walker *w, jt_error *err)
+{
+    int n = w->motion->n;
+    w->u_seg = malloc((size_t)(n > 1 ? n - 1 : 1) * sizeof *w->u_seg);
+    if (w->u_seg == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for %d intervals", n);
+    }
+    for (int k = 0; k + 1 < n; k++) {
+        double v, om;
+        jt_traj_segment_bounds(&w->motion->samples[k], &w->motion->samples[k + 1], &v, &om);
+        w->u_seg[k] = v + om * w->r_max;
+    }
+    return JT_OK;
+}
+
+/* The earliest time after t at which a gap (m) can have closed: gap / U with U bounding the
+ * speed over every sample interval the step spans; at least time_tol, at most the end. */
+static double next_time_to(const walker *w, double t, double gap)
+{
+    const jt_traj_sample *s = w->motion->samples;
+    int n = w->motion->n, k = segment_of(w, t);
+    double t_end = s[n - 1].t, u = n > 1 ? w->u_seg[k] : 0.0, t_next = t_end;
+    for (; n > 1; k++) { /* widen the step interval by interval while the bound allows */
+        t_next = u > 0 ? t + fmax(gap / u, w->o->time_tol) : t_end;
+        if (k + 1 >= n - 1 || t_next <= s[k + 1].t) {
+            break;
+        }
+        u = fmax(u, w->u_seg[k + 1]);
+    }
+    return fmin(t_next, t_end);
+}
+
+/* The next check from t at distance d: the higher of 0 (contact) and the margin (until it is
+ * crossed) cannot be reached before; nor is the mount's inclusion stepped over. */
 static double next_time(const walker *w, const jt_clear_traj_result *r, double t, double d)
 {
-    double seg_end, u = speed_bound(w, t, &seg_end);
     double level = 0.0;
     if (w->o->margin > 0 && !r->margin_violated && w->o->margin < d) {
         level = w->o->margin;
     }
-    double dt = u > 0 ? (d - level) / u : INFINITY;
-    dt = dt > w->o->time_tol ? dt : w->o->time_tol;
-    double t_next = t + dt;
-    double t_end = w->motion->samples[w->motion->n - 1].t;
-    t_next = t_next < seg_end || seg_end <= t ? t_next : seg_end;
-    if (w->o->mount_part >= 0 && t < w->o->mount_exempt_time) {
-        t_next = fmin(t_next, w->o->mount_exempt_time);
+    double t_next = next_time_to(w, t, d - level);
+    double t_mount = fmax(w->t_mount_clear, w->o->mount_exempt_time);
+    if (w->o->mount_part >= 0 && t < t_mount) {
+        t_next = fmin(t_next, t_mount);
     }
-    return fmin(t_next, t_end);
+    return t_next;
+}
+
+/* The distance to the mount alone at t. */
+static jt_status mount_distance(walker *w, double t, double *d, jt_error *err)
+{
+    bool *only = w->skip;
+    for (int p = 0; p < w->a->n_parts; p++) {
+        only[p] = p != w->o->mount_part;
+    }
+    jt_clear_result r;
+    int sa = w->seed_a, sb = w->seed_b;
+    w->seed_a = w->seed_b = -1;
+    jt_status st = query_at(w, t, only, &r, err);
+    w->seed_a = sa, w->seed_b = sb;
+    for (int p = 0; p < w->a->n_parts; p++) {
+        only[p] = w->o->skip_a != NULL && w->o->skip_a[p];
+    }
+    *d = r.colliding ? 0.0 : r.distance;
+    return st;
+}
+
+/* When does the store first get exempt_distance from the mount? Rising towards a level, the
+ * distance cannot reach it before (level - d) / U: step so, then halve the last step down to
+ * time_tol. The result depends on the motion and the meshes only, not on the walk's checks. */
+static jt_status find_mount_clear(walker *w, jt_error *err)
+{
+    const jt_clear_traj_opts *o = w->o;
+    int m = o->mount_part;
+    w->t_mount_clear = -INFINITY;
+    if (m < 0 || (o->skip_a != NULL && o->skip_a[m]) || o->mount_exempt_distance <= 0) {
+        return JT_OK;
+    }
+    const jt_traj_sample *s = w->motion->samples;
+    double t = s[0].t, t_end = s[w->motion->n - 1].t, t_prev = t, d = 0.0;
+    for (;;) {
+        jt_status st = mount_distance(w, t, &d, err);
+        if (st != JT_OK || d >= o->mount_exempt_distance) {
+            break;
+        }
+        if (t >= t_end) {
+            w->t_mount_clear = INFINITY; /* never leaves it: exempt throughout */
+            return st;
+        }
+        t_prev = t;
+        t = next_time_to(w, t, o->mount_exempt_distance - d);
+    }
+    double lo = t_prev, hi = t;
+    while (hi - lo > o->time_tol && hi > s[0].t) {
+        double mid = 0.5 * (lo + hi);
+        jt_status st = mount_distance(w, mid, &d, err);
+        if (st != JT_OK) {
+            return st;
+        }
+        *(d >= o->mount_exempt_distance ? &hi : &lo) = mid;
+    }
+    w->t_mount_clear = hi;
+    return JT_OK;
 }
 
 /* Between checks (t0, d0) and (t1, d1) of one sample interval the distance is at least
  * max(d0 - U s, d1 - U (t1 - t0 - s)), whose smallest value is this. */
 static double interval_bound(const walker *w, double t0, double d0, double t1, double d1)
 {
-    double seg_end, u = speed_bound(w, t0, &seg_end);
+    double u = speed_bound(w, t0, t1);
     double lb = fmin(0.5 * (d0 + d1 - u * (t1 - t0)), fmin(d0, d1));
     return lb > 0 ? lb : 0.0;
 }
@@ -286,7 +364,7 @@ static jt_status bisect_contact(walker *w, jt_clear_event *before, jt_clear_resu
     while (hi - lo > w->o->time_tol) {
         double mid = 0.5 * (lo + hi);
         jt_clear_result q;
-        jt_status st = check_at(w, mid, false, &q, err);
+        jt_status st = check_at(w, mid, &q, err);
         if (st != JT_OK) {
             return st;
         }
@@ -309,7 +387,7 @@ static jt_status advance(walker *w, jt_clear_traj_result *r, check **checks, int
     jt_clear_event before = {.tri_a = -1};
     for (;;) {
         jt_clear_result q;
-        jt_status st = check_at(w, t, true, &q, err);
+        jt_status st = check_at(w, t, &q, err);
         if (st != JT_OK) {
             return st;
         }
@@ -346,7 +424,7 @@ static jt_status refine(walker *w, jt_clear_traj_result *r, check c0, check c1, 
     }
     double tm = 0.5 * (c0.t + c1.t), b0, b1;
     jt_clear_result q;
-    jt_status st = check_at(w, tm, false, &q, err);
+    jt_status st = check_at(w, tm, &q, err);
     if (st != JT_OK) {
         return st;
     }
@@ -394,7 +472,7 @@ static jt_status record_history(walker *w, jt_clear_traj_result *r, jt_error *er
     for (long i = 0; i < n; i++) {
         double t = t0 + (double)i * w->o->history_dt;
         jt_clear_result q;
-        jt_status st = check_at(w, t, false, &q, err);
+        jt_status st = check_at(w, t, &q, err);
         if (st != JT_OK) {
             return st;
         }
@@ -433,7 +511,7 @@ jt_status jt_clear_trajectory(const jt_mesh *a, const jt_mesh *b, const jt_traj 
         return st;
     }
     walker w = {a, b, motion, opts, farthest_vertex(b, opts->store.cg_body),
-                calloc((size_t)a->n_parts, sizeof(bool)), INFINITY, -1, -1, 0};
+                NULL, calloc((size_t)a->n_parts, sizeof(bool)), INFINITY, -1, -1, 0};
     if (w.skip == NULL) {
         return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for %d parts", a->n_parts);
     }
@@ -442,7 +520,9 @@ jt_status jt_clear_trajectory(const jt_mesh *a, const jt_mesh *b, const jt_traj 
     }
     check *checks = NULL;
     int n = 0, cap = 0;
-    st = advance(&w, out, &checks, &n, &cap, err);
+    st = segment_bounds(&w, err);
+    st = st == JT_OK ? find_mount_clear(&w, err) : st;
+    st = st == JT_OK ? advance(&w, out, &checks, &n, &cap, err) : st;
     if (st == JT_OK && !out->collision) {
         st = refine_minimum(&w, out, checks, n, err);
     } else if (st == JT_OK) {
@@ -454,6 +534,7 @@ jt_status jt_clear_trajectory(const jt_mesh *a, const jt_mesh *b, const jt_traj 
     }
     out->checks = w.checks;
     free(w.skip);
+    free(w.u_seg);
     if (st != JT_OK) {
         jt_clear_traj_result_free(out);
     }

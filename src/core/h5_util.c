@@ -4,6 +4,8 @@
 
 #include "core/util.h"
 
+#include <errno.h>
+#include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -244,7 +246,7 @@ jt_status jt_h5_put_attr_int(const jt_h5f *f, const char *obj, const char *name,
 static jt_status write_file(const char *tmp, const char *path, jt_h5_writer write, const void *ctx,
                             jt_error *err)
 {
-    jt_h5f f = {-1, path, err};
+    jt_h5f f = {-1, path, err, NULL};
     hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
     if (fapl < 0 || H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG) < 0) {
         jt_h5_close_ids(fapl, -1, -1);
@@ -282,4 +284,173 @@ jt_status jt_h5_save(const char *path, jt_h5_writer write, const void *ctx, jt_e
         return st;
     }
     return jt_atomic_rename(tmp, path, err);
+}
+
+/* ---- reading ---- */
+
+/* The length of the 1-d dataset name. */
+jt_status jt_h5_length(const jt_h5f *f, const char *name, int *n)
+{
+    jt_status st = jt_h5_need(f, name, "dataset");
+    if (st != JT_OK) {
+        return st;
+    }
+    hid_t d = H5Dopen2(f->file, name, H5P_DEFAULT);
+    if (d < 0) {
+        return jt_h5_fail(f, JT_ERR_FORMAT, name, "is not a readable dataset");
+    }
+    hid_t sp = H5Dget_space(d);
+    hsize_t len = 0;
+    bool ok = sp >= 0 && H5Sget_simple_extent_ndims(sp) == 1 &&
+              H5Sget_simple_extent_dims(sp, &len, NULL) >= 0 && len <= 100000000;
+    jt_h5_close_ids(sp, d, -1);
+    if (!ok) {
+        return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, name,
+                       "expected a 1-d dataset of at most 1e8 entries");
+    }
+    *n = (int)len;
+    return JT_OK;
+}
+
+/* Fails unless every group on the way to name and name itself exist. */
+jt_status jt_h5_need(const jt_h5f *f, const char *name, const char *what)
+{
+    char part[160];
+    size_t len = strlen(name);
+    if (len >= sizeof part) {
+        return jt_fail(f->err, JT_ERR_INTERNAL, f->path, 0, name, "path too long");
+    }
+    for (size_t i = 1; i <= len; i++) {
+        if (name[i] != '/' && name[i] != '\0') {
+            continue;
+        }
+        memcpy(part, name, i);
+        part[i] = '\0';
+        if (H5Lexists(f->file, part, H5P_DEFAULT) <= 0) {
+            (void)H5Eclear2(H5E_DEFAULT);
+            return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, name,
+                           "missing %s %s; expected %s written by jettison", what, part,
+                           f->kind != NULL ? f->kind : "a file");
+        }
+    }
+    return JT_OK;
+}
+
+/* Opens dataset name after checking that its shape is exactly rank x dims. */
+jt_status jt_h5_open_shaped(const jt_h5f *f, const char *name, int rank, const hsize_t *dims,
+                             hid_t *out)
+{
+    *out = -1;
+    jt_status st = jt_h5_need(f, name, "dataset");
+    if (st != JT_OK) {
+        return st;
+    }
+    hid_t d = H5Dopen2(f->file, name, H5P_DEFAULT);
+    if (d < 0) {
+        return jt_h5_fail(f, JT_ERR_FORMAT, name, "is not a readable dataset");
+    }
+    hid_t sp = H5Dget_space(d);
+    hsize_t got[4] = {0, 0, 0, 0};
+    int r = sp < 0 ? -1 : H5Sget_simple_extent_ndims(sp);
+    bool ok = r == rank && rank <= 4 && H5Sget_simple_extent_dims(sp, got, NULL) >= 0;
+    for (int i = 0; ok && i < rank; i++) {
+        ok = got[i] == dims[i];
+    }
+    jt_h5_close_ids(sp, -1, -1);
+    if (!ok) {
+        jt_h5_close_ids(d, -1, -1);
+        return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, name,
+                       "wrong shape: rank %d [%llu, %llu], expected rank %d [%llu, %llu]", r,
+                       (unsigned long long)got[0], (unsigned long long)got[1], rank,
+                       (unsigned long long)(rank > 0 ? dims[0] : 0),
+                       (unsigned long long)(rank > 1 ? dims[1] : 0));
+    }
+    *out = d;
+    return JT_OK;
+}
+
+jt_status jt_h5_get_data(const jt_h5f *f, const char *name, hid_t mtype, int rank,
+                          const hsize_t *dims, void *out)
+{
+    hid_t d;
+    jt_status st = jt_h5_open_shaped(f, name, rank, dims, &d);
+    if (st != JT_OK) {
+        return st;
+    }
+    if (jt_h5_count_of(rank, dims) > 0 &&
+        H5Dread(d, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0) {
+        st = jt_h5_fail(f, JT_ERR_FORMAT, name, "cannot read the dataset as numbers");
+    }
+    jt_h5_close_ids(d, -1, -1);
+    return st;
+}
+
+jt_status jt_h5_get_doubles(const jt_h5f *f, const char *name, int rank, const hsize_t *dims,
+                             double *out)
+{
+    jt_status st = jt_h5_get_data(f, name, H5T_NATIVE_DOUBLE, rank, dims, out);
+    hsize_t n = jt_h5_count_of(rank, dims);
+    for (hsize_t i = 0; st == JT_OK && i < n; i++) {
+        if (!isfinite(out[i])) {
+            return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, name,
+                           "non-finite value %g at element %llu; expected finite numbers", out[i],
+                           (unsigned long long)i);
+        }
+    }
+    return st;
+}
+
+jt_status jt_h5_get_double(const jt_h5f *f, const char *name, double *out)
+{
+    return jt_h5_get_doubles(f, name, 0, NULL, out);
+}
+
+/* Opens path read-only and hands it to read. Called holding h5_lock. */
+static jt_status read_file(const char *path, const char *kind, jt_h5_reader read, void *ctx,
+                           jt_error *err)
+{
+    jt_h5f f = {-1, path, err, kind};
+#if H5_VERSION_GE(1, 12, 0)
+    htri_t is = H5Fis_accessible(path, H5P_DEFAULT);
+#else
+    htri_t is = H5Fis_hdf5(path);
+#endif
+    if (is <= 0) {
+        (void)H5Eclear2(H5E_DEFAULT);
+        return jt_fail(err, JT_ERR_FORMAT, path, 0, "", "not an HDF5 file; expected %s "
+                       "written by jettison (.h5)", kind);
+    }
+    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    if (fapl < 0 || H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG) < 0) {
+        jt_h5_close_ids(fapl, -1, -1);
+        return jt_h5_fail(&f, JT_ERR_INTERNAL, "", "cannot set up HDF5 file access");
+    }
+    f.file = H5Fopen(path, H5F_ACC_RDONLY, fapl);
+    jt_status st = f.file < 0 ? jt_h5_fail(&f, JT_ERR_FORMAT, "",
+                                           "cannot open the HDF5 file (damaged or truncated?)")
+                              : JT_OK;
+    (void)H5Pclose(fapl); /* after jt_h5_fail: any HDF5 call clears the error stack */
+    if (st != JT_OK) {
+        return st;
+    }
+    st = read(&f, ctx);
+    (void)H5Fclose(f.file);
+    return st;
+}
+
+jt_status jt_h5_load(const char *path, const char *kind, jt_h5_reader read, void *ctx,
+                     jt_error *err)
+{
+    if (access(path, R_OK) != 0) {
+        return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot read %s: %s", kind,
+                       JT_ERRNO_TEXT(errno));
+    }
+    if (!jt_path_is_file(path)) {
+        return jt_fail(err, JT_ERR_IO, path, 0, "", "is not a file; expected %s (.h5)", kind);
+    }
+    jt_h5_quiet q;
+    jt_h5_enter(&q);
+    jt_status st = read_file(path, kind, read, ctx, err);
+    jt_h5_leave(&q);
+    return st;
 }

@@ -37,6 +37,7 @@ typedef struct jt_h5f {
     hid_t file;
     const char *path;
     jt_error *err;
+    const char *kind; /* what the file should be, for messages ("a polar file"); may be NULL */
 } jt_h5f;
 
 void jt_h5_enter(jt_h5_quiet *q);
@@ -69,6 +70,26 @@ jt_status jt_h5_put_attr_int(const jt_h5f *f, const char *obj, const char *name,
 
 /* Writes a file crash-safely: a temporary name beside path, write(f, ctx) holding the lock,
  * close, rename over path; on failure the temporary file is removed. */
+/* Reading (between jt_h5_enter and jt_h5_leave). jt_h5_need fails unless every group on the
+ * way to name, and name, exist; the getters check the dataset's shape is exactly rank x dims
+ * and, for doubles, that every value is finite. */
+jt_status jt_h5_need(const jt_h5f *f, const char *name, const char *what);
+jt_status jt_h5_open_shaped(const jt_h5f *f, const char *name, int rank, const hsize_t *dims,
+                            hid_t *out);
+jt_status jt_h5_get_data(const jt_h5f *f, const char *name, hid_t mtype, int rank,
+                         const hsize_t *dims, void *out);
+jt_status jt_h5_get_doubles(const jt_h5f *f, const char *name, int rank, const hsize_t *dims,
+                            double *out);
+jt_status jt_h5_get_double(const jt_h5f *f, const char *name, double *out);
+/* The length of the 1-d dataset name (at most 1e8). */
+jt_status jt_h5_length(const jt_h5f *f, const char *name, int *n);
+
+/* Opens path read-only under the lock and calls read: missing, unreadable, not HDF5 or damaged
+ * files fail naming path and kind ("a polar file"). */
+typedef jt_status (*jt_h5_reader)(const jt_h5f *f, void *ctx);
+jt_status jt_h5_load(const char *path, const char *kind, jt_h5_reader read, void *ctx,
+                     jt_error *err);
+
 typedef jt_status (*jt_h5_writer)(const jt_h5f *f, const void *ctx);
 jt_status jt_h5_save(const char *path, jt_h5_writer write, const void *ctx, jt_error *err);
 

@@ -388,121 +388,11 @@ jt_status jt_polar_save(const jt_polar *p, const char *path, jt_error *err)
 
 /* ==== reading ============================================================================ */
 
-/* Fails unless every group on the way to name and name itself exist. */
-static jt_status need(const jt_h5f *f, const char *name, const char *what)
-{
-    char part[160];
-    size_t len = strlen(name);
-    if (len >= sizeof part) {
-        return jt_fail(f->err, JT_ERR_INTERNAL, f->path, 0, name, "path too long");
-    }
-    for (size_t i = 1; i <= len; i++) {
-        if (name[i] != '/' && name[i] != '\0') {
-            continue;
-        }
-        memcpy(part, name, i);
-        part[i] = '\0';
-        if (H5Lexists(f->file, part, H5P_DEFAULT) <= 0) {
-            (void)H5Eclear2(H5E_DEFAULT);
-            return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, name,
-                           "missing %s %s; expected a polar file written by jettison", what, part);
-        }
-    }
-    return JT_OK;
-}
 
-/* Opens dataset name after checking that its shape is exactly rank x dims. */
-static jt_status open_shaped(const jt_h5f *f, const char *name, int rank, const hsize_t *dims,
-                             hid_t *out)
-{
-    *out = -1;
-    jt_status st = need(f, name, "dataset");
-    if (st != JT_OK) {
-        return st;
-    }
-    hid_t d = H5Dopen2(f->file, name, H5P_DEFAULT);
-    if (d < 0) {
-        return jt_h5_fail(f, JT_ERR_FORMAT, name, "is not a readable dataset");
-    }
-    hid_t sp = H5Dget_space(d);
-    hsize_t got[4] = {0, 0, 0, 0};
-    int r = sp < 0 ? -1 : H5Sget_simple_extent_ndims(sp);
-    bool ok = r == rank && rank <= 4 && H5Sget_simple_extent_dims(sp, got, NULL) >= 0;
-    for (int i = 0; ok && i < rank; i++) {
-        ok = got[i] == dims[i];
-    }
-    jt_h5_close_ids(sp, -1, -1);
-    if (!ok) {
-        jt_h5_close_ids(d, -1, -1);
-        return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, name,
-                       "wrong shape: rank %d [%llu, %llu], expected rank %d [%llu, %llu]", r,
-                       (unsigned long long)got[0], (unsigned long long)got[1], rank,
-                       (unsigned long long)(rank > 0 ? dims[0] : 0),
-                       (unsigned long long)(rank > 1 ? dims[1] : 0));
-    }
-    *out = d;
-    return JT_OK;
-}
 
-/* The length of the 1-d dataset name. */
-static jt_status length_of(const jt_h5f *f, const char *name, int *n)
-{
-    jt_status st = need(f, name, "dataset");
-    if (st != JT_OK) {
-        return st;
-    }
-    hid_t d = H5Dopen2(f->file, name, H5P_DEFAULT);
-    if (d < 0) {
-        return jt_h5_fail(f, JT_ERR_FORMAT, name, "is not a readable dataset");
-    }
-    hid_t sp = H5Dget_space(d);
-    hsize_t len = 0;
-    bool ok = sp >= 0 && H5Sget_simple_extent_ndims(sp) == 1 &&
-              H5Sget_simple_extent_dims(sp, &len, NULL) >= 0 && len <= 100000000;
-    jt_h5_close_ids(sp, d, -1);
-    if (!ok) {
-        return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, name,
-                       "expected a 1-d dataset of at most 1e8 entries");
-    }
-    *n = (int)len;
-    return JT_OK;
-}
 
-static jt_status get_data(const jt_h5f *f, const char *name, hid_t mtype, int rank,
-                          const hsize_t *dims, void *out)
-{
-    hid_t d;
-    jt_status st = open_shaped(f, name, rank, dims, &d);
-    if (st != JT_OK) {
-        return st;
-    }
-    if (jt_h5_count_of(rank, dims) > 0 &&
-        H5Dread(d, mtype, H5S_ALL, H5S_ALL, H5P_DEFAULT, out) < 0) {
-        st = jt_h5_fail(f, JT_ERR_FORMAT, name, "cannot read the dataset as numbers");
-    }
-    jt_h5_close_ids(d, -1, -1);
-    return st;
-}
 
-static jt_status get_doubles(const jt_h5f *f, const char *name, int rank, const hsize_t *dims,
-                             double *out)
-{
-    jt_status st = get_data(f, name, H5T_NATIVE_DOUBLE, rank, dims, out);
-    hsize_t n = jt_h5_count_of(rank, dims);
-    for (hsize_t i = 0; st == JT_OK && i < n; i++) {
-        if (!isfinite(out[i])) {
-            return jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, name,
-                           "non-finite value %g at element %llu; expected finite numbers", out[i],
-                           (unsigned long long)i);
-        }
-    }
-    return st;
-}
 
-static jt_status get_double(const jt_h5f *f, const char *name, double *out)
-{
-    return get_doubles(f, name, 0, NULL, out);
-}
 
 /* Reads n strings (fixed or variable length) of the dataset or attribute id into a zero-filled
  * buffer of n slots of *width bytes (malloc'd). */
@@ -584,7 +474,7 @@ static jt_status get_strings(const jt_h5f *f, const char *name, int n, char *fir
 {
     hsize_t dims[1] = {(hsize_t)n};
     hid_t d;
-    jt_status st = open_shaped(f, name, 1, dims, &d);
+    jt_status st = jt_h5_open_shaped(f, name, 1, dims, &d);
     if (st != JT_OK) {
         return st;
     }
@@ -603,7 +493,7 @@ static jt_status get_strings(const jt_h5f *f, const char *name, int n, char *fir
 static jt_status get_string_alloc(const jt_h5f *f, const char *name, char **out)
 {
     hid_t d;
-    jt_status st = open_shaped(f, name, 0, NULL, &d);
+    jt_status st = jt_h5_open_shaped(f, name, 0, NULL, &d);
     if (st != JT_OK) {
         return st;
     }
@@ -754,7 +644,7 @@ static jt_status read_grid(const jt_h5f *f, jt_polar_kind kind, jt_polar **out)
         hsize_t dims[1] = {(hsize_t)n[a]};
         double *got = malloc((size_t)n[a] * sizeof *got);
         st = got == NULL ? jt_fail(f->err, JT_ERR_NOMEM, f->path, 0, names[a], "out of memory")
-                         : get_doubles(f, names[a], 1, dims, got);
+                         : jt_h5_get_doubles(f, names[a], 1, dims, got);
         for (int i = 0; st == JT_OK && i < n[a]; i++) {
             if (fabs(got[i] - want[a][i]) > 1e-9) {
                 st = jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, names[a],
@@ -808,7 +698,7 @@ static jt_status read_coefficients(const jt_h5f *f, int version, jt_polar *p)
     for (int k = 0; k < jt_polar_components(p) && st == JT_OK; k++) {
         char name[64];
         snprintf(name, sizeof name, "/coefficients/%s", jt_component_name(p->kind, k));
-        st = get_doubles(f, name, 2, dims, p->values[k]);
+        st = jt_h5_get_doubles(f, name, 2, dims, p->values[k]);
     }
     return st;
 }
@@ -817,16 +707,16 @@ static jt_status read_reference(const jt_h5f *f, jt_polar *p)
 {
     hsize_t d3[1] = {3}, d33[2] = {3, 3};
     double r[3];
-    jt_status st = get_double(f, "/reference/area_m2", &p->area);
+    jt_status st = jt_h5_get_double(f, "/reference/area_m2", &p->area);
     if (st == JT_OK) {
-        st = get_double(f, "/reference/length_m", &p->length);
+        st = jt_h5_get_double(f, "/reference/length_m", &p->length);
     }
     if (st == JT_OK) {
-        st = get_doubles(f, "/reference/moment_reference_cfd_m", 1, d3, r);
+        st = jt_h5_get_doubles(f, "/reference/moment_reference_cfd_m", 1, d3, r);
     }
     if (st == JT_OK) {
         p->ref_point_cfd = jt_vec3_make(r[0], r[1], r[2]);
-        st = get_doubles(f, "/reference/store_from_cfd", 2, d33, &p->store_from_cfd.m[0][0]);
+        st = jt_h5_get_doubles(f, "/reference/store_from_cfd", 2, d33, &p->store_from_cfd.m[0][0]);
     }
     return st;
 }
@@ -932,23 +822,23 @@ static jt_status read_cv(const jt_h5f *f, jt_polar *p)
     /* NaN is allowed here: it says no sample could be left out (linear interpolation on a set
      * where removing any one sample uncovers the sphere) */
     jt_status st =
-        get_data(f, "/cross_validation/loo_rms", H5T_NATIVE_DOUBLE, 1, d6, p->cv.rms);
+        jt_h5_get_data(f, "/cross_validation/loo_rms", H5T_NATIVE_DOUBLE, 1, d6, p->cv.rms);
     if (st == JT_OK) {
-        st = get_data(f, "/cross_validation/loo_max_abs", H5T_NATIVE_DOUBLE, 1, d6,
+        st = jt_h5_get_data(f, "/cross_validation/loo_max_abs", H5T_NATIVE_DOUBLE, 1, d6,
                       p->cv.max_abs);
     }
     if (st == JT_OK) {
-        st = get_data(f, "/cross_validation/worst_sample", H5T_NATIVE_INT, 1, d6,
+        st = jt_h5_get_data(f, "/cross_validation/worst_sample", H5T_NATIVE_INT, 1, d6,
                       p->cv.worst_sample);
     }
     if (st == JT_OK) {
-        st = get_double(f, "/coverage/max_gap_deg", &p->max_gap_deg);
+        st = jt_h5_get_double(f, "/coverage/max_gap_deg", &p->max_gap_deg);
     }
     if (st == JT_OK) {
-        st = get_double(f, "/coverage/gap_alpha_deg", &p->gap_alpha_deg);
+        st = jt_h5_get_double(f, "/coverage/gap_alpha_deg", &p->gap_alpha_deg);
     }
     if (st == JT_OK) {
-        st = get_double(f, "/coverage/gap_beta_deg", &p->gap_beta_deg);
+        st = jt_h5_get_double(f, "/coverage/gap_beta_deg", &p->gap_beta_deg);
     }
     return st;
 }
@@ -956,27 +846,27 @@ static jt_status read_cv(const jt_h5f *f, jt_polar *p)
 static jt_status read_cols(const jt_h5f *f, sample_cols *c, int n)
 {
     hsize_t d1[1] = {(hsize_t)n}, d6[2] = {(hsize_t)n, (hsize_t)c->nc};
-    jt_status st = get_doubles(f, "/samples/alpha_deg", 1, d1, c->alpha);
+    jt_status st = jt_h5_get_doubles(f, "/samples/alpha_deg", 1, d1, c->alpha);
     if (st == JT_OK) {
-        st = get_doubles(f, "/samples/beta_deg", 1, d1, c->beta);
+        st = jt_h5_get_doubles(f, "/samples/beta_deg", 1, d1, c->beta);
     }
     if (st == JT_OK) {
-        st = get_doubles(f, "/samples/values", 2, d6, c->c);
+        st = jt_h5_get_doubles(f, "/samples/values", 2, d6, c->c);
     }
     if (st == JT_OK) {
-        st = get_doubles(f, "/samples/std", 2, d6, c->std);
+        st = jt_h5_get_doubles(f, "/samples/std", 2, d6, c->std);
     }
     if (st == JT_OK) {
-        st = get_doubles(f, "/samples/drift", 2, d6, c->drift);
+        st = jt_h5_get_doubles(f, "/samples/drift", 2, d6, c->drift);
     }
     if (st == JT_OK) {
-        st = get_data(f, "/samples/n_avg", H5T_NATIVE_INT, 1, d1, c->n_avg);
+        st = jt_h5_get_data(f, "/samples/n_avg", H5T_NATIVE_INT, 1, d1, c->n_avg);
     }
     if (st == JT_OK) {
-        st = get_data(f, "/samples/converged", H5T_NATIVE_UCHAR, 1, d1, c->converged);
+        st = jt_h5_get_data(f, "/samples/converged", H5T_NATIVE_UCHAR, 1, d1, c->converged);
     }
     if (st == JT_OK) {
-        st = get_data(f, "/samples/mirrored", H5T_NATIVE_UCHAR, 1, d1, c->mirrored);
+        st = jt_h5_get_data(f, "/samples/mirrored", H5T_NATIVE_UCHAR, 1, d1, c->mirrored);
     }
     return st;
 }
@@ -1001,7 +891,7 @@ static jt_status read_samples(const jt_h5f *f, jt_polar *p)
 {
     jt_samples *s = &p->samples;
     int n = 0;
-    jt_status st = length_of(f, "/samples/name", &n);
+    jt_status st = jt_h5_length(f, "/samples/name", &n);
     if (st != JT_OK) {
         return st;
     }
@@ -1027,7 +917,7 @@ static jt_status read_provenance(const jt_h5f *f, jt_polar *p)
 {
     jt_samples *s = &p->samples;
     int n = 0;
-    jt_status st = length_of(f, "/provenance/input_path", &n);
+    jt_status st = jt_h5_length(f, "/provenance/input_path", &n);
     if (st != JT_OK) {
         return st;
     }
@@ -1105,36 +995,9 @@ static jt_status read_all(const jt_h5f *f, jt_polar **out)
     return JT_OK;
 }
 
-/* Opens and reads path. Called between jt_h5_enter and jt_h5_leave. */
-static jt_status read_file(const char *path, jt_polar **out, jt_error *err)
+static jt_status read_polar(const jt_h5f *f, void *ctx)
 {
-    jt_h5f f = {-1, path, err};
-#if H5_VERSION_GE(1, 12, 0)
-    htri_t is = H5Fis_accessible(path, H5P_DEFAULT);
-#else
-    htri_t is = H5Fis_hdf5(path);
-#endif
-    if (is <= 0) {
-        (void)H5Eclear2(H5E_DEFAULT);
-        return jt_fail(err, JT_ERR_FORMAT, path, 0, "",
-                       "not an HDF5 file; expected a polar written by jettison (.h5)");
-    }
-    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-    if (fapl < 0 || H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG) < 0) {
-        jt_h5_close_ids(fapl, -1, -1);
-        return jt_h5_fail(&f, JT_ERR_INTERNAL, "", "cannot set up HDF5 file access");
-    }
-    f.file = H5Fopen(path, H5F_ACC_RDONLY, fapl);
-    jt_status st = f.file < 0 ? jt_h5_fail(&f, JT_ERR_FORMAT, "",
-                                        "cannot open the HDF5 file (damaged or truncated?)")
-                              : JT_OK;
-    (void)H5Pclose(fapl); /* after jt_h5_fail: any HDF5 call clears the error stack */
-    if (st != JT_OK) {
-        return st;
-    }
-    st = read_all(&f, out);
-    (void)H5Fclose(f.file);
-    return st;
+    return read_all(f, ctx);
 }
 
 jt_status jt_polar_load(const char *path, jt_polar **out, jt_error *err)
@@ -1143,16 +1006,5 @@ jt_status jt_polar_load(const char *path, jt_polar **out, jt_error *err)
     if (path == NULL) {
         return jt_fail(err, JT_ERR_USAGE, "", 0, "", "jt_polar_load needs a path");
     }
-    if (access(path, R_OK) != 0) {
-        return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot read the polar file: %s",
-                       JT_ERRNO_TEXT(errno));
-    }
-    if (!jt_path_is_file(path)) {
-        return jt_fail(err, JT_ERR_IO, path, 0, "", "is not a file; expected a polar file (.h5)");
-    }
-    jt_h5_quiet q;
-    jt_h5_enter(&q);
-    jt_status st = read_file(path, out, err);
-    jt_h5_leave(&q);
-    return st;
+    return jt_h5_load(path, "a polar file", read_polar, out, err);
 }

@@ -618,6 +618,81 @@ static jt_status put_heli_poses(const jt_h5f *f, const jt_drop_case *c, const jt
     return st;
 }
 
+/* The motion relative to the helicopter (jt_drop_relative_motion): what `jettison clear`
+ * reads back. Names say the frame: heli = helicopter axes, store = store axes. */
+typedef struct motion_column {
+    const char *name;
+    size_t off;
+    int k;
+} motion_column;
+
+static const motion_column motion_columns[] = {
+    {"/relative/time", offsetof(jt_traj_sample, t), 1},
+    {"/relative/pos_heli", offsetof(jt_traj_sample, pos_ned), 3},
+    {"/relative/vel_heli", offsetof(jt_traj_sample, vel_ned), 3},
+    {"/relative/acc_heli", offsetof(jt_traj_sample, acc_ned), 3},
+    {"/relative/q_heli_from_store", offsetof(jt_traj_sample, q_ned_from_body), 4},
+    {"/relative/omega_store", offsetof(jt_traj_sample, omega_body), 3},
+    {"/relative/omega_dot_store", offsetof(jt_traj_sample, omega_dot_body), 3}};
+enum { N_MOTION_COLUMNS = sizeof motion_columns / sizeof motion_columns[0] };
+
+static jt_status put_relative(const jt_h5f *f, const jt_drop_case *c, const jt_drop_result *r)
+{
+    jt_traj rel;
+    jt_status st = jt_drop_relative_motion(c, r, &rel, f->err);
+    st = st == JT_OK ? jt_h5_put_group(f, "/relative") : st;
+    for (int i = 0; st == JT_OK && i < N_MOTION_COLUMNS; i++) {
+        st = put_column(f, motion_columns[i].name, &rel, motion_columns[i].off,
+                        motion_columns[i].k);
+    }
+    jt_traj_free(&rel);
+    return st;
+}
+
+static jt_status read_motion(const jt_h5f *f, void *ctx)
+{
+    jt_traj *out = ctx;
+    int n = 0;
+    jt_status st = jt_h5_length(f, "/relative/time", &n);
+    if (st == JT_OK && n < 1) {
+        st = jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, "/relative/time", "no samples");
+    }
+    double *v = st == JT_OK ? malloc(sizeof *v * 4 * (size_t)n) : NULL;
+    out->samples = st == JT_OK ? calloc((size_t)n, sizeof *out->samples) : NULL;
+    if (st == JT_OK && (v == NULL || out->samples == NULL)) {
+        st = jt_fail(f->err, JT_ERR_NOMEM, f->path, 0, "", "no memory for %d samples", n);
+    }
+    for (int i = 0; st == JT_OK && i < N_MOTION_COLUMNS; i++) {
+        const motion_column *m = &motion_columns[i];
+        hsize_t dims[2] = {(hsize_t)n, (hsize_t)m->k};
+        st = jt_h5_get_doubles(f, m->name, m->k == 1 ? 1 : 2, dims, v);
+        for (int j = 0; st == JT_OK && j < n; j++) {
+            memcpy((char *)&out->samples[j] + m->off, v + (size_t)j * (size_t)m->k,
+                   sizeof *v * (size_t)m->k);
+        }
+    }
+    for (int j = 1; st == JT_OK && j < n; j++) {
+        if (!(out->samples[j].t > out->samples[j - 1].t)) {
+            st = jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, "/relative/time",
+                         "sample %d: times must increase", j);
+        }
+    }
+    free(v);
+    out->n = st == JT_OK ? n : 0;
+    return st;
+}
+
+jt_status jt_drop_read_motion(const char *path, jt_traj *out, jt_error *err)
+{
+    memset(out, 0, sizeof *out);
+    jt_status st = jt_h5_load(path, "a drop trajectory (jettison drop -o X.h5)", read_motion,
+                              out, err);
+    if (st != JT_OK) {
+        jt_traj_free(out);
+    }
+    return st;
+}
+
 static jt_status write_traj_h5(const jt_h5f *f, const void *ctx)
 {
     const h5_ctx *x = ctx;
@@ -635,7 +710,7 @@ static jt_status write_traj_h5(const jt_h5f *f, const void *ctx)
                 {"/store/omega_body", offsetof(jt_traj_sample, omega_body), 3},
                 {"/store/omega_dot_body", offsetof(jt_traj_sample, omega_dot_body), 3}};
     jt_status st = jt_h5_put_attr_str(f, "/", "format", "jettison-drop");
-    st = st == JT_OK ? jt_h5_put_attr_int(f, "/", "format_version", 1) : st;
+    st = st == JT_OK ? jt_h5_put_attr_int(f, "/", "format_version", 2) : st;
     st = st == JT_OK ? jt_h5_put_attr_str(f, "/", "units", "SI: m, s, rad; NED ground frame, "
                                           "origin the helicopter's c.g. at t = 0 "
                                           "(docs/flight-mechanics.md)")
@@ -652,6 +727,7 @@ static jt_status write_traj_h5(const jt_h5f *f, const void *ctx)
                      : st;
     st = st == JT_OK ? put_heli_poses(f, x->c, x->r) : st;
     st = st == JT_OK ? put_vec(f, "/store/mount_heli", x->c->mount_heli) : st;
+    st = st == JT_OK ? put_relative(f, x->c, x->r) : st;
     return st;
 }
 

@@ -1,0 +1,311 @@
+/* The `clearance:` section of a case file: the helicopter's and the store's meshes, the margin,
+ * the mount's exemption, the exempt parts and the tolerances (docs/clearance.md, "Case file").
+ * Relative paths resolve against the file that names them. */
+#include "jettison/clearance.h"
+
+#include "core/util.h"
+#include "jettison/config.h"
+#include "jettison/units.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#define MAX_SOURCES 64
+
+struct jt_clear_case {
+    char path[512];
+    jt_mesh *helicopter, *store;
+    jt_clear_traj_opts opts;
+    bool *skip; /* per helicopter part */
+    bool history;
+};
+
+/* The path strings live in the jt_cfg; names are copied. */
+typedef struct source_list {
+    jt_mesh_source src[MAX_SOURCES];
+    char paths[MAX_SOURCES][512];
+    int n;
+} source_list;
+
+static jt_status read_source(const jt_cfg_node *n, const char *dir, const jt_units *u,
+                             source_list *l, jt_error *err)
+{
+    static const char *const keys[] = {"file", "name", "scale", "origin", "attitude", NULL};
+    if (l->n == MAX_SOURCES) {
+        return jt_cfg_fail(n, err, "more than %d mesh files", MAX_SOURCES);
+    }
+    jt_mesh_source *s = &l->src[l->n];
+    const char *file = NULL;
+    *s = (jt_mesh_source){.scale = 1.0, .frame_from_file = jt_mat3_identity()};
+    jt_status st = JT_OK;
+    if (jt_cfg_node_kind(n) == JT_CFG_SCALAR) {
+        file = jt_cfg_node_scalar(n);
+    } else {
+        double att[3] = {0, 0, 0}, org[3] = {0, 0, 0};
+        st = jt_cfg_check_keys(n, keys, err);
+        st = st == JT_OK ? jt_cfg_string(n, "file", true, &file, err) : st;
+        st = st == JT_OK ? jt_cfg_string(n, "name", false, &s->name, err) : st;
+        st = st == JT_OK ? jt_cfg_quantity(n, "scale", false, u, "m", "m", &s->scale, err) : st;
+        st = st == JT_OK ? jt_cfg_quantity_array(n, "origin", false, u, "m", "m", org, 3, err)
+                         : st;
+        st = st == JT_OK ? jt_cfg_quantity_array(n, "attitude", false, u, "rad", "deg", att, 3,
+                                                 err)
+                         : st;
+        if (st == JT_OK && !(s->scale > 0)) {
+            st = jt_cfg_fail(jt_cfg_get(n, "scale"), err, "expected a length > 0 per file unit");
+        }
+        s->transform = true;
+        s->origin = jt_vec3_make(org[0], org[1], org[2]);
+        s->frame_from_file = jt_quat_to_mat3(jt_quat_from_euler321(att[2], att[1], att[0]));
+    }
+    st = st == JT_OK ? jt_path_join(dir, file, l->paths[l->n], sizeof l->paths[0], err) : st;
+    s->path = l->paths[l->n];
+    l->n += st == JT_OK;
+    return st;
+}
+
+/* A mesh from one entry (a file name or a map) or a list of them. */
+static jt_status load_meshes(const jt_cfg_node *n, const char *dir, const jt_units *u,
+                             const jt_sink *sink, jt_mesh **out, jt_error *err)
+{
+    source_list *l = calloc(1, sizeof *l);
+    if (l == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory");
+    }
+    jt_status st = JT_OK;
+    if (jt_cfg_node_kind(n) == JT_CFG_SEQ) {
+        for (int i = 0; st == JT_OK && i < jt_cfg_size(n); i++) {
+            st = read_source(jt_cfg_at(n, i), dir, u, l, err);
+        }
+        if (st == JT_OK && l->n == 0) {
+            st = jt_cfg_fail(n, err, "an empty list: expected at least one mesh file");
+        }
+    } else {
+        st = read_source(n, dir, u, l, err);
+    }
+    jt_mesh_opts o = jt_mesh_opts_default();
+    if (sink != NULL) {
+        o.sink = *sink;
+    }
+    st = st == JT_OK ? jt_mesh_load_sources(l->src, l->n, &o, out, err) : st;
+    free(l);
+    return st;
+}
+
+static int find_part(const jt_mesh *m, const char *name)
+{
+    for (int i = 0; i < jt_mesh_part_count(m); i++) {
+        if (strcmp(jt_mesh_get_part(m, i)->name, name) == 0) {
+            return i;
+        }
+    }
+    return -1;
+}
+
+static jt_status part_index(const jt_clear_case *c, const jt_cfg_node *n, const char *name,
+                            int *out, jt_error *err)
+{
+    *out = find_part(c->helicopter, name);
+    if (*out >= 0) {
+        return JT_OK;
+    }
+    char list[400] = "";
+    for (int i = 0; i < jt_mesh_part_count(c->helicopter); i++) {
+        size_t len = strlen(list);
+        snprintf(list + len, sizeof list - len, "%s%s", i ? ", " : "",
+                 jt_mesh_get_part(c->helicopter, i)->name);
+    }
+    return jt_cfg_fail(n, err, "no part '%s' in the helicopter's mesh; its parts: %s", name,
+                       list);
+}
+
+static jt_status read_mount(jt_clear_case *c, const jt_cfg_node *n, const jt_units *u,
+                            jt_error *err)
+{
+    static const char *const keys[] = {"part", "exempt_time", "exempt_distance", NULL};
+    const char *name = NULL;
+    jt_status st = jt_cfg_check_keys(n, keys, err);
+    st = st == JT_OK ? jt_cfg_string(n, "part", true, &name, err) : st;
+    st = st == JT_OK ? part_index(c, jt_cfg_get(n, "part"), name, &c->opts.mount_part, err) : st;
+    st = st == JT_OK ? jt_cfg_quantity(n, "exempt_time", false, u, "s", "s",
+                                       &c->opts.mount_exempt_time, err)
+                     : st;
+    return st == JT_OK ? jt_cfg_quantity(n, "exempt_distance", false, u, "m", "m",
+                                         &c->opts.mount_exempt_distance, err)
+                       : st;
+}
+
+static jt_status read_exempt(jt_clear_case *c, const jt_cfg_node *n, jt_error *err)
+{
+    if (jt_cfg_node_kind(n) != JT_CFG_SEQ) {
+        return jt_cfg_fail(n, err, "expected a list of part names");
+    }
+    jt_status st = JT_OK;
+    for (int i = 0; st == JT_OK && i < jt_cfg_size(n); i++) {
+        const jt_cfg_node *e = jt_cfg_at(n, i);
+        int k = -1;
+        if (jt_cfg_node_kind(e) != JT_CFG_SCALAR) {
+            return jt_cfg_fail(e, err, "expected a part name");
+        }
+        st = part_index(c, e, jt_cfg_node_scalar(e), &k, err);
+        if (st == JT_OK) {
+            c->skip[k] = true;
+        }
+    }
+    return st;
+}
+
+static jt_status read_settings(jt_clear_case *c, const jt_cfg_node *n, const jt_units *u,
+                               jt_error *err)
+{
+    jt_clear_traj_opts *o = &c->opts;
+    jt_status st = jt_cfg_quantity(n, "margin", false, u, "m", "m", &o->margin, err);
+    st = st == JT_OK ? jt_cfg_quantity(n, "time_tolerance", false, u, "s", "s", &o->time_tol,
+                                       err)
+                     : st;
+    st = st == JT_OK ? jt_cfg_quantity(n, "distance_tolerance", false, u, "m", "m",
+                                       &o->distance_tol, err)
+                     : st;
+    st = st == JT_OK ? jt_cfg_bool(n, "history", false, &c->history, err) : st;
+    if (st == JT_OK && (!(o->margin >= 0) || !(o->time_tol > 0) || !(o->distance_tol > 0))) {
+        st = jt_cfg_fail(n, err, "expected margin >= 0, time_tolerance > 0 and "
+                                 "distance_tolerance > 0");
+    }
+    const jt_cfg_node *m = jt_cfg_get(n, "mount"), *e = jt_cfg_get(n, "exempt");
+    st = st == JT_OK && m != NULL ? read_mount(c, m, u, err) : st;
+    return st == JT_OK && e != NULL ? read_exempt(c, e, err) : st;
+}
+
+static bool is_yaml(const char *path)
+{
+    size_t n = strlen(path);
+    return (n > 5 && strcmp(path + n - 5, ".yaml") == 0) ||
+           (n > 4 && strcmp(path + n - 4, ".yml") == 0);
+}
+
+/* The helicopter's mesh: the case's clearance.helicopter, or the override (a mesh file, or
+ * another case file's clearance.helicopter). */
+static jt_status load_helicopter(jt_clear_case *c, const jt_cfg_node *sec, const char *dir,
+                                 const char *override, const jt_units *u, const jt_sink *sink,
+                                 jt_error *err)
+{
+    if (override == NULL) {
+        const jt_cfg_node *h = jt_cfg_get(sec, "helicopter");
+        if (h == NULL) {
+            return jt_cfg_fail(sec, err, "missing key 'helicopter' (its mesh files)");
+        }
+        return load_meshes(h, dir, u, sink, &c->helicopter, err);
+    }
+    if (!is_yaml(override)) {
+        jt_mesh_opts o = jt_mesh_opts_default();
+        if (sink != NULL) {
+            o.sink = *sink;
+        }
+        return jt_mesh_load(override, &o, &c->helicopter, err);
+    }
+    jt_cfg *other = NULL;
+    jt_status st = jt_cfg_load(override, &other, err);
+    const jt_cfg_node *h = NULL;
+    if (st == JT_OK) {
+        h = jt_cfg_get(jt_cfg_get(jt_cfg_root(other), "clearance"), "helicopter");
+        if (h == NULL) {
+            st = jt_fail(err, JT_ERR_INPUT, override, 0, "clearance.helicopter",
+                         "missing: expected the helicopter's mesh files");
+        }
+    }
+    char odir[512];
+    jt_path_dirname(override, odir, sizeof odir);
+    st = st == JT_OK ? load_meshes(h, odir, u, sink, &c->helicopter, err) : st;
+    jt_cfg_destroy(other);
+    return st;
+}
+
+static jt_status read_case(jt_clear_case *c, const jt_cfg *cfg, const char *override,
+                           const jt_units *u, const jt_sink *sink, jt_error *err)
+{
+    static const char *const keys[] = {"helicopter", "store", "margin", "mount", "exempt",
+                                       "time_tolerance", "distance_tolerance", "history",
+                                       NULL};
+    const jt_cfg_node *sec = jt_cfg_get(jt_cfg_root(cfg), "clearance");
+    if (sec == NULL) {
+        return jt_fail(err, JT_ERR_INPUT, c->path, 0, "clearance", "missing section "
+                       "'clearance:' (the meshes and the margin: docs/clearance.md)");
+    }
+    char dir[512];
+    jt_path_dirname(c->path, dir, sizeof dir);
+    jt_status st = jt_cfg_check_keys(sec, keys, err);
+    st = st == JT_OK ? load_helicopter(c, sec, dir, override, u, sink, err) : st;
+    const jt_cfg_node *s = jt_cfg_get(sec, "store");
+    if (st == JT_OK && s == NULL) {
+        st = jt_cfg_fail(sec, err, "missing key 'store' (its mesh file)");
+    }
+    st = st == JT_OK ? load_meshes(s, dir, u, sink, &c->store, err) : st;
+    if (st == JT_OK) {
+        c->skip = calloc((size_t)jt_mesh_part_count(c->helicopter), sizeof *c->skip);
+        st = c->skip != NULL ? JT_OK : jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory");
+    }
+    return st == JT_OK ? read_settings(c, sec, u, err) : st;
+}
+
+jt_status jt_clear_case_load(const char *path, const char *helicopter, const jt_units *u,
+                             const jt_sink *sink, jt_clear_case **out, jt_error *err)
+{
+    *out = NULL;
+    jt_clear_case *c = calloc(1, sizeof *c);
+    if (c == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, path, 0, "", "no memory");
+    }
+    snprintf(c->path, sizeof c->path, "%s", path);
+    c->opts = jt_clear_traj_opts_default();
+    jt_cfg *cfg = NULL;
+    jt_status st = jt_cfg_load(path, &cfg, err);
+    st = st == JT_OK ? read_case(c, cfg, helicopter, u, sink, err) : st;
+    jt_cfg_destroy(cfg);
+    if (st != JT_OK) {
+        jt_clear_case_destroy(c);
+        return st;
+    }
+    c->opts.skip_a = c->skip;
+    *out = c;
+    return JT_OK;
+}
+
+void jt_clear_case_destroy(jt_clear_case *c)
+{
+    if (c != NULL) {
+        jt_mesh_destroy(c->helicopter);
+        jt_mesh_destroy(c->store);
+        free(c->skip);
+        free(c);
+    }
+}
+
+const jt_mesh *jt_clear_case_helicopter(const jt_clear_case *c) { return c->helicopter; }
+const jt_mesh *jt_clear_case_store(const jt_clear_case *c) { return c->store; }
+bool jt_clear_case_history(const jt_clear_case *c) { return c->history; }
+
+jt_clear_traj_opts jt_clear_case_opts(const jt_clear_case *c, const jt_mass_props *store,
+                                      double history_dt)
+{
+    jt_clear_traj_opts o = c->opts;
+    o.store = *store;
+    o.history_dt = c->history ? history_dt : 0.0;
+    return o;
+}
+
+jt_status jt_clear_history_write(const char *path, const jt_clear_traj_result *r, int n,
+                                 const char *const *labels, jt_error *err)
+{
+    jt_atomic_file f;
+    jt_status st = jt_atomic_open(&f, path, err);
+    if (st != JT_OK) {
+        return st;
+    }
+    fprintf(f.fp, "trajectory,time_s,distance_m\n");
+    for (int k = 0; k < n; k++) {
+        for (int i = 0; i < r[k].n_history; i++) {
+            fprintf(f.fp, "%s,%.9g,%.17g\n", labels[k], r[k].history_t[i], r[k].history_d[i]);
+        }
+    }
+    return jt_atomic_commit(&f, err);
+}
