@@ -43,6 +43,8 @@ int cli_positional(const cli_args *a, const char *arg, const char **slot);
 /* Parses "A,B" (degrees) into two numbers. */
 bool cli_parse_pair(const char *text, double *a, double *b);
 bool cli_parse_number(const char *text, double *out);
+/* Prints s as a JSON string to stdout: quotes, backslashes and control characters escaped. */
+void cli_json_string(const char *s);
 
 int cmd_polar(int argc, char **argv);
 int cmd_cfd(int argc, char **argv);
@@ -50,6 +52,8 @@ int cmd_trim(int argc, char **argv);
 int cmd_fly(int argc, char **argv);
 int cmd_drop(int argc, char **argv);
 int cmd_mesh(int argc, char **argv);
+int cmd_distance(int argc, char **argv);
+int cmd_clear(int argc, char **argv);
 
 
 /* The flight-state options of trim and drop (--V --R --S --T --A), as given. */

@@ -122,3 +122,20 @@ int cli_positional(const cli_args *a, const char *arg, const char **slot)
     *slot = arg;
     return EXIT_OK;
 }
+
+/* A JSON string: quotes, backslashes and control characters escaped. */
+void cli_json_string(const char *s)
+{
+    putchar('"');
+    for (; *s != '\0'; s++) {
+        unsigned char ch = (unsigned char)*s;
+        if (ch == '"' || ch == '\\') {
+            printf("\\%c", ch);
+        } else if (ch < 0x20) {
+            printf("\\u%04x", ch);
+        } else {
+            putchar(ch);
+        }
+    }
+    putchar('"');
+}

@@ -68,22 +68,6 @@ static jt_status parse_scale(const jt_units *u, const char *text, double *out, j
     return jt_units_convert(u, 1.0, text, "m", out, err);
 }
 
-/* A JSON string: quotes, backslashes and control characters escaped. */
-static void json_string(const char *s)
-{
-    putchar('"');
-    for (; *s != '\0'; s++) {
-        unsigned char ch = (unsigned char)*s;
-        if (ch == '"' || ch == '\\') {
-            printf("\\%c", ch);
-        } else if (ch < 0x20) {
-            printf("\\u%04x", ch);
-        } else {
-            putchar(ch);
-        }
-    }
-    putchar('"');
-}
 
 static void vec_text(FILE *fp, jt_vec3 v, bool json)
 {
@@ -94,9 +78,9 @@ static void print_part(const jt_mesh_part *p, bool json)
 {
     if (json) {
         printf("    {\"name\": ");
-        json_string(p->name);
+        cli_json_string(p->name);
         printf(", \"file\": ");
-        json_string(p->path);
+        cli_json_string(p->path);
         printf(", \"triangles\": %d, \"degenerate\": %d, "
                "\"ignored\": %d, \"open_edges\": %d, \"nonmanifold_edges\": %d, "
                "\"misoriented_edges\": %d, \"bbox_min\": ",
@@ -119,7 +103,7 @@ static void print_report(const jt_mesh *m, const char *file, bool json)
     const jt_mesh_report *r = jt_mesh_get_report(m);
     if (json) {
         printf("{\"file\": ");
-        json_string(file);
+        cli_json_string(file);
         printf(", \"triangles\": %d, \"vertices\": %d, \"degenerate\": %d, "
                "\"open_edges\": %d, \"nonmanifold_edges\": %d, \"misoriented_edges\": %d, "
                "\"largest_extent\": %.17g, \"units_suspect\": %s, \"bbox_min\": ",

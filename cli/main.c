@@ -18,6 +18,9 @@ static const command commands[] = {
     {"fly", "fly a free rigid body in 6DoF (the NASA check cases), write its CSV", cmd_fly},
     {"drop", "trim, release the store and fly it at one flight state", cmd_drop},
     {"mesh", "check a mesh (parts, box, open edges) and its mass properties", cmd_mesh},
+    {"distance", "distance, margin or collision of two meshes at listed poses", cmd_distance},
+    {"clear", "check the meshes along stored drop trajectories: contact, margin, energy",
+     cmd_clear},
 };
 enum { N_COMMANDS = sizeof commands / sizeof commands[0] };
 
@@ -39,7 +42,7 @@ static void print_help(FILE *fp)
                 "helicopter without striking it.\n"
                 "\n"
                 "Commands (step 1, database generation: cfd, polar; step 2, trajectories: trim,\n"
-                "fly, drop; step 3, clearance: mesh):\n");
+                "fly, drop; step 3, clearance: mesh, distance, clear):\n");
     for (int i = 0; i < N_COMMANDS; i++) {
         fprintf(fp, "  %-8s %s\n", commands[i].name, commands[i].summary);
     }

@@ -8,6 +8,7 @@ PACKAGES=(
   liblapacke-dev libopenblas-dev libcairo2-dev
   libassimp-dev  # clearance: mesh import (STL, OBJ, PLY, glTF ...)
   libcmocka-dev python3 python3-numpy python3-scipy valgrind  # tests: cmocka, SciPy, memcheck
+  g++ libfcl-dev  # tests and bench only: the FCL cross-check (C++), never linked into libjettison
   openfoam  # jettison cfd runs it; its test runs a real case (~66 MB download)
 )
 missing=()

@@ -34,3 +34,13 @@ cp "$out/tank.h5" "$drop/tank.h5"
 ./build/jettison trim "$drop/case.yaml" --V 80kt --R 500ft/min --S 0deg --T ISA+15 --A 1000ft
 ./build/jettison drop "$drop/case.yaml" --V 80kt --R 500ft/min --S 0deg --T ISA+15 --A 1000ft \
   -o "$drop/drop.csv"
+echo "--- step 3: the tank's mesh along that trajectory against the helicopter's parts:"
+python3 tools/make_example_meshes.py "$drop/meshes"
+./build/jettison mesh info "$drop/meshes/tank.stl" --mass 300kg
+./build/jettison drop "$drop/case.yaml" --V 80kt --R 500ft/min --S 0deg --T ISA+15 --A 1000ft \
+  -o "$drop/drop.h5" > /dev/null
+./build/jettison clear "$drop/case.yaml" "$drop/drop.h5" --history "$drop/distance.csv"
+echo "--- a hover release beside it (JSON):"
+./build/jettison drop "$drop/case.yaml" --V 0kt --R 0ft/min --T ISA+15 --A 1000ft \
+  -o "$drop/hover.h5" > /dev/null
+./build/jettison clear "$drop/case.yaml" "$drop/drop.h5" "$drop/hover.h5" --json

@@ -18,6 +18,8 @@ struct jt_clear_case {
     jt_clear_traj_opts opts;
     bool *skip; /* per helicopter part */
     bool history;
+    bool override; /* the helicopter's meshes are not the case's own */
+    jt_sink sink;  /* warnings while loading */
 };
 
 /* The path strings live in the jt_cfg; names are copied. */
@@ -109,6 +111,11 @@ static jt_status part_index(const jt_clear_case *c, const jt_cfg_node *n, const 
     if (*out >= 0) {
         return JT_OK;
     }
+    if (c->override) { /* another geometry need not have the case's mount or exempt parts */
+        jt_warn(&c->sink, jt_cfg_node_file(n), jt_cfg_node_line(n), jt_cfg_node_field(n),
+                "no part '%s' in the other helicopter's mesh: ignored", name);
+        return JT_OK;
+    }
     char list[400] = "";
     for (int i = 0; i < jt_mesh_part_count(c->helicopter); i++) {
         size_t len = strlen(list);
@@ -148,9 +155,21 @@ static jt_status read_exempt(jt_clear_case *c, const jt_cfg_node *n, jt_error *e
             return jt_cfg_fail(e, err, "expected a part name");
         }
         st = part_index(c, e, jt_cfg_node_scalar(e), &k, err);
-        if (st == JT_OK) {
+        if (st == JT_OK && k >= 0) {
             c->skip[k] = true;
         }
+    }
+    return st;
+}
+
+/* An optional quantity that must be > 0 (or >= 0 when zero_ok); the error names its line. */
+static jt_status read_positive(const jt_cfg_node *n, const char *key, const jt_units *u,
+                               const char *unit, bool zero_ok, double *out, jt_error *err)
+{
+    jt_status st = jt_cfg_quantity(n, key, false, u, unit, unit, out, err);
+    if (st == JT_OK && !(zero_ok ? *out >= 0 : *out > 0)) {
+        st = jt_cfg_fail(jt_cfg_get(n, key), err, "expected %s %s 0 %s", key,
+                         zero_ok ? ">=" : ">", unit);
     }
     return st;
 }
@@ -159,18 +178,12 @@ static jt_status read_settings(jt_clear_case *c, const jt_cfg_node *n, const jt_
                                jt_error *err)
 {
     jt_clear_traj_opts *o = &c->opts;
-    jt_status st = jt_cfg_quantity(n, "margin", false, u, "m", "m", &o->margin, err);
-    st = st == JT_OK ? jt_cfg_quantity(n, "time_tolerance", false, u, "s", "s", &o->time_tol,
-                                       err)
-                     : st;
-    st = st == JT_OK ? jt_cfg_quantity(n, "distance_tolerance", false, u, "m", "m",
-                                       &o->distance_tol, err)
+    jt_status st = read_positive(n, "margin", u, "m", true, &o->margin, err);
+    st = st == JT_OK ? read_positive(n, "time_tolerance", u, "s", false, &o->time_tol, err) : st;
+    st = st == JT_OK ? read_positive(n, "distance_tolerance", u, "m", false, &o->distance_tol,
+                                     err)
                      : st;
     st = st == JT_OK ? jt_cfg_bool(n, "history", false, &c->history, err) : st;
-    if (st == JT_OK && (!(o->margin >= 0) || !(o->time_tol > 0) || !(o->distance_tol > 0))) {
-        st = jt_cfg_fail(n, err, "expected margin >= 0, time_tolerance > 0 and "
-                                 "distance_tolerance > 0");
-    }
     const jt_cfg_node *m = jt_cfg_get(n, "mount"), *e = jt_cfg_get(n, "exempt");
     st = st == JT_OK && m != NULL ? read_mount(c, m, u, err) : st;
     return st == JT_OK && e != NULL ? read_exempt(c, e, err) : st;
@@ -257,6 +270,10 @@ jt_status jt_clear_case_load(const char *path, const char *helicopter, const jt_
     }
     snprintf(c->path, sizeof c->path, "%s", path);
     c->opts = jt_clear_traj_opts_default();
+    c->override = helicopter != NULL;
+    if (sink != NULL) {
+        c->sink = *sink;
+    }
     jt_cfg *cfg = NULL;
     jt_status st = jt_cfg_load(path, &cfg, err);
     st = st == JT_OK ? read_case(c, cfg, helicopter, u, sink, err) : st;
@@ -293,6 +310,26 @@ jt_clear_traj_opts jt_clear_case_opts(const jt_clear_case *c, const jt_mass_prop
     return o;
 }
 
+/* A CSV field: quoted when it holds a comma, a quote or a line break, quotes doubled. */
+static void csv_quote(const char *in, char *out, size_t size)
+{
+    bool plain = strpbrk(in, ",\"\r\n") == NULL;
+    size_t k = 0;
+    if (!plain && k + 1 < size) {
+        out[k++] = '"';
+    }
+    for (; *in != '\0' && k + 3 < size; in++) {
+        if (*in == '"') {
+            out[k++] = '"';
+        }
+        out[k++] = *in;
+    }
+    if (!plain) {
+        out[k++] = '"';
+    }
+    out[k] = '\0';
+}
+
 jt_status jt_clear_history_write(const char *path, const jt_clear_traj_result *r, int n,
                                  const char *const *labels, jt_error *err)
 {
@@ -303,8 +340,10 @@ jt_status jt_clear_history_write(const char *path, const jt_clear_traj_result *r
     }
     fprintf(f.fp, "trajectory,time_s,distance_m\n");
     for (int k = 0; k < n; k++) {
+        char label[600];
+        csv_quote(labels[k], label, sizeof label);
         for (int i = 0; i < r[k].n_history; i++) {
-            fprintf(f.fp, "%s,%.9g,%.17g\n", labels[k], r[k].history_t[i], r[k].history_d[i]);
+            fprintf(f.fp, "%s,%.9g,%.17g\n", label, r[k].history_t[i], r[k].history_d[i]);
         }
     }
     return jt_atomic_commit(&f, err);

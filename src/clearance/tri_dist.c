@@ -177,8 +177,11 @@ static jt_point_closest closest_make(jt_vec3 x, jt_vec3 p)
     return (jt_point_closest){dist2(x, p), p};
 }
 
-/* Ericson 5.1.5: find the Voronoi region of x from dot products, project there. */
-static jt_vec3 region_closest(jt_vec3 x, jt_vec3 a, jt_vec3 b, jt_vec3 c)
+/* Ericson 5.1.5: find the Voronoi region of x from dot products, project there. In the face
+ * region the projection is along the unit normal n, not through barycentric weights: on a
+ * sliver those are ratios of nearly cancelling products (3e-9 m off on a 1e-5 sliver), while
+ * the normal's direction stays accurate to eps |e|^2 / |n| of the offset from the plane. */
+static jt_vec3 region_closest(jt_vec3 x, jt_vec3 a, jt_vec3 b, jt_vec3 c, jt_vec3 n)
 {
     jt_vec3 ab = jt_vec3_sub(b, a), ac = jt_vec3_sub(c, a), ap = jt_vec3_sub(x, a);
     double d1 = jt_vec3_dot(ab, ap), d2 = jt_vec3_dot(ac, ap);
@@ -207,17 +210,13 @@ static jt_vec3 region_closest(jt_vec3 x, jt_vec3 a, jt_vec3 b, jt_vec3 c)
     if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) {
         return lerp(b, c, ratio01(d4 - d3, (d4 - d3) + (d5 - d6)));
     }
-    double sum = va + vb + vc;
-    if (!(sum > 0.0)) { /* rounding on a near-degenerate triangle: a vertex is as good */
-        return a;
-    }
-    return jt_vec3_add(a, jt_vec3_add(jt_vec3_scale(ab, vb / sum), jt_vec3_scale(ac, vc / sum)));
+    return jt_vec3_sub(x, jt_vec3_scale(n, jt_vec3_dot(n, ap)));
 }
 
 static jt_point_closest point_shape_closest(jt_vec3 x, const jt_vec3 t[3], const shape *s)
 {
     if (s->kind == SHAPE_TRIANGLE) {
-        return closest_make(x, region_closest(x, t[0], t[1], t[2]));
+        return closest_make(x, region_closest(x, t[0], t[1], t[2], s->n));
     }
     return closest_make(x, lerp(s->p, s->q, point_seg_param(x, s->p, s->q)));
 }

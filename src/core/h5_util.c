@@ -288,16 +288,24 @@ jt_status jt_h5_save(const char *path, jt_h5_writer write, const void *ctx, jt_e
 
 /* ---- reading ---- */
 
+/* Opens the existing dataset name. */
+static jt_status open_dataset(const jt_h5f *f, const char *name, hid_t *out)
+{
+    *out = -1;
+    jt_status st = jt_h5_need(f, name, "dataset");
+    if (st == JT_OK && (*out = H5Dopen2(f->file, name, H5P_DEFAULT)) < 0) {
+        st = jt_h5_fail(f, JT_ERR_FORMAT, name, "is not a readable dataset");
+    }
+    return st;
+}
+
 /* The length of the 1-d dataset name. */
 jt_status jt_h5_length(const jt_h5f *f, const char *name, int *n)
 {
-    jt_status st = jt_h5_need(f, name, "dataset");
+    hid_t d;
+    jt_status st = open_dataset(f, name, &d);
     if (st != JT_OK) {
         return st;
-    }
-    hid_t d = H5Dopen2(f->file, name, H5P_DEFAULT);
-    if (d < 0) {
-        return jt_h5_fail(f, JT_ERR_FORMAT, name, "is not a readable dataset");
     }
     hid_t sp = H5Dget_space(d);
     hsize_t len = 0;
@@ -340,14 +348,10 @@ jt_status jt_h5_need(const jt_h5f *f, const char *name, const char *what)
 jt_status jt_h5_open_shaped(const jt_h5f *f, const char *name, int rank, const hsize_t *dims,
                              hid_t *out)
 {
-    *out = -1;
-    jt_status st = jt_h5_need(f, name, "dataset");
+    hid_t d;
+    jt_status st = open_dataset(f, name, &d);
     if (st != JT_OK) {
         return st;
-    }
-    hid_t d = H5Dopen2(f->file, name, H5P_DEFAULT);
-    if (d < 0) {
-        return jt_h5_fail(f, JT_ERR_FORMAT, name, "is not a readable dataset");
     }
     hid_t sp = H5Dget_space(d);
     hsize_t got[4] = {0, 0, 0, 0};

@@ -1,0 +1,209 @@
+/* jettison clear: step 3 on stored trajectories - the helicopter's and the store's meshes along
+ * the store's motion relative to the helicopter, from `jettison drop -o X.h5` files. */
+#include "cli.h"
+
+#include "jettison/clearance.h"
+#include "jettison/drop.h"
+#include "jettison/units.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static const char clear_help[] =
+    "Usage: jettison clear CASE.yaml DROP.h5 [DROP.h5 ...] [--helicopter MESH|CASE.yaml]\n"
+    "                      [--history FILE.csv] [--json]\n"
+    "\n"
+    "Checks the store's mesh against the helicopter's along each trajectory written by\n"
+    "`jettison drop CASE.yaml ... -o DROP.h5`: exact distances, no tunnelling between samples\n"
+    "(conservative advancement), first contact and its parts, both collision energies, the\n"
+    "minimum distance and the margin (docs/clearance.md). The case file's clearance: section\n"
+    "names the meshes; its store: section gives the mass and inertia.\n"
+    "\n"
+    "  --helicopter  another helicopter geometry: a mesh file, or a case file whose\n"
+    "                clearance.helicopter is used (the same trajectories re-evaluated)\n"
+    "  --history     the distance at the trajectories' output rate, as CSV\n"
+    "  --json        one JSON object per trajectory (17 significant digits, SI)\n"
+    "\n"
+    "Exit status 0 whatever the verdicts; see docs/cli.md.\n";
+
+typedef struct clear_args {
+    const char *case_path, *helicopter, *history;
+    const char **trajectories;
+    int n;
+    bool json;
+} clear_args;
+
+static int parse_args(int argc, char **argv, clear_args *c)
+{
+    cli_args a = {.argc = argc, .i = 1, .argv = argv, .command = "clear"};
+    const char *arg;
+    while (cli_next(&a, &arg)) {
+        int r = 0;
+        if (cli_is_help(arg)) {
+            fputs(clear_help, stdout);
+            return -1;
+        }
+        if (strcmp(arg, "--json") == 0) {
+            c->json = true;
+            continue;
+        }
+        r = cli_option(&a, arg, "--helicopter", &c->helicopter);
+        r = r == 0 ? cli_option(&a, arg, "--history", &c->history) : r;
+        if (r == -1) {
+            return cli_usage_error("clear", "option %s needs a value", arg);
+        }
+        if (r == 1) {
+            continue;
+        }
+        if (arg[0] == '-' && arg[1] != '\0') {
+            return cli_usage_error("clear", "unknown option %s", arg);
+        }
+        if (c->case_path == NULL) {
+            c->case_path = arg;
+        } else {
+            c->trajectories[c->n++] = arg;
+        }
+    }
+    if (c->case_path == NULL || c->n == 0) {
+        return cli_usage_error("clear", "expected CASE.yaml and at least one DROP.h5");
+    }
+    return EXIT_OK;
+}
+
+static const char *part_name(const jt_mesh *m, int part)
+{
+    return part >= 0 ? jt_mesh_get_part(m, part)->name : "-";
+}
+
+static int facet(const jt_mesh *m, int tri)
+{
+    return tri >= 0 ? jt_mesh_triangle_facet(m, tri) : -1;
+}
+
+static const char *verdict(const jt_clear_traj_result *r)
+{
+    return r->collision ? "collision" : (r->margin_violated ? "margin" : "clear");
+}
+
+static void print_text(const char *label, const jt_mesh *h, const jt_mesh *s,
+                       const jt_clear_traj_result *r)
+{
+    printf("%s: %s", label, verdict(r));
+    if (r->collision) {
+        printf(" at %.4f s: store facet %d hits %s facet %d, %.3g m/s normal; energy %.4g J "
+               "(seed), %.4g J (normal)",
+               r->contact.t, facet(s, r->contact.tri_b), part_name(h, r->contact.part_a),
+               facet(h, r->contact.tri_a), r->normal_speed, r->energy_seed, r->energy_normal);
+    } else {
+        printf(": minimum distance %.4f m at %.4f s (%s facet %d, store facet %d)",
+               r->min.distance, r->min.t, part_name(h, r->min.part_a), facet(h, r->min.tri_a),
+               facet(s, r->min.tri_b));
+    }
+    if (r->margin_violated) {
+        printf("; within the margin from %.4f s (%s)", r->margin.t, part_name(h, r->margin.part_a));
+    }
+    printf("; %ld checks\n", r->checks);
+}
+
+static void json_event(const char *key, const jt_mesh *h, const jt_mesh *s,
+                       const jt_clear_event *e)
+{
+    printf(", \"%s\": {\"t_s\": %.17g, \"distance_m\": %.17g, \"part\": ", key, e->t,
+           e->distance);
+    cli_json_string(part_name(h, e->part_a));
+    printf(", \"facet_helicopter\": %d, \"facet_store\": %d, \"point_heli_m\": [%.17g, "
+           "%.17g, %.17g]}",
+           facet(h, e->tri_a), facet(s, e->tri_b), e->point_a.x, e->point_a.y, e->point_a.z);
+}
+
+static void print_json(const char *label, const jt_mesh *h, const jt_mesh *s,
+                       const jt_clear_traj_result *r)
+{
+    printf("{\"trajectory\": ");
+    cli_json_string(label);
+    printf(", \"result\": \"%s\", \"min_distance_m\": %.17g, "
+           "\"min_distance_bound_m\": %.17g, \"t_min_distance_s\": %.17g",
+           verdict(r), r->min.distance, r->min_bound, r->min.t);
+    json_event("min", h, s, &r->min);
+    if (r->margin_violated) {
+        json_event("margin", h, s, &r->margin);
+    }
+    if (r->collision) {
+        printf(", \"t_first_contact_s\": %.17g, \"energy_seed_J\": %.17g, "
+               "\"energy_normal_J\": %.17g, \"normal_speed_m_s\": %.17g",
+               r->contact.t, r->energy_seed, r->energy_normal, r->normal_speed);
+        json_event("contact", h, s, &r->contact);
+    }
+    printf(", \"checks\": %ld}\n", r->checks);
+}
+
+static double sample_interval(const jt_traj *m)
+{
+    return m->n > 1 ? (m->samples[m->n - 1].t - m->samples[0].t) / (m->n - 1) : 0.0;
+}
+
+/* Loads the inputs and checks every trajectory; results[k] for trajectories[k]. */
+static jt_status run(const clear_args *c, jt_units *u, jt_clear_traj_result *results,
+                     jt_error *err)
+{
+    jt_drop_case *dc = NULL;
+    jt_clear_case *cc = NULL;
+    jt_sink sink = cli_warning_sink();
+    jt_status st = jt_drop_case_load(c->case_path, u, &dc, err);
+    st = st == JT_OK ? jt_clear_case_load(c->case_path, c->helicopter, u, &sink, &cc, err) : st;
+    for (int k = 0; st == JT_OK && k < c->n; k++) {
+        jt_traj motion;
+        jt_mass_props store = jt_drop_store_mass(dc);
+        st = jt_drop_read_motion(c->trajectories[k], &motion, err);
+        if (st != JT_OK) {
+            break;
+        }
+        jt_clear_traj_opts o = jt_clear_case_opts(cc, &store, sample_interval(&motion));
+        o.history_dt = c->history != NULL ? sample_interval(&motion) : o.history_dt;
+        st = jt_clear_trajectory(jt_clear_case_helicopter(cc), jt_clear_case_store(cc), &motion,
+                                 &o, &results[k], err);
+        jt_traj_free(&motion);
+        if (st == JT_OK && c->json) {
+            print_json(c->trajectories[k], jt_clear_case_helicopter(cc), jt_clear_case_store(cc),
+                       &results[k]);
+        } else if (st == JT_OK) {
+            print_text(c->trajectories[k], jt_clear_case_helicopter(cc),
+                       jt_clear_case_store(cc), &results[k]);
+        }
+    }
+    if (st == JT_OK && c->history != NULL) {
+        st = jt_clear_history_write(c->history, results, c->n,
+                                    (const char *const *)c->trajectories, err);
+    }
+    jt_clear_case_destroy(cc);
+    jt_drop_case_destroy(dc);
+    return st;
+}
+
+int cmd_clear(int argc, char **argv)
+{
+    clear_args c = {.trajectories = calloc((size_t)argc, sizeof(char *))};
+    jt_clear_traj_result *results = calloc((size_t)argc, sizeof *results);
+    if (c.trajectories == NULL || results == NULL) {
+        free(c.trajectories);
+        free(results);
+        fprintf(stderr, "jettison: clear: out of memory\n");
+        return EXIT_INTERNAL;
+    }
+    int rc = parse_args(argc, argv, &c);
+    jt_error err = {0};
+    jt_units *u = NULL;
+    jt_status st = JT_OK;
+    if (rc == EXIT_OK) {
+        st = jt_units_create(&u, &err);
+        st = st == JT_OK ? run(&c, u, results, &err) : st;
+        rc = st == JT_OK ? EXIT_OK : cli_report(&err);
+    }
+    for (int k = 0; k < argc; k++) {
+        jt_clear_traj_result_free(&results[k]);
+    }
+    jt_units_destroy(u);
+    free(results);
+    free(c.trajectories);
+    return rc < 0 ? EXIT_OK : rc;
+}
