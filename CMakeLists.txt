@@ -14,10 +14,12 @@ option(JT_WERROR "Treat warnings as errors (on in CI)" OFF)
 option(JT_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(JT_BUILD_TESTS "Build the tests" ON)
 option(JT_BUILD_BENCH "Build the benchmarks" ON)
+option(JT_FCL "Cross-check the clearance engine against FCL (test_fcl_cross, bench_clear) when found" ON)
 option(JT_VALGRIND "Run every test under valgrind memcheck (reads of uninitialised memory)" OFF)
 
 # Bit-identical results across builds and machines: no contraction into FMA, no fast-math.
-add_compile_options(-Wall -Wextra -Wpedantic -Wvla -Wshadow -Wstrict-prototypes -ffp-contract=off)
+add_compile_options(-Wall -Wextra -Wpedantic -Wvla -Wshadow $<$<COMPILE_LANGUAGE:C>:-Wstrict-prototypes>
+                    -ffp-contract=off)
 if(JT_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -38,6 +40,29 @@ pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp) # clearance: mesh impo
 find_path(UDUNITS2_INCLUDE_DIR udunits2.h REQUIRED)
 find_library(UDUNITS2_LIBRARY udunits2 REQUIRED)
 find_package(Threads REQUIRED)
+
+# FCL (C++, with Eigen) is the clearance engine's reference in one test and one benchmark only;
+# libjettison never links it. Absent FCL or C++ compiler (or JT_FCL=OFF): the test skips (exit
+# 77; fails when JT_REQUIRE_FCL=1 at run time) and the benchmark times Jettison alone.
+if(JT_FCL AND (JT_BUILD_TESTS OR JT_BUILD_BENCH))
+  include(CheckLanguage)
+  check_language(CXX)
+  if(CMAKE_CXX_COMPILER)
+    enable_language(CXX)
+    pkg_check_modules(FCL IMPORTED_TARGET fcl)
+  endif()
+  if(FCL_FOUND)
+    add_library(jt_fcl_ref STATIC ${CMAKE_SOURCE_DIR}/tests/clearance/fcl_ref.cpp)
+    set_target_properties(jt_fcl_ref PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
+                          CXX_EXTENSIONS OFF)
+    target_include_directories(jt_fcl_ref PUBLIC ${CMAKE_SOURCE_DIR}/tests/clearance)
+    # an imported target: FCL's and Eigen's headers come in as SYSTEM (their warnings are not ours)
+    target_link_libraries(jt_fcl_ref PRIVATE PkgConfig::FCL)
+    target_compile_definitions(jt_fcl_ref INTERFACE JT_HAVE_FCL=1)
+  else()
+    message(STATUS "FCL not found: clearance.test_fcl_cross will skip, bench_clear times Jettison alone")
+  endif()
+endif()
 
 configure_file(src/core/version.h.in ${CMAKE_BINARY_DIR}/generated/jt_version.h @ONLY)
 

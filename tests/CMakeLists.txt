@@ -4,6 +4,12 @@
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 set(JT_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH "Shared reference data")
 
+# memcheck runs a program 20-50 times slower: these numeric tests (brute force, random sweeps,
+# trims) would take most of CI's time under it; in the valgrind pass they run natively. Each
+# also runs under ASan + UBSan; every other test runs under memcheck.
+set(JT_MEMCHECK_NATIVE test_clear_query test_fcl_cross test_polar_plot test_interp test_trim
+    test_tri_dist test_vector_polar)
+
 file(GLOB JT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.c)
 foreach(src ${JT_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -22,7 +28,7 @@ foreach(src ${JT_TEST_SOURCES})
     JT_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   # test paths are built with snprintf into fixed buffers sized for the temp folders they use
   target_compile_options(${name} PRIVATE -Wno-format-truncation)
-  if(JT_VALGRIND)
+  if(JT_VALGRIND AND NOT name IN_LIST JT_MEMCHECK_NATIVE)
     # AddressSanitizer does not see reads of uninitialised memory; memcheck does
     set_property(TARGET ${name} PROPERTY CROSSCOMPILING_EMULATOR
                  valgrind --error-exitcode=99 --track-origins=yes --leak-check=no -q)
@@ -32,3 +38,8 @@ foreach(src ${JT_TEST_SOURCES})
   set_tests_properties(${stage}.${name} PROPERTIES LABELS "unit;${stage}"
                        ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout" SKIP_RETURN_CODE 77)
 endforeach()
+# The FCL cross-check links the C++ reference wrapper when FCL was found (top-level CMakeLists);
+# without it the test is built alone and skips (77), or fails when JT_REQUIRE_FCL=1.
+if(TARGET jt_fcl_ref AND TARGET test_fcl_cross)
+  target_link_libraries(test_fcl_cross PRIVATE jt_fcl_ref)
+endif()

@@ -1,0 +1,745 @@
+/* Clearance queries: a ~10k-triangle fuel tank with fins against a ~200k-triangle helicopter,
+ * Jettison (jt_clear_query) beside FCL 0.7 (tests/clearance/fcl_ref.cpp: OBBRSS trees, exact
+ * distance) on the same meshes and poses in the same run, when FCL was found at configure time.
+ *
+ * The helicopter, in ROBIN's axes scaled to a 14 m body (x aft from the nose, y right, z up,
+ * metres): the ROBIN fuselage and engine pylon (super-ellipse sections, the corrected
+ * coefficients of /work/shared/reference/robin/robin_coefficients_corrected_HSG2021.csv, written
+ * out below), a tail fin, two stub wings with a store pylon under each, skids on cross tubes.
+ * The store: an ellipsoidal tank (2.8 m x 0.6 m) with four fins in an X, hanging 3 cm below the
+ * right store pylon.
+ *
+ * Pose sets: 3000 poses of a 3 s drop (1 ms apart) falling and drifting aft from the pylon,
+ * pitching and yawing slowly (and its first poses alone, while within 0.5 m); 1000 random close
+ * poses (the tank's nearest point 0.05 m inside to 0.5 m outside a random point of the helicopter's
+ * surface, random orientation). Timed, each the median of 3 repeats: distance (no seed), distance
+ * seeded with the previous pose's triangle pair (the trajectory), within 0.1 m, collide; Jettison
+ * with containment off (as FCL) unless said. Distances of the two are compared (max |difference|),
+ * and the WITHIN and COLLIDE flags. */
+#define _POSIX_C_SOURCE 200809L
+#include "bench_common.h"
+
+#include "jettison/clearance.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#ifdef JT_HAVE_FCL
+#include "fcl_ref.h"
+#endif
+
+enum { N_TRAJ = 3000, N_RAND = 1000, REPEATS = 3 };
+#define MARGIN 0.1     /* m */
+#define SCALE 7.0      /* ROBIN's body is 2 units long: 14 m */
+#define START_GAP 0.03 /* m, tank top to store pylon bottom */
+
+/* ---- a growing triangle mesh with parts ------------------------------------------------------ */
+
+typedef struct gmesh {
+    double *xyz;
+    int *tri, *part;
+    int nv, nt, cap_v, cap_t, n_parts;
+    const char *names[16];
+} gmesh;
+
+static int gm_v(gmesh *g, double x, double y, double z)
+{
+    if (g->nv == g->cap_v) {
+        g->cap_v = g->cap_v ? 2 * g->cap_v : 4096;
+        g->xyz = realloc(g->xyz, sizeof *g->xyz * 3 * (size_t)g->cap_v);
+        if (g->xyz == NULL) {
+            exit(1);
+        }
+    }
+    g->xyz[3 * g->nv] = x;
+    g->xyz[3 * g->nv + 1] = y;
+    g->xyz[3 * g->nv + 2] = z;
+    return g->nv++;
+}
+
+static void gm_t(gmesh *g, int a, int b, int c)
+{
+    if (g->nt == g->cap_t) {
+        g->cap_t = g->cap_t ? 2 * g->cap_t : 4096;
+        g->tri = realloc(g->tri, sizeof *g->tri * 3 * (size_t)g->cap_t);
+        g->part = realloc(g->part, sizeof *g->part * (size_t)g->cap_t);
+        if (g->tri == NULL || g->part == NULL) {
+            exit(1);
+        }
+    }
+    g->tri[3 * g->nt] = a;
+    g->tri[3 * g->nt + 1] = b;
+    g->tri[3 * g->nt + 2] = c;
+    g->part[g->nt] = g->n_parts - 1;
+    g->nt++;
+}
+
+static int gm_part(gmesh *g, const char *name)
+{
+    g->names[g->n_parts++] = name;
+    return g->nt;
+}
+
+/* Makes the triangles from `first` on face outwards (positive enclosed volume). */
+static void gm_orient(gmesh *g, int first)
+{
+    double vol = 0;
+    for (int i = first; i < g->nt; i++) {
+        const double *a = g->xyz + 3 * g->tri[3 * i], *b = g->xyz + 3 * g->tri[3 * i + 1],
+                     *c = g->xyz + 3 * g->tri[3 * i + 2];
+        vol += a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+               a[2] * (b[0] * c[1] - b[1] * c[0]);
+    }
+    if (vol < 0) {
+        for (int i = first; i < g->nt; i++) {
+            int t = g->tri[3 * i + 1];
+            g->tri[3 * i + 1] = g->tri[3 * i + 2];
+            g->tri[3 * i + 2] = t;
+        }
+    }
+}
+
+/* A closed tube: n_st stations of n_ar points each (ring(ctx, st, k, p) gives point k of
+ * station st), the first and last stations closed by fans to the points cap0 and cap1 (the
+ * tips of a body whose end sections shrink to a point, or the centres of flat ends). */
+typedef void ring_fn(const void *ctx, int st, int k, double p[3]);
+
+static void gm_tube(gmesh *g, const void *ctx, ring_fn *ring, int n_st, int n_ar,
+                    const double cap0[3], const double cap1[3])
+{
+    int first = g->nt;
+    int base = g->nv;
+    for (int s = 0; s < n_st; s++) {
+        for (int k = 0; k < n_ar; k++) {
+            double p[3];
+            ring(ctx, s, k, p);
+            gm_v(g, p[0], p[1], p[2]);
+        }
+    }
+    for (int s = 0; s + 1 < n_st; s++) {
+        for (int k = 0; k < n_ar; k++) {
+            int k1 = (k + 1) % n_ar;
+            int a = base + s * n_ar + k, b = base + (s + 1) * n_ar + k;
+            int c = base + (s + 1) * n_ar + k1, d = base + s * n_ar + k1;
+            gm_t(g, a, b, c);
+            gm_t(g, a, c, d);
+        }
+    }
+    int c0 = gm_v(g, cap0[0], cap0[1], cap0[2]), c1 = gm_v(g, cap1[0], cap1[1], cap1[2]);
+    for (int k = 0; k < n_ar; k++) {
+        int k1 = (k + 1) % n_ar;
+        gm_t(g, c0, base + k1, base + k);
+        gm_t(g, c1, base + (n_st - 1) * n_ar + k, base + (n_st - 1) * n_ar + k1);
+    }
+    gm_orient(g, first);
+}
+
+/* ---- ROBIN (Hillier, Stock & Gharakhani 2021, corrected set) --------------------------------- */
+
+typedef struct robin_row {
+    double x0, x1, c[8];
+} robin_row;
+
+/* [function H, W, Z0, N][section] for the fuselage (4 sections) and the pylon (2). */
+static const robin_row fus[4][4] = {
+    {{0.0, 0.4, {1.0, -1.0, -0.4, -0.4, 1.8, 0.0, 0.25, 1.8}},
+     {0.4, 0.8, {0.0, 0.0, 0.0, 1.0, 0.0, 0.25, 0.0, 1.0}},
+     {0.8, 1.9, {1.0, -1.0, -0.8, 1.1, 1.5, 0.05, 0.2, 0.6}},
+     {1.9, 2.0, {1.0, -1.0, -1.9, 0.1, 2.0, 0.0, 0.05, 2.0}}},
+    {{0.0, 0.4, {1.0, -1.0, -0.4, -0.4, 2.0, 0.0, 0.25, 2.0}},
+     {0.4, 0.8, {0.0, 0.0, 0.0, 1.0, 0.0, 0.25, 0.0, 1.0}},
+     {0.8, 1.9, {1.0, -1.0, -0.8, 1.1, 1.5, 0.05, 0.2, 0.6}},
+     {1.9, 2.0, {1.0, -1.0, -1.9, 0.1, 2.0, 0.0, 0.05, 2.0}}},
+    {{0.0, 0.4, {1.0, -1.0, -0.4, -0.4, 1.8, -0.08, 0.08, 1.8}},
+     {0.4, 0.8, {0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0}},
+     {0.8, 1.9, {1.0, -1.0, -0.8, 1.1, 1.5, 0.04, -0.04, 0.6}},
+     {1.9, 2.0, {0.0, 0.0, 0.0, 1.0, 0.0, 0.04, 0.0, 1.0}}},
+    {{0.0, 0.4, {2.0, 3.0, 0.0, 0.4, 1.0, 0.0, 1.0, 1.0}},
+     {0.4, 0.8, {0.0, 0.0, 0.0, 1.0, 0.0, 5.0, 0.0, 1.0}},
+     {0.8, 1.9, {5.0, -3.0, -0.8, 1.1, 1.0, 0.0, 1.0, 1.0}},
+     {1.9, 2.0, {0.0, 0.0, 0.0, 1.0, 0.0, 2.0, 0.0, 1.0}}},
+};
+static const robin_row pyl[4][2] = {
+    {{0.4, 0.8, {1.0, -1.0, -0.8, -0.4, 3.0, 0.0, 0.145, 3.0}},
+     {0.8, 1.018, {1.0, -1.0, -0.8, 0.218, 2.0, 0.0, 0.145, 2.0}}},
+    {{0.4, 0.8, {1.0, -1.0, -0.8, -0.4, 3.0, 0.0, 0.166, 3.0}},
+     {0.8, 1.018, {1.0, -1.0, -0.8, 0.218, 2.0, 0.0, 0.166, 2.0}}},
+    {{0.4, 0.8, {0.0, 0.0, 0.0, 1.0, 0.0, 0.125, 0.0, 1.0}},
+     {0.8, 1.018, {1.0, -1.0, -0.8, 1.1, 1.5, 0.065, 0.06, 0.6}}},
+    {{0.4, 0.8, {0.0, 0.0, 0.0, 1.0, 0.0, 5.0, 0.0, 1.0}},
+     {0.8, 1.018, {0.0, 0.0, 0.0, 1.0, 0.0, 5.0, 0.0, 1.0}}},
+};
+
+static double robin_f(const robin_row *rows, int n, double x)
+{
+    int i = 0;
+    while (i + 1 < n && x >= rows[i].x1) {
+        i++;
+    }
+    const double *c = rows[i].c;
+    double u = (x + c[2]) / c[3];
+    double br = c[0] + c[1] * pow(u > 0 ? u : 0.0, c[4]);
+    return c[5] + c[6] * pow(br > 0 ? br : 0.0, 1.0 / c[7]);
+}
+
+typedef struct robin_ctx {
+    const robin_row (*rows)[4];
+    const robin_row (*prow)[2];
+    double x0, x1;
+    int n_st, n_ar;
+} robin_ctx;
+
+static void robin_section(const robin_ctx *r, double x, double *h, double *w, double *z0,
+                          double *en)
+{
+    double v[4];
+    for (int f = 0; f < 4; f++) {
+        v[f] = r->rows != NULL ? robin_f(r->rows[f], 4, x) : robin_f(r->prow[f], 2, x);
+    }
+    *h = v[0];
+    *w = v[1];
+    *z0 = v[2];
+    *en = v[3];
+}
+
+/* Station st of n_st strictly inside (x0, x1) (the tips are the caps), cosine-spaced. */
+static double robin_x(const robin_ctx *r, int st)
+{
+    double u = (st + 1.0) / (r->n_st + 1.0);
+    return r->x0 + (r->x1 - r->x0) * 0.5 * (1.0 - cos(JT_PI * u));
+}
+
+static void robin_ring(const void *ctx, int st, int k, double p[3])
+{
+    const robin_ctx *r = ctx;
+    double x = robin_x(r, st), h, w, z0, en;
+    robin_section(r, x, &h, &w, &z0, &en);
+    double th = 2.0 * JT_PI * k / r->n_ar;
+    double s = fabs(0.5 * h * sin(th)), c = fabs(0.5 * w * cos(th));
+    double rad = h * w > 0 ? pow(pow(0.25 * h * w, en) / (pow(s, en) + pow(c, en)), 1.0 / en) : 0;
+    p[0] = SCALE * x;
+    p[1] = SCALE * rad * sin(th);
+    p[2] = SCALE * (rad * cos(th) + z0);
+}
+
+static void robin_body(gmesh *g, const robin_ctx *r)
+{
+    double h, w, z0, en;
+    robin_section(r, r->x0, &h, &w, &z0, &en);
+    double cap0[3] = {SCALE * r->x0, 0, SCALE * z0};
+    robin_section(r, r->x1, &h, &w, &z0, &en);
+    double cap1[3] = {SCALE * r->x1, 0, SCALE * z0};
+    gm_tube(g, r, robin_ring, r->n_st, r->n_ar, cap0, cap1);
+}
+
+/* ---- simple parts ---------------------------------------------------------------------------- */
+
+/* A tube along an axis: station positions from p0 to p1, an elliptic section of semi-axes (a, b)
+ * along unit vectors e1, e2 (normal to the axis). */
+typedef struct tube_ctx {
+    double p0[3], p1[3], e1[3], e2[3], a, b;
+    int n_st, n_ar;
+} tube_ctx;
+
+static void tube_ring(const void *ctx, int st, int k, double p[3])
+{
+    const tube_ctx *t = ctx;
+    double u = (double)st / (t->n_st - 1), th = 2.0 * JT_PI * k / t->n_ar;
+    for (int i = 0; i < 3; i++) {
+        p[i] = t->p0[i] + u * (t->p1[i] - t->p0[i]) + t->a * cos(th) * t->e1[i] +
+               t->b * sin(th) * t->e2[i];
+    }
+}
+
+#define V3(x, y, z) ((const double[3]){(x), (y), (z)})
+
+static void tube(gmesh *g, const char *name, const double p0[3], const double p1[3],
+                 const double e1[3], const double e2[3], double a, double b, int n_st, int n_ar)
+{
+    tube_ctx t = {{p0[0], p0[1], p0[2]},
+                  {p1[0], p1[1], p1[2]},
+                  {e1[0], e1[1], e1[2]},
+                  {e2[0], e2[1], e2[2]},
+                  a,
+                  b,
+                  n_st,
+                  n_ar};
+    gm_part(g, name);
+    gm_tube(g, &t, tube_ring, t.n_st, t.n_ar, t.p0, t.p1);
+}
+
+/* The ellipsoid x^2/a^2 + (y^2 + z^2)/c^2 = 1 (stations along x, tips as caps). */
+typedef struct ellipsoid_ctx {
+    double a, c;
+    int n_st, n_ar;
+} ellipsoid_ctx;
+
+static void ellipsoid_ring(const void *ctx, int st, int k, double p[3])
+{
+    const ellipsoid_ctx *e = ctx;
+    double th = JT_PI * (st + 1.0) / (e->n_st + 1.0), ph = 2.0 * JT_PI * k / e->n_ar;
+    p[0] = -e->a * cos(th);
+    p[1] = e->c * sin(th) * cos(ph);
+    p[2] = e->c * sin(th) * sin(ph);
+}
+
+/* A thin box fin, radial at angle phi about the x axis: x in [xa, xb], radius [r0, r1], half
+ * thickness t; each face an n x n grid. */
+static void fin(gmesh *g, double xa, double xb, double r0, double r1, double t, double phi, int n)
+{
+    int first = g->nt;
+    double er[3] = {0, cos(phi), sin(phi)}, et[3] = {0, -sin(phi), cos(phi)};
+    double lo[3] = {xa, r0, -t}, hi[3] = {xb, r1, t};
+    for (int axis = 0; axis < 3; axis++) {
+        for (int side = 0; side < 2; side++) {
+            int base = g->nv, u = (axis + 1) % 3, v = (axis + 2) % 3;
+            for (int i = 0; i <= n; i++) {
+                for (int j = 0; j <= n; j++) {
+                    double c[3];
+                    c[axis] = side ? hi[axis] : lo[axis];
+                    c[u] = lo[u] + (hi[u] - lo[u]) * i / n;
+                    c[v] = lo[v] + (hi[v] - lo[v]) * j / n;
+                    gm_v(g, c[0], c[1] * er[1] + c[2] * et[1], c[1] * er[2] + c[2] * et[2]);
+                }
+            }
+            for (int i = 0; i < n; i++) {
+                for (int j = 0; j < n; j++) {
+                    int a = base + i * (n + 1) + j, b = a + n + 1;
+                    gm_t(g, a, b, b + 1);
+                    gm_t(g, a, b + 1, a + 1);
+                }
+            }
+        }
+    }
+    /* each face of a box is its own planar patch: orient face by face from the box centre */
+    double cx = 0.5 * (xa + xb), cr = 0.5 * (r0 + r1);
+    double ctr[3] = {cx, cr * er[1], cr * er[2]};
+    for (int i = first; i < g->nt; i++) {
+        const double *a = g->xyz + 3 * g->tri[3 * i], *b = g->xyz + 3 * g->tri[3 * i + 1],
+                     *c = g->xyz + 3 * g->tri[3 * i + 2];
+        double e1[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+        double e2[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+        double nn[3] = {e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2],
+                        e1[0] * e2[1] - e1[1] * e2[0]};
+        double out = nn[0] * (a[0] - ctr[0]) + nn[1] * (a[1] - ctr[1]) + nn[2] * (a[2] - ctr[2]);
+        if (out < 0) {
+            int t2 = g->tri[3 * i + 1];
+            g->tri[3 * i + 1] = g->tri[3 * i + 2];
+            g->tri[3 * i + 2] = t2;
+        }
+    }
+}
+
+/* Geometry of the mount (m, ROBIN axes scaled). */
+#define WING_X 4.2     /* stub wing and store pylon centre, x */
+#define WING_Z (-0.35) /* stub wing centre line, z */
+#define WING_T 0.08    /* stub wing half thickness */
+#define PYLON_Y 2.0    /* store pylon, y */
+#define PYLON_H 0.22   /* store pylon height below the wing's lower surface */
+#define TANK_A 1.4     /* tank semi-length */
+#define TANK_C 0.3     /* tank radius */
+
+static double pylon_bottom(void)
+{
+    return WING_Z - WING_T - PYLON_H;
+}
+
+static void make_helicopter(gmesh *g)
+{
+    robin_ctx f = {fus, NULL, 0.0, 2.0, 398, 210};
+    gm_part(g, "fuselage");
+    robin_body(g, &f);
+    robin_ctx p = {NULL, pyl, 0.4, 1.018, 98, 64};
+    gm_part(g, "engine pylon");
+    robin_body(g, &p);
+    tube(g, "tail fin", V3(13.0, 0, 0.1), V3(13.6, 0, 1.6), V3(1, 0, 0), V3(0, 1, 0), 0.4, 0.05, 24,
+         32);
+    for (int side = -1; side <= 1; side += 2) {
+        double s = side;
+        tube(g, side > 0 ? "stub wing right" : "stub wing left", V3(WING_X, 0.5 * s, WING_Z),
+             V3(WING_X, 2.8 * s, WING_Z), V3(1, 0, 0), V3(0, 0, 1), 0.6, WING_T, 40, 48);
+        /* the store pylon: from inside the wing down to its flat bottom */
+        tube(g, side > 0 ? "store pylon right" : "store pylon left",
+             V3(WING_X, PYLON_Y * s, WING_Z), V3(WING_X, PYLON_Y * s, pylon_bottom()), V3(1, 0, 0),
+             V3(0, 1, 0), 0.35, 0.06, 20, 40);
+        tube(g, side > 0 ? "skid right" : "skid left", V3(2.5, 1.3 * s, -1.6),
+             V3(7.0, 1.3 * s, -1.6), V3(0, 1, 0), V3(0, 0, 1), 0.05, 0.05, 120, 16);
+        for (int c = 0; c < 2; c++) {
+            static const char *names[2][2] = {{"cross tube front left", "cross tube aft left"},
+                                              {"cross tube front right", "cross tube aft right"}};
+            /* from the skid up and in to the cabin floor; e2 normal to the tube in y-z */
+            double x = c == 0 ? 3.3 : 6.0, dy = -0.7 * s, dz = 0.95, n = sqrt(dy * dy + dz * dz);
+            tube(g, names[side > 0][c], V3(x, 1.3 * s, -1.6), V3(x, 0.6 * s, -0.65), V3(1, 0, 0),
+                 V3(0, -dz / n, dy / n), 0.04, 0.04, 12, 16);
+        }
+    }
+}
+
+static void make_tank(gmesh *g)
+{
+    ellipsoid_ctx e = {TANK_A, TANK_C, 50, 72};
+    gm_part(g, "tank");
+    double cap0[3] = {-TANK_A, 0, 0}, cap1[3] = {TANK_A, 0, 0};
+    gm_tube(g, &e, ellipsoid_ring, e.n_st, e.n_ar, cap0, cap1);
+    gm_part(g, "fins");
+    for (int k = 0; k < 4; k++) {
+        fin(g, 1.0, 1.45, 0.12, 0.38, 0.006, JT_PI / 4 + k * JT_PI / 2, 8);
+    }
+}
+
+/* ---- poses ----------------------------------------------------------------------------------- */
+
+static uint64_t rng_state = 0x9e3779b97f4a7c15u;
+
+static double rng_uniform(void)
+{
+    uint64_t z = (rng_state += 0x9e3779b97f4a7c15u);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9u;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebu;
+    return (double)((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+}
+
+static double rng_normal(void)
+{
+    double u = rng_uniform(), v = rng_uniform();
+    return sqrt(-2.0 * log(1.0 - u)) * cos(2.0 * JT_PI * v);
+}
+
+static void make_trajectory(jt_pose *p)
+{
+    jt_vec3 c0 = {WING_X, PYLON_Y, pylon_bottom() - START_GAP - TANK_C};
+    for (int k = 0; k < N_TRAJ; k++) {
+        double t = 3.0 * k / (N_TRAJ - 1);
+        /* falls (g), drifts aft (drag), pitches nose down 12 deg/s, yaws 4 deg/s, rolls 2 */
+        jt_vec3 c = {c0.x + 0.5 * 1.5 * t * t, c0.y + 0.05 * t, c0.z - 0.5 * 9.80665 * t * t};
+        jt_quat q = jt_quat_mul(
+            jt_quat_from_axis_angle((jt_vec3){0, 0, 1}, 4.0 * JT_PI / 180 * t),
+            jt_quat_mul(jt_quat_from_axis_angle((jt_vec3){0, 1, 0}, -12.0 * JT_PI / 180 * t),
+                        jt_quat_from_axis_angle((jt_vec3){1, 0, 0}, 2.0 * JT_PI / 180 * t)));
+        p[k] = jt_pose_make(c, q);
+    }
+}
+
+/* The tank's support point towards the surface lands at `u` outside a random point of the
+ * helicopter (area-weighted), along that triangle's outward normal. */
+static void make_random(const gmesh *h, const gmesh *s, jt_pose *p)
+{
+    double *cum = malloc(sizeof *cum * (size_t)h->nt);
+    double total = 0;
+    for (int i = 0; i < h->nt; i++) {
+        const double *a = h->xyz + 3 * h->tri[3 * i], *b = h->xyz + 3 * h->tri[3 * i + 1],
+                     *c = h->xyz + 3 * h->tri[3 * i + 2];
+        jt_vec3 e1 = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+        jt_vec3 e2 = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+        total += 0.5 * jt_vec3_norm(jt_vec3_cross(e1, e2));
+        cum[i] = total;
+    }
+    for (int k = 0; k < N_RAND; k++) {
+        double x = rng_uniform() * total;
+        int lo = 0, hi = h->nt - 1;
+        while (lo < hi) {
+            int mid = (lo + hi) / 2;
+            if (cum[mid] < x) {
+                lo = mid + 1;
+            } else {
+                hi = mid;
+            }
+        }
+        const double *a = h->xyz + 3 * h->tri[3 * lo], *b = h->xyz + 3 * h->tri[3 * lo + 1],
+                     *c = h->xyz + 3 * h->tri[3 * lo + 2];
+        double r1 = rng_uniform(), r2 = rng_uniform();
+        if (r1 + r2 > 1) {
+            r1 = 1 - r1;
+            r2 = 1 - r2;
+        }
+        jt_vec3 va = {a[0], a[1], a[2]}, vb = {b[0], b[1], b[2]}, vc = {c[0], c[1], c[2]};
+        jt_vec3 pt = jt_vec3_add(va, jt_vec3_add(jt_vec3_scale(jt_vec3_sub(vb, va), r1),
+                                                 jt_vec3_scale(jt_vec3_sub(vc, va), r2)));
+        jt_vec3 n = jt_vec3_normalize(jt_vec3_cross(jt_vec3_sub(vb, va), jt_vec3_sub(vc, va)));
+        jt_quat q =
+            jt_quat_normalize((jt_quat){rng_normal(), rng_normal(), rng_normal(), rng_normal()});
+        jt_mat3 r = jt_quat_to_mat3(q);
+        /* the store's vertex farthest along -n once rotated */
+        double best = INFINITY;
+        jt_vec3 sup = {0, 0, 0};
+        for (int i = 0; i < s->nv; i++) {
+            jt_vec3 v =
+                jt_mat3_apply(r, (jt_vec3){s->xyz[3 * i], s->xyz[3 * i + 1], s->xyz[3 * i + 2]});
+            double d = jt_vec3_dot(v, n);
+            if (d < best) {
+                best = d;
+                sup = v;
+            }
+        }
+        double u = -0.05 + 0.55 * rng_uniform();
+        p[k] = (jt_pose){r, jt_vec3_sub(jt_vec3_add(pt, jt_vec3_scale(n, u)), sup)};
+    }
+    free(cum);
+}
+
+/* ---- timing ---------------------------------------------------------------------------------- */
+
+typedef enum { Q_DIST, Q_SEEDED, Q_WITHIN, Q_COLLIDE } qkind;
+
+typedef struct answer {
+    double distance;
+    bool flag; /* within or colliding */
+} answer;
+
+typedef struct run {
+    double secs;
+    long bv, tri;
+} run;
+
+static jt_mesh *jh, *js;
+
+static run run_jt(qkind kind, const jt_pose *poses, int n, bool containment, answer *ans)
+{
+    jt_clear_opts o = jt_clear_opts_default();
+    o.no_containment = !containment;
+    o.mode = kind == Q_WITHIN    ? JT_QUERY_WITHIN
+             : kind == Q_COLLIDE ? JT_QUERY_COLLIDE
+                                 : JT_QUERY_DISTANCE;
+    o.margin = MARGIN;
+    run r = {0, 0, 0};
+    jt_error err;
+    jt_clear_result res;
+    double t0 = bench_now();
+    for (int k = 0; k < n; k++) {
+        if (jt_clear_query(jh, js, &poses[k], &o, &res, &err) != JT_OK) {
+            fprintf(stderr, "bench_clear: jt_clear_query failed: %s\n", err.message);
+            exit(1);
+        }
+        if (kind == Q_SEEDED) {
+            o.seed_tri_a = res.tri_a;
+            o.seed_tri_b = res.tri_b;
+        }
+        ans[k].distance = res.distance;
+        ans[k].flag = kind == Q_WITHIN ? res.within : res.colliding;
+        r.bv += res.bv_tests;
+        r.tri += res.tri_tests;
+    }
+    r.secs = bench_now() - t0;
+    return r;
+}
+
+#ifdef JT_HAVE_FCL
+static fcl_ref_model *fh, *fs;
+
+static run run_fcl(qkind kind, const jt_pose *poses, int n, answer *ans)
+{
+    run r = {0, 0, 0};
+    fcl_ref_result res;
+    int sa = -1, sb = -1;
+    double t0 = bench_now();
+    for (int k = 0; k < n; k++) {
+        double rot[9], pos[3] = {poses[k].pos.x, poses[k].pos.y, poses[k].pos.z};
+        for (int i = 0; i < 9; i++) {
+            rot[i] = poses[k].rot.m[i / 3][i % 3];
+        }
+        switch (kind) {
+        case Q_DIST: fcl_ref_distance(fh, fs, rot, pos, &res); break;
+        case Q_SEEDED:
+            fcl_ref_distance_seeded(fh, fs, rot, pos, sa, sb, &res);
+            sa = res.tri_a;
+            sb = res.tri_b;
+            break;
+        case Q_WITHIN: fcl_ref_within(fh, fs, rot, pos, MARGIN, &res); break;
+        case Q_COLLIDE: fcl_ref_collide(fh, fs, rot, pos, &res); break;
+        }
+        ans[k].distance = res.distance;
+        ans[k].flag = kind == Q_WITHIN ? res.within : res.colliding;
+    }
+    r.secs = bench_now() - t0;
+    return r;
+}
+#endif
+
+static const char *kind_name[] = {"distance", "distance seeded", "within 0.1 m", "collide"};
+
+/* The median-time repeat of REPEATS, with Jettison and FCL interleaved (FCL not with
+ * containment, which it does not test). */
+static void measure(const char *set, qkind kind, const jt_pose *poses, int n, answer *ja,
+                    answer *fa, bool containment)
+{
+    double tj[REPEATS], med_j, min_j;
+    run rj = {0, 0, 0};
+#ifdef JT_HAVE_FCL
+    double tf[REPEATS], med_f, min_f;
+#else
+    (void)fa;
+#endif
+    for (int r = 0; r < REPEATS; r++) {
+        rj = run_jt(kind, poses, n, containment, ja);
+        tj[r] = rj.secs;
+#ifdef JT_HAVE_FCL
+        tf[r] = containment ? 0 : run_fcl(kind, poses, n, fa).secs;
+#endif
+    }
+    bench_stats(tj, REPEATS, &med_j, &min_j);
+    char label[64];
+    snprintf(label, sizeof label, "%s%s", kind_name[kind], containment ? " +containment" : "");
+    printf("  %-10s %-27s jettison %9.0f q/s (%6.1f us)", set, label, n / med_j, 1e6 * med_j / n);
+#ifdef JT_HAVE_FCL
+    if (!containment) {
+        bench_stats(tf, REPEATS, &med_f, &min_f);
+        printf("  fcl %8.0f q/s (%6.1f us)  ratio %5.2f", n / med_f, 1e6 * med_f / n,
+               med_f / med_j);
+    }
+#endif
+    printf("  [bv %.0f tri %.0f per query]\n", (double)rj.bv / n, (double)rj.tri / n);
+}
+
+#ifdef JT_HAVE_FCL
+static void compare(const char *set, qkind kind, const answer *ja, const answer *fa, int n,
+                    const answer *exact)
+{
+    double maxd = 0;
+    int flags = 0, count = 0;
+    for (int k = 0; k < n; k++) {
+        if (kind == Q_DIST || kind == Q_SEEDED) {
+            maxd = fmax(maxd, fabs(ja[k].distance - fa[k].distance));
+        }
+        if (kind == Q_WITHIN) {
+            bool want = exact[k].distance < MARGIN;
+            flags += (ja[k].flag != want) + (fa[k].flag != want);
+        } else {
+            flags += ja[k].flag != fa[k].flag;
+        }
+        count += fa[k].flag;
+    }
+    char dist[64] = "";
+    if (kind == Q_DIST || kind == Q_SEEDED) {
+        snprintf(dist, sizeof dist, "max |d_jettison - d_fcl| %.3g m, ", maxd);
+    }
+    printf("  %-10s %-27s agree: %sflag mismatches %d (%d of %d %s)\n", set, kind_name[kind], dist,
+           flags, count, n, kind == Q_WITHIN ? "within" : "colliding");
+}
+#endif
+
+static void pose_set(const char *set, const jt_pose *poses, int n, bool seeded)
+{
+    answer *ja = calloc((size_t)n, sizeof *ja), *fa = calloc((size_t)n, sizeof *fa);
+    answer *exact = calloc((size_t)n, sizeof *exact);
+    double dmin = INFINITY, dmax = 0;
+    int hits = 0;
+    for (int kind = Q_DIST; kind <= Q_COLLIDE; kind++) {
+        if (kind == Q_SEEDED && !seeded) {
+            continue;
+        }
+        measure(set, (qkind)kind, poses, n, ja, fa, false);
+        if (kind == Q_DIST) {
+            memcpy(exact, ja, sizeof *ja * (size_t)n);
+            for (int k = 0; k < n; k++) {
+                dmin = fmin(dmin, ja[k].distance);
+                dmax = fmax(dmax, ja[k].distance);
+                hits += ja[k].flag;
+            }
+        }
+#ifdef JT_HAVE_FCL
+        compare(set, (qkind)kind, ja, fa, n, exact);
+#endif
+    }
+    measure(set, Q_DIST, poses, n, ja, fa, true);
+    printf("  %-10s %d poses: distance %.4f .. %.3f m, %d colliding\n", set, n, dmin, dmax, hits);
+    free(ja);
+    free(fa);
+    free(exact);
+}
+
+int main(void)
+{
+    bench_print_machine();
+    gmesh h = {0}, s = {0};
+    make_helicopter(&h);
+    make_tank(&s);
+    jt_error err;
+    double tb[REPEATS], med, mn;
+    for (int r = 0; r < REPEATS; r++) {
+        double t0 = bench_now();
+        jt_mesh *m;
+        if (jt_mesh_from_arrays(h.xyz, h.nv, h.tri, h.nt, h.part, h.names, h.n_parts, NULL, &m,
+                                &err) != JT_OK) {
+            fprintf(stderr, "bench_clear: helicopter mesh: %s\n", err.message);
+            return 1;
+        }
+        tb[r] = bench_now() - t0;
+        if (r + 1 < REPEATS) {
+            jt_mesh_destroy(m);
+        } else {
+            jh = m;
+        }
+    }
+    bench_stats(tb, REPEATS, &med, &mn);
+    if (jt_mesh_from_arrays(s.xyz, s.nv, s.tri, s.nt, s.part, s.names, s.n_parts, NULL, &js,
+                            &err) != JT_OK) {
+        fprintf(stderr, "bench_clear: store mesh: %s\n", err.message);
+        return 1;
+    }
+    const jt_mesh_report *rh = jt_mesh_get_report(jh), *rs = jt_mesh_get_report(js);
+    printf("helicopter (ROBIN x %.0f + pylons, wings, skids) %d triangles, %d parts, %d open "
+           "edges; store (tank + fins) %d triangles, %d parts\n",
+           SCALE, rh->triangles, rh->parts, rh->open_edges, rs->triangles, rs->parts);
+    printf("%d repeats, median; queries/s and us per query; ratio = jettison q/s / fcl q/s; "
+           "jettison with containment off unless +containment\n",
+           REPEATS);
+    printf("  build helicopter          jettison %8.1f ms (jt_mesh_from_arrays: weld, checks, BVH)",
+           1e3 * med);
+#ifdef JT_HAVE_FCL
+    for (int r = 0; r < REPEATS; r++) {
+        double t0 = bench_now();
+        fcl_ref_model *m = fcl_ref_model_new(h.xyz, h.nv, h.tri, h.nt);
+        tb[r] = bench_now() - t0;
+        if (m == NULL) {
+            fprintf(stderr, "bench_clear: FCL refused the helicopter\n");
+            return 1;
+        }
+        if (r + 1 < REPEATS) {
+            fcl_ref_model_free(m);
+        } else {
+            fh = m;
+        }
+    }
+    bench_stats(tb, REPEATS, &med, &mn);
+    printf("  fcl %8.1f ms (BVHModel<OBBRSS>)", 1e3 * med);
+    fs = fcl_ref_model_new(s.xyz, s.nv, s.tri, s.nt);
+    printf("\n  FCL %s\n", fcl_ref_version());
+#else
+    printf("\n  FCL was not found at configure time: Jettison alone\n");
+#endif
+    jt_pose *traj = malloc(sizeof *traj * N_TRAJ), *rnd = malloc(sizeof *rnd * N_RAND);
+    make_trajectory(traj);
+    make_random(&h, &s, rnd);
+    pose_set("trajectory", traj, N_TRAJ, true);
+    /* the start of the drop alone, while the tank is within 0.5 m of the helicopter */
+    int n_near = 0;
+    {
+        jt_clear_opts o = jt_clear_opts_default();
+        o.no_containment = true;
+        jt_clear_result res;
+        while (n_near < N_TRAJ && jt_clear_query(jh, js, &traj[n_near], &o, &res, &err) == JT_OK &&
+               res.distance < 0.5) {
+            n_near++;
+        }
+    }
+    if (n_near > 0) {
+        pose_set("traj<0.5m", traj, n_near, true);
+    }
+    pose_set("random", rnd, N_RAND, false);
+    free(traj);
+    free(rnd);
+    jt_mesh_destroy(jh);
+    jt_mesh_destroy(js);
+#ifdef JT_HAVE_FCL
+    fcl_ref_model_free(fh);
+    fcl_ref_model_free(fs);
+#endif
+    free(h.xyz);
+    free(h.tri);
+    free(h.part);
+    free(s.xyz);
+    free(s.tri);
+    free(s.part);
+    return 0;
+}
