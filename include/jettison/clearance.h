@@ -55,7 +55,8 @@ typedef struct jt_clear_opts {
     bool no_containment;  /* skip the containment test (surfaces only, as FCL) */
     int seed_tri_a, seed_tri_b; /* a pair known to be close (the previous answer along a
                                    trajectory): its distance at this pose bounds the search from
-                                   the start; -1 (default) for none */
+                                   the start; both -1 (default) for none, one alone is an
+                                   error */
 } jt_clear_opts;
 
 JT_API jt_clear_opts jt_clear_opts_default(void);

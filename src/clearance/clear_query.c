@@ -1,16 +1,31 @@
 /* Mesh-mesh queries: exact distance, "within margin" and collision, with a containment test.
  *
- * Design. The pairs of A's and B's trees are walked depth first (a bounding-volume test tree),
- * the nearer child pair first, against a bound: the best distance so far (DISTANCE), the margin
- * (WITHIN) or zero (COLLIDE). A pair of boxes is dropped as soon as a lower bound of the
- * distance between them reaches the bound: first the two spheres (no rotation needed), then the
- * boxes' separating axes, each of which gives the gap along it, a lower bound of the distance;
- * the test stops at the first axis that clears the bound. Leaf pairs go to the exact triangle
- * primitives (tri_dist.h), whose own cheap bounds drop most far pairs. With a seed pair (the
- * previous answer along a trajectory) the bound is tight from the first test and the walk only
- * visits the pairs that could beat it. The distance is exact because pruning only ever drops
- * pairs proven no closer than a pair already found. Containment (no touching triangles, one
- * body inside a closed part of the other) is decided by ray parity from one vertex per part. */
+ * Design. The pairs of A's and B's trees are walked against a bound: the best distance so far
+ * (DISTANCE), the margin (WITHIN) or zero (COLLIDE). A pair of boxes is dropped as soon as a
+ * lower bound of the distance between them reaches the bound. DISTANCE walks best first (a
+ * min-heap on the lower bounds), each popped pair followed straight down its nearer child pair
+ * while that stays the least pair in the heap (the farther child goes to the heap): the pairs
+ * opened are exactly those whose bound is below the answer, with half the heap operations.
+ * WITHIN and COLLIDE walk depth first, the nearer child first, and stop at the first pair.
+ * A pair's children split B's box unless A's is SPLIT_BIAS^-1 times larger (measured on
+ * sphere-sphere and store-panel cases: keeping B's boxes the smaller, about a third of A's,
+ * opens 25-35% fewer pairs than splitting the larger box).
+ *
+ * The lower bound of a box pair is the largest of gaps each of which bounds the distance: the
+ * two spheres; the gap along the line of the centres (the boxes' extents along it subtracted:
+ * nearly exact for boxes small against their distance); the distance of A's box to the box
+ * along A's axes that holds B (the three face gaps in quadrature; B's faces the same when B's
+ * box is the larger); the gap along the line from the point of A's box nearest B's centre to
+ * that centre (a flat patch with a box off to its side). They go in three stages, cheapest
+ * first, the test stopping at the first that prunes. The nine edge axes rarely beat these gaps
+ * and cost as much as all of them (about 30% more work per query with them), so only COLLIDE,
+ * where they decide overlaps, uses them. B's boxes are placed in A's frame once per walk step,
+ * not once per test. Leaf pairs go to the exact triangle primitives (tri_dist.h), whose own cheap
+ * bounds drop most far pairs. With a seed pair (the previous answer along a trajectory) the
+ * bound is tight from the first test. The distance is exact because pruning only ever drops
+ * pairs proven no closer than a pair already found (every bound is padded against rounding).
+ * Containment (no touching triangles, one body inside a closed part of the other) is decided
+ * by ray parity from one vertex per part. */
 #include "jettison/clearance.h"
 
 #include "clearance/mesh_internal.h"
@@ -19,12 +34,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#define NO_EDGE 1
 
 /* |C_ij| is padded by this against the rounding of the box axes' products */
 #define AXIS_EPS 1e-12
 /* the stack lives on the C stack up to this many pairs */
 #define STACK_LOCAL 256
+/* a pair splits A's box when A's sphere is at least 1 / SPLIT_BIAS times B's (0.25, 0.35, 0.5, 1
+ * and 2 measured: 0.35 the fewest tests) */
+#define SPLIT_BIAS 0.35
 
 typedef struct pair {
     int a, b;  /* nodes */
@@ -45,84 +62,151 @@ typedef struct query {
     int sp, cap;
 } query;
 
-/* fmax is a library call without -ffinite-math-only; bounds here are never NaN */
-static double max2(double a, double b)
-{
-    return a > b ? a : b;
-}
+
 
 static bool prunes(const query *q, double lb)
 {
     return q->mode == JT_QUERY_COLLIDE ? lb > 0.0 : lb >= q->bound;
 }
 
-/* B's box placed in A's frame (what every test of that box against A's boxes needs). */
+/* B's box placed in A's frame (what every test of that box against A's boxes needs): the
+ * centre at once, the axes when a test first needs them (the spheres drop many pairs first). */
 typedef struct placed {
     jt_vec3 centre;  /* in A's frame */
-    jt_vec3 axes[3]; /* B's unit axes in A's frame */
+    jt_vec3 axes[3]; /* B's unit axes in A's frame, once `placed_axes` */
     const bvh_node *n;
+    bool placed_axes;
 } placed;
 
 static placed place(const query *q, const bvh_node *nb)
 {
-    placed p = {jt_vec3_add(jt_mat3_apply(q->r, nb->centre), q->t), {{0, 0, 0}}, nb};
+    return (placed){jt_vec3_add(jt_mat3_apply(q->r, nb->centre), q->t), {{0, 0, 0}}, nb, false};
+}
+
+static void place_axes(const query *q, placed *p)
+{
     for (int j = 0; j < 3; j++) {
-        p.axes[j] = jt_mat3_apply(q->r, jt_vec3_make(nb->axes.m[j][0], nb->axes.m[j][1],
-                                                     nb->axes.m[j][2]));
+        p->axes[j] = jt_mat3_apply(q->r, jt_vec3_make(p->n->axes.m[j][0], p->n->axes.m[j][1],
+                                                      p->n->axes.m[j][2]));
     }
-    return p;
+    p->placed_axes = true;
 }
 
 /* Lower bound of the distance of A's box na and B's box pb, exact enough to prune: it stops at
- * the first bound that prunes. */
-static double bv_lower_bound(query *q, const bvh_node *na, const placed *pb)
+ * the first group of bounds that prunes (the value returned then prunes too, nothing more).
+ * Unrolled by hand: this is the inner loop of every query. */
+static double bv_lower_bound(query *q, const bvh_node *na, placed *pb)
 {
     q->bv_tests++;
     const bvh_node *nb = pb->n;
-    jt_vec3 d = jt_vec3_sub(pb->centre, na->centre);
-    double lb = jt_vec3_norm(d) - na->radius - nb->radius;
+    const double dx = pb->centre.x - na->centre.x, dy = pb->centre.y - na->centre.y,
+                 dz = pb->centre.z - na->centre.z;
+    /* the spheres: |d| - ra - rb, compared squared while it prunes (no root) */
+    const double rs = na->radius + nb->radius, dd = dx * dx + dy * dy + dz * dz;
+    const double cut = q->mode == JT_QUERY_COLLIDE ? 0.0 : q->bound; /* prune lb >= cut */
+    const double reach = cut + rs;
+    if (q->mode != JT_QUERY_COLLIDE && dd >= reach * reach) {
+        return cut; /* |d| - ra - rb >= cut (to rounding, as every bound here) */
+    }
+    const double dn = sqrt(dd);
+    double lb = dn - rs;
     if (prunes(q, lb)) {
         return lb;
     }
-    double ta[3], ha[3] = {na->half.x, na->half.y, na->half.z};
-    double hb[3] = {nb->half.x, nb->half.y, nb->half.z};
-    double c[3][3], ac[3][3];
+    const jt_mat3 *A = &na->axes;
+    if (!pb->placed_axes) {
+        place_axes(q, pb);
+    }
     const jt_vec3 *bw = pb->axes;
-    for (int i = 0; i < 3; i++) {
-        jt_vec3 ai = {na->axes.m[i][0], na->axes.m[i][1], na->axes.m[i][2]};
-        ta[i] = jt_vec3_dot(ai, d);
-        for (int j = 0; j < 3; j++) {
-            c[i][j] = jt_vec3_dot(ai, bw[j]);
-            ac[i][j] = fabs(c[i][j]) + AXIS_EPS;
+    const double ha0 = na->half.x, ha1 = na->half.y, ha2 = na->half.z;
+    const double hb0 = nb->half.x, hb1 = nb->half.y, hb2 = nb->half.z;
+    /* d in A's axes (t) and in B's (u) */
+    const double t0 = A->m[0][0] * dx + A->m[0][1] * dy + A->m[0][2] * dz;
+    const double t1 = A->m[1][0] * dx + A->m[1][1] * dy + A->m[1][2] * dz;
+    const double t2 = A->m[2][0] * dx + A->m[2][1] * dy + A->m[2][2] * dz;
+    const double u0 = bw[0].x * dx + bw[0].y * dy + bw[0].z * dz;
+    const double u1 = bw[1].x * dx + bw[1].y * dy + bw[1].z * dz;
+    const double u2 = bw[2].x * dx + bw[2].y * dy + bw[2].z * dz;
+    /* the axis through the centres: |d| less the boxes' extents along it (near-optimal for
+     * boxes small against their distance, where the face axes are not) */
+    if (dn > 0.0) {
+        double r = ha0 * fabs(t0) + ha1 * fabs(t1) + ha2 * fabs(t2) + hb0 * fabs(u0) +
+                   hb1 * fabs(u1) + hb2 * fabs(u2);
+        double g = dn - r * (1.0 + 1e-12) / dn;
+        lb = g > lb ? g : lb;
+        if (prunes(q, lb)) {
+            return lb;
         }
     }
+#define DOT(x0, x1, x2, v) ((x0) * (v).x + (x1) * (v).y + (x2) * (v).z)
+    const double c00 = DOT(A->m[0][0], A->m[0][1], A->m[0][2], bw[0]);
+    const double c01 = DOT(A->m[0][0], A->m[0][1], A->m[0][2], bw[1]);
+    const double c02 = DOT(A->m[0][0], A->m[0][1], A->m[0][2], bw[2]);
+    const double c10 = DOT(A->m[1][0], A->m[1][1], A->m[1][2], bw[0]);
+    const double c11 = DOT(A->m[1][0], A->m[1][1], A->m[1][2], bw[1]);
+    const double c12 = DOT(A->m[1][0], A->m[1][1], A->m[1][2], bw[2]);
+    const double c20 = DOT(A->m[2][0], A->m[2][1], A->m[2][2], bw[0]);
+    const double c21 = DOT(A->m[2][0], A->m[2][1], A->m[2][2], bw[1]);
+    const double c22 = DOT(A->m[2][0], A->m[2][1], A->m[2][2], bw[2]);
+#undef DOT
+    /* |C_ij| padded against the rounding of the axes' products */
+    const double a00 = fabs(c00) + AXIS_EPS, a01 = fabs(c01) + AXIS_EPS, a02 = fabs(c02) + AXIS_EPS;
+    const double a10 = fabs(c10) + AXIS_EPS, a11 = fabs(c11) + AXIS_EPS, a12 = fabs(c12) + AXIS_EPS;
+    const double a20 = fabs(c20) + AXIS_EPS, a21 = fabs(c21) + AXIS_EPS, a22 = fabs(c22) + AXIS_EPS;
     /* B lies in the box along A's axes of half-sides sum_j hb_j |C_ij| about its centre: the
      * distance of two such aligned boxes, the gaps along the three axes in quadrature, bounds
      * the boxes' distance (tighter than the largest single gap when B is off to the side) */
-    double g2 = 0.0;
-    for (int i = 0; i < 3; i++) { /* A's faces */
-        double g = fabs(ta[i]) - ha[i] - (hb[0] * ac[i][0] + hb[1] * ac[i][1] + hb[2] * ac[i][2]);
-        g2 += g > 0.0 ? g * g : 0.0;
+    double g0 = fabs(t0) - ha0 - (hb0 * a00 + hb1 * a01 + hb2 * a02);
+    double g1 = fabs(t1) - ha1 - (hb0 * a10 + hb1 * a11 + hb2 * a12);
+    double g2 = fabs(t2) - ha2 - (hb0 * a20 + hb1 * a21 + hb2 * a22);
+    g0 = g0 > 0.0 ? g0 : 0.0, g1 = g1 > 0.0 ? g1 : 0.0, g2 = g2 > 0.0 ? g2 : 0.0;
+    double gg = g0 * g0 + g1 * g1 + g2 * g2;
+    if (nb->radius > na->radius) { /* B's faces, the same in B's axes, when B is the larger
+                                      box (the walk mostly keeps it the smaller) */
+        double h0 = fabs(u0) - hb0 - (ha0 * a00 + ha1 * a10 + ha2 * a20);
+        double h1 = fabs(u1) - hb1 - (ha0 * a01 + ha1 * a11 + ha2 * a21);
+        double h2 = fabs(u2) - hb2 - (ha0 * a02 + ha1 * a12 + ha2 * a22);
+        h0 = h0 > 0.0 ? h0 : 0.0, h1 = h1 > 0.0 ? h1 : 0.0, h2 = h2 > 0.0 ? h2 : 0.0;
+        double hh = h0 * h0 + h1 * h1 + h2 * h2;
+        gg = gg > hh ? gg : hh;
     }
-    lb = max2(lb, sqrt(g2));
+    if (lb < 0.0 || gg > lb * lb) {
+        lb = sqrt(gg);
+    }
+    /* the axis from the point of A's box nearest B's centre to that centre (A's frame): the
+     * separating direction of a flat patch and a box off to its side */
+    {
+        double e0 = t0 - (t0 > ha0 ? ha0 : (t0 < -ha0 ? -ha0 : t0));
+        double e1 = t1 - (t1 > ha1 ? ha1 : (t1 < -ha1 ? -ha1 : t1));
+        double e2 = t2 - (t2 > ha2 ? ha2 : (t2 < -ha2 ? -ha2 : t2));
+        double ee = e0 * e0 + e1 * e1 + e2 * e2;
+        if (ee > 0.0) {
+            double en = sqrt(ee);
+            double ra = ha0 * fabs(e0) + ha1 * fabs(e1) + ha2 * fabs(e2);
+            double rb = hb0 * fabs(e0 * c00 + e1 * c10 + e2 * c20) +
+                        hb1 * fabs(e0 * c01 + e1 * c11 + e2 * c21) +
+                        hb2 * fabs(e0 * c02 + e1 * c12 + e2 * c22);
+            double g = (e0 * t0 + e1 * t1 + e2 * t2 - (ra + rb) * (1.0 + 1e-12)) / en;
+            lb = g > lb ? g : lb;
+        }
+    }
     if (prunes(q, lb)) {
         return lb;
     }
-    g2 = 0.0;
-    for (int j = 0; j < 3; j++) { /* B's faces: the same in B's axes */
-        double tb = ta[0] * c[0][j] + ta[1] * c[1][j] + ta[2] * c[2][j];
-        double g = fabs(tb) - hb[j] - (ha[0] * ac[0][j] + ha[1] * ac[1][j] + ha[2] * ac[2][j]);
-        g2 += g > 0.0 ? g * g : 0.0;
+    if (q->mode != JT_QUERY_COLLIDE) {
+        return lb; /* the edge axes rarely beat the axes above on a gap; they decide overlaps */
     }
-    lb = max2(lb, sqrt(g2));
-    if (prunes(q, lb)) {
-        return lb;
-    }
-#ifndef NO_EDGE
-    for (int i = 0; i < 3; i++) { /* edge-edge axes a_i x b_j, unit after dividing by |.| */
-        int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    /* edge-edge axes a_i x b_j, unit after dividing by |.| = sqrt(1 - C_ij^2): compared
+     * squared, the root taken only when the axis beats the bound so far */
+    const double c[3][3] = {{c00, c01, c02}, {c10, c11, c12}, {c20, c21, c22}};
+    const double ac[3][3] = {{a00, a01, a02}, {a10, a11, a12}, {a20, a21, a22}};
+    const double ta[3] = {t0, t1, t2}, ha[3] = {ha0, ha1, ha2}, hb[3] = {hb0, hb1, hb2};
+    const double lb2 = lb > 0.0 ? lb * lb : 0.0;
+    double best = lb2, best_s2 = 1.0;
+    for (int i = 0; i < 3; i++) {
+        int i1 = i == 2 ? 0 : i + 1, i2 = i == 0 ? 2 : i - 1;
         for (int j = 0; j < 3; j++) {
-            int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+            int j1 = j == 2 ? 0 : j + 1, j2 = j == 0 ? 2 : j - 1;
             double s2 = 1.0 - c[i][j] * c[i][j];
             if (s2 < 1e-10) {
                 continue; /* nearly parallel axes: the face axes bound this direction */
@@ -130,14 +214,17 @@ static double bv_lower_bound(query *q, const bvh_node *na, const placed *pb)
             double tl = ta[i2] * c[i1][j] - ta[i1] * c[i2][j];
             double ra = ha[i1] * ac[i2][j] + ha[i2] * ac[i1][j];
             double rb = hb[j1] * ac[i][j2] + hb[j2] * ac[i][j1];
-            double g = (fabs(tl) - ra - rb) / sqrt(s2);
-            lb = g > lb ? g : lb;
-            if (prunes(q, lb)) {
-                return lb;
+            double g = fabs(tl) - ra - rb;
+            /* g / sqrt(s2) beats sqrt(best / best_s2)? */
+            if (g > 0.0 && g * g * best_s2 > best * s2) {
+                best = g * g, best_s2 = s2;
             }
         }
     }
-#endif
+    if (best != lb2) {
+        double g = sqrt(best / best_s2);
+        lb = g > lb ? g : lb;
+    }
     return lb;
 }
 
@@ -209,6 +296,30 @@ static pair pop(query *q)
     return top;
 }
 
+/* DISTANCE: pushes `in` and pops the least pair in one sift down (the top is less than in). */
+static pair push_pop(query *q, pair in)
+{
+    pair *h = q->stack;
+    pair top = h[0];
+    int i = 0, n = q->sp;
+    for (;;) {
+        int c = 2 * i + 1;
+        if (c >= n) {
+            break;
+        }
+        if (c + 1 < n && less(h[c + 1].lb, h[c + 1].a, h[c + 1].b, &h[c])) {
+            c++;
+        }
+        if (!less(h[c].lb, h[c].a, h[c].b, &in)) {
+            break;
+        }
+        h[i] = h[c];
+        i = c;
+    }
+    h[i] = in;
+    return top;
+}
+
 /* Tests triangle slots sa (A) and sb (B) and keeps the pair when it beats the bound. */
 static void triangle_pair(query *q, int sa, int sb)
 {
@@ -248,10 +359,12 @@ static void leaf_pair(query *q, const bvh_node *na, const bvh_node *nb)
 /* Tests the child pairs (a0, b0) and (a1, b1) and pushes the survivors, the nearer on top. */
 static bool descend(query *q, int a0, int b0, int a1, int b1)
 {
-    placed p0 = place(q, &q->tb->nodes[b0]);
-    placed p1 = b1 == b0 ? p0 : place(q, &q->tb->nodes[b1]);
+    placed p0 = place(q, &q->tb->nodes[b0]), p1 = p0;
+    if (b1 != b0) {
+        p1 = place(q, &q->tb->nodes[b1]);
+    }
     double l0 = bv_lower_bound(q, &q->ta->nodes[a0], &p0);
-    double l1 = bv_lower_bound(q, &q->ta->nodes[a1], &p1);
+    double l1 = bv_lower_bound(q, &q->ta->nodes[a1], b1 != b0 ? &p1 : &p0);
     bool ok = true;
     if (l0 < l1) {
         ok = (prunes(q, l1) || push(q, a1, b1, l1)) && (prunes(q, l0) || push(q, a0, b0, l0));
@@ -265,7 +378,7 @@ static bool descend(query *q, int a0, int b0, int a1, int b1)
 static void children(const query *q, const pair *p, int *a0, int *b0, int *a1, int *b1)
 {
     const bvh_node *na = &q->ta->nodes[p->a], *nb = &q->tb->nodes[p->b];
-    if (na->child >= 0 && (nb->child < 0 || na->radius >= nb->radius)) {
+    if (na->child >= 0 && (nb->child < 0 || SPLIT_BIAS * na->radius >= nb->radius)) {
         *a0 = na->child, *a1 = na->child + 1, *b0 = *b1 = p->b;
     } else {
         *a0 = *a1 = p->a, *b0 = nb->child, *b1 = nb->child + 1;
@@ -277,55 +390,60 @@ static void children(const query *q, const pair *p, int *a0, int *b0, int *a1, i
  * leaf pair, which sets the bound, is reached after one descent. */
 static bool walk_distance(query *q)
 {
-    while (q->sp > 0 && !q->done) {
-        pair p = pop(q);
-        if (prunes(q, p.lb)) {
-            break; /* best first: every pair left is farther still */
+    if (q->sp == 0) {
+        return true;
+    }
+    pair p = pop(q);
+    placed pb = {{0, 0, 0}, {{0, 0, 0}}, NULL, false}; /* p's B box, kept while p's B node is */
+    while (!prunes(q, p.lb)) { /* best first: once p prunes, every pair left does */
+        if (pb.n != &q->tb->nodes[p.b]) {
+            pb = place(q, &q->tb->nodes[p.b]);
         }
-        placed pb = place(q, &q->tb->nodes[p.b]);
-        for (;;) {
-            const bvh_node *na = &q->ta->nodes[p.a], *nb = pb.n;
-            if (na->child < 0 && nb->child < 0) {
-                leaf_pair(q, na, nb);
+        const bvh_node *na = &q->ta->nodes[p.a], *nb = pb.n;
+        if (na->child < 0 && nb->child < 0) {
+            leaf_pair(q, na, nb);
+            if (q->done || q->sp == 0) {
                 break;
             }
-            int a0, b0, a1, b1;
-            double l0, l1;
-            placed p1;
-            children(q, &p, &a0, &b0, &a1, &b1);
-            if (b0 == b1) { /* A split: B's placed box serves both */
-                l0 = bv_lower_bound(q, &q->ta->nodes[a0], &pb);
-                l1 = bv_lower_bound(q, &q->ta->nodes[a1], &pb);
-                p1 = pb;
-            } else {
-                pb = place(q, &q->tb->nodes[b0]);
-                p1 = place(q, &q->tb->nodes[b1]);
-                l0 = bv_lower_bound(q, &q->ta->nodes[a0], &pb);
-                l1 = bv_lower_bound(q, &q->ta->nodes[a1], &p1);
-            }
-            if (l1 < l0) {
-                double lt = l0;
-                int at = a0, bt = b0;
-                l0 = l1, a0 = a1, b0 = b1;
-                l1 = lt, a1 = at, b1 = bt;
-                placed pt = pb;
-                pb = p1;
-                p1 = pt;
-            }
-            if (prunes(q, l0)) {
-                break; /* both */
-            }
-            if (!prunes(q, l1) && !push(q, a1, b1, l1)) {
-                return false;
-            }
-            if (q->sp > 0 && less(q->stack[0].lb, q->stack[0].a, q->stack[0].b,
-                                  &(pair){a0, b0, l0})) {
-                if (!push(q, a0, b0, l0)) { /* a pair in the heap is nearer: strictly best first */
-                    return false;
-                }
+            p = pop(q);
+            continue;
+        }
+        int a0, b0, a1, b1;
+        double l0, l1;
+        placed p1;
+        children(q, &p, &a0, &b0, &a1, &b1);
+        if (b0 == b1) { /* A split: B's placed box serves both */
+            l0 = bv_lower_bound(q, &q->ta->nodes[a0], &pb);
+            l1 = bv_lower_bound(q, &q->ta->nodes[a1], &pb);
+            p1 = pb;
+        } else {
+            pb = place(q, &q->tb->nodes[b0]);
+            p1 = place(q, &q->tb->nodes[b1]);
+            l0 = bv_lower_bound(q, &q->ta->nodes[a0], &pb);
+            l1 = bv_lower_bound(q, &q->ta->nodes[a1], &p1);
+        }
+        if (l1 < l0) {
+            double lt = l0;
+            int at = a0, bt = b0;
+            l0 = l1, a0 = a1, b0 = b1;
+            l1 = lt, a1 = at, b1 = bt;
+            placed pt = pb;
+            pb = p1;
+            p1 = pt;
+        }
+        if (prunes(q, l0)) { /* both */
+            if (q->sp == 0) {
                 break;
             }
-            p = (pair){a0, b0, l0};
+            p = pop(q);
+            continue;
+        }
+        if (!prunes(q, l1) && !push(q, a1, b1, l1)) {
+            return false;
+        }
+        p = (pair){a0, b0, l0};
+        if (q->sp > 0 && less(q->stack[0].lb, q->stack[0].a, q->stack[0].b, &p)) {
+            p = push_pop(q, p); /* a pair in the heap is nearer: strictly best first */
         }
     }
     return true;
@@ -342,14 +460,13 @@ static bool walk(query *q)
             continue;
         }
         const bvh_node *na = &q->ta->nodes[p.a], *nb = &q->tb->nodes[p.b];
-        bool leaf_a = na->child < 0, leaf_b = nb->child < 0;
-        if (leaf_a && leaf_b) {
+        if (na->child < 0 && nb->child < 0) {
             leaf_pair(q, na, nb);
-        } else if (!leaf_a && (leaf_b || na->radius >= nb->radius)) {
-            if (!descend(q, na->child, p.b, na->child + 1, p.b)) {
-                return false;
-            }
-        } else if (!descend(q, p.a, nb->child, p.a, nb->child + 1)) {
+            continue;
+        }
+        int a0, b0, a1, b1;
+        children(q, &p, &a0, &b0, &a1, &b1);
+        if (!descend(q, a0, b0, a1, b1)) {
             return false;
         }
     }
