@@ -31,7 +31,6 @@
 #include "clearance/mesh_internal.h"
 #include "clearance/tri_dist.h"
 
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -269,39 +268,10 @@ static bool push(query *q, int a, int b, double lb)
     return true;
 }
 
-static pair pop(query *q)
+/* Puts `in` at the root of the n-entry heap h and sifts it down to its place. */
+static void sift_down(pair *h, int n, pair in)
 {
-    pair *h = q->stack;
-    pair top = h[0];
-    if (q->mode != JT_QUERY_DISTANCE) {
-        return h[--q->sp];
-    }
-    pair last = h[--q->sp];
-    int i = 0, n = q->sp;
-    for (;;) {
-        int c = 2 * i + 1;
-        if (c >= n) {
-            break;
-        }
-        if (c + 1 < n && less(h[c + 1].lb, h[c + 1].a, h[c + 1].b, &h[c])) {
-            c++;
-        }
-        if (!less(h[c].lb, h[c].a, h[c].b, &last)) {
-            break;
-        }
-        h[i] = h[c];
-        i = c;
-    }
-    h[i] = last;
-    return top;
-}
-
-/* DISTANCE: pushes `in` and pops the least pair in one sift down (the top is less than in). */
-static pair push_pop(query *q, pair in)
-{
-    pair *h = q->stack;
-    pair top = h[0];
-    int i = 0, n = q->sp;
+    int i = 0;
     for (;;) {
         int c = 2 * i + 1;
         if (c >= n) {
@@ -317,6 +287,25 @@ static pair push_pop(query *q, pair in)
         i = c;
     }
     h[i] = in;
+}
+
+static pair pop(query *q)
+{
+    pair *h = q->stack;
+    pair top = h[0];
+    if (q->mode != JT_QUERY_DISTANCE) {
+        return h[--q->sp];
+    }
+    q->sp--;
+    sift_down(h, q->sp, h[q->sp]);
+    return top;
+}
+
+/* DISTANCE: pushes `in` and pops the least pair in one sift down (the top is less than in). */
+static pair push_pop(query *q, pair in)
+{
+    pair top = q->stack[0];
+    sift_down(q->stack, q->sp, in);
     return top;
 }
 
@@ -337,9 +326,6 @@ static void triangle_pair(query *q, int sa, int sb)
     } else if (jt_tri_tri_within(ta, b_in_a, q->bound, &r) == JT_TRI_SEPARATED) {
         return;
     }
-#ifdef JT_DEBUG_WALK
-    fprintf(stderr, "improve %.6f after %ld tri %ld bv\n", r.dist, q->tri_tests, q->bv_tests);
-#endif
     q->best = r;
     q->best_a = sa;
     q->best_b = sb;

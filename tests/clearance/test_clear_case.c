@@ -25,33 +25,13 @@ static jt_clear_traj_result full_answer; /* `jettison clear` on cli-drop.h5, by 
 static int full_samples;
 static bool have_full_answer;
 
-typedef struct run_result {
-    int code;
-    char *out, *err;
-} run_result;
-
-static run_result run(const char *const *argv)
-{
-    run_result r = {0};
-    r.code = jt_test_run(argv, &r.out, &r.err);
-    assert_non_null(r.out);
-    assert_non_null(r.err);
-    return r;
-}
-
-static void run_free(run_result *r)
-{
-    free(r->out);
-    free(r->err);
-}
-
 static void run_ok(const char *const *argv)
 {
-    run_result r = run(argv);
+    jt_test_output r = jt_test_run_output(argv);
     char msg[1024];
     snprintf(msg, sizeof msg, "%s %s: exit %d: %s", argv[0], argv[1], r.code, r.err);
     int code = r.code;
-    run_free(&r);
+    jt_test_output_free(&r);
     if (code != 0) {
         fail_msg("%s", msg);
     }
@@ -470,7 +450,7 @@ static void test_cli_json(void **state)
     (void)state;
     int n = 0;
     const jt_clear_traj_result lib = *full(&n);
-    run_result r = run((const char *const[]){cli, "clear", case_path, cli_drop_h5, "--json", NULL});
+    jt_test_output r = jt_test_run_output((const char *const[]){cli, "clear", case_path, cli_drop_h5, "--json", NULL});
     assert_int_equal(r.code, 0);
     assert_int_equal(count_lines(r.out), 1);
     assert_true(r.out[0] == '{');
@@ -484,7 +464,7 @@ static void test_cli_json(void **state)
     assert_true(jt_test_json_number(r.out, "min_distance_m") == lib.min.distance);
     assert_true(jt_test_json_number(r.out, "min_distance_bound_m") == lib.min_bound);
     assert_true(jt_test_json_number(r.out, "t_min_distance_s") == lib.min.t);
-    run_free(&r);
+    jt_test_output_free(&r);
 }
 
 static void test_cli_history(void **state)
@@ -492,8 +472,8 @@ static void test_cli_history(void **state)
     (void)state;
     char csv[512];
     jt_test_tmpdir_path(csv, sizeof csv, "history.csv");
-    run_result r =
-        run((const char *const[]){cli, "clear", case_path, cli_drop_h5, "--history", csv, NULL});
+    jt_test_output r =
+        jt_test_run_output((const char *const[]){cli, "clear", case_path, cli_drop_h5, "--history", csv, NULL});
     assert_int_equal(r.code, 0);
     assert_int_equal(count_lines(r.out), 1);
     char *text = jt_test_read_file(csv);
@@ -525,18 +505,18 @@ static void test_cli_history(void **state)
     }
     assert_true(rows > 100);
     free(text);
-    run_free(&r);
+    jt_test_output_free(&r);
 }
 
 static double cli_min_distance(const char *helicopter)
 {
-    run_result r = run((const char *const[]){cli, "clear", case_path, cli_drop_h5, "--json",
+    jt_test_output r = jt_test_run_output((const char *const[]){cli, "clear", case_path, cli_drop_h5, "--json",
                                              "--helicopter", helicopter, NULL});
     char msg[1024];
     snprintf(msg, sizeof msg, "--helicopter %s: exit %d: %s", helicopter, r.code, r.err);
     int code = r.code;
     double d = code == 0 ? jt_test_json_number(r.out, "min_distance_m") : NAN;
-    run_free(&r);
+    jt_test_output_free(&r);
     if (code != 0) {
         fail_msg("%s", msg);
     }
@@ -579,24 +559,24 @@ static void test_cli_errors(void **state)
     jt_test_tmpdir_path(text_file, sizeof text_file, "not-hdf5.h5");
     jt_test_write_file(text_file, "time,x\n0,1\n");
 
-    run_result r = run((const char *const[]){cli, "clear", case_path, missing, NULL});
+    jt_test_output r = jt_test_run_output((const char *const[]){cli, "clear", case_path, missing, NULL});
     assert_int_equal(r.code, 3); /* EXIT_IO */
     assert_non_null(strstr(r.err, "no-such-drop.h5"));
     assert_string_equal(r.out, "");
-    run_free(&r);
+    jt_test_output_free(&r);
 
-    r = run((const char *const[]){cli, "clear", case_path, text_file, "--json", NULL});
+    r = jt_test_run_output((const char *const[]){cli, "clear", case_path, text_file, "--json", NULL});
     assert_int_equal(r.code, 4); /* EXIT_INPUT: JT_ERR_FORMAT */
     assert_non_null(strstr(r.err, "not-hdf5.h5"));
     assert_non_null(strstr(r.err, "not an HDF5 file"));
     assert_string_equal(r.out, "");
-    run_free(&r);
+    jt_test_output_free(&r);
 
-    r = run((const char *const[]){cli, "clear", case_path, NULL});
+    r = jt_test_run_output((const char *const[]){cli, "clear", case_path, NULL});
     assert_int_equal(r.code, 2); /* EXIT_USAGE */
     assert_non_null(strstr(r.err, "DROP.h5"));
     assert_string_equal(r.out, "");
-    run_free(&r);
+    jt_test_output_free(&r);
 }
 
 int main(void)

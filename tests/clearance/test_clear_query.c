@@ -25,11 +25,7 @@ static const double pi = 3.14159265358979323846;
 
 static double rnd(uint64_t *s)
 {
-    uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return (double)(z >> 11) * 0x1.0p-53;
+    return jt_test_uniform(s);
 }
 
 static double rrange(uint64_t *s, double lo, double hi)

@@ -201,11 +201,7 @@ static double off_tri(jt_vec3 x, const jt_vec3 t[3])
 
 static double rnd(uint64_t *s)
 {
-    uint64_t z = (*s += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return (double)(z >> 11) * 0x1.0p-53;
+    return jt_test_uniform(s);
 }
 
 static jt_vec3 rvec(uint64_t *s, double lo, double hi)

@@ -38,26 +38,6 @@ static void tank_model(double alpha_deg, double beta_deg, double c[6])
     c[5] = -cm * n[1];
 }
 
-typedef struct run_result {
-    int code;
-    char *out, *err;
-} run_result;
-
-static run_result run(const char *const *argv)
-{
-    run_result r = {0};
-    r.code = jt_test_run(argv, &r.out, &r.err);
-    assert_non_null(r.out);
-    assert_non_null(r.err);
-    return r;
-}
-
-static void run_free(run_result *r)
-{
-    free(r->out);
-    free(r->err);
-}
-
 static char tmp[256];
 static char polar_path[320];
 
@@ -68,12 +48,12 @@ static int setup_example(void **state)
     snprintf(polar_path, sizeof polar_path, "%s/tank.h5", tmp);
     const char *argv[] = {cli, "polar", "build", JT_EXAMPLES_DIR "/tank/polar.yaml", "-o",
                           polar_path, NULL};
-    run_result r = run(argv);
+    jt_test_output r = jt_test_run_output(argv);
     if (r.code != 0) {
         fprintf(stderr, "build failed (%d): %s\n%s\n", r.code, r.out, r.err);
     }
     int code = r.code;
-    run_free(&r);
+    jt_test_output_free(&r);
     return code == 0 ? 0 : -1;
 }
 
@@ -89,52 +69,52 @@ static void lookup(const char *alpha, const char *beta, double c[6])
 {
     const char *argv[] = {cli,    "polar",  "lookup", polar_path, "--alpha",
                           alpha,  "--beta", beta,     "--json",   NULL};
-    run_result r = run(argv);
+    jt_test_output r = jt_test_run_output(argv);
     assert_int_equal(r.code, 0);
     static const char *const names[] = {"CX", "CY", "CZ", "Cl", "Cm", "Cn"};
     for (int k = 0; k < 6; k++) {
         c[k] = jt_test_json_number(r.out, names[k]);
     }
-    run_free(&r);
+    jt_test_output_free(&r);
 }
 
 static void test_version_and_help(void **state)
 {
     (void)state;
     const char *v[] = {cli, "--version", NULL};
-    run_result r = run(v);
+    jt_test_output r = jt_test_run_output(v);
     assert_int_equal(r.code, 0);
     assert_non_null(strstr(r.out, "jettison 0."));
-    run_free(&r);
+    jt_test_output_free(&r);
     const char *h[] = {cli, "--help", NULL};
-    r = run(h);
+    r = jt_test_run_output(h);
     assert_int_equal(r.code, 0);
     assert_non_null(strstr(r.out, "polar"));
     assert_non_null(strstr(r.out, "Exit codes"));
-    run_free(&r);
+    jt_test_output_free(&r);
     const char *ph[] = {cli, "polar", "build", "--help", NULL};
-    r = run(ph);
+    r = jt_test_run_output(ph);
     assert_int_equal(r.code, 0);
     assert_non_null(strstr(r.out, "--samples"));
-    run_free(&r);
+    jt_test_output_free(&r);
 }
 
 static void test_usage_errors(void **state)
 {
     (void)state;
     const char *a[] = {cli, "fly-to-the-moon", NULL};
-    run_result r = run(a);
+    jt_test_output r = jt_test_run_output(a);
     assert_int_equal(r.code, 2);
-    run_free(&r);
+    jt_test_output_free(&r);
     const char *b[] = {cli, "polar", "lookup", polar_path, "--alpha", "ten", "--beta", "0", NULL};
-    r = run(b);
+    r = jt_test_run_output(b);
     assert_int_equal(r.code, 2);
     assert_non_null(strstr(r.err, "--alpha"));
-    run_free(&r);
+    jt_test_output_free(&r);
     const char *c[] = {cli, "polar", "build", "--bogus", NULL};
-    r = run(c);
+    r = jt_test_run_output(c);
     assert_int_equal(r.code, 2);
-    run_free(&r);
+    jt_test_output_free(&r);
 }
 
 /* At the CFD directions the polar gives back the model (to the histories' noise and the
@@ -184,7 +164,7 @@ static void test_example_reports(void **state)
     (void)state;
     const char *argv[] = {cli, "polar", "build", JT_EXAMPLES_DIR "/tank/polar.yaml", "-o",
                           polar_path, NULL};
-    run_result r = run(argv);
+    jt_test_output r = jt_test_run_output(argv);
     assert_int_equal(r.code, 0);
     /* 40 cases, of which 6 lie on the symmetry plane at beta 0 or 180 and 1 at the pole */
     assert_non_null(strstr(r.out, "leave-one-out"));
@@ -192,13 +172,13 @@ static void test_example_reports(void **state)
     /* the drifting case and the restart are reported, by file */
     assert_non_null(strstr(r.err, "a+030_b+120"));
     assert_non_null(strstr(r.err, "unconverged"));
-    run_free(&r);
+    jt_test_output_free(&r);
     const char *info[] = {cli, "polar", "info", polar_path, NULL};
-    r = run(info);
+    r = jt_test_run_output(info);
     assert_int_equal(r.code, 0);
     assert_non_null(strstr(r.out, "kriging"));
     assert_non_null(strstr(r.out, "37 alpha x 73 beta"));
-    run_free(&r);
+    jt_test_output_free(&r);
 }
 
 static void test_export_rows(void **state)
@@ -207,9 +187,9 @@ static void test_export_rows(void **state)
     char csv[400];
     snprintf(csv, sizeof csv, "%s/tank.csv", tmp);
     const char *argv[] = {cli, "polar", "export", polar_path, "-o", csv, NULL};
-    run_result r = run(argv);
+    jt_test_output r = jt_test_run_output(argv);
     assert_int_equal(r.code, 0);
-    run_free(&r);
+    jt_test_output_free(&r);
     char *text = jt_test_read_file(csv);
     assert_non_null(text);
     int rows = 0;
@@ -235,7 +215,7 @@ static void test_config_error_located(void **state)
                             "    csv: samples.csv\n"
                             "  methd: rbf\n");
     const char *argv[] = {cli, "polar", "build", cfg, NULL};
-    run_result r = run(argv);
+    jt_test_output r = jt_test_run_output(argv);
     assert_int_equal(r.code, 4);
     char where[420];
     snprintf(where, sizeof where, "%s:4:3:", cfg);
@@ -243,7 +223,7 @@ static void test_config_error_located(void **state)
         fail_msg("expected '%s' in: %s", where, r.err);
     }
     assert_non_null(strstr(r.err, "methd"));
-    run_free(&r);
+    jt_test_output_free(&r);
 }
 
 /* A missing case: exit 3 or 4, naming the angle table's line; nothing written. */
@@ -259,15 +239,15 @@ static void test_missing_case_writes_nothing(void **state)
     jt_test_write_file(table, "case_dir,alpha_deg,beta_deg\nnowhere,0,0\n");
     jt_test_write_file(cfg, "polar:\n  source:\n    angles: angles.csv\n  output: out.h5\n");
     const char *argv[] = {cli, "polar", "build", cfg, NULL};
-    run_result r = run(argv);
+    jt_test_output r = jt_test_run_output(argv);
     assert_true(r.code == 3 || r.code == 4);
     assert_non_null(strstr(r.err, "angles.csv:2"));
     assert_int_equal(access(out, F_OK), -1);
-    run_free(&r);
+    jt_test_output_free(&r);
     const char *ls[] = {"/bin/ls", "-A", dir, NULL};
-    r = run(ls);
+    r = jt_test_run_output(ls);
     assert_null(strstr(r.out, ".tmp."));
-    run_free(&r);
+    jt_test_output_free(&r);
 }
 
 /* --samples with flags, then eval of the same model at a sample: exact interpolation. */
@@ -303,14 +283,14 @@ static void test_samples_flags_and_eval(void **state)
         static const char *const methods[] = {"linear", "rbf", "kriging"};
         const char *build[] = {cli,          "polar", "build",      "--samples", csv, "--method",
                                methods[m], "--step", "10", "--symmetry", "xz", "-o", out, NULL};
-        run_result r = run(build);
+        jt_test_output r = jt_test_run_output(build);
         if (r.code != 0) {
             fail_msg("%s: %s", methods[m], r.err);
         }
-        run_free(&r);
+        jt_test_output_free(&r);
         const char *eval[] = {cli,  "polar",   "eval",       "--samples", csv, "--method",
                               methods[m], "--symmetry", "xz", "--at", "30,-45", "--json", NULL};
-        r = run(eval);
+        r = jt_test_run_output(eval);
         assert_int_equal(r.code, 0);
         double want[6];
         tank_model(30, -45, want);
@@ -318,7 +298,7 @@ static void test_samples_flags_and_eval(void **state)
         for (int k = 0; k < 6; k++) {
             assert_close(jt_test_json_number(r.out, names[k]), want[k], 1e-7 + 1e-7 * fabs(want[k]));
         }
-        run_free(&r);
+        jt_test_output_free(&r);
     }
 }
 
@@ -328,7 +308,7 @@ static void test_cv_compares_methods(void **state)
 {
     (void)state;
     const char *argv[] = {cli, "polar", "cv", JT_EXAMPLES_DIR "/tank/polar.yaml", NULL};
-    run_result r = run(argv);
+    jt_test_output r = jt_test_run_output(argv);
     assert_int_equal(r.code, 0);
     double rms[3];
     static const char *const rows[] = {"\nlinear", "\nrbf", "\nkriging"};
@@ -339,7 +319,7 @@ static void test_cv_compares_methods(void **state)
     }
     assert_true(rms[1] < rms[0] && rms[2] < rms[0]);
     assert_non_null(strstr(r.out, "65 samples"));
-    run_free(&r);
+    jt_test_output_free(&r);
 }
 
 /* Bit-identical files whatever OpenBLAS's thread count (the program pins it to one thread):
@@ -370,10 +350,10 @@ static void test_same_bytes_any_blas_threads(void **state)
         setenv("OPENBLAS_NUM_THREADS", threads[t], 1);
         const char *argv[] = {cli, "polar", "build", "--samples", csv, "--method", "rbf",
                               "-o", out[t], "-q", NULL};
-        run_result r = run(argv);
+        jt_test_output r = jt_test_run_output(argv);
         unsetenv("OPENBLAS_NUM_THREADS");
         assert_int_equal(r.code, 0);
-        run_free(&r);
+        jt_test_output_free(&r);
     }
     char *a = jt_test_read_file(out[0]), *b = jt_test_read_file(out[1]);
     assert_non_null(a);
@@ -396,12 +376,12 @@ static void test_eval_from_polar_file(void **state)
                               "--at", "20,-30", "--at", "-45,120", NULL};
     const char *from_h5[] = {cli,  "polar",  "eval", polar_path, "--at",
                              "20,-30", "--at", "-45,120", NULL};
-    run_result a = run(from_cfg), b = run(from_h5);
+    jt_test_output a = jt_test_run_output(from_cfg), b = jt_test_run_output(from_h5);
     assert_int_equal(a.code, 0);
     assert_int_equal(b.code, 0);
     assert_string_equal(a.out, b.out);
-    run_free(&a);
-    run_free(&b);
+    jt_test_output_free(&a);
+    jt_test_output_free(&b);
 }
 
 static void test_lookup_bad_file(void **state)
@@ -411,10 +391,10 @@ static void test_lookup_bad_file(void **state)
     snprintf(bad, sizeof bad, "%s/not-a-polar.h5", tmp);
     jt_test_write_file(bad, "this is text\n");
     const char *argv[] = {cli, "polar", "lookup", bad, "--alpha", "0", "--beta", "0", NULL};
-    run_result r = run(argv);
+    jt_test_output r = jt_test_run_output(argv);
     assert_true(r.code == 3 || r.code == 4);
     assert_non_null(strstr(r.err, bad));
-    run_free(&r);
+    jt_test_output_free(&r);
 }
 
 int main(void)

@@ -14,26 +14,6 @@ static const char *cli = JT_CLI_PATH;
 
 static char a_path[512], b_path[512], poses_path[512];
 
-typedef struct run_result {
-    int code;
-    char *out, *err;
-} run_result;
-
-static run_result run(const char *const *argv)
-{
-    run_result r = {0};
-    r.code = jt_test_run(argv, &r.out, &r.err);
-    assert_non_null(r.out);
-    assert_non_null(r.err);
-    return r;
-}
-
-static void run_free(run_result *r)
-{
-    free(r->out);
-    free(r->err);
-}
-
 /* ---- fixtures ---- */
 
 static void stl_facet(FILE *fp, const double v[3][3])
@@ -239,7 +219,7 @@ static void test_distance_lines(void **state)
 {
     (void)state;
     const char *argv[] = {cli, "distance", a_path, b_path, poses_path, NULL};
-    run_result r = run(argv);
+    jt_test_output r = jt_test_run_output(argv);
     if (r.code != 0) {
         fail_msg("exit %d: %s", r.code, r.err);
     }
@@ -267,7 +247,7 @@ static void test_distance_lines(void **state)
     assert_close(query(a, b, &p[6], NULL).distance, 1e5 - 1.5, 1e-7);
     jt_mesh_destroy(a);
     jt_mesh_destroy(b);
-    run_free(&r);
+    jt_test_output_free(&r);
 }
 
 static void test_margin_lines(void **state)
@@ -275,7 +255,7 @@ static void test_margin_lines(void **state)
     (void)state;
     const double margin = 0.8;
     const char *argv[] = {cli, "distance", a_path, b_path, poses_path, "--margin", "0.8", NULL};
-    run_result r = run(argv);
+    jt_test_output r = jt_test_run_output(argv);
     if (r.code != 0) {
         fail_msg("exit %d: %s", r.code, r.err);
     }
@@ -315,24 +295,24 @@ static void test_margin_lines(void **state)
     assert_string_equal(lines[0], "0 0 inf nan nan nan nan nan nan -1 -1");
     jt_mesh_destroy(a);
     jt_mesh_destroy(b);
-    run_free(&r);
+    jt_test_output_free(&r);
 
     /* with a unit */
     const char *mm[] = {cli, "distance", a_path, b_path, poses_path, "--margin=800mm", NULL};
-    run_result r2 = run(mm);
+    jt_test_output r2 = jt_test_run_output(mm);
     assert_int_equal(r2.code, 0);
     const char *m[] = {cli, "distance", a_path, b_path, poses_path, "--margin", "0.8", NULL};
-    run_result r3 = run(m);
+    jt_test_output r3 = jt_test_run_output(m);
     assert_string_equal(r2.out, r3.out);
-    run_free(&r2);
-    run_free(&r3);
+    jt_test_output_free(&r2);
+    jt_test_output_free(&r3);
 }
 
 static void test_collide_only_lines(void **state)
 {
     (void)state;
     const char *argv[] = {cli, "distance", a_path, b_path, poses_path, "--collide-only", NULL};
-    run_result r = run(argv);
+    jt_test_output r = jt_test_run_output(argv);
     if (r.code != 0) {
         fail_msg("exit %d: %s", r.code, r.err);
     }
@@ -356,7 +336,7 @@ static void test_collide_only_lines(void **state)
     }
     jt_mesh_destroy(a);
     jt_mesh_destroy(b);
-    run_free(&r);
+    jt_test_output_free(&r);
 }
 
 /* --scale: the same files read in mm are 1000 times smaller; poses are metres. */
@@ -367,13 +347,13 @@ static void test_scale(void **state)
     jt_test_tmpdir_path(path, sizeof path, "scale_poses.txt");
     jt_test_write_file(path, "0.003 0 0 1 0 0 0\n");
     const char *argv[] = {cli, "distance", a_path, b_path, path, "--scale", "mm", NULL};
-    run_result r = run(argv);
+    jt_test_output r = jt_test_run_output(argv);
     assert_int_equal(r.code, 0);
     char *lines[4], *tok[16];
     assert_int_equal(split_lines(r.out, lines, 4), 1);
     assert_int_equal(split_tokens(lines[0], tok, 16), 10);
     assert_close(strtod(tok[1], NULL), 0.0015, 1e-12);
-    run_free(&r);
+    jt_test_output_free(&r);
 }
 
 /* A bad POSES file: exit 4, the file and line in the message, nothing on stdout. */
@@ -386,13 +366,13 @@ static void check_bad_poses(const char *name, const char *text, const char *wher
     for (int m = 0; m < 3; m++) {
         const char *argv[] = {cli,  "distance",  a_path,      b_path,
                               path, modes[m][0], modes[m][1], NULL};
-        run_result r = run(argv);
+        jt_test_output r = jt_test_run_output(argv);
         if (r.code != 4 || r.out[0] != '\0' || strstr(r.err, where) == NULL ||
             strstr(r.err, what) == NULL) {
             fail_msg("%s: exit %d, stdout '%s', stderr '%s' (expected 4, '%s', '%s')", name, r.code,
                      r.out, r.err, where, what);
         }
-        run_free(&r);
+        jt_test_output_free(&r);
     }
 }
 
@@ -427,11 +407,11 @@ static void test_bad_files_and_usage(void **state)
     const char *m2[] = {cli, "distance", a_path, missing, poses_path, NULL};
     const char *const *io[] = {m1, m2};
     for (int i = 0; i < 2; i++) {
-        run_result r = run(io[i]);
+        jt_test_output r = jt_test_run_output(io[i]);
         assert_int_equal(r.code, 3);
         assert_string_equal(r.out, "");
         assert_non_null(strstr(r.err, "missing.txt"));
-        run_free(&r);
+        jt_test_output_free(&r);
     }
     /* bad command lines: 2 */
     const char *u1[] = {cli, "distance", NULL};
@@ -446,24 +426,24 @@ static void test_bad_files_and_usage(void **state)
     const char *u9[] = {cli, "distance", a_path, b_path, poses_path, "--margin", "5kg", NULL};
     const char *const *usage[] = {u1, u2, u3, u4, u5, u6, u7, u8, u9};
     for (size_t i = 0; i < sizeof usage / sizeof usage[0]; i++) {
-        run_result r = run(usage[i]);
+        jt_test_output r = jt_test_run_output(usage[i]);
         if (r.code != 2 || r.out[0] != '\0') {
             fail_msg("usage case %zu: exit %d, stdout '%s', stderr '%s'", i, r.code, r.out, r.err);
         }
-        run_free(&r);
+        jt_test_output_free(&r);
     }
     /* help */
     const char *h[] = {cli, "distance", "--help", NULL};
-    run_result r = run(h);
+    jt_test_output r = jt_test_run_output(h);
     assert_int_equal(r.code, 0);
     assert_non_null(strstr(r.out, "POSES"));
     assert_non_null(strstr(r.out, "--collide-only"));
-    run_free(&r);
+    jt_test_output_free(&r);
     const char *top[] = {cli, "--help", NULL};
-    r = run(top);
+    r = jt_test_run_output(top);
     assert_int_equal(r.code, 0);
     assert_non_null(strstr(r.out, "distance"));
-    run_free(&r);
+    jt_test_output_free(&r);
 }
 
 int main(void)

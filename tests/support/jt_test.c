@@ -241,3 +241,27 @@ unsigned char *jt_test_read_bytes(const char *path, size_t *len)
     *len = (size_t)n;
     return buf;
 }
+
+jt_test_output jt_test_run_output(const char *const *argv)
+{
+    jt_test_output r = {0};
+    r.code = jt_test_run(argv, &r.out, &r.err);
+    assert_non_null(r.out);
+    assert_non_null(r.err);
+    return r;
+}
+
+void jt_test_output_free(jt_test_output *r)
+{
+    free(r->out);
+    free(r->err);
+}
+
+double jt_test_uniform(uint64_t *state)
+{
+    uint64_t z = (*state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return (double)(z >> 11) * 0x1.0p-53;
+}

@@ -36,6 +36,18 @@ char *jt_test_read_file(const char *path);
 /* Runs argv (argv[0] a path) with stdout and stderr captured into malloc'd strings (may be NULL
  * args to drop). Returns the exit status, or -1 when it did not exit normally. */
 int jt_test_run(const char *const *argv, char **out, char **err);
+/* jt_test_run with its exit code and both outputs (asserted captured); free with
+ * jt_test_output_free. */
+/* Uniform in [0, 1) from splitmix64 on an explicit seeded state: the same numbers on every
+ * machine and run (no rand()). */
+double jt_test_uniform(uint64_t *state);
+
+typedef struct jt_test_output {
+    int code;
+    char *out, *err;
+} jt_test_output;
+jt_test_output jt_test_run_output(const char *const *argv);
+void jt_test_output_free(jt_test_output *r);
 /* A polar with the same values c[0..5] in every direction (six samples on the axes; kriging's
  * constant trend reproduces them exactly), kind and reference values as given. */
 typedef struct jt_polar jt_polar;
