@@ -263,6 +263,74 @@ static void test_relative_motion_physics(void **state)
 /* The walk with the pylon exempt throughout (so the dense scan needs no mount logic), checked
  * against 2000 exact queries at uniformly spaced times: none below the proven bound, none
  * below the reported minimum by more than the distance tolerance. */
+/* With the helicopter flying in 6DoF its axes turn and accelerate: the relative motion at the
+ * samples is the composition of the two bodies' poses, and its velocity and rate are the
+ * derivatives of that composition (central differences of the interpolated poses, O(h^2)). */
+static void test_relative_motion_6dof(void **state)
+{
+    (void)state;
+    char path6[512];
+    jt_test_tmpdir_path(path6, sizeof path6, "case6.yaml");
+    char *text = jt_test_read_file(case_path);
+    assert_non_null(text);
+    char *six = replace_all(text, "simulation:\n", "simulation:\n  helicopter: 6dof\n");
+    jt_test_write_file(path6, six);
+    free(six);
+    free(text);
+    jt_error err = {0};
+    jt_drop_case *c6 = NULL;
+    jt_drop_result r6 = {0};
+    jt_traj rel;
+    if (jt_drop_case_load(path6, units, &c6, &err) != JT_OK) {
+        fail_msg("%s", err.message);
+    }
+    jt_trim_query q = {.V = 80 * 1852.0 / 3600.0, .R = 500 * 0.3048 / 60.0, .dt = 15,
+                       .altitude = 1000 * 0.3048};
+    assert_int_equal(jt_drop_run(c6, &q, &r6, &err), JT_OK);
+    assert_true(r6.heli_6dof);
+    assert_int_equal(jt_drop_relative_motion(c6, &r6, &rel, &err), JT_OK);
+    double worst_v = 0, worst_w = 0, turn = 0;
+    for (int k = 20; k < rel.n - 20; k += 20) {
+        const jt_traj_sample *s = &r6.store.samples[k];
+        jt_vec3 hp;
+        jt_quat hq;
+        jt_drop_heli_pose(c6, &r6, s->t, &hp, &hq);
+        jt_vec3 p = qrot(qconj(hq), vsub(s->pos_ned, hp));
+        jt_quat qr = qmul(qconj(hq), s->q_ned_from_body);
+        assert_vec_close(rel.samples[k].pos_ned, p, 1e-9);
+        assert_close(fabs(qr.w * rel.samples[k].q_ned_from_body.w +
+                          qr.x * rel.samples[k].q_ned_from_body.x +
+                          qr.y * rel.samples[k].q_ned_from_body.y +
+                          qr.z * rel.samples[k].q_ned_from_body.z), 1.0, 1e-12);
+        /* derivatives of the composition of the interpolated poses */
+        const double e = 1e-4;
+        jt_vec3 pp[2];
+        jt_quat qq[2];
+        for (int i = 0; i < 2; i++) {
+            double t = s->t + (i ? e : -e);
+            jt_traj_pose sp = jt_traj_pose_at(&r6.store, t);
+            jt_drop_heli_pose(c6, &r6, t, &hp, &hq);
+            pp[i] = qrot(qconj(hq), vsub(sp.pos_ned, hp));
+            qq[i] = qmul(qconj(hq), sp.q_ned_from_body);
+        }
+        jt_vec3 v_fd = vscale(vsub(pp[1], pp[0]), 0.5 / e);
+        jt_quat dq = qmul(qconj(qq[0]), qq[1]); /* store axes: rotation over 2e */
+        jt_vec3 w_fd = vscale((jt_vec3){dq.x, dq.y, dq.z}, (dq.w < 0 ? -2.0 : 2.0) / (2 * e));
+        worst_v = fmax(worst_v, vnorm(vsub(v_fd, rel.samples[k].vel_ned)));
+        worst_w = fmax(worst_w, vnorm(vsub(w_fd, rel.samples[k].omega_body)));
+        jt_traj_pose hm = jt_heli_motion_pose(&r6.heli, s->t - 0.05);
+        turn = fmax(turn, vnorm(hm.omega_body));
+    }
+    printf("6DoF helicopter: turning at up to %.3g rad/s; relative velocity within %.2g m/s, "
+           "rate within %.2g rad/s of the composed poses' derivatives\n", turn, worst_v, worst_w);
+    assert_true(turn > 1e-3); /* the frame does turn: the check means something */
+    assert_true(worst_v < 1e-6);
+    assert_true(worst_w < 1e-6);
+    jt_traj_free(&rel);
+    jt_drop_result_free(&r6);
+    jt_drop_case_destroy(c6);
+}
+
 static void test_clear_trajectory_dense(void **state)
 {
     (void)state;
@@ -584,6 +652,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_relative_motion_round_trip),
         cmocka_unit_test(test_relative_motion_physics),
+        cmocka_unit_test(test_relative_motion_6dof),
         cmocka_unit_test(test_clear_trajectory_dense),
         cmocka_unit_test(test_case_errors),
         cmocka_unit_test(test_cli_json),
