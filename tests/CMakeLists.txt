@@ -5,10 +5,11 @@ pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 set(JT_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH "Shared reference data")
 
 # memcheck runs a program 20-50 times slower: these numeric tests (brute force, random sweeps,
-# trims) would take most of CI's time under it; in the valgrind pass they run natively. Each
-# also runs under ASan + UBSan; every other test runs under memcheck.
-set(JT_MEMCHECK_NATIVE test_clear_query test_fcl_cross test_polar_plot test_interp test_trim
-    test_tri_dist test_vector_polar)
+# trims, 6DoF flights, whole drops) took 25 of the valgrind pass's 35 CPU-minutes under it; in
+# that pass they run natively. Each also runs under ASan + UBSan; every other test runs under
+# memcheck.
+set(JT_MEMCHECK_NATIVE test_clear_query test_fcl_cross test_clear_case test_heli_flight
+    test_polar_plot test_interp test_trim test_tri_dist test_vector_polar)
 
 file(GLOB JT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.c)
 foreach(src ${JT_TEST_SOURCES})
