@@ -5,9 +5,9 @@ pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 set(JT_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH "Shared reference data")
 
 # memcheck runs a program 20-50 times slower: these numeric tests (brute force, random sweeps,
-# trims, 6DoF flights, whole drops) took 25 of the valgrind pass's 35 CPU-minutes under it; in
-# that pass they run natively. Each also runs under ASan + UBSan; every other test runs under
-# memcheck.
+# trims, 6DoF flights, whole drops) would take most of the valgrind pass under it (the 6DoF
+# flights and the drops alone took 11 of its 20 CPU-minutes); in that pass they run natively.
+# Each also runs under ASan + UBSan; every other test runs under memcheck.
 set(JT_MEMCHECK_NATIVE test_clear_query test_fcl_cross test_clear_case test_heli_flight
     test_polar_plot test_interp test_trim test_tri_dist test_vector_polar)
 
