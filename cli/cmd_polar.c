@@ -666,7 +666,7 @@ const char *__lsan_default_suppressions(void);
 const char *__lsan_default_suppressions(void) { return "leak:libfontconfig\n"; }
 #endif
 
-static int cmd_plot(polar_cli *c, const char *cmd)
+static int polar_cmd_plot(polar_cli *c, const char *cmd)
 {
     if (c->output == NULL) {
         return cli_usage_error(cmd, "give the output folder with -o DIR");
@@ -708,7 +708,7 @@ static const subcommand subcommands[] = {
     {"build", build_help, cmd_build},    {"eval", eval_help, cmd_eval},
     {"cv", cv_help, cmd_cv},
     {"lookup", lookup_help, cmd_lookup}, {"export", export_help, cmd_export},
-    {"info", info_help, cmd_info},       {"plot", plot_help, cmd_plot},
+    {"info", info_help, cmd_info},       {"plot", plot_help, polar_cmd_plot},
 };
 
 int cmd_polar(int argc, char **argv)

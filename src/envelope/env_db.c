@@ -70,7 +70,7 @@ jt_status env_db_get_meta(env_db *d, const char *key, char *out, size_t size, jt
     }
     sqlite3_bind_text(q, 1, key, -1, SQLITE_STATIC);
     int rc = sqlite3_step(q);
-    if (rc == SQLITE_ROW) {
+    if (rc == SQLITE_ROW && sqlite3_column_text(q, 0) != NULL) {
         snprintf(out, size, "%s", (const char *)sqlite3_column_text(q, 0));
     }
     sqlite3_finalize(q);
@@ -194,6 +194,77 @@ jt_status env_db_open(env_db *d, const char *dir, const char *case_path, jt_erro
                                          "an SQLite database, but not a jettison run database "
                                          "(no meta table)");
     }
+    if (st != JT_OK) {
+        env_db_close(d);
+    }
+    return st;
+}
+
+static jt_status find_database(env_db *d, const char *dir, jt_error *err)
+{
+    if (!jt_pathf(d->path, sizeof d->path, "%s/jettison.db", dir)) {
+        return jt_fail(err, JT_ERR_USAGE, dir, 0, "", "run folder path too long");
+    }
+    struct stat sb;
+    if (stat(dir, &sb) == 0 && !S_ISDIR(sb.st_mode)) {
+        return jt_fail(err, JT_ERR_IO, dir, 0, "",
+                       "not a folder: give the run folder that holds jettison.db");
+    }
+    if (stat(d->path, &sb) != 0) {
+        return jt_fail(err, JT_ERR_IO, d->path, 0, "",
+                       "no run database: %s (is %s a run folder of `jettison run`?)",
+                       JT_ERRNO_TEXT(errno), dir);
+    }
+    return JT_OK;
+}
+
+/* A database of ours, of this format (whatever case it belongs to). */
+static jt_status check_format(env_db *d, jt_error *err)
+{
+    if (!has_meta_table(d)) {
+        int tables = 0;
+        jt_status st = count_tables(d, &tables, err); /* unreadable, or not a database */
+        return st != JT_OK ? st
+                           : jt_fail(err, JT_ERR_FORMAT, d->path, 0, "meta",
+                                     "an SQLite database, but not a jettison run database (no "
+                                     "meta table)");
+    }
+    char version[32];
+    jt_status st = env_db_get_meta(d, "format_version", version, sizeof version, err);
+    if (st != JT_OK) {
+        return st;
+    }
+    if (version[0] == '\0') {
+        return jt_fail(err, JT_ERR_FORMAT, d->path, 0, "format_version",
+                       "no format_version in the meta table: not a jettison run database");
+    }
+    long v = 0;
+    if (!jt_parse_int(version, &v) || v != JT_ENV_FORMAT_VERSION) {
+        return jt_fail(err, JT_ERR_FORMAT, d->path, 0, "format_version",
+                       "database format '%s', this program reads format %d", version,
+                       JT_ENV_FORMAT_VERSION);
+    }
+    return JT_OK;
+}
+
+jt_status env_db_open_readonly(env_db *d, const char *dir, jt_error *err)
+{
+    memset(d, 0, sizeof *d);
+    jt_status st = find_database(d, dir, err);
+    if (st != JT_OK) {
+        return st;
+    }
+    if (sqlite3_open_v2(d->path, &d->db, SQLITE_OPEN_READONLY, NULL) != SQLITE_OK) {
+        st = d->db != NULL ? env_db_fail(d->db, d->path, err, "cannot open the run database")
+                           : jt_fail(err, JT_ERR_NOMEM, d->path, 0, "",
+                                     "no memory to open the run database");
+        env_db_close(d);
+        return st;
+    }
+    sqlite3_extended_result_codes(d->db, 0);
+    /* a writer's checkpoint can hold the database for a moment; wait rather than fail */
+    sqlite3_busy_timeout(d->db, 10000);
+    st = check_format(d, err);
     if (st != JT_OK) {
         env_db_close(d);
     }

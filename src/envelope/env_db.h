@@ -14,6 +14,9 @@ typedef struct env_db {
 /* Creates dir (and parents) and opens dir/jettison.db, creating the schema in a new one; an
  * existing database must be of this format and of this case file (its real path). */
 jt_status env_db_open(env_db *d, const char *dir, const char *case_path, jt_error *err);
+/* Opens dir/jettison.db read-only (a run may be writing it: WAL lets both work) and checks that
+ * it is a run database of this format. Errors name the folder or the file and say what it is. */
+jt_status env_db_open_readonly(env_db *d, const char *dir, jt_error *err);
 void env_db_close(env_db *d);
 jt_status env_db_exec(env_db *d, const char *sql, jt_error *err);
 jt_status env_db_prepare(env_db *d, const char *sql, sqlite3_stmt **q, jt_error *err);

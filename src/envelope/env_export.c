@@ -18,7 +18,7 @@
  * or whose simulation failed, are skipped (a partial run exports what it has). An export with
  * nothing in it is an error, not an empty file. */
 #define _POSIX_C_SOURCE 200809L
-#include "envelope/env_impl.h"
+#include "envelope/env_db.h"
 
 #include "core/h5_util.h"
 #include "core/util.h"
@@ -118,76 +118,20 @@ static jt_status db_fail(const exporter *ex, jt_error *err, const char *what)
     return jt_fail(err, st, ex->path, 0, "", "%s: %s", what, why);
 }
 
-static jt_status find_database(exporter *ex, const char *dir, jt_error *err)
-{
-    if (!jt_pathf(ex->path, sizeof ex->path, "%s/jettison.db", dir)) {
-        return jt_fail(err, JT_ERR_USAGE, dir, 0, "", "run folder path too long");
-    }
-    struct stat sb;
-    if (stat(dir, &sb) == 0 && !S_ISDIR(sb.st_mode)) {
-        return jt_fail(err, JT_ERR_IO, dir, 0, "",
-                       "not a folder: give the run folder that holds jettison.db");
-    }
-    if (stat(ex->path, &sb) != 0) {
-        return jt_fail(err, JT_ERR_IO, ex->path, 0, "",
-                       "no run database: %s (is %s a run folder of `jettison run`?)",
-                       JT_ERRNO_TEXT(errno), dir);
-    }
-    return JT_OK;
-}
-
-/* A database of ours, of this format. */
-static jt_status check_meta(const exporter *ex, jt_error *err)
-{
-    sqlite3_stmt *q = NULL;
-    if (sqlite3_prepare_v2(ex->db, "SELECT value FROM meta WHERE key = 'format_version'", -1, &q,
-                           NULL) != SQLITE_OK) {
-        int code = sqlite3_errcode(ex->db);
-        return code == SQLITE_ERROR
-                   ? jt_fail(err, JT_ERR_FORMAT, ex->path, 0, "meta",
-                             "an SQLite database, but not a jettison run database (%s)",
-                             sqlite3_errmsg(ex->db))
-                   : db_fail(ex, err, "reading the run database");
-    }
-    int rc = sqlite3_step(q);
-    char version[32] = "";
-    if (rc == SQLITE_ROW && sqlite3_column_text(q, 0) != NULL) {
-        snprintf(version, sizeof version, "%s", (const char *)sqlite3_column_text(q, 0));
-    }
-    sqlite3_finalize(q);
-    if (rc != SQLITE_ROW && rc != SQLITE_DONE) {
-        return db_fail(ex, err, "reading meta");
-    }
-    if (rc == SQLITE_DONE) {
-        return jt_fail(err, JT_ERR_FORMAT, ex->path, 0, "format_version",
-                       "no format_version in the meta table: not a jettison run database");
-    }
-    long v = 0;
-    if (!jt_parse_int(version, &v) || v != JT_ENV_FORMAT_VERSION) {
-        return jt_fail(err, JT_ERR_FORMAT, ex->path, 0, "format_version",
-                       "database format '%s', this program reads format %d", version,
-                       JT_ENV_FORMAT_VERSION);
-    }
-    return JT_OK;
-}
-
+/* Read-only, inside one transaction: one consistent snapshot however long the export takes. */
 static jt_status open_database(exporter *ex, const char *dir, jt_error *err)
 {
-    jt_status st = find_database(ex, dir, err);
+    env_db d;
+    jt_status st = env_db_open_readonly(&d, dir, err);
     if (st != JT_OK) {
         return st;
     }
-    if (sqlite3_open_v2(ex->path, &ex->db, SQLITE_OPEN_READONLY, NULL) != SQLITE_OK) {
-        return ex->db != NULL ? db_fail(ex, err, "cannot open the run database")
-                              : jt_fail(err, JT_ERR_NOMEM, ex->path, 0, "",
-                                        "no memory to open the run database");
-    }
-    /* a writer's checkpoint can hold the database for a moment; wait rather than fail */
-    sqlite3_busy_timeout(ex->db, 10000);
+    ex->db = d.db;
+    memcpy(ex->path, d.path, sizeof ex->path);
     if (sqlite3_exec(ex->db, "BEGIN", NULL, NULL, NULL) != SQLITE_OK) {
         return db_fail(ex, err, "cannot read the run database");
     }
-    return check_meta(ex, err);
+    return JT_OK;
 }
 
 static void close_database(exporter *ex)

@@ -328,26 +328,6 @@ static long count_rows(const char *db_path, const char *table)
 
 /* ---- the fixture ------------------------------------------------------------------------------ */
 
-/* Removes the top-level envelope: section from a case text (in place): its line and the
- * indented or comment lines after it. */
-static void strip_envelope(char *text)
-{
-    char *start = strstr(text, "\nenvelope:");
-    if (start == NULL) {
-        return;
-    }
-    start++;
-    char *end = strchr(start, '\n');
-    while (end != NULL && (end[1] == ' ' || end[1] == '#' || end[1] == '\n')) {
-        end = strchr(end + 1, '\n');
-    }
-    if (end == NULL) {
-        *start = '\0';
-    } else {
-        memmove(start, end + 1, strlen(end + 1) + 1);
-    }
-}
-
 /* The example as tools/example.sh builds it, in the test's folder: the tank's polar, the case
  * with its data path pointing into the source tree and a 1.5 s flight, the meshes; case.yaml
  * is that case with the envelope above. */
@@ -369,7 +349,7 @@ static int group_setup(void **state)
     base_text = jt_test_replace_all(fixed, "  duration: 3 s\n", "  duration: 1.5 s\n");
     free(fixed);
     free(text);
-    strip_envelope(base_text);
+    jt_test_strip_envelope(base_text);
     assert_null(strstr(base_text, "\nenvelope:"));
     jt_test_write_file(base_text_path, base_text);
     write_case("case.yaml", ENVELOPE, case_path, sizeof case_path);

@@ -147,6 +147,64 @@ void jt_test_run_ok(const char *const *argv)
     }
 }
 
+void jt_test_strip_envelope(char *text)
+{
+    char *start = strstr(text, "\nenvelope:");
+    if (start == NULL) {
+        return;
+    }
+    start++;
+    char *end = strchr(start, '\n');
+    while (end != NULL && (end[1] == ' ' || end[1] == '#' || end[1] == '\n')) {
+        end = strchr(end + 1, '\n');
+    }
+    if (end == NULL) {
+        *start = '\0';
+    } else {
+        memmove(start, end + 1, strlen(end + 1) + 1);
+    }
+}
+
+void jt_test_make_example_run(const char *envelope, const char *duration, const char *run_name,
+                              char *case_path, size_t case_size, char *run_dir, size_t run_size)
+{
+    char polar[512], meshes[512];
+    jt_test_tmpdir_path(polar, sizeof polar, "tank.h5");
+    jt_test_tmpdir_path(meshes, sizeof meshes, "meshes");
+    jt_test_tmpdir_path(case_path, case_size, "case.yaml");
+    jt_test_tmpdir_path(run_dir, run_size, run_name);
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "polar", "build",
+                                         JT_EXAMPLES_DIR "/tank/polar.yaml", "-o", polar,
+                                         "--quiet", NULL});
+    jt_test_run_ok((const char *const[]){
+        JT_PYTHON, JT_EXAMPLES_DIR "/../tools/make_example_meshes.py", meshes, NULL});
+    char *text = jt_test_read_file(JT_EXAMPLES_DIR "/tank-drop/case.yaml");
+    assert_non_null(text);
+    char *fixed = jt_test_replace_all(text, "../../data/", JT_EXAMPLES_DIR "/../data/");
+    assert_non_null(strstr(fixed, "  duration: 3 s\n"));
+    char line[64];
+    snprintf(line, sizeof line, "  duration: %s\n", duration);
+    char *flight = jt_test_replace_all(fixed, "  duration: 3 s\n", line);
+    jt_test_strip_envelope(flight);
+    /* the views plot the distance over time: keep the check's history */
+    char *with_history = jt_test_replace_all(flight, "  distance_tolerance: 1 mm\n",
+                                             "  distance_tolerance: 1 mm\n  history: true\n");
+    assert_non_null(strstr(with_history, "  history: true\n"));
+    free(flight);
+    flight = with_history;
+    size_t n = strlen(flight) + strlen(envelope) + 2;
+    char *full = malloc(n);
+    assert_non_null(full);
+    snprintf(full, n, "%s\n%s", flight, envelope);
+    jt_test_write_file(case_path, full);
+    free(full);
+    free(flight);
+    free(fixed);
+    free(text);
+    jt_test_run_ok(
+        (const char *const[]){JT_CLI_PATH, "run", case_path, "-o", run_dir, "-q", NULL});
+}
+
 char *jt_test_replace_all(const char *text, const char *from, const char *to)
 {
     size_t nf = strlen(from), nt = strlen(to), n = 0;

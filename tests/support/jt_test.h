@@ -46,6 +46,17 @@ long jt_test_spawn(const char *const *argv, const char *out_path, const char *er
 void jt_test_run_ok(const char *const *argv);
 /* text with every `from` replaced by `to` (malloc'd; fails the test without memory). */
 char *jt_test_replace_all(const char *text, const char *from, const char *to);
+/* Removes the top-level envelope: section from a case text (in place): its line and the
+ * indented or comment lines after it. */
+void jt_test_strip_envelope(char *text);
+/* A small envelope run of the example tank-drop case (examples/tank-drop, the meshes of
+ * tools/make_example_meshes.py) in the test's folder (jt_test_tmpdir_setup first): tank.h5,
+ * meshes/, case.yaml (the example with `envelope` as its envelope: section, a flight of
+ * `duration`, e.g. "1.5 s", and the clearance's distance history kept), then
+ * `jettison run case.yaml -o <run_name> -q`. Writes the case file's and the run folder's paths.
+ * Fails the test on any error. */
+void jt_test_make_example_run(const char *envelope, const char *duration, const char *run_name,
+                              char *case_path, size_t case_size, char *run_dir, size_t run_size);
 /* jt_test_run with its exit code and both outputs (asserted captured); free with
  * jt_test_output_free. */
 /* A warning sink that counts warnings and keeps the last message. */
