@@ -475,7 +475,7 @@ static jt_status set_control(const jt_cfd_job *job, const char *dir, jt_error *e
     if (st == JT_OK && job->iterations > 0) {
         st = dict_set(&d, "endTime", num, err);
     }
-    jt_foam_entry e, clash;
+    jt_foam_entry e = {0}, clash = {0};
     if (st == JT_OK) {
         st = jt_foam_find(d.path, d.text, d.len, "functions", &e, err);
     }

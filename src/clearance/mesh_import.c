@@ -47,7 +47,7 @@ typedef struct import_ctx {
 static struct aiMatrix4x4 mat_mul(const struct aiMatrix4x4 *a, const struct aiMatrix4x4 *b)
 {
     const float *x = &a->a1, *y = &b->a1;
-    struct aiMatrix4x4 r;
+    struct aiMatrix4x4 r = {0}; /* every element is written below, through z */
     float *z = &r.a1;
     for (int i = 0; i < 4; i++) {
         for (int j = 0; j < 4; j++) {

@@ -44,6 +44,7 @@ jt_status jt_text_read(const char *path, size_t max_bytes, jt_text *out, jt_erro
             buf = grown;
             cap *= 2;
         }
+        /* cppcheck-suppress nullPointerArithmeticRedundantCheck ; the loop runs while buf != NULL */
         size_t got = fread(buf + len, 1, cap - 1 - len, fp);
         len += got;
         if (got == 0) {

@@ -173,6 +173,8 @@ static inflate_end run_inflate(z_stream *s, unsigned char *planes, size_t raw)
         s->next_out = &extra;
         s->avail_out = 1;
         int zr = inflate(s, Z_FINISH);
+        s->next_out = NULL; /* extra goes out of scope: leave no pointer to it in the stream */
+        s->avail_out = 0;
         e.too_long = s->total_out > e.produced;
         e.zr = e.too_long ? e.zr : zr;
     }

@@ -43,6 +43,7 @@ static jt_status parse_numbers(char **tok, int n, double *vals, char *const *nam
     for (int i = 0; i < n; i++) {
         char fallback[32];
         snprintf(fallback, sizeof fallback, "column %d", i + 1);
+        /* cppcheck-suppress nullPointer ; names is read only below n_names, 0 when it is NULL */
         const char *col = i < n_names ? names[i] : fallback;
         if (!jt_parse_double(tok[i], &vals[i])) {
             return jt_fail_col(err, JT_ERR_FORMAT, path, line, i + 1, col,

@@ -309,7 +309,7 @@ static void scan_all(const jt_model *m, krig_work *w, scan_table *t)
 /* Up to max local minima of coefficient k's scanned objective, best first, into x[]. */
 static int scan_starts(const scan_table *t, int k, int max, double *x)
 {
-    int idx[SCAN_MAX], n = 0;
+    int idx[SCAN_MAX] = {0}, n = 0;
     const double *f = t->f[k];
     for (int a = 0; a < t->g; a++) {
         bool left = a == 0 || f[a] <= f[a - 1], right = a == t->g - 1 || f[a] <= f[a + 1];

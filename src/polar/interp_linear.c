@@ -74,6 +74,7 @@ static jt_status collect_triangles(qhT *qh, int n, hull_out *h, jt_error *err)
     }
     h->covered = true;
     FORALLfacets {
+        /* cppcheck-suppress uninitvar ; FORALLfacets (qhull) sets facet */
         if (!(facet->offset < -INSIDE_TOL)) {
             h->covered = false;
         }

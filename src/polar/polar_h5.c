@@ -362,7 +362,7 @@ static jt_status write_provenance(const jt_h5f *f, const jt_polar *p)
 
 static jt_status write_all(const jt_h5f *f, const jt_polar *p)
 {
-    jt_status (*const parts[])(const jt_h5f *, const jt_polar *) = {
+    static jt_status (*const parts[])(const jt_h5f *, const jt_polar *) = {
         write_root,  write_grid, write_coefficients, write_reference,
         write_model, write_cv,   write_samples,      write_provenance};
     jt_status st = JT_OK;

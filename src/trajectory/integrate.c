@@ -254,6 +254,7 @@ static jt_status rk4_step(run *r, double t, double h, double y[NY], double k1[NY
         st = rhs(r, t + h, yt, k4);
     }
     for (int i = 0; st == JT_OK && i < NY; i++) {
+        /* cppcheck-suppress uninitvar ; only when st == JT_OK: rhs wrote k1..k4 */
         y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
     }
     return st;
