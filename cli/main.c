@@ -26,6 +26,9 @@ static const command commands[] = {
     {"simulate", "trim and fly every state of an envelope into its run database", cmd_simulate},
     {"run", "the whole envelope: simulate, clear, summaries (resumable, threads, MPI)", cmd_run},
     {"export", "write a run folder's stored trajectories as CSV or HDF5", cmd_run_export},
+    {"view", "one flight state of a run as an animated 3D file (glTF binary)", cmd_view},
+    {"plot", "envelope maps of a run, and a state's distance and trajectory plots", cmd_plot},
+    {"render", "wireframe images of a state from a camera, over a photograph", cmd_render},
     {"example", "write a complete example case folder (Puma, drop tank, envelope)", cmd_example},
 };
 enum { N_COMMANDS = sizeof commands / sizeof commands[0] };

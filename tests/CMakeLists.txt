@@ -10,7 +10,7 @@ set(JT_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH "Share
 # Each also runs under ASan + UBSan; every other test runs under memcheck.
 set(JT_MEMCHECK_NATIVE test_clear_query test_fcl_cross test_clear_case test_heli_flight
     test_polar_plot test_interp test_trim test_tri_dist test_vector_polar test_env_run
-    test_env_cli test_example test_panel test_example_case)
+    test_env_cli test_example test_panel test_example_case test_render test_gltf test_env_plot)
 
 file(GLOB JT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.c)
 foreach(src ${JT_TEST_SOURCES})

@@ -12,13 +12,26 @@ PACKAGES=(
   g++ libfcl-dev  # tests and bench only: the FCL cross-check (C++), never linked into libjettison
   openfoam  # jettison cfd runs it; its test runs a real case (~66 MB download)
 )
+# Node.js runs the Khronos glTF validator in the tests of jettison view; a node and npm of
+# another origin (nodesource, nvm) on the PATH are used as they are.
+command -v node >/dev/null 2>&1 || PACKAGES+=(nodejs)
+command -v npm >/dev/null 2>&1 || PACKAGES+=(npm)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-[ ${#missing[@]} -eq 0 ] && exit 0
-SUDO=""
-[ "$(id -u)" -eq 0 ] || SUDO="sudo"
-export DEBIAN_FRONTEND=noninteractive
-$SUDO apt-get update
-$SUDO apt-get install -y --no-install-recommends "${missing[@]}"
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  export DEBIAN_FRONTEND=noninteractive
+  $SUDO apt-get update
+  $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
+fi
+# The glTF validator at the version package-lock.json pins (tests/output/test_gltf.c), into
+# tools/gltf-validator/node_modules; once, unless the lock file changed since.
+validator="$(dirname "$0")/gltf-validator"
+if [ ! -f "$validator/node_modules/.package-lock.json" ] ||
+   [ "$validator/package-lock.json" -nt "$validator/node_modules/.package-lock.json" ]; then
+  npm ci --prefix "$validator" --no-audit --no-fund ||
+    echo "warning: npm ci failed: the glTF validation test (output.test_gltf) will skip" >&2
+fi

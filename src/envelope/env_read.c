@@ -161,8 +161,9 @@ static void list_series(const jt_envelope *e, char *out, size_t size)
     out[0] = '\0';
     for (int s = 0; s < e->n_series; s++) {
         size_t used = strlen(out);
-        snprintf(out + used, size - used, "%s%s (%d states)", s > 0 ? ", " : "",
-                 e->series[s].name, e->series[s].n_states);
+        int n = e->series[s].n_states;
+        snprintf(out + used, size - used, "%s%s (%d state%s)", s > 0 ? ", " : "",
+                 e->series[s].name, n, n == 1 ? "" : "s");
     }
 }
 
@@ -286,6 +287,23 @@ static void fill_record(sqlite3_stmt *q, jt_state_record *r)
     r->normal_speed = real_or_nan(q, 28);
 }
 
+/* The row of state `index` of a series: sql with ?1 the series' clearance setup, ?2 the
+ * series' id, ?3 the state's index; *rc is the first step's answer. */
+static jt_status query_state(const jt_run_data *d, const char *sql, int series, int index,
+                             sqlite3_stmt **q, int *rc, jt_error *err)
+{
+    env_db *db = (env_db *)&d->db; /* sqlite3 statements need a non-const handle */
+    jt_status st = env_db_prepare(db, sql, q, err);
+    if (st != JT_OK) {
+        return st;
+    }
+    sqlite3_bind_text(*q, 1, d->e->series[series].clear_hash, 64, SQLITE_STATIC);
+    sqlite3_bind_int(*q, 2, series + 1);
+    sqlite3_bind_int(*q, 3, index);
+    *rc = sqlite3_step(*q);
+    return JT_OK;
+}
+
 jt_status jt_run_data_state(const jt_run_data *d, int series, int index, jt_state_record *out,
                             jt_error *err)
 {
@@ -294,16 +312,13 @@ jt_status jt_run_data_state(const jt_run_data *d, int series, int index, jt_stat
     if (st != JT_OK) {
         return st;
     }
-    env_db *db = (env_db *)&d->db; /* sqlite3 statements need a non-const handle */
+    const env_db *db = &d->db;
     sqlite3_stmt *q = NULL;
-    st = env_db_prepare(db, SQL_STATE, &q, err);
+    int rc = SQLITE_DONE;
+    st = query_state(d, SQL_STATE, series, index, &q, &rc, err);
     if (st != JT_OK) {
         return st;
     }
-    sqlite3_bind_text(q, 1, d->e->series[series].clear_hash, 64, SQLITE_STATIC);
-    sqlite3_bind_int(q, 2, series + 1);
-    sqlite3_bind_int(q, 3, index);
-    int rc = sqlite3_step(q);
     if (rc == SQLITE_ROW) {
         fill_record(q, out);
         out->state.series = series;
@@ -436,16 +451,13 @@ jt_status jt_run_data_trajectory(const jt_run_data *d, int series, int index, jt
 {
     memset(out, 0, sizeof *out);
     jt_status st = check_index(d, series, index, err);
-    env_db *db = (env_db *)&d->db;
+    const env_db *db = &d->db;
     sqlite3_stmt *q = NULL;
-    st = st == JT_OK ? env_db_prepare(db, SQL_TRAJ, &q, err) : st;
+    int rc = SQLITE_DONE;
+    st = st == JT_OK ? query_state(d, SQL_TRAJ, series, index, &q, &rc, err) : st;
     if (st != JT_OK) {
         return st;
     }
-    sqlite3_bind_text(q, 1, d->e->series[series].clear_hash, 64, SQLITE_STATIC);
-    sqlite3_bind_int(q, 2, series + 1);
-    sqlite3_bind_int(q, 3, index);
-    int rc = sqlite3_step(q);
     if (rc == SQLITE_ROW) {
         bool flown = sqlite3_column_type(q, 0) != SQLITE_NULL && sqlite3_column_int(q, 0) == 0;
         st = flown ? unpack_traj(d, q, out, err) : no_trajectory(d, q, series, index, err);

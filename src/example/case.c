@@ -215,6 +215,37 @@ static jt_status write_puma(const char *path, jt_error *err)
     return jt_atomic_commit(&f, err);
 }
 
+/* ---- camera.yaml: a camera on the airframe filming the tank fall away (jettison render) ---- */
+
+static const char CAMERA_YAML[] =
+    "# A camera fixed on the helicopter, for\n"
+    "#   jettison render results --series full-tank --state 40 --camera camera.yaml\n"
+    "#       [--times 0,0.25,0.5,0.75,1.0] [--background frame.png]\n"
+    "# Keys, the projection and matching a flight-test photograph: docs/render.md; the camera's\n"
+    "# axes: docs/frames.md, \"Camera\". A pod under the nose, inboard of and ahead of the tank,\n"
+    "# filming aft and outboard at the pylon and the space below it.\n"
+    "position: [4.2 m, 1.2 m, 0.9 m]     # helicopter axes from the c.g.: x forward, y right, z down\n"
+    "look_at: [0.3 m, 1.45 m, 1.9 m]     # below the mount: where the tank falls\n"
+    "roll: 0 deg                         # about the line of sight; 0: the image's top is up\n"
+    "fov: 80 deg                         # horizontal\n"
+    "width: 1280                         # the image the lens was calibrated at, pixels\n"
+    "height: 720\n"
+    "# distortion: {k1: -0.12, k2: 0.02} # radial, on normalised coordinates (OpenCV's k1, k2)\n";
+
+static jt_status write_camera(const char *path, jt_error *err)
+{
+    jt_atomic_file f;
+    jt_status st = jt_atomic_open(&f, path, err);
+    if (st != JT_OK) {
+        return st;
+    }
+    if (fputs(CAMERA_YAML, f.fp) == EOF) {
+        jt_atomic_abort(&f);
+        return jt_fail(err, JT_ERR_IO, path, 0, "", "write failed: %s", strerror(errno));
+    }
+    return jt_atomic_commit(&f, err);
+}
+
 /* ---- case.yaml ---- */
 
 static void put_header(FILE *fp, const jt_example_tank_props *tp)
@@ -298,7 +329,8 @@ static void put_clearance(FILE *fp)
           "  # it; at least the margin, or the pylon would violate it when it comes back.\n"
           "  mount: {part: side_pylon, exempt_time: 0.05 s, exempt_distance: 0.2 m}\n"
           "  time_tolerance: 0.1 ms\n"
-          "  distance_tolerance: 1 mm\n",
+          "  distance_tolerance: 1 mm\n"
+          "  history: true                   # the distance over time, for jettison plot\n",
           fp);
 }
 
@@ -309,7 +341,7 @@ static void put_lists(FILE *fp, bool full, const char *altitudes)
     if (full) {
         fprintf(fp,
                 "      V: {from: 0 kt, to: 120 kt, step: 10 kt}\n"
-                "      R: [-1000, -500, 0, 500, 1000]   # climb positive\n"
+                "      R: [-1000, -500, 0, 500, 1000]   # descent positive, climb < 0\n"
                 "      S: [-10 deg, -5 deg, 0 deg, 5 deg, 10 deg]\n"
                 "      T: [ISA, ISA+20]\n"
                 "      A: %s\n",
@@ -318,7 +350,7 @@ static void put_lists(FILE *fp, bool full, const char *altitudes)
     }
     fprintf(fp,
             "      V: {from: 0 kt, to: 120 kt, step: 20 kt}\n"
-            "      R: [-1000, 0, 1000]          # climb positive\n"
+            "      R: [-1000, 0, 1000]          # descent positive, climb < 0\n"
             "      S: [-10 deg, 0 deg, 10 deg]\n"
             "      T: [ISA+15]\n"
             "      A: %s\n",
@@ -398,12 +430,13 @@ jt_status jt_example_write_case(const char *dir, const jt_example_case_opts *o, 
     o = o != NULL ? o : &def;
     double step;
     jt_example_tank_props tp;
-    char meshes[512], polar[512], dv[512], puma[512], yaml[512];
+    char meshes[512], polar[512], dv[512], puma[512], camera[512], yaml[512];
     jt_status st = check_opts(o, &step, err);
     if (st == JT_OK && !(jt_pathf(meshes, sizeof meshes, "%s/meshes", dir) &&
                          jt_pathf(polar, sizeof polar, "%s/tank.h5", dir) &&
                          jt_pathf(dv, sizeof dv, "%s/mount.h5", dir) &&
                          jt_pathf(puma, sizeof puma, "%s/puma.yaml", dir) &&
+                         jt_pathf(camera, sizeof camera, "%s/camera.yaml", dir) &&
                          jt_pathf(yaml, sizeof yaml, "%s/case.yaml", dir))) {
         st = jt_fail(err, JT_ERR_INPUT, dir, 0, "", "folder name too long");
     }
@@ -413,6 +446,7 @@ jt_status jt_example_write_case(const char *dir, const jt_example_case_opts *o, 
     st = st == JT_OK ? write_polar(polar, &tp, step, err) : st;
     st = st == JT_OK ? write_dv_polar(dv, jt_example_mount_position_heli(), step, err) : st;
     st = st == JT_OK ? write_puma(puma, err) : st;
+    st = st == JT_OK ? write_camera(camera, err) : st;
     /* last: a folder with case.yaml is a complete one */
     return st == JT_OK ? write_case_yaml(yaml, &tp, o->full, err) : st;
 }

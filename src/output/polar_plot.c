@@ -12,12 +12,10 @@
  * which is the point of checking. A polar's kind decides the components drawn (six coefficients,
  * or the three of a difference vector) and their names. Nothing here keeps state between
  * calls. */
-#include "output/plot_impl.h"
+#include "output/plot_draw.h"
 
 #include "core/util.h"
 
-#include <cairo-svg.h>
-#include <cairo.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -35,19 +33,21 @@ static const double stops[N_STOPS][3] = {
     {0.870, 0.480, 0.360}, {0.720, 0.220, 0.170}, {0.470, 0.040, 0.080},
 };
 
-jt_plot_rgb jt_plot_colormap(double t)
+jt_plot_rgb jt_plot_ramp(const double (*ramp)[3], int n, double t, double nan_t)
 {
-    t = isnan(t) ? 0.5 : fmin(1.0, fmax(0.0, t));
-    double s = t * (N_STOPS - 1);
+    t = isnan(t) ? nan_t : fmin(1.0, fmax(0.0, t));
+    double s = t * (n - 1);
     int i = (int)s;
-    if (i >= N_STOPS - 1) {
-        i = N_STOPS - 2;
+    if (i >= n - 1) {
+        i = n - 2;
     }
     double f = s - i;
-    return (jt_plot_rgb){stops[i][0] + f * (stops[i + 1][0] - stops[i][0]),
-                         stops[i][1] + f * (stops[i + 1][1] - stops[i][1]),
-                         stops[i][2] + f * (stops[i + 1][2] - stops[i][2])};
+    return (jt_plot_rgb){ramp[i][0] + f * (ramp[i + 1][0] - ramp[i][0]),
+                         ramp[i][1] + f * (ramp[i + 1][1] - ramp[i][1]),
+                         ramp[i][2] + f * (ramp[i + 1][2] - ramp[i][2])};
 }
+
+jt_plot_rgb jt_plot_colormap(double t) { return jt_plot_ramp(stops, N_STOPS, t, 0.5); }
 
 jt_plot_range jt_plot_coef_range(const jt_polar *p, int k)
 {
@@ -181,24 +181,6 @@ typedef void (*xy_fn)(const jt_plot_frame *f, double alpha_deg, double beta_deg,
 
 static double font_size(const plot_ctx *c) { return fmax(9.0, fmin(16.0, c->width / 70.0)); }
 
-/* Text with its ink box anchored at (x, y): ax, ay = 0 left/top, 0.5 centre, 1 right/bottom. */
-static void text_at(cairo_t *cr, double x, double y, double ax, double ay, const char *s)
-{
-    cairo_text_extents_t e;
-    cairo_text_extents(cr, s, &e);
-    cairo_move_to(cr, x - e.x_bearing - ax * e.width, y - e.y_bearing - ay * e.height);
-    cairo_show_text(cr, s);
-}
-
-static void text_vertical(cairo_t *cr, double x, double y, const char *s)
-{
-    cairo_save(cr);
-    cairo_translate(cr, x, y);
-    cairo_rotate(cr, -0.5 * JT_PI);
-    text_at(cr, 0.0, 0.0, 0.5, 0.5, s);
-    cairo_restore(cr);
-}
-
 static void set_rgb(cairo_t *cr, double r, double g, double b) { cairo_set_source_rgb(cr, r, g, b); }
 
 static void background(cairo_t *cr, const plot_ctx *c)
@@ -207,13 +189,6 @@ static void background(cairo_t *cr, const plot_ctx *c)
     cairo_paint(cr);
     cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(cr, font_size(c));
-}
-
-static uint32_t pixel_of(jt_plot_rgb col)
-{
-    uint32_t r = (uint32_t)lround(255.0 * col.r), g = (uint32_t)lround(255.0 * col.g),
-             b = (uint32_t)lround(255.0 * col.b);
-    return 0xff000000u | r << 16 | g << 8 | b;
 }
 
 /* The colour field: every pixel of the frame that to_angles maps to a direction gets the
@@ -231,7 +206,7 @@ static void paint_field(cairo_t *cr, const plot_ctx *c, const jt_plot_frame *f, 
                 uint32_t pix = 0; /* transparent */
                 if (to_angles(f, f->x0 + px + 0.5, f->y0 + py + 0.5, &a, &b)) {
                     double v = jt_polar_lookup(c->p, a, b).c[c->coef];
-                    pix = pixel_of(jt_plot_colormap(jt_plot_range_t(c->range, v)));
+                    pix = jt_plot_pixel_of(jt_plot_colormap(jt_plot_range_t(c->range, v)));
                 }
                 memcpy(data + (size_t)py * (size_t)stride + 4 * (size_t)px, &pix, sizeof pix);
             }
@@ -289,7 +264,7 @@ static void title(cairo_t *cr, const plot_ctx *c, const char *view)
              jt_component_name(c->in.kind, k), jt_interp_name(c->in.method), c->in.cv.rms[k],
              view);
     set_rgb(cr, 0.0, 0.0, 0.0);
-    text_at(cr, 0.5 * c->width, 0.5 * MARGIN_TOP - 4.0, 0.5, 0.5, buf);
+    jt_plot_text_at(cr, 0.5 * c->width, 0.5 * MARGIN_TOP - 4.0, 0.5, 0.5, buf);
 }
 
 static void colour_bar(cairo_t *cr, const plot_ctx *c, const jt_plot_frame *f)
@@ -315,9 +290,9 @@ static void colour_bar(cairo_t *cr, const plot_ctx *c, const jt_plot_frame *f)
         cairo_move_to(cr, x + w, y);
         cairo_line_to(cr, x + w + 5.0, y);
         cairo_stroke(cr);
-        text_at(cr, x + w + 8.0, y, 0.0, 0.5, buf);
+        jt_plot_text_at(cr, x + w + 8.0, y, 0.0, 0.5, buf);
     }
-    text_at(cr, x + 0.5 * w, top - 8.0, 0.5, 1.0, jt_component_name(c->in.kind, c->coef));
+    jt_plot_text_at(cr, x + 0.5 * w, top - 8.0, 0.5, 1.0, jt_component_name(c->in.kind, c->coef));
 }
 
 /* ---- the two views ------------------------------------------------------------------------ */
@@ -336,7 +311,7 @@ static void map_axes(cairo_t *cr, const plot_ctx *c, const jt_plot_frame *f)
         cairo_line_to(cr, x, y + 5.0);
         cairo_stroke(cr);
         snprintf(buf, sizeof buf, "%d\xc2\xb0", b);
-        text_at(cr, x, y + 8.0, 0.5, 0.0, buf);
+        jt_plot_text_at(cr, x, y + 8.0, 0.5, 0.0, buf);
     }
     for (int a = -90; a <= 90; a += 30) {
         double x, y;
@@ -345,10 +320,10 @@ static void map_axes(cairo_t *cr, const plot_ctx *c, const jt_plot_frame *f)
         cairo_line_to(cr, x - 5.0, y);
         cairo_stroke(cr);
         snprintf(buf, sizeof buf, "%d\xc2\xb0", a);
-        text_at(cr, x - 8.0, y, 1.0, 0.5, buf);
+        jt_plot_text_at(cr, x - 8.0, y, 1.0, 0.5, buf);
     }
-    text_at(cr, f->x0 + 0.5 * f->w, f->y0 + f->h + 28.0, 0.5, 0.0, "beta (deg)");
-    text_vertical(cr, 0.5 * font_size(c) + 4.0, f->y0 + 0.5 * f->h, "alpha (deg)");
+    jt_plot_text_at(cr, f->x0 + 0.5 * f->w, f->y0 + f->h + 28.0, 0.5, 0.0, "beta (deg)");
+    jt_plot_text_vertical(cr, 0.5 * font_size(c) + 4.0, f->y0 + 0.5 * f->h, "alpha (deg)");
 }
 
 static void draw_map(cairo_t *cr, const plot_ctx *c)
@@ -379,7 +354,7 @@ static void graticule(cairo_t *cr, const plot_ctx *c, const jt_plot_frame *f)
         jt_plot_mollweide_xy(f, a, -180.0, &x, &y);
         snprintf(buf, sizeof buf, "%d\xc2\xb0", a);
         set_rgb(cr, 0.0, 0.0, 0.0);
-        text_at(cr, x - 6.0, y, 1.0, 0.5, buf);
+        jt_plot_text_at(cr, x - 6.0, y, 1.0, 0.5, buf);
     }
     for (int b = -180; b <= 180; b += 45) {
         double x, y;
@@ -394,10 +369,10 @@ static void graticule(cairo_t *cr, const plot_ctx *c, const jt_plot_frame *f)
             jt_plot_mollweide_xy(f, 0.0, b, &x, &y);
             snprintf(buf, sizeof buf, "%d\xc2\xb0", b);
             set_rgb(cr, 0.0, 0.0, 0.0);
-            text_at(cr, x + 3.0, y + 3.0, 0.0, 0.0, buf);
+            jt_plot_text_at(cr, x + 3.0, y + 3.0, 0.0, 0.0, buf);
         }
     }
-    text_at(cr, f->x0 + 0.5 * f->w, f->y0 + f->h + 12.0, 0.5, 0.0,
+    jt_plot_text_at(cr, f->x0 + 0.5 * f->w, f->y0 + f->h + 12.0, 0.5, 0.0,
             "Mollweide (equal area): longitude beta, latitude alpha");
     (void)c;
 }
@@ -541,8 +516,8 @@ static void cv_panel(cairo_t *cr, const plot_ctx *c, int k, double cx, double cy
         double v = r.lo + 0.5 * t * (r.hi - r.lo), d = (v - r.lo) * sx;
         /* the middle tick of a symmetric range is zero up to rounding: print it as 0 */
         snprintf(buf, sizeof buf, "%.2g", fabs(v) < 1e-9 * (r.hi - r.lo) ? 0.0 : v);
-        text_at(cr, x0 + d, y0 + side + 4.0, 0.5, 0.0, buf);
-        text_at(cr, x0 - 4.0, y0 + side - d, 1.0, 0.5, buf);
+        jt_plot_text_at(cr, x0 + d, y0 + side + 4.0, 0.5, 0.0, buf);
+        jt_plot_text_at(cr, x0 - 4.0, y0 + side - d, 1.0, 0.5, buf);
     }
     for (int i = 0; i < c->cv->n; i++) {
         if (!c->cv->ok[i]) {
@@ -554,9 +529,9 @@ static void cv_panel(cairo_t *cr, const plot_ctx *c, int k, double cx, double cy
     }
     set_rgb(cr, 0.0, 0.0, 0.0);
     snprintf(buf, sizeof buf, "%s   rms %.3g", jt_component_name(c->in.kind, k), c->cv->rms[k]);
-    text_at(cr, x0 + 0.5 * side, y0 - 6.0, 0.5, 1.0, buf);
-    text_at(cr, x0 + 0.5 * side, y0 + side + 22.0, 0.5, 0.0, "held out (CFD)");
-    text_vertical(cr, x0 - 54.0, y0 + 0.5 * side, "predicted");
+    jt_plot_text_at(cr, x0 + 0.5 * side, y0 - 6.0, 0.5, 1.0, buf);
+    jt_plot_text_at(cr, x0 + 0.5 * side, y0 + side + 22.0, 0.5, 0.0, "held out (CFD)");
+    jt_plot_text_vertical(cr, x0 - 54.0, y0 + 0.5 * side, "predicted");
 }
 
 /* Rows of three panels in the cross-validation plot: one per three components. */
@@ -571,7 +546,7 @@ static void draw_cv(cairo_t *cr, const plot_ctx *c)
              "(a case with its mirror image)",
              c->in.name, jt_interp_name(c->in.method), c->cv->n_ok, c->cv->n);
     set_rgb(cr, 0.0, 0.0, 0.0);
-    text_at(cr, 0.5 * c->width, 0.5 * MARGIN_TOP - 4.0, 0.5, 0.5, buf);
+    jt_plot_text_at(cr, 0.5 * c->width, 0.5 * MARGIN_TOP - 4.0, 0.5, 0.5, buf);
     double cw = c->width / 3.0, ch = (c->height - MARGIN_TOP) / (double)cv_rows(&c->in);
     for (int k = 0; k < c->in.n_comp; k++) {
         cv_panel(cr, c, k, (k % 3) * cw, MARGIN_TOP + (k / 3) * ch, cw, ch);
@@ -580,34 +555,15 @@ static void draw_cv(cairo_t *cr, const plot_ctx *c)
 
 /* ---- files -------------------------------------------------------------------------------- */
 
-/* Draws into a temporary file beside path and renames it over path. */
-static jt_status write_figure(const char *path, bool svg, int w, int h, draw_fn draw,
-                              const plot_ctx *c, jt_error *err)
+typedef struct figure { /* a polar draw function with its context, for jt_plot_write_figure */
+    draw_fn draw;
+    const plot_ctx *c;
+} figure;
+
+static void draw_figure(cairo_t *cr, const void *ctx)
 {
-    char tmp[1100];
-    jt_status st = jt_atomic_temp_name(path, tmp, sizeof tmp, err);
-    if (st != JT_OK) {
-        return st;
-    }
-    cairo_surface_t *s = svg ? cairo_svg_surface_create(tmp, w, h)
-                             : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
-    cairo_t *cr = cairo_create(s);
-    draw(cr, c);
-    cairo_status_t cs = cairo_status(cr);
-    cairo_destroy(cr);
-    if (cs == CAIRO_STATUS_SUCCESS && svg) {
-        cairo_surface_finish(s); /* flushes and closes the SVG file */
-        cs = cairo_surface_status(s);
-    } else if (cs == CAIRO_STATUS_SUCCESS) {
-        cs = cairo_surface_write_to_png(s, tmp);
-    }
-    cairo_surface_destroy(s);
-    if (cs != CAIRO_STATUS_SUCCESS) {
-        remove(tmp);
-        return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot write the %s image: %s",
-                       svg ? "SVG" : "PNG", cairo_status_to_string(cs));
-    }
-    return jt_atomic_rename(tmp, path, err);
+    const figure *f = ctx;
+    f->draw(cr, f->c);
 }
 
 /* <dir>/<name>_<what>.png and/or .svg */
@@ -625,18 +581,19 @@ static jt_status write_formats(const jt_plot_opts *o, const char *dir, const cha
             return jt_fail(err, JT_ERR_INPUT, dir, 0, "", "output path too long (%d characters, "
                            "expected at most %zu)", len, sizeof path - 1);
         }
-        st = write_figure(path, svg != 0, c->width, c->height, draw, c, err);
+        figure fig = {draw, c};
+        st = jt_plot_write_figure(path, svg != 0, c->width, c->height, draw_figure, &fig, err);
     }
     return st;
 }
 
-static void safe_name(const char *name, char *out, size_t size)
+void jt_plot_safe_name(const char *name, const char *fallback, char *out, size_t size)
 {
-    snprintf(out, size, "%s", name != NULL && name[0] != '\0' ? name : "polar");
+    snprintf(out, size, "%s", name != NULL && name[0] != '\0' ? name : fallback);
     for (char *q = out; *q != '\0'; q++) {
         unsigned char ch = (unsigned char)*q;
-        bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') ||
-                  ch == '-' || ch == '_' || ch == '.';
+        bool ok = (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') ||
+                  (ch >= '0' && ch <= '9') || ch == '-' || ch == '_' || ch == '.';
         *q = ok ? *q : '_';
     }
 }
@@ -647,7 +604,7 @@ jt_plot_opts jt_plot_opts_default(void)
                           .cross_validation = true};
 }
 
-static jt_status check_opts(const jt_plot_opts *o, jt_error *err)
+jt_status jt_plot_check_opts(const jt_plot_opts *o, jt_error *err)
 {
     if (!o->png && !o->svg) {
         return jt_fail(err, JT_ERR_INPUT, "", 0, "plot.format", "no format chosen; expected png, "
@@ -685,7 +642,7 @@ jt_status jt_polar_plot(const jt_polar *p, const char *dir, const jt_plot_opts *
                         jt_error *err)
 {
     jt_plot_opts o = opts != NULL ? *opts : jt_plot_opts_default();
-    jt_status st = check_opts(&o, err);
+    jt_status st = jt_plot_check_opts(&o, err);
     if (st != JT_OK) {
         return st;
     }
@@ -695,7 +652,7 @@ jt_status jt_polar_plot(const jt_polar *p, const char *dir, const jt_plot_opts *
     }
     plot_ctx c = {.p = p, .in = jt_polar_get_info(p), .width = o.width, .height = o.height};
     char name[160];
-    safe_name(c.in.name, name, sizeof name);
+    jt_plot_safe_name(c.in.name, "polar", name, sizeof name);
     st = plot_coefficients(&o, dir, name, &c, err);
     if (st == JT_OK && o.cross_validation) {
         cv_data cv;
