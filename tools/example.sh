@@ -53,5 +53,16 @@ echo "    a 3 m drop tank, polars estimated without CFD, 252 flight states (docs
 rm -rf "$out/demo"
 ./build/jettison example "$out/demo"
 ./build/jettison run "$out/demo/case.yaml"
+echo "--- what a person looks at (docs/plots.md, docs/gltf.md, docs/render.md): the envelope maps,"
+echo "    and one state (120 kt, 1000 ft/min descent, 10 deg sideslip, full tank) as plots, a 3D"
+echo "    file and camera frames:"
+demo="$out/demo/results"
+./build/jettison plot "$demo" > /dev/null
+./build/jettison plot "$demo" --series full-tank --state 124 > /dev/null
+./build/jettison view "$demo" --series full-tank --state 124
+./build/jettison render "$demo" --series full-tank --state 124 --camera "$out/demo/camera.yaml"
 echo "The summaries (one row per flight state: verdict, minimum distance, contact, energies):"
-echo "  $out/demo/results/summary-full-tank.csv, $out/demo/results/summary-empty-tank.csv"
+echo "  $demo/summary-full-tank.csv, $demo/summary-empty-tank.csv"
+echo "The plots: $demo/plots/ (<series>_vr_S.._T.._A...png: one V-R map per slice;"
+echo "  full-tank_state124_{distance,side,top}.png); the 3D file (glTF, opens in Blender or any"
+echo "  glTF viewer): $demo/views/full-tank-state-124.glb; the camera frames: $demo/renders/"
