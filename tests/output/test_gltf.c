@@ -44,6 +44,7 @@ enum { FULL_STATES = 6, FAILED_STATE = 4 }; /* state = iV * 2 + iS */
 static const char *cli = JT_CLI_PATH;
 static const char *validator_script = JT_TESTS_DIR "/../tools/gltf-validator/validate.mjs";
 static const char *check_script = JT_TESTS_DIR "/output/check_glb.py";
+static const char *three_script = JT_TESTS_DIR "/../tools/gltf-validator/three-load.mjs";
 static char node_path[512];
 static char case_path[512], run_dir[512];
 static jt_run_data *data;
@@ -497,6 +498,73 @@ static void test_view_matches_trajectory(void **state)
     assert_track_is_store_pose(dump, s, st);
 }
 
+/* glTF axes of a helicopter-axes point: (X, Y, Z) = (-y, -z, x) (docs/gltf.md). */
+static jt_vec3 to_gltf(jt_vec3 p) { return (jt_vec3){-p.y, -p.z, p.x}; }
+
+/* Opens in three.js as a web viewer loads it (GLTFLoader, AnimationMixer): every mesh, the
+ * triangles written, one animation over the stored duration, and at stored sample times the
+ * store node's world placement is the stored pose (points of its local frame, glTF axes). */
+static void test_view_opens_in_three(void **state)
+{
+    (void)state;
+    int s = find_series("full");
+    const int st = 3;
+    char glb[512];
+    path_in(glb, sizeof glb, "three-3.glb");
+    jt_gltf_info info;
+    jt_error err = {0};
+    assert_int_equal(jt_view_gltf(data, s, st, glb, NULL, &info, &err), JT_OK);
+    jt_run_traj tr;
+    assert_int_equal(jt_run_data_trajectory(data, s, st, &tr, &err), JT_OK);
+    const int k[3] = {0, tr.n / 2, tr.n - 1};
+    char times[3][32];
+    for (int i = 0; i < 3; i++) {
+        snprintf(times[i], sizeof times[i], "%.9g", tr.t[k[i]]);
+    }
+    jt_test_output r = jt_test_run_output((const char *const[]){
+        node_path, three_script, glb, times[0], times[1], times[2], NULL});
+    if (r.code != 0) {
+        fail_msg("three-load.mjs: exit %d\n%s%s", r.code, r.out, r.err);
+    }
+    int meshes = 0, triangles = 0, clips = 0;
+    double duration = 0;
+    assert_int_equal(sscanf(r.out, "meshes %d triangles %d animations %d duration %lf", &meshes,
+                            &triangles, &clips, &duration), 4);
+    assert_true(meshes >= 2);
+    assert_true(triangles >= info.triangles_heli + info.triangles_store);
+    assert_int_equal(clips, 1);
+    assert_close(duration, tr.t[tr.n - 1], 1e-6);
+    const char *line = strchr(r.out, '\n');
+    for (int i = 0; i < 3; i++) {
+        assert_non_null(line);
+        line = strstr(line, " store ");
+        assert_non_null(line);
+        jt_pose p = jt_run_data_store_pose(data, s, &tr, tr.t[k[i]]);
+        for (int j = 0; j < 4; j++) {
+            double x, y, z;
+            char key[8];
+            snprintf(key, sizeof key, " %d:", j);
+            const char *at = strstr(line, key);
+            assert_non_null(at);
+            assert_int_equal(sscanf(at + strlen(key), "%lf,%lf,%lf", &x, &y, &z), 3);
+            /* the node's local glTF point e_j is C^T e_j in store axes (x = Z, y = -X,
+               z = -Y), placed by the stored pose, then converted back to glTF axes */
+            jt_vec3 e_store = j == 1 ? (jt_vec3){0, -1, 0}
+                              : j == 2 ? (jt_vec3){0, 0, -1}
+                              : j == 3 ? (jt_vec3){1, 0, 0}
+                                       : (jt_vec3){0, 0, 0};
+            jt_vec3 w = jt_mat3_apply(p.rot, e_store);
+            jt_vec3 want = to_gltf((jt_vec3){w.x + p.pos.x, w.y + p.pos.y, w.z + p.pos.z});
+            assert_close(x, want.x, 1e-5);
+            assert_close(y, want.y, 1e-5);
+            assert_close(z, want.z, 1e-5);
+        }
+        line = strchr(line, '\n');
+    }
+    jt_test_output_free(&r);
+    jt_run_traj_free(&tr);
+}
+
 static void test_view_ground_frame(void **state)
 {
     (void)state;
@@ -742,6 +810,7 @@ int main(void)
         cmocka_unit_test(test_decimate_budget_parts_box),
         cmocka_unit_test(test_decimate_exact_and_bad_budget),
         cmocka_unit_test(test_view_matches_trajectory),
+        cmocka_unit_test(test_view_opens_in_three),
         cmocka_unit_test(test_view_ground_frame),
         cmocka_unit_test(test_view_collision_marks_contact),
         cmocka_unit_test(test_view_segment_is_the_exact_minimum),
