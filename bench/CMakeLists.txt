@@ -19,3 +19,7 @@ if(TARGET bench_envelope)
   target_compile_definitions(bench_envelope PRIVATE JT_CLI_PATH="$<TARGET_FILE:jettison_cli>"
                                                     JT_PYTHON="/usr/bin/python3")
 endif()
+# bench_views runs OpenBLAS on one thread, as the program does
+if(TARGET bench_views)
+  target_link_libraries(bench_views PRIVATE PkgConfig::OPENBLAS)
+endif()
