@@ -37,17 +37,6 @@ static int group_setup(void **state)
     return 0;
 }
 
-static jt_run_data *open_run(bool meshes)
-{
-    jt_run_data_opts o = {.load_meshes = meshes};
-    jt_run_data *d = NULL;
-    jt_error err = {0};
-    if (jt_run_data_open(run_dir, &o, &d, &err) != JT_OK) {
-        fail_msg("%s", err.message);
-    }
-    return d;
-}
-
 /* ---- the summary CSV, read back ------------------------------------------------------------ */
 
 typedef struct csv_row {
@@ -103,7 +92,7 @@ static void summary_row(const char *series, int index, csv_row *header, csv_row 
 static void test_states_match_summary(void **state)
 {
     (void)state;
-    jt_run_data *d = open_run(false);
+    jt_run_data *d = jt_test_open_run(run_dir, false);
     const jt_envelope *e = jt_run_data_envelope(d);
     assert_int_equal(jt_envelope_series_count(e), 2);
     for (int s = 0; s < 2; s++) {
@@ -154,7 +143,7 @@ static void test_trajectory_matches_export(void **state)
                                          "--series", "full", "--state", "3", "-o", out, NULL});
     char *text = jt_test_read_file(out);
     assert_non_null(text);
-    jt_run_data *d = open_run(false);
+    jt_run_data *d = jt_test_open_run(run_dir, false);
     jt_run_traj tr;
     jt_error err = {0};
     assert_int_equal(jt_run_data_trajectory(d, 0, 3, &tr, &err), JT_OK);
@@ -201,7 +190,7 @@ static jt_vec3 rotate(jt_quat q, jt_vec3 p)
 static void test_pose_and_closest(void **state)
 {
     (void)state;
-    jt_run_data *d = open_run(true);
+    jt_run_data *d = jt_test_open_run(run_dir, true);
     assert_non_null(jt_run_data_helicopter(d, 0));
     assert_non_null(jt_run_data_store(d, 0));
     jt_vec3 cg = jt_run_data_store_cg(d, 0);
@@ -247,7 +236,7 @@ static void test_pose_and_closest(void **state)
 static void test_selection_errors(void **state)
 {
     (void)state;
-    jt_run_data *d = open_run(false);
+    jt_run_data *d = jt_test_open_run(run_dir, false);
     int s = -2;
     jt_error err = {0};
     assert_int_equal(jt_run_data_find_series(d, NULL, &s, &err), JT_ERR_USAGE);

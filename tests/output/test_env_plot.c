@@ -222,17 +222,6 @@ static int count_files(const char *dir, const char *needle)
     return n;
 }
 
-static jt_run_data *open_run(bool meshes)
-{
-    jt_run_data_opts o = {.load_meshes = meshes};
-    jt_run_data *d = NULL;
-    jt_error err = {0};
-    if (jt_run_data_open(run_dir, &o, &d, &err) != JT_OK) {
-        fail_msg("jt_run_data_open: %s", err.message);
-    }
-    return d;
-}
-
 /* ---- the V-R maps ------------------------------------------------------------------------- */
 
 /* Every state's cell shows its summary row: the verdict in the ring, the distance in the fill. */
@@ -274,7 +263,7 @@ static void test_envelope_maps(void **state)
     char dir[1024], path[1200];
     jt_test_tmpdir_path(dir, sizeof dir, "maps");
     assert_int_equal(mkdir(dir, 0777), 0);
-    jt_run_data *d = open_run(false);
+    jt_run_data *d = jt_test_open_run(run_dir, false);
     written w = {0};
     jt_error err = {0};
     jt_plot_opts o = jt_plot_opts_default();
@@ -470,7 +459,7 @@ static void test_state_plots(void **state)
     char dir[1024], path[1200];
     jt_test_tmpdir_path(dir, sizeof dir, "state");
     assert_int_equal(mkdir(dir, 0777), 0);
-    jt_run_data *d = open_run(true);
+    jt_run_data *d = jt_test_open_run(run_dir, true);
     written w = {0};
     jt_error err = {0};
     assert_int_equal(jt_plot_state(d, 0, 6, dir, NULL, on_file, &w, &err), JT_OK);
@@ -521,7 +510,7 @@ static void test_state_plots(void **state)
     assert_int_equal(count_files(dir, "up_state2"), 0);
     jt_run_data_close(d);
     /* without the meshes the views cannot be drawn: refused before writing */
-    d = open_run(false);
+    d = jt_test_open_run(run_dir, false);
     assert_int_equal(jt_plot_state(d, 0, 0, dir, NULL, NULL, NULL, &err), JT_ERR_USAGE);
     assert_string_equal(err.field, "load_meshes");
     assert_int_equal(count_files(dir, "full_state0"), 0);

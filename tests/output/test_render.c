@@ -430,17 +430,6 @@ static bool drawn_near(const uint32_t *px, int w, int h, double u, double v, boo
     return false;
 }
 
-static jt_run_data *open_run(void)
-{
-    jt_run_data_opts o = {.load_meshes = true};
-    jt_run_data *d = NULL;
-    jt_error err = {0};
-    if (jt_run_data_open(run_dir, &o, &d, &err) != JT_OK) {
-        fail_msg("%s: %s", err.path, err.message);
-    }
-    return d;
-}
-
 /* The vertex of m (placed by pose) furthest right in the side view from c, and its pixel. */
 static void rightmost(const jt_mesh *m, jt_pose pose, jt_vec3 c, double fov_deg, int w, int h,
                       double *u, double *v)
@@ -470,7 +459,7 @@ static uint32_t *read_png(const char *path, int *w, int *h)
 static void test_render_pixels(void **state)
 {
     (void)state;
-    jt_run_data *d = open_run();
+    jt_run_data *d = jt_test_open_run(run_dir, true);
     jt_run_traj tr = {0};
     jt_error err = {0};
     assert_int_equal(jt_run_data_trajectory(d, 0, 0, &tr, &err), JT_OK);
@@ -577,7 +566,7 @@ static void test_background(void **state)
                                          "-o", out, NULL});
     int pw, ph;
     uint32_t *ref = read_png(photo, &pw, &ph);
-    jt_run_data *d = open_run();
+    jt_run_data *d = jt_test_open_run(run_dir, true);
     jt_run_traj tr = {0};
     jt_error err = {0};
     assert_int_equal(jt_run_data_trajectory(d, 0, 1, &tr, &err), JT_OK);

@@ -1,6 +1,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include "jt_test.h"
 
+#include "jettison/envelope.h"
+
 #include "jettison/polar.h"
 
 #include <errno.h>
@@ -203,6 +205,17 @@ void jt_test_make_example_run(const char *envelope, const char *duration, const 
     free(text);
     jt_test_run_ok(
         (const char *const[]){JT_CLI_PATH, "run", case_path, "-o", run_dir, "-q", NULL});
+}
+
+struct jt_run_data *jt_test_open_run(const char *run_dir, bool meshes)
+{
+    jt_run_data_opts o = {.load_meshes = meshes};
+    jt_run_data *d = NULL;
+    jt_error err = {0};
+    if (jt_run_data_open(run_dir, &o, &d, &err) != JT_OK) {
+        fail_msg("jt_run_data_open(%s): %s: %s", run_dir, err.path, err.message);
+    }
+    return d;
 }
 
 char *jt_test_replace_all(const char *text, const char *from, const char *to)

@@ -57,6 +57,9 @@ void jt_test_strip_envelope(char *text);
  * Fails the test on any error. */
 void jt_test_make_example_run(const char *envelope, const char *duration, const char *run_name,
                               char *case_path, size_t case_size, char *run_dir, size_t run_size);
+/* jt_run_data_open of a run folder, with or without its meshes; fails the test, with the
+ * error's file and message, when it cannot. Close with jt_run_data_close. */
+struct jt_run_data *jt_test_open_run(const char *run_dir, bool meshes);
 /* jt_test_run with its exit code and both outputs (asserted captured); free with
  * jt_test_output_free. */
 /* A warning sink that counts warnings and keeps the last message. */
