@@ -16,10 +16,20 @@
 jt_status env_db_fail(sqlite3 *db, const char *path, jt_error *err, const char *what)
 {
     int code = db != NULL ? sqlite3_errcode(db) : SQLITE_ERROR;
-    jt_status st = code == SQLITE_NOTADB || code == SQLITE_CORRUPT ? JT_ERR_FORMAT
-                   : code == SQLITE_NOMEM                           ? JT_ERR_NOMEM
-                                                                    : JT_ERR_IO;
     const char *why = db != NULL ? sqlite3_errmsg(db) : "cannot open";
+    if (code == SQLITE_CORRUPT) {
+        return jt_fail(err, JT_ERR_FORMAT, path, 0, "",
+                       "%s: the run database is damaged (SQLite: %s): move it aside and run "
+                       "again to recompute its results, or restore a copy",
+                       what, why);
+    }
+    if (code == SQLITE_NOTADB) {
+        return jt_fail(err, JT_ERR_FORMAT, path, 0, "",
+                       "%s: not a jettison run database (SQLite: %s; a damaged header looks the "
+                       "same)",
+                       what, why);
+    }
+    jt_status st = code == SQLITE_NOMEM ? JT_ERR_NOMEM : JT_ERR_IO;
     if (code == SQLITE_BUSY || code == SQLITE_LOCKED) {
         why = "the database is in use by another jettison run";
     }
@@ -66,7 +76,7 @@ jt_status env_db_get_meta(env_db *d, const char *key, char *out, size_t size, jt
     out[0] = '\0';
     if (sqlite3_prepare_v2(d->db, "SELECT value FROM meta WHERE key = ?", -1, &q, NULL) !=
         SQLITE_OK) {
-        return env_db_fail(d->db, d->path, err, "not a jettison run database");
+        return env_db_fail(d->db, d->path, err, "reading the run database's meta table");
     }
     sqlite3_bind_text(q, 1, key, -1, SQLITE_STATIC);
     int rc = sqlite3_step(q);
@@ -109,8 +119,7 @@ static jt_status check_identity(env_db *d, const char *case_path, jt_error *err)
     jt_status st = env_db_get_meta(d, "format_version", version, sizeof version, err);
     st = st == JT_OK ? env_db_get_meta(d, "case_path", owner, sizeof owner, err) : st;
     if (st != JT_OK) {
-        return jt_fail(err, JT_ERR_FORMAT, d->path, 0, "",
-                       "not a jettison run database (%s)", err->message);
+        return st;
     }
     if (atoi(version) != JT_ENV_FORMAT_VERSION) {
         return jt_fail(err, JT_ERR_FORMAT, d->path, 0, "format_version",
@@ -148,7 +157,7 @@ static jt_status count_tables(env_db *d, int *n, jt_error *err)
         return JT_OK;
     }
     if (rc == SQLITE_BUSY || rc == SQLITE_LOCKED || rc == SQLITE_IOERR || rc == SQLITE_CANTOPEN ||
-        rc == SQLITE_PERM || rc == SQLITE_FULL) {
+        rc == SQLITE_PERM || rc == SQLITE_FULL || rc == SQLITE_CORRUPT || rc == SQLITE_NOTADB) {
         return env_db_fail(d->db, d->path, err, "cannot read the run database");
     }
     return jt_fail(err, JT_ERR_FORMAT, d->path, 0, "", "not a jettison run database: %s",

@@ -105,17 +105,7 @@ typedef jt_status (*state_visitor)(void *ctx, const export_state *s, jt_error *e
 
 static jt_status db_fail(const exporter *ex, jt_error *err, const char *what)
 {
-    int code = sqlite3_errcode(ex->db);
-    if (code == SQLITE_NOTADB || code == SQLITE_CORRUPT) {
-        return jt_fail(err, JT_ERR_FORMAT, ex->path, 0, "",
-                       "%s: %s (not a jettison run database, or a damaged one)", what,
-                       sqlite3_errmsg(ex->db));
-    }
-    jt_status st = code == SQLITE_NOMEM ? JT_ERR_NOMEM : JT_ERR_IO;
-    const char *why = code == SQLITE_BUSY || code == SQLITE_LOCKED
-                          ? "the database is locked by another process"
-                          : sqlite3_errmsg(ex->db);
-    return jt_fail(err, st, ex->path, 0, "", "%s: %s", what, why);
+    return env_db_fail(ex->db, ex->path, err, what);
 }
 
 /* Read-only, inside one transaction: one consistent snapshot however long the export takes. */
