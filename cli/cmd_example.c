@@ -11,7 +11,8 @@ static const char example_help[] =
     "Writes a complete, self-contained case folder: DIR/case.yaml (commented), the Puma data\n"
     "set DIR/puma.yaml, the drop tank's polar DIR/tank.h5 (Jorgensen's estimate of its shape),\n"
     "the fuselage's difference vector at the mount DIR/mount.h5 (a source panel method) and\n"
-    "the helicopter's and the tank's meshes DIR/meshes/*.stl. Then\n"
+    "the helicopter's and the tank's meshes DIR/meshes/*.stl, and a camera DIR/camera.yaml\n"
+    "for jettison render. Then\n"
     "  jettison run DIR/case.yaml\n"
     "runs its envelope (series full-tank and empty-tank) with no data of your own.\n"
     "--full       the full envelope (1300 states) instead of the quick one (252)\n"
@@ -75,8 +76,9 @@ int cmd_example(int argc, char **argv)
            "  %s/tank.h5         the tank's polar (Jorgensen's estimate, rbf)\n"
            "  %s/mount.h5        the fuselage's difference vector at the mount (panel method)\n"
            "  %s/meshes/*.stl    9 helicopter parts and the tank\n"
+           "  %s/camera.yaml     a camera on the airframe, for jettison render\n"
            "next: jettison run %s/case.yaml   (jettison plan %s/case.yaml lists its states)\n",
            e.full ? "full, 1300-state" : "quick, 252-state", e.dir, e.dir, e.dir, e.dir, e.dir,
-           e.dir, e.dir, e.dir);
+           e.dir, e.dir, e.dir, e.dir);
     return EXIT_OK;
 }

@@ -10,7 +10,8 @@ set(JT_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH "Share
 # Each also runs under ASan + UBSan; every other test runs under memcheck.
 set(JT_MEMCHECK_NATIVE test_clear_query test_fcl_cross test_clear_case test_heli_flight
     test_polar_plot test_interp test_trim test_tri_dist test_vector_polar test_env_run
-    test_env_cli test_example test_panel test_example_case test_render test_gltf test_env_plot)
+    test_env_cli test_example test_panel test_example_case test_render test_gltf test_env_plot
+    test_env_kill test_env_faults)
 
 file(GLOB JT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.c)
 foreach(src ${JT_TEST_SOURCES})
@@ -48,6 +49,10 @@ endif()
 # The export test writes its own run database with SQLite (libjettison links it privately).
 if(TARGET test_env_export)
   target_link_libraries(test_env_export PRIVATE PkgConfig::SQLITE3)
+endif()
+# The kill test compares the rows of the run databases with SQLite.
+if(TARGET test_env_kill)
+  target_link_libraries(test_env_kill PRIVATE PkgConfig::SQLITE3)
 endif()
 # The envelope CLI test polls a running run's database read-only with SQLite and skips its MPI
 # test when libjettison was built without MPI; its runs (threads, kills, MPI) take a while.
