@@ -306,21 +306,6 @@ static jt_status part_start(const jt_mesh *m, int part, jt_gltf_part *out, part_
     return st;
 }
 
-jt_status jt_gltf_cluster_part(const jt_mesh *m, int part, double h, jt_gltf_part *out,
-                               jt_error *err)
-{
-    part_geom g;
-    cluster c;
-    jt_status st = part_start(m, part, out, &g, &c, err);
-    if (st != JT_OK) {
-        return st;
-    }
-    int n = cluster_run(&g, h > 0.0 ? h : 0.0, &c);
-    st = emit_part(&g, &c, n, h > 0.0 ? h : 0.0, out, err);
-    cluster_free(&c);
-    part_geom_free(&g);
-    return st;
-}
 
 /* The smallest cell size (to 1 %) whose clustering keeps at most share triangles: leaves that
  * clustering in c. The exact mesh when it fits. */
@@ -354,8 +339,10 @@ static double fit_share(const part_geom *g, int share, cluster *c)
     return h;
 }
 
-static jt_status decimate_part(const jt_mesh *m, int part, int share, jt_gltf_part *out,
-                               jt_error *err)
+/* One part clustered: to at most share triangles (the cell size found), or with share <= 0 at
+ * the cell size h (0: exact). */
+static jt_status decimate_part_at(const jt_mesh *m, int part, int share, double h,
+                                  jt_gltf_part *out, jt_error *err)
 {
     part_geom g;
     cluster c;
@@ -363,14 +350,30 @@ static jt_status decimate_part(const jt_mesh *m, int part, int share, jt_gltf_pa
     if (st != JT_OK) {
         return st;
     }
-    double h = share > 0 ? fit_share(&g, share, &c) : 0.0;
-    if (share <= 0) {
-        cluster_run(&g, 0.0, &c);
+    h = h > 0.0 ? h : 0.0;
+    int keep = 0;
+    if (share > 0) {
+        h = fit_share(&g, share, &c);
+        keep = share;
+    } else {
+        keep = cluster_run(&g, h, &c);
     }
-    st = emit_part(&g, &c, share > 0 ? share : c.n_kept, h, out, err);
+    st = emit_part(&g, &c, keep, h, out, err);
     cluster_free(&c);
     part_geom_free(&g);
     return st;
+}
+
+static jt_status decimate_part(const jt_mesh *m, int part, int share, jt_gltf_part *out,
+                               jt_error *err)
+{
+    return decimate_part_at(m, part, share, 0.0, out, err);
+}
+
+jt_status jt_gltf_cluster_part(const jt_mesh *m, int part, double h, jt_gltf_part *out,
+                               jt_error *err)
+{
+    return decimate_part_at(m, part, 0, h, out, err);
 }
 
 /* ---- the budget ------------------------------------------------------------------------------ */
