@@ -21,6 +21,9 @@ int cli_exit_code(jt_status st);
 int cli_report(const jt_error *err);
 /* Prints "jettison: <command>: <message>" and a hint to see --help; returns EXIT_USAGE. */
 int cli_usage_error(const char *command, const char *fmt, ...) JT_PRINTF(2, 3);
+#if defined(__clang_analyzer__) /* shown to the analyser, which cannot see cli_common.c */
+#define cli_usage_error(...) (cli_usage_error(__VA_ARGS__), EXIT_USAGE)
+#endif
 /* A warning sink that prints "warning: path:line: field: message" to stderr. */
 jt_sink cli_warning_sink(void);
 

@@ -30,7 +30,8 @@ int cli_report(const jt_error *err)
     return cli_exit_code(err->status);
 }
 
-int cli_usage_error(const char *command, const char *fmt, ...)
+/* the name in parentheses: cli.h shows the analyser a macro of the same name */
+int(cli_usage_error)(const char *command, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);

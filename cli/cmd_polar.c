@@ -156,7 +156,7 @@ static int parse_options(cli_args *a, polar_cli *c, const char *help)
         }
 #define OPT(name, field)                                                                    \
     if (r == 0 && (r = cli_option(a, arg, name, &v)) == 1) {                                \
-        field = v;                                                                          \
+        (field) = v;                                                                        \
         continue;                                                                           \
     }
         OPT("--name", c->name)

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Static analysis that CI runs (.ci/run): cppcheck over the library and the program, with the
-# checks chosen below; any finding fails. A false positive is suppressed in place, on the line
-# before it, with the reason: /* cppcheck-suppress <id> ; why */.
+# Static analysis that CI runs (.ci/run): cppcheck, then clang-tidy, over the library and the
+# program, with the checks chosen below and in .clang-tidy; any finding fails. A false positive
+# is suppressed in place, on the line before it, with the reason:
+#   /* cppcheck-suppress <id> ; why */     /* NOLINTNEXTLINE(<check>): why */
 #   warning      undefined behaviour, uninitialised reads, null dereferences, leaks, bad format
 #                strings, wrong sizeof, mismatched allocation and deallocation
 #   portability  code whose behaviour depends on the platform (pointer/int casts, shifts)
@@ -20,3 +21,17 @@ if grep -E ': (error|warning|portability):' "$out"; then
   exit 1
 fi
 echo "analyse: cppcheck $(cppcheck --version | cut -d' ' -f2): clean (warning, portability)"
+
+# clang-tidy reads the compile commands of a clang configuration (configured, not built: the
+# generated headers come from the configure step). jt_fail and cli_usage_error are shown to its
+# analyser as yielding their status (core.h, cli.h), else it follows failures that return OK.
+command -v clang-tidy >/dev/null || { echo "analyse: clang-tidy is not installed" >&2; exit 2; }
+tidy_dir="${JT_TIDY_BUILD_DIR:-build-tidy}"
+CC=clang cmake -S . -B "$tidy_dir" -DCMAKE_EXPORT_COMPILE_COMMANDS=ON -DJT_BUILD_TESTS=OFF \
+  -DJT_BUILD_BENCH=OFF > /dev/null
+run-clang-tidy -p "$tidy_dir" -quiet -j "$(nproc)" "$PWD/(src|cli)/" > "$out" 2>&1 || true
+if sed -r 's/\x1b\[[0-9;]*m//g' "$out" | grep -E '^/.*: (warning|error):'; then
+  echo "analyse: clang-tidy found the above (.clang-tidy lists the checks and why)" >&2
+  exit 1
+fi
+echo "analyse: $(clang-tidy --version | grep -o 'LLVM version [0-9.]*'): clean (.clang-tidy)"

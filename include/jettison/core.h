@@ -143,6 +143,16 @@ JT_API jt_status jt_fail_at(jt_error *err, const char *origin, jt_status st, con
     jt_fail_at((err), JT_ORIGIN, (st), (path), (line), 0, (field), __VA_ARGS__)
 #define jt_fail_col(err, st, path, line, col, field, ...) \
     jt_fail_at((err), JT_ORIGIN, (st), (path), (line), (col), (field), __VA_ARGS__)
+#if defined(__clang_analyzer__)
+/* The analyser (clang-tidy, tools/analyse.sh) cannot see into jt_fail_at, another translation
+ * unit, and so follows paths where a failure returns JT_OK; it is shown that jt_fail yields st. */
+#undef jt_fail
+#undef jt_fail_col
+#define jt_fail(err, st, path, line, field, ...) \
+    (jt_fail_at((err), JT_ORIGIN, (st), (path), (line), 0, (field), __VA_ARGS__), (st))
+#define jt_fail_col(err, st, path, line, col, field, ...) \
+    (jt_fail_at((err), JT_ORIGIN, (st), (path), (line), (col), (field), __VA_ARGS__), (st))
+#endif
 
 /* Adds location to an error raised by a lower level that did not know it: fills path, line and
  * field only where they are still empty or zero. Returns err->status. */

@@ -67,7 +67,9 @@ static jt_status list_dir(const char *dir, char ***names, int *n, jt_error *err)
         *n += st == JT_OK;
     }
     closedir(d);
-    qsort(*names, (size_t)*n, sizeof **names, cmp_names);
+    if (*n > 1) { /* an empty folder leaves *names NULL, which qsort must not be given */
+        qsort(*names, (size_t)*n, sizeof **names, cmp_names);
+    }
     return st;
 }
 

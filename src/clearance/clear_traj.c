@@ -428,7 +428,7 @@ static jt_status refine(walker *w, jt_clear_traj_result *r, check c0, check c1, 
         *bound = lb;
         return JT_OK;
     }
-    double tm = 0.5 * (c0.t + c1.t), b0, b1;
+    double tm = 0.5 * (c0.t + c1.t), b0 = INFINITY, b1 = INFINITY; /* set unless refine fails */
     jt_clear_result q;
     jt_status st = check_at(w, tm, &q, err);
     if (st != JT_OK) {

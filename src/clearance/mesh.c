@@ -165,6 +165,7 @@ typedef struct edge_key {
 
 static bool edge_less(const edge_key *x, const edge_key *y)
 {
+    /* NOLINTNEXTLINE(clang-analyzer-core.UndefinedBinaryOperatorResult): count_edges compares only keys already inserted below fill[lo]; the analyser cannot follow the bucket offsets */
     return x->part != y->part ? x->part < y->part
            : x->hi != y->hi   ? x->hi < y->hi
                               : x->forward < y->forward;

@@ -56,7 +56,8 @@ jt_h5_reason_text jt_h5_reason(void)
     return r;
 }
 
-jt_status jt_h5_fail(const jt_h5f *f, jt_status st, const char *field, const char *what)
+/* the name in parentheses: h5_util.h shows the analyser a macro of the same name */
+jt_status(jt_h5_fail)(const jt_h5f *f, jt_status st, const char *field, const char *what)
 {
     jt_h5_reason_text r = jt_h5_reason();
     return jt_fail(f->err, st, f->path, 0, field, "%s%s%s", what, r.text[0] ? ": HDF5 says " : "",

@@ -44,6 +44,9 @@ void jt_h5_enter(jt_h5_quiet *q);
 void jt_h5_leave(const jt_h5_quiet *q);
 jt_h5_reason_text jt_h5_reason(void);
 jt_status jt_h5_fail(const jt_h5f *f, jt_status st, const char *field, const char *what);
+#if defined(__clang_analyzer__) /* it returns st: shown to the analyser (see jt_fail) */
+#define jt_h5_fail(f, st, field, what) (jt_h5_fail((f), (st), (field), (what)), (st))
+#endif
 void jt_h5_close_ids(hid_t a, hid_t b, hid_t c);
 hid_t jt_h5_untimed_plist(hid_t cls);
 jt_status jt_h5_put_group(const jt_h5f *f, const char *name);

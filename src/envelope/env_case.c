@@ -239,11 +239,18 @@ static jt_status parse_explicit(env_series *s, const jt_cfg_node *list, const en
     return st;
 }
 
+/* By value, so that 0 and -0 (a sideslip written "-0 deg") are the same state. */
+static bool same_state(const jt_trim_query *a, const jt_trim_query *b)
+{
+    return a->V == b->V && a->R == b->R && a->S == b->S && a->dt == b->dt &&
+           a->altitude == b->altitude;
+}
+
 static jt_status check_unique_states(const env_series *s, const jt_cfg_node *at, jt_error *err)
 {
     for (int i = 0; i < s->n_states; i++) {
         for (int j = 0; j < i && s->n_states <= 20000; j++) {
-            if (memcmp(&s->states[i], &s->states[j], sizeof s->states[i]) == 0) {
+            if (same_state(&s->states[i], &s->states[j])) {
                 return jt_cfg_fail(at, err, "states %d and %d of series '%s' are the same "
                                    "flight state", j, i, s->name);
             }

@@ -86,6 +86,7 @@ jt_status env_sched_run(const env_sched *s, jt_error *err)
     }
     omp_init_lock(&r.lock);
     long next = 0;
+    /* NOLINTNEXTLINE(clang-analyzer-deadcode.DeadStores): read by the OpenMP clause below, which the analyser does not model */
     int threads = s->threads < s->n ? s->threads : (int)s->n;
 #pragma omp parallel num_threads(threads) default(none) shared(r, next)
     worker(&r, &next);

@@ -441,6 +441,7 @@ jt_status jt_gltf_decimate(const jt_mesh *m, int max_triangles, const char *fiel
     }
     jt_status st = JT_OK;
     for (int p = 0; p < np && st == JT_OK; p++) {
+        /* NOLINTNEXTLINE(clang-analyzer-core.CallAndMessage): share_budget fills every one of the np parts; the analyser does not know that jt_mesh_part_count gives np again */
         st = decimate_part(m, p, share[p], &out->parts[p], err);
         out->n_parts = p + 1;
         out->triangles += out->parts[p].n_triangles;

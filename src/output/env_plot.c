@@ -280,12 +280,14 @@ static jt_status walk_samples(walk *w, double *t, double *dist, int *n, jt_error
         double ti = rel->samples[i].t, dm = 0.0;
         jt_pose pose = jt_run_data_store_pose(w->d, w->series, w->s->tr, ti);
         if (exempt && ti >= w->o.mount_exempt_time) {
+            /* NOLINTNEXTLINE(clang-analyzer-unix.Malloc): w->skip and w->mount_only belong to compute_history, which frees both; the analyser loses them in the struct */
             st = walk_query(w, &pose, w->mount_only, &dm, err);
             exempt = st == JT_OK && dm < w->o.mount_exempt_distance;
         }
         if (mount >= 0) {
             w->skip[mount] = exempt || (w->o.skip_a != NULL && w->o.skip_a[mount]);
         }
+        /* NOLINTNEXTLINE(clang-analyzer-unix.Malloc): as above */
         st = st == JT_OK ? walk_query(w, &pose, w->skip, &dist[*n], err) : st;
         t[*n] = ti;
         *n += st == JT_OK;

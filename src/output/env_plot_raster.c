@@ -39,6 +39,7 @@ static double edge(pt2 a, pt2 b, double x, double y)
 
 static void fill_triangle(unsigned char *s, int sw, int sh, pt2 a, pt2 b, pt2 c, ink_box *ink)
 {
+    /* NOLINTNEXTLINE(clang-analyzer-core.CallAndMessage): the analyser does not know that every triangle index is below the vertex count project() filled */
     double area = edge(a, b, c.x, c.y);
     if (area == 0.0 || !isfinite(area)) {
         return; /* edge-on: its neighbours cover the line it projects to */

@@ -549,6 +549,7 @@ static void draw_cv(cairo_t *cr, const plot_ctx *c)
     jt_plot_text_at(cr, 0.5 * c->width, 0.5 * MARGIN_TOP - 4.0, 0.5, 0.5, buf);
     double cw = c->width / 3.0, ch = (c->height - MARGIN_TOP) / (double)cv_rows(&c->in);
     for (int k = 0; k < c->in.n_comp; k++) {
+        /* NOLINTNEXTLINE(bugprone-integer-division): k / 3 is the panel row, whole by intent */
         cv_panel(cr, c, k, (k % 3) * cw, MARGIN_TOP + (k / 3) * ch, cw, ch);
     }
 }

@@ -329,6 +329,7 @@ static void raster_body(const jt_camera *c, zbuf *b, const jt_render_body *bd, c
             continue;
         }
         /* the camera is at the origin: a face turned away has its normal along p0 */
+        /* NOLINTNEXTLINE(bugprone-signed-char-misuse): cull is a sign, -1, 0 or +1, not a character */
         int cull = bd->edges->cull[jt_mesh_triangle_part(bd->mesh, i)];
         jt_vec3 n = jt_vec3_cross(jt_vec3_sub(p[1], p[0]), jt_vec3_sub(p[2], p[0]));
         if (cull != 0 && cull * jt_vec3_dot(n, p[0]) > 0.0) {

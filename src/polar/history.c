@@ -303,7 +303,7 @@ jt_status jt_choose_function_object(const char *pp, const char *wanted, const jt
         char fo[512];
         jt_file_list l = {0, 0, NULL};
         int t = 0;
-        if (e->d_name[0] == '.' || (wanted != NULL && strcmp(e->d_name, wanted))) {
+        if (e->d_name[0] == '.' || (wanted != NULL && strcmp(e->d_name, wanted) != 0)) {
             continue;
         }
         st = jt_path_join(pp, e->d_name, fo, sizeof fo, err);

@@ -306,7 +306,7 @@ jt_status jt_linear_cross_validate(const jt_model *m, jt_cv_report *out, jt_erro
         st = loo_one(m, i, u, y, e[i], &skip[i], err);
     }
     int n_second = 0;
-    for (int i = 0; second != NULL && i < n; i++) {
+    for (int i = 0; st == JT_OK && second != NULL && i < n; i++) { /* skip is NULL on failure */
         n_second += second[i] ? 1 : 0;
         skip[i] = skip[i] || second[i];
     }
