@@ -13,6 +13,10 @@ set(JT_MEMCHECK_NATIVE test_clear_query test_fcl_cross test_clear_case test_heli
     test_env_cli test_example test_panel test_example_case test_render test_gltf test_env_plot
     test_env_kill test_env_faults)
 
+# The CLI smoke tests: in the valgrind pass each jettison they start runs under memcheck
+# (jt_test_spawn), the test program itself natively.
+set(JT_MEMCHECK_CLI test_cli_smoke test_bad_inputs)
+
 file(GLOB JT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.c)
 foreach(src ${JT_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -31,7 +35,7 @@ foreach(src ${JT_TEST_SOURCES})
     JT_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   # test paths are built with snprintf into fixed buffers sized for the temp folders they use
   target_compile_options(${name} PRIVATE -Wno-format-truncation)
-  if(JT_VALGRIND AND NOT name IN_LIST JT_MEMCHECK_NATIVE)
+  if(JT_VALGRIND AND NOT name IN_LIST JT_MEMCHECK_NATIVE AND NOT name IN_LIST JT_MEMCHECK_CLI)
     # AddressSanitizer does not see reads of uninitialised memory; memcheck does
     set_property(TARGET ${name} PROPERTY CROSSCOMPILING_EMULATOR
                  valgrind --error-exitcode=99 --track-origins=yes --leak-check=no -q)
@@ -40,6 +44,9 @@ foreach(src ${JT_TEST_SOURCES})
   # 77: a test whose external tool is absent says so and is reported as skipped, not passed
   set_tests_properties(${stage}.${name} PROPERTIES LABELS "unit;${stage}"
                        ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout" SKIP_RETURN_CODE 77)
+  if(JT_VALGRIND AND name IN_LIST JT_MEMCHECK_CLI)
+    set_property(TEST ${stage}.${name} APPEND PROPERTY ENVIRONMENT "JT_TEST_CLI_VALGRIND=1")
+  endif()
 endforeach()
 # The FCL cross-check links the C++ reference wrapper when FCL was found (top-level CMakeLists);
 # without it the test is built alone and skips (77), or fails when JT_REQUIRE_FCL=1.

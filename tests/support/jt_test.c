@@ -110,6 +110,28 @@ static char *slurp_fd(int fd)
     return buf;
 }
 
+/* In the valgrind pass the CLI smoke tests (tests/CMakeLists.txt, JT_MEMCHECK_CLI) run each
+ * jettison they start under memcheck: an error there exits 99, which no test expects. */
+static void exec_cli(const char *const *argv)
+{
+    const char *vg = getenv("JT_TEST_CLI_VALGRIND");
+    if (vg != NULL && strcmp(vg, "1") == 0 && strcmp(argv[0], JT_CLI_PATH) == 0) {
+        enum { PREFIX = 6, MAX_ARGS = 250 };
+        const char *args[PREFIX + MAX_ARGS + 1] = {"valgrind", "--error-exitcode=99",
+                                                   "--track-origins=yes", "--leak-check=no",
+                                                   "-q", "--"};
+        int n = 0;
+        while (argv[n] != NULL && n < MAX_ARGS) {
+            args[PREFIX + n] = argv[n];
+            n++;
+        }
+        args[PREFIX + n] = NULL;
+        execvp(args[0], (char *const *)args);
+        _exit(127);
+    }
+    execv(argv[0], (char *const *)argv);
+}
+
 long jt_test_spawn(const char *const *argv, const char *out_path, const char *err_path,
                    const char *env_set)
 {
@@ -130,7 +152,7 @@ long jt_test_spawn(const char *const *argv, const char *out_path, const char *er
             snprintf(name, sizeof name, "%.*s", (int)(eq - env_set), env_set);
             setenv(name, eq + 1, 1);
         }
-        execv(argv[0], (char *const *)argv);
+        exec_cli(argv);
         _exit(127);
     }
     return (long)pid;

@@ -1,0 +1,200 @@
+/* One run of every jettison command on small inputs, through the real program. In the valgrind
+ * pass each of these runs under memcheck (JT_MEMCHECK_CLI in tests/CMakeLists.txt): this is the
+ * program's memory check, so the inputs are kept small (a unit-cube helicopter, a one-second
+ * drop, two flight states) while every stage's code runs: polar build and lookup, trim, drop,
+ * mesh import and mass properties, clearance, the envelope run and its export, plot, view and
+ * render. Each step asserts its exit status and the files it must write. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include <cmocka.h>
+
+#include "jt_test.h"
+
+static char dir[256];
+
+static bool exists(const char *name)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    struct stat st;
+    return stat(path, &st) == 0 && st.st_size > 0;
+}
+
+static void in_dir(char *out, size_t size, const char *name)
+{
+    snprintf(out, size, "%s/%s", dir, name);
+}
+
+/* The tank-drop example's case, with absolute paths, a one-second drop, unit cubes as meshes
+ * and an envelope of two states. */
+static void write_case(void)
+{
+    char *text = jt_test_read_file(JT_EXAMPLES_DIR "/tank-drop/case.yaml");
+    assert_non_null(text);
+    jt_test_strip_envelope(text);
+    char *clear = strstr(text, "\nclearance:");
+    assert_non_null(clear);
+    clear[1] = '\0';
+    char *a = jt_test_replace_all(text, "../../data/", JT_TESTS_DIR "/../data/");
+    char *b = jt_test_replace_all(a, "duration: 3 s", "duration: 1 s");
+    char extra[2048];
+    snprintf(extra, sizeof extra,
+             "clearance:\n"
+             "  helicopter:\n"
+             "    - {file: %s/meshes/cube_ascii.stl, name: fuselage}\n"
+             "    - {file: %s/meshes/cube_binary.stl, name: pylon, origin: [0 m, 1.2 m, 0 m]}\n"
+             "  store: {file: %s/meshes/cube_binary.stl, scale: 0.5}\n"
+             "  margin: 0.05 m\n"
+             "  mount: {part: pylon, exempt_time: 0.05 s, exempt_distance: 0.05 m}\n"
+             "  history: true\n"
+             "envelope:\n"
+             "  units: {V: kt, R: ft/min, S: deg, T: ISA, A: ft}\n"
+             "  series:\n"
+             "    - name: smoke\n"
+             "      V: [60, 100]\n"
+             "      R: [0]\n"
+             "      S: [0]\n"
+             "      T: [ISA+15]\n"
+             "      A: [1000]\n",
+             JT_TEST_DATA_DIR, JT_TEST_DATA_DIR, JT_TEST_DATA_DIR);
+    char path[512];
+    in_dir(path, sizeof path, "case.yaml");
+    size_t n = strlen(b) + strlen(extra) + 1;
+    char *all = malloc(n);
+    assert_non_null(all);
+    snprintf(all, n, "%s%s", b, extra);
+    jt_test_write_file(path, all);
+    free(all);
+    free(b);
+    free(a);
+    free(text);
+}
+
+static void test_version_and_help(void **state)
+{
+    (void)state;
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "--version", NULL});
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "--help", NULL});
+    char *err = NULL;
+    int code = jt_test_run((const char *const[]){JT_CLI_PATH, "no-such-command", NULL}, NULL,
+                           &err);
+    assert_int_equal(code, 2);
+    free(err);
+}
+
+static void test_polar(void **state)
+{
+    (void)state;
+    char polar[512];
+    in_dir(polar, sizeof polar, "tank.h5");
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "polar", "build",
+                                         JT_EXAMPLES_DIR "/tank/polar.yaml", "-o", polar, NULL});
+    assert_true(exists("tank.h5"));
+    char *out = NULL;
+    int code = jt_test_run((const char *const[]){JT_CLI_PATH, "polar", "lookup", polar, "--alpha",
+                                                 "10", "--beta", "5", NULL},
+                           &out, NULL);
+    assert_int_equal(code, 0);
+    assert_non_null(out);
+    assert_true(strlen(out) > 0);
+    free(out);
+}
+
+static void test_trim_and_drop(void **state)
+{
+    (void)state;
+    char case_path[512], csv[512], h5[512];
+    in_dir(case_path, sizeof case_path, "case.yaml");
+    in_dir(csv, sizeof csv, "drop.csv");
+    in_dir(h5, sizeof h5, "drop.h5");
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "trim", case_path, "--V", "80kt", "--R",
+                                         "500ft/min", "--json", NULL});
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "drop", case_path, "--V", "80kt", "--R",
+                                         "500ft/min", "-o", csv, NULL});
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "drop", case_path, "--V", "80kt", "-o", h5,
+                                         NULL});
+    assert_true(exists("drop.csv"));
+    assert_true(exists("drop.h5"));
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "clear", case_path, h5, NULL});
+}
+
+static void test_mesh_info(void **state)
+{
+    (void)state;
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "mesh", "info",
+                                         JT_TEST_DATA_DIR "/meshes/cube_binary.stl", "--mass",
+                                         "10kg", "--json", NULL});
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "mesh", "info",
+                                         JT_TEST_DATA_DIR "/meshes/groups.obj", NULL});
+}
+
+static void test_envelope_and_views(void **state)
+{
+    (void)state;
+    char case_path[512], run[512], csv[512], glb[512], plots[512];
+    in_dir(case_path, sizeof case_path, "case.yaml");
+    in_dir(run, sizeof run, "run");
+    in_dir(csv, sizeof csv, "export.csv");
+    in_dir(glb, sizeof glb, "state.glb");
+    in_dir(plots, sizeof plots, "plots");
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "plan", case_path, NULL});
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "run", case_path, "-o", run, "-q", "-j", "2",
+                                         NULL});
+    char summary[512];
+    in_dir(summary, sizeof summary, "run/summary-smoke.csv");
+    char *text = jt_test_read_file(summary);
+    assert_non_null(text);
+    int rows = 0;
+    for (const char *p = text; (p = strchr(p, '\n')) != NULL; p++) {
+        rows++;
+    }
+    assert_int_equal(rows, 3); /* the header and the two states */
+    assert_null(strstr(text, "failed"));
+    free(text);
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "export", run, "-o", csv, NULL});
+    assert_true(exists("export.csv"));
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "view", run, "--state", "1", "-o", glb,
+                                         NULL});
+    assert_true(exists("state.glb"));
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "plot", run, "-o", plots, "--format", "png",
+                                         NULL});
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "plot", run, "--state", "0", "-o", plots,
+                                         "--format", "svg", NULL});
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "render", run, "--state", "0", "--camera",
+                                         JT_EXAMPLES_DIR "/tank-drop/camera.yaml", "--times",
+                                         "0,0.5", NULL});
+    assert_true(exists("run/renders/smoke-state-0-t0.000.png") ||
+                exists("run/renders/smoke-state-0-t0.png"));
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    jt_test_mkdtemp(dir, sizeof dir);
+    write_case();
+    /* the case names its polar beside it: tank.h5 */
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    jt_test_rmtree(dir);
+    return 0;
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_version_and_help), cmocka_unit_test(test_polar),
+        cmocka_unit_test(test_trim_and_drop),    cmocka_unit_test(test_mesh_info),
+        cmocka_unit_test(test_envelope_and_views),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
