@@ -6,8 +6,8 @@ set(JT_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH "Share
 
 # memcheck runs a program 20-50 times slower: these numeric tests (brute force, random sweeps,
 # trims, 6DoF flights, whole drops) would take most of the valgrind pass under it (the 6DoF
-# flights and the drops alone took 11 of its 20 CPU-minutes); in that pass they run natively.
-# Each also runs under ASan + UBSan; every other test runs under memcheck.
+# flights and the drops alone took 11 of its 20 CPU-minutes); that pass leaves them out, as the
+# Release and ASan + UBSan passes run them. Every other test runs under memcheck.
 set(JT_MEMCHECK_NATIVE test_clear_query test_fcl_cross test_clear_case test_heli_flight
     test_polar_plot test_interp test_trim test_tri_dist test_vector_polar test_env_run
     test_env_cli test_example test_panel test_example_case test_render test_gltf test_env_plot
@@ -22,6 +22,9 @@ foreach(src ${JT_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   get_filename_component(dir ${src} DIRECTORY)
   get_filename_component(stage ${dir} NAME)
+  if(JT_VALGRIND AND name IN_LIST JT_MEMCHECK_NATIVE)
+    continue() # not under memcheck: the Release and ASan passes run it already
+  endif()
   add_executable(${name} ${src} ${CMAKE_CURRENT_SOURCE_DIR}/support/jt_test.c)
   target_link_libraries(${name} PRIVATE jettison PkgConfig::CMOCKA PkgConfig::HDF5)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/support

@@ -194,15 +194,29 @@ static void test_seed_1(void **state)
     kill_and_resume(1);
 }
 
+/* Under AddressSanitizer (its CI pass) one seed: the sanitizer checks the memory of the
+ * resume path, which one seed runs as well as three; the Release pass runs all three. */
+#if defined(__SANITIZE_ADDRESS__)
+#define MORE_SEEDS false
+#else
+#define MORE_SEEDS true
+#endif
+
 static void test_seed_2(void **state)
 {
     (void)state;
+    if (!MORE_SEEDS) {
+        skip();
+    }
     kill_and_resume(2);
 }
 
 static void test_seed_3(void **state)
 {
     (void)state;
+    if (!MORE_SEEDS) {
+        skip();
+    }
     kill_and_resume(3);
 }
 
