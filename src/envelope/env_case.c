@@ -1,7 +1,7 @@
 /* The case file's `envelope:` section: calculation series expanded into flight states, each
  * series' cases built from the case merged with its overrides, and the content hashes that key
  * every stored result (docs/envelope.md). */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* realpath */
 #include "envelope/env_case.h"
 
 #include "jettison/atmosphere.h"
@@ -52,8 +52,10 @@ static jt_status parse_value(const jt_cfg_node *n, int axis, const char *unit, c
     if (axis == ENV_T) {
         jt_temperature_spec ts;
         st = jt_units_parse_temperature(u, text, &ts, &e);
-        out->si = ts.value;
-        out->isa_offset = ts.isa_offset;
+        if (st == JT_OK) { /* ts is not set on failure */
+            out->si = ts.value;
+            out->isa_offset = ts.isa_offset;
+        }
     } else {
         st = jt_units_parse(u, text, AXIS_SI[axis], unit, &out->si, &e);
     }
@@ -426,6 +428,31 @@ static jt_status hash_one_file(env_inputs *in, const char *path, int depth, jt_s
     return st;
 }
 
+bool env_path_outside(const char *case_dir, const char *path)
+{
+    char real[4096];
+    size_t n = strlen(case_dir);
+    if (case_dir[0] == '\0' || realpath(path, real) == NULL) {
+        return false; /* no case folder yet, or not a file: nothing followed */
+    }
+    return strncmp(real, case_dir, n) != 0 || (real[n] != '/' && strcmp(case_dir, "/") != 0);
+}
+
+/* A file the case names outside its own folder (an absolute path, "..", a symbolic link) is
+ * read, as the user may mean it, but said so once, where it is named. */
+static void warn_outside(const env_inputs *in, int entry, const jt_cfg_node *n, const char *text,
+                         const char *path)
+{
+    if (entry < in->n && in->file[entry].outside && strcmp(in->file[entry].path, path) == 0) {
+        char real[4096];
+        if (realpath(in->file[entry].path, real) == NULL) {
+            snprintf(real, sizeof real, "%s", in->file[entry].path);
+        }
+        jt_warn(in->sink, jt_cfg_node_file(n), jt_cfg_node_line(n), jt_cfg_node_field(n),
+                "'%s' is outside the case's folder %s: reading %s", text, in->case_dir, real);
+    }
+}
+
 static jt_status hash_files(env_inputs *in, const jt_cfg_node *n, const char *base, int depth,
                             jt_sha256 *h, jt_error *err)
 {
@@ -436,7 +463,10 @@ static jt_status hash_files(env_inputs *in, const jt_cfg_node *n, const char *ba
         if (strlen(text) < 512 && strchr(text, '\n') == NULL &&
             jt_path_join(base, text, path, sizeof path, &ignored) == JT_OK &&
             jt_path_is_file(path)) {
-            return hash_one_file(in, path, depth, h, err);
+            int entry = in->n; /* a new file is recorded there, before the files it names */
+            jt_status st = hash_one_file(in, path, depth, h, err);
+            warn_outside(in, entry, n, text, path);
+            return st;
         }
         return JT_OK;
     }

@@ -26,7 +26,10 @@ typedef struct env_inputs {
     struct {
         char path[1024];
         char hash[65];
+        bool outside; /* resolves out of the case file's folder (run.json and a warning say so) */
     } file[ENV_MAX_INPUTS];
+    char case_dir[4096];  /* the case file's folder, resolved; "" before the case is loaded */
+    const jt_sink *sink;  /* where an input outside it is reported (may be NULL) */
 } env_inputs;
 
 typedef struct env_series {
@@ -58,6 +61,8 @@ jt_status env_parse_envelope(jt_envelope *e, const jt_units *u, jt_error *err);
 void env_series_free(env_series *s);
 
 jt_status env_inputs_file_hash(env_inputs *in, const char *path, char hex[65], jt_error *err);
+/* Whether path, resolved (symbolic links too), lies outside case_dir (resolved). */
+bool env_path_outside(const char *case_dir, const char *path);
 jt_status env_sections_hash(env_inputs *in, const jt_cfg *cfg, const char *const *sections,
                             int n_sections, const char *extra, char hex[65], jt_error *err);
 jt_status env_sim_hash(env_inputs *in, const jt_cfg *cfg, char hex[65], jt_error *err);

@@ -30,7 +30,8 @@ static void write_inputs(FILE *fp, const env_inputs *in)
     for (int i = 0; i < in->n; i++) {
         fprintf(fp, "%s\n    {\"path\": ", i > 0 ? "," : "");
         json_string(fp, in->file[i].path);
-        fprintf(fp, ", \"sha256\": \"%s\"}", in->file[i].hash);
+        fprintf(fp, ", \"sha256\": \"%s\", \"outside_case_folder\": %s}", in->file[i].hash,
+                in->file[i].outside ? "true" : "false");
     }
     fprintf(fp, "\n  ],\n");
 }

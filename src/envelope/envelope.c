@@ -29,6 +29,7 @@ jt_status env_inputs_file_hash(env_inputs *in, const char *path, char hex[65], j
     if (st == JT_OK && in->n < ENV_MAX_INPUTS && strlen(path) < sizeof in->file[0].path) {
         snprintf(in->file[in->n].path, sizeof in->file[0].path, "%s", path);
         memcpy(in->file[in->n].hash, hex, 65);
+        in->file[in->n].outside = env_path_outside(in->case_dir, path);
         in->n++;
     }
     return st;
@@ -166,6 +167,10 @@ jt_status jt_envelope_load(const char *case_path, const jt_units *u, const jt_en
     if (st == JT_OK && realpath(case_path, e->real_path) == NULL) {
         st = jt_fail(err, JT_ERR_IO, case_path, 0, "", "cannot open the case file: %s",
                      JT_ERRNO_TEXT(errno));
+    }
+    if (st == JT_OK) {
+        jt_path_dirname(e->real_path, e->inputs.case_dir, sizeof e->inputs.case_dir);
+        e->inputs.sink = o.sink;
     }
     st = st == JT_OK ? load_all(e, u, &o, err) : st;
     if (st != JT_OK) {

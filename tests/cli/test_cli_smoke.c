@@ -173,6 +173,41 @@ static void test_envelope_and_views(void **state)
                 exists("run/renders/smoke-state-0-t0.png"));
 }
 
+/* Whether what comes in the JSON object that entry is in, before its closing brace. */
+static bool in_entry(const char *entry, const char *what)
+{
+    const char *at = strstr(entry, what), *end = strchr(entry, '}');
+    return at != NULL && end != NULL && at < end;
+}
+
+/* The case names the Puma's data by an absolute path out of its folder, and its polar beside
+ * it: plan says so for the one, not the other, and run.json records both. */
+static void test_inputs_outside_case_folder(void **state)
+{
+    (void)state;
+    char case_path[512], run_json[512];
+    in_dir(case_path, sizeof case_path, "case.yaml");
+    in_dir(run_json, sizeof run_json, "run/run.json");
+    char *err = NULL;
+    assert_int_equal(jt_test_run((const char *const[]){JT_CLI_PATH, "plan", case_path, NULL},
+                                 NULL, &err),
+                     0);
+    assert_non_null(err);
+    assert_non_null(strstr(err, "case.yaml:8: helicopter.data: '"));
+    assert_non_null(strstr(err, "puma.yaml' is outside the case's folder"));
+    assert_null(strstr(err, "tank.h5' is outside"));
+    free(err);
+    char *json = jt_test_read_file(run_json);
+    assert_non_null(json);
+    const char *puma = strstr(json, "puma.yaml\", \"sha256\"");
+    const char *tank = strstr(json, "tank.h5\", \"sha256\"");
+    assert_non_null(puma);
+    assert_non_null(tank);
+    assert_true(in_entry(puma, "\"outside_case_folder\": true"));
+    assert_true(in_entry(tank, "\"outside_case_folder\": false"));
+    free(json);
+}
+
 static int setup(void **state)
 {
     (void)state;
@@ -194,7 +229,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_version_and_help), cmocka_unit_test(test_polar),
         cmocka_unit_test(test_trim_and_drop),    cmocka_unit_test(test_mesh_info),
-        cmocka_unit_test(test_envelope_and_views),
+        cmocka_unit_test(test_envelope_and_views), cmocka_unit_test(test_inputs_outside_case_folder),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
