@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 static const char plot_help[] =
     "Usage: jettison plot RUN [--series NAME] [--state N] [-o DIR] [--format png|svg|both]\n"
@@ -105,9 +106,10 @@ static int parse_options(const plot_args *c, jt_plot_opts *o, int *state)
     return EXIT_OK;
 }
 
-/* The output folder: -o, or RUN/plots; made when missing (one level). */
-static int output_dir(const plot_args *c, char *dir, size_t size)
+/* The output folder: -o, or RUN/plots; made when missing (one level; *made says so). */
+static int output_dir(const plot_args *c, char *dir, size_t size, bool *made)
 {
+    *made = false;
     int n = c->output != NULL ? snprintf(dir, size, "%s", c->output)
                               : snprintf(dir, size, "%s/plots", c->run);
     if (n < 0 || (size_t)n >= size) {
@@ -122,6 +124,7 @@ static int output_dir(const plot_args *c, char *dir, size_t size)
                 strerror(errno));
         return EXIT_IO;
     }
+    *made = true;
     return EXIT_OK;
 }
 
@@ -140,12 +143,16 @@ static int plot_run(const plot_args *c, const jt_plot_opts *o, int state, jt_run
         return cli_report(&err);
     }
     char dir[1024];
-    int rc = output_dir(c, dir, sizeof dir);
+    bool made = false;
+    int rc = output_dir(c, dir, sizeof dir, &made);
     if (rc != EXIT_OK) {
         return rc;
     }
     jt_status st = state >= 0 ? jt_plot_state(d, series, state, dir, o, print_written, NULL, &err)
                               : jt_plot_envelope(d, series, dir, o, print_written, NULL, &err);
+    if (st != JT_OK && made) {
+        (void)rmdir(dir); /* the folder it made, when nothing was written into it */
+    }
     return st == JT_OK ? EXIT_OK : cli_report(&err);
 }
 

@@ -60,6 +60,9 @@ JT_API jt_status jt_drop_relative_motion(const jt_drop_case *c, const jt_drop_re
 JT_API jt_status jt_drop_read_motion(const char *path, jt_traj *out, jt_error *err);
 /* The store's mass, c.g. (from its reference point, where its mesh hangs) and inertia. */
 JT_API jt_mass_props jt_drop_store_mass(const jt_drop_case *c);
+/* Where the store hangs before the release (store.mount): its c.g. in helicopter axes (m) and
+ * the rotation from its axes to the helicopter's. */
+JT_API void jt_drop_store_mount(const jt_drop_case *c, jt_vec3 *cg_heli, jt_mat3 *heli_from_store);
 
 /* Trims at the flight state and flies the store. */
 JT_API jt_status jt_drop_run(const jt_drop_case *c, const jt_trim_query *state,

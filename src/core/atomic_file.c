@@ -39,11 +39,35 @@ static void fsync_dir_of(const char *path)
     }
 }
 
+/* A target that exists and is not a regular file: a folder is refused; a device or a pipe
+ * (/dev/stdout, /dev/full) cannot be replaced by a rename (as root that would put a regular file
+ * in place of the device), so it is written in place. */
+static jt_status special_target(const char *path, bool *special, jt_error *err)
+{
+    struct stat st;
+    *special = stat(path, &st) == 0 && !S_ISREG(st.st_mode);
+    if (*special && S_ISDIR(st.st_mode)) {
+        return jt_fail(err, JT_ERR_IO, path, 0, "", "is a folder, expected an output file name");
+    }
+    return JT_OK;
+}
+
 jt_status jt_atomic_open(jt_atomic_file *f, const char *path, jt_error *err)
 {
     memset(f, 0, sizeof *f);
     if (jt_str_copy(f->path, sizeof f->path, path, err) != JT_OK) {
         return jt_error_locate(err, path, 0, "");
+    }
+    bool special = false;
+    jt_status st0 = special_target(path, &special, err);
+    if (st0 != JT_OK) {
+        return st0;
+    }
+    if (special) { /* written in place: no temporary file (tmp_path stays empty) */
+        f->fp = fopen(path, "wb");
+        return f->fp != NULL ? JT_OK
+                             : jt_fail(err, JT_ERR_IO, path, 0, "", "cannot open for writing: %s",
+                                       JT_ERRNO_TEXT(errno));
     }
     int fd = -1;
     jt_status st = make_temp(path, f->tmp_path, sizeof f->tmp_path, &fd, err);
@@ -68,7 +92,7 @@ jt_status jt_atomic_commit(jt_atomic_file *f, jt_error *err)
     const char *step = NULL;
     if (fflush(f->fp) != 0 || ferror(f->fp)) {
         step = "write";
-    } else if (fsync(fileno(f->fp)) != 0) {
+    } else if (f->tmp_path[0] != '\0' && fsync(fileno(f->fp)) != 0) {
         step = "fsync";
     }
     int saved = errno;
@@ -77,14 +101,20 @@ jt_status jt_atomic_commit(jt_atomic_file *f, jt_error *err)
         saved = errno;
     }
     f->fp = NULL;
+    if (f->tmp_path[0] == '\0') { /* a device or a pipe, written in place */
+        return step == NULL ? JT_OK
+                            : jt_fail(err, JT_ERR_IO, f->path, 0, "", "%s failed: %s", step,
+                                      JT_ERRNO_TEXT(saved));
+    }
     if (step == NULL && rename(f->tmp_path, f->path) != 0) {
         step = "rename";
         saved = errno;
     }
     if (step != NULL) {
         unlink(f->tmp_path);
-        return jt_fail(err, JT_ERR_IO, f->path, 0, "", "%s failed: %s; the previous file is kept",
-                       step, JT_ERRNO_TEXT(saved));
+        return jt_fail(err, JT_ERR_IO, f->path, 0, "", "%s failed: %s%s", step,
+                       JT_ERRNO_TEXT(saved),
+                       access(f->path, F_OK) == 0 ? "; the previous file is kept" : "");
     }
     fsync_dir_of(f->path);
     return JT_OK;
@@ -103,6 +133,16 @@ void jt_atomic_abort(jt_atomic_file *f)
 
 jt_status jt_atomic_temp_name(const char *path, char *tmp, size_t size, jt_error *err)
 {
+    bool special = false;
+    jt_status st0 = special_target(path, &special, err);
+    if (st0 != JT_OK) {
+        return st0;
+    }
+    if (special) {
+        return jt_fail(err, JT_ERR_IO, path, 0, "",
+                       "is a device or a pipe, not a regular file: this output is written under "
+                       "a temporary name and renamed, so give a file name");
+    }
     int fd = -1;
     jt_status st = make_temp(path, tmp, size, &fd, err);
     if (st == JT_OK) {

@@ -243,48 +243,70 @@ jt_status jt_h5_put_attr_int(const jt_h5f *f, const char *obj, const char *name,
     return jt_h5_put_attr(f, obj, name, H5T_STD_I32LE, H5T_NATIVE_INT, &v);
 }
 
-/* Creates tmp, writes into it and closes it. Called holding h5_lock. */
-static jt_status write_file(const char *tmp, const char *path, jt_h5_writer write, const void *ctx,
-                            jt_error *err)
+/* Builds the file in memory (HDF5's core driver, no backing store) and hands its image back
+ * (malloc'd). HDF5 itself never writes to disk: a write that fails there (disk full, a file
+ * size limit) left HDF5 1.10 with a half-closed file that crashed the program at exit. Called
+ * holding h5_lock. */
+static jt_status write_image(const char *path, jt_h5_writer write, const void *ctx, void **image,
+                             size_t *size, jt_error *err)
 {
     jt_h5f f = {-1, path, err, NULL};
+    *image = NULL;
+    *size = 0;
     hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-    if (fapl < 0 || H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG) < 0) {
+    if (fapl < 0 || H5Pset_fclose_degree(fapl, H5F_CLOSE_STRONG) < 0 ||
+        H5Pset_fapl_core(fapl, (size_t)1 << 20, 0) < 0) {
         jt_h5_close_ids(fapl, -1, -1);
         return jt_h5_fail(&f, JT_ERR_INTERNAL, "", "cannot set up HDF5 file access");
     }
-    f.file = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-    jt_status st = f.file < 0 ? jt_h5_fail(&f, JT_ERR_IO, "",
-                                           "cannot create the HDF5 file (temporary name beside "
-                                           "it)")
+    f.file = H5Fcreate(path, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    jt_status st = f.file < 0 ? jt_h5_fail(&f, JT_ERR_IO, "", "cannot create the HDF5 file")
                               : JT_OK;
     (void)H5Pclose(fapl);
     if (st != JT_OK) {
         return st;
     }
     st = write(&f, ctx);
+    if (st == JT_OK && H5Fflush(f.file, H5F_SCOPE_GLOBAL) < 0) {
+        st = jt_h5_fail(&f, JT_ERR_INTERNAL, "", "cannot flush the HDF5 file");
+    }
+    ssize_t n = st == JT_OK ? H5Fget_file_image(f.file, NULL, 0) : -1;
+    if (st == JT_OK && n > 0 && (*image = malloc((size_t)n)) == NULL) {
+        st = jt_fail(err, JT_ERR_NOMEM, path, 0, "", "no memory for the HDF5 file (%zd bytes)", n);
+    } else if (st == JT_OK && (n <= 0 || H5Fget_file_image(f.file, *image, (size_t)n) != n)) {
+        st = jt_h5_fail(&f, JT_ERR_INTERNAL, "", "cannot take the HDF5 file's image");
+    }
+    *size = n > 0 ? (size_t)n : 0;
     if (H5Fclose(f.file) < 0 && st == JT_OK) {
-        st = jt_h5_fail(&f, JT_ERR_IO, "", "cannot finish writing the HDF5 file");
+        st = jt_h5_fail(&f, JT_ERR_INTERNAL, "", "cannot finish the HDF5 file");
+    }
+    if (st != JT_OK) {
+        free(*image);
+        *image = NULL;
     }
     return st;
 }
 
 jt_status jt_h5_save(const char *path, jt_h5_writer write, const void *ctx, jt_error *err)
 {
-    char tmp[600];
-    jt_status st = jt_atomic_temp_name(path, tmp, sizeof tmp, err);
-    if (st != JT_OK) {
-        return st;
-    }
+    void *image = NULL;
+    size_t size = 0;
     jt_h5_quiet q;
     jt_h5_enter(&q);
-    st = write_file(tmp, path, write, ctx, err);
+    jt_status st = write_image(path, write, ctx, &image, &size, err);
     jt_h5_leave(&q);
     if (st != JT_OK) {
-        unlink(tmp);
         return st;
     }
-    return jt_atomic_rename(tmp, path, err);
+    /* the image goes to disk as any result does: temporary file, fsync, rename */
+    jt_atomic_file af;
+    st = jt_atomic_open(&af, path, err);
+    if (st == JT_OK) {
+        (void)fwrite(image, 1, size, af.fp); /* a short write stays in the stream's error flag */
+        st = jt_atomic_commit(&af, err);
+    }
+    free(image);
+    return st;
 }
 
 /* ---- reading ---- */

@@ -33,6 +33,18 @@ jt_status env_db_fail(sqlite3 *db, const char *path, jt_error *err, const char *
     if (code == SQLITE_BUSY || code == SQLITE_LOCKED) {
         why = "the database is in use by another jettison run";
     }
+    /* "disk I/O error" alone does not say why: add the system's reason (disk full, ...) */
+    char sys[256];
+    int e = db != NULL ? sqlite3_system_errno(db) : 0;
+    if (((code & 0xff) == SQLITE_IOERR || (code & 0xff) == SQLITE_FULL ||
+         (code & 0xff) == SQLITE_CANTOPEN) && e != 0) {
+        snprintf(sys, sizeof sys, "%s (%s)", why, JT_ERRNO_TEXT(e));
+        why = sys;
+    } else if ((code & 0xff) == SQLITE_IOERR || (code & 0xff) == SQLITE_FULL) {
+        snprintf(sys, sizeof sys, "%s: check that the disk has room and the folder is writable",
+                 why);
+        why = sys;
+    }
     return jt_fail(err, st, path, 0, "", "%s: %s", what, why);
 }
 

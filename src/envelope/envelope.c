@@ -136,6 +136,63 @@ static jt_status set_result_set(jt_envelope *e, const jt_envelope_opts *o, jt_er
     return JT_OK;
 }
 
+/* The store on its mount, before the release, must not touch or lie inside a part that is
+ * checked (a mount position in the wrong frame or units, a mesh in mm): every state would be a
+ * collision at the release. The mount part and exempt parts are left out. For the case's own
+ * helicopter an error at store.mount.position; for another geometry a warning. */
+static jt_status check_mount(const jt_envelope *e, int i, const jt_envelope_opts *o,
+                             jt_error *err)
+{
+    const env_series *s = &e->series[i];
+    const jt_mesh *h = jt_clear_case_helicopter(s->clear), *b = jt_clear_case_store(s->clear);
+    jt_mass_props m = jt_drop_store_mass(s->drop);
+    jt_clear_traj_opts to = jt_clear_case_opts(s->clear, &m, 0);
+    int np = jt_mesh_part_count(h);
+    bool *skip = calloc((size_t)(np > 0 ? np : 1), sizeof *skip);
+    if (skip == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, e->path, 0, "", "no memory");
+    }
+    for (int k = 0; k < np; k++) {
+        skip[k] = (to.skip_a != NULL && to.skip_a[k]) || k == to.mount_part;
+    }
+    jt_vec3 cg;
+    jt_pose pose;
+    jt_drop_store_mount(s->drop, &cg, &pose.rot);
+    pose.pos = jt_vec3_sub(cg, jt_mat3_apply(pose.rot, m.cg_body));
+    jt_clear_opts q = jt_clear_opts_default();
+    q.mode = JT_QUERY_COLLIDE;
+    q.skip_a = skip;
+    jt_clear_result r;
+    jt_status st = jt_clear_query(h, b, &pose, &q, &r, err);
+    free(skip);
+    if (st != JT_OK || !r.colliding) {
+        return st;
+    }
+    const jt_cfg_node *at = jt_cfg_get(
+        jt_cfg_get(jt_cfg_get(jt_cfg_root(env_series_cfg(e, i)), "store"), "mount"), "position");
+    const jt_mesh_part *part = r.part_a >= 0 ? jt_mesh_get_part(h, r.part_a) : NULL;
+    char rel[256], what[512];
+    if (part == NULL) { /* contained the other way: the store's mesh holds the helicopter */
+        snprintf(rel, sizeof rel, "encloses the helicopter's meshes");
+    } else {
+        snprintf(rel, sizeof rel, "%s the helicopter's part '%.100s', which is not the "
+                 "clearance's mount part", r.contained ? "lies inside" : "touches or crosses",
+                 part->name);
+    }
+    snprintf(what, sizeof what,
+             "series %.64s: the store on its mount %s: check the mount position and attitude, "
+             "the meshes' frames and units (a mesh in mm is 1000 times too large)",
+             s->name, rel);
+    if (o->helicopter != NULL) {
+        jt_warn(o->sink, jt_cfg_node_file(at), jt_cfg_node_line(at), "store.mount.position", "%s",
+                what);
+        return JT_OK;
+    }
+    return jt_fail_col(err, JT_ERR_INPUT, jt_cfg_node_file(at)[0] ? jt_cfg_node_file(at) : e->path,
+                       jt_cfg_node_line(at), jt_cfg_node_column(at), "store.mount.position", "%s",
+                       what);
+}
+
 static jt_status load_all(jt_envelope *e, const jt_units *u, const jt_envelope_opts *o,
                           jt_error *err)
 {
@@ -150,6 +207,7 @@ static jt_status load_all(jt_envelope *e, const jt_units *u, const jt_envelope_o
         st = merge_override(e, &e->series[i], err);
         st = st == JT_OK ? load_drop(e, i, u, err) : st;
         st = st == JT_OK ? load_clear(e, i, o, u, err) : st;
+        st = st == JT_OK && e->series[i].clear != NULL ? check_mount(e, i, o, err) : st;
     }
     return st;
 }

@@ -96,5 +96,10 @@ jt_status jt_heli_case_trim(const jt_heli_case *c, const jt_trim_query *q, const
         return st;
     }
     jt_flight f = {q->V, q->R, q->S, air.density};
-    return jt_trim_solve(&c->heli, &f, opts, out, err);
+    st = jt_trim_solve(&c->heli, &f, opts, out, err);
+    /* a trim that fails is the data set's at that state: name the file it came from */
+    if (st != JT_OK && err != NULL) {
+        (void)jt_error_locate(err, c->source, 0, "");
+    }
+    return st;
 }

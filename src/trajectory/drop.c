@@ -176,7 +176,16 @@ static jt_status read_store(jt_drop_case *c, const jt_cfg_node *n, const char *b
     jt_status st = jt_cfg_check_keys(n, keys, err);
     st = st == JT_OK ? jt_cfg_quantity(n, "mass", true, u, "kg", "kg", &c->mass.mass, err) : st;
     st = st == JT_OK ? read_inertia(c, jt_cfg_get(n, "inertia"), u, err) : st;
-    st = st == JT_OK ? jt_mass_props_check(&c->mass, err) : st;
+    if (st == JT_OK && (st = jt_mass_props_check(&c->mass, err)) != JT_OK && err != NULL) {
+        /* the check names the entry ("mass", "inertia", "inertia.ixy"): place it in the file */
+        const jt_cfg_node *at = jt_cfg_get(n, strncmp(err->field, "inertia", 7) == 0 ? "inertia"
+                                                                                      : "mass");
+        char field[sizeof err->field];
+        snprintf(field, sizeof field, "%s", err->field);
+        snprintf(err->field, sizeof err->field, "store.%.100s", field);
+        (void)jt_error_locate(err, jt_cfg_node_file(at != NULL ? at : n),
+                              jt_cfg_node_line(at != NULL ? at : n), "");
+    }
     if (st != JT_OK) {
         return jt_error_locate(err, jt_cfg_node_file(n), jt_cfg_node_line(n), "store");
     }
@@ -356,7 +365,12 @@ jt_status jt_drop_case_load_cfg(const jt_cfg *cfg, const jt_units *u, jt_drop_ca
     char base[512];
     jt_path_dirname(path, base, sizeof base);
     const jt_cfg_node *root = jt_cfg_root(cfg);
-    jt_status st = jt_heli_case_load_cfg(cfg, u, &c->heli, err);
+    /* every stage's sections: a misspelt one (simulaton:) would silently mean the defaults */
+    static const char *const sections[] = {"helicopter", "store",    "interaction", "simulation",
+                                           "clearance",  "envelope", "cfd",         "polar",
+                                           "polars",     NULL};
+    jt_status st = jt_cfg_check_keys(root, sections, err);
+    st = st == JT_OK ? jt_heli_case_load_cfg(cfg, u, &c->heli, err) : st;
     st = st == JT_OK ? read_store(c, jt_cfg_get(root, "store"), base, u, err) : st;
     st = st == JT_OK ? read_interaction(c, jt_cfg_get(root, "interaction"), base, u, err) : st;
     st = st == JT_OK ? read_simulation(c, jt_cfg_get(root, "simulation"), u, err) : st;
@@ -827,4 +841,10 @@ jt_status jt_drop_relative_motion(const jt_drop_case *c, const jt_drop_result *r
 jt_mass_props jt_drop_store_mass(const jt_drop_case *c)
 {
     return c->mass;
+}
+
+void jt_drop_store_mount(const jt_drop_case *c, jt_vec3 *cg_heli, jt_mat3 *heli_from_store)
+{
+    *cg_heli = c->mount_heli;
+    *heli_from_store = c->heli_from_mount;
 }

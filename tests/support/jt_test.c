@@ -8,8 +8,10 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -430,4 +432,25 @@ void jt_test_polar_lookup(const char *polar, const char *alpha, const char *beta
         c[k] = jt_test_json_number(r.out, names[k]);
     }
     jt_test_output_free(&r);
+}
+
+long jt_test_spawn_fsize_limit(const char *const *argv, const char *out_path,
+                               const char *err_path, const char *env_set, long max_bytes)
+{
+    pid_t pid = fork();
+    if (pid == 0) {
+        /* the limit and the ignored signal are inherited by the command jt_test_spawn starts */
+        struct rlimit rl = {(rlim_t)max_bytes, (rlim_t)max_bytes};
+        signal(SIGXFSZ, SIG_IGN);
+        if (setrlimit(RLIMIT_FSIZE, &rl) != 0) {
+            _exit(126);
+        }
+        long child = jt_test_spawn(argv, out_path, err_path, env_set);
+        int status = 0;
+        if (child < 0 || waitpid((pid_t)child, &status, 0) < 0) {
+            _exit(126);
+        }
+        _exit(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
+    }
+    return (long)pid;
 }

@@ -94,4 +94,11 @@ double jt_test_json_number(const char *json, const char *key);
  * tests fail, never pass silently. */
 const char *jt_test_reference_dir(void);
 
+/* jt_test_spawn with the child's file size limit (RLIMIT_FSIZE) set to max_bytes and SIGXFSZ
+ * ignored (ignored signals stay ignored across exec), so a write past the limit fails with
+ * EFBIG as on a full disk. The limit also applies to the captured stdout and stderr. Returns
+ * the pid of a process whose exit status is the command's (128 + N when signal N ended it). */
+long jt_test_spawn_fsize_limit(const char *const *argv, const char *out_path,
+                               const char *err_path, const char *env_set, long max_bytes);
+
 #endif

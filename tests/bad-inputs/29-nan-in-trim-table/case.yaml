@@ -1,0 +1,3 @@
+# the helicopter as a table of trims (docs/helicopter.md, "Trim tables")
+helicopter:
+  trim_table: trims.csv
