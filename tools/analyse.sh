@@ -22,6 +22,14 @@ if grep -E ': (error|warning|portability):' "$out"; then
 fi
 echo "analyse: cppcheck $(cppcheck --version | cut -d' ' -f2): clean (warning, portability)"
 
+# No input string may reach a shell: the library and the program start programs only with an
+# argument vector (fork + execvp, src/cfd/cfd_run.c), never system(), popen() or "sh -c".
+if grep -nE '\b(system|popen)[[:space:]]*\(|"sh"|"/bin/sh"|"-c"' -r src cli --include='*.c' --include='*.h'; then
+  echo "analyse: the above would hand a string to a shell (tools/analyse.sh says why not)" >&2
+  exit 1
+fi
+echo "analyse: no shell commands in src/ or cli/"
+
 # clang-tidy reads the compile commands of a clang configuration (configured, not built: the
 # generated headers come from the configure step). jt_fail and cli_usage_error are shown to its
 # analyser as yielding their status (core.h, cli.h), else it follows failures that return OK.
