@@ -17,6 +17,7 @@ option(JT_BUILD_BENCH "Build the benchmarks" ON)
 option(JT_FCL "Cross-check the clearance engine against FCL (test_fcl_cross, bench_clear) when found" ON)
 option(JT_VALGRIND "Run every test under valgrind memcheck (reads of uninitialised memory)" OFF)
 option(JT_MPI "Distribute envelope runs over MPI ranks (Open MPI) when found" ON)
+option(JT_FUZZ "Build the libFuzzer targets of fuzz/ (clang; ASan + UBSan; tools/fuzz.sh)" OFF)
 
 # Bit-identical results across builds and machines: no contraction into FMA, no fast-math.
 add_compile_options(-Wall -Wextra -Wpedantic -Wvla -Wshadow $<$<COMPILE_LANGUAGE:C>:-Wstrict-prototypes>
@@ -26,6 +27,15 @@ if(JT_WERROR)
 endif()
 if(JT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(JT_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "JT_FUZZ needs clang (CC=clang): libFuzzer is part of clang")
+  endif()
+  # the library and everything else instrumented for coverage; fuzz/ links libFuzzer itself
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -130,4 +140,8 @@ if(JT_BUILD_TESTS)
 endif()
 if(JT_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+# fuzz targets: libFuzzer programs with JT_FUZZ, else regression replays registered as tests
+if(JT_FUZZ OR JT_BUILD_TESTS)
+  add_subdirectory(fuzz)
 endif()

@@ -390,8 +390,13 @@ static jt_status read_angles(jt_cfd_job *job, const jt_cfg_node *sec, const char
     if (jt_cfg_node_kind(n) == JT_CFG_SEQ) {
         return angles_from_list(job, n, err);
     }
+    const char *file = jt_cfg_node_scalar(n);
+    if (file == NULL) {
+        return jt_cfg_fail(n, err, "expected a table file (alpha_deg,beta_deg) or a list of "
+                                   "[alpha, beta] pairs in degrees, found a map");
+    }
     char path[1024];
-    jt_status st = jt_path_join(base, jt_cfg_node_scalar(n), path, sizeof path, err);
+    jt_status st = jt_path_join(base, file, path, sizeof path, err);
     st = st == JT_OK ? angles_from_csv(job, path, err) : st;
     return st == JT_OK ? JT_OK : jt_error_locate(err, jt_cfg_node_file(n), jt_cfg_node_line(n),
                                                  "cfd.angles");

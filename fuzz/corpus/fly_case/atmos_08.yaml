@@ -1,0 +1,26 @@
+# NASA/TM-2015-218675 atmospheric check case 8, converted from
+# ../shared/reference/nasa-6dof/README.md (sections 4-6 and 8) for a flat, non-rotating earth.
+# Case 6 plus a 2D shear: eastward air velocity 0.003 h - 20 ft/s (h in ft).
+name: Atmos_08_DroppedSphere2DWindShear
+body:
+  mass: 1 lbf.s2/ft                    # 1 slug (cannonball_inertia.dml); udunits2 rounds its slug to 14.59390 kg, lbf.s2/ft is exact
+  inertia: {ixx: 3.6 lbf.s2.ft, iyy: 3.6 lbf.s2.ft, izz: 3.6 lbf.s2.ft}
+initial:
+  altitude: 30000 ft
+  velocity_ned: [0 ft/s, 0 ft/s, 0 ft/s]
+  attitude: {yaw: 0 deg, pitch: 0 deg, roll: 0 deg}
+  rates_body: [0 deg/s, 0 deg/s, 0 deg/s]
+gravity:                          # README 8: J2 gravitation plus the centrifugal term on the equator
+  model: equatorial
+  mu: 3.986004418e14 m3/s2
+  radius: 6378137 m                 # WGS-84 equatorial radius
+  j2: 0.00108262982
+  earth_rate: 7.292115e-5 rad/s
+atmosphere:
+  wind_ned: [0 ft/s, -20 ft/s, 0 ft/s]      # at altitude 0
+  wind_shear_ned: [0 s-1, 0.003 s-1, 0 s-1] # d(wind)/d(altitude)
+aero:                             # cannonball_aero.dml
+  area: 0.1963495 ft2
+  cd: 0.1
+integrator: {method: dopri5, rtol: 1e-11, atol: 1e-11}
+output: {duration: 30 s, interval: 0.1 s}

@@ -1,0 +1,2 @@
+helicopter:
+  trim_table: trims.csv
