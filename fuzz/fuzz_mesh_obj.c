@@ -3,20 +3,10 @@
  * non-finite facets, edges, units hint), and its report and parts read back. */
 #include "fuzz_util.h"
 
-#include "jettison/mesh.h"
-
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     char path[512];
     fz_write("fuzz.obj", data, size, path);
-    jt_mesh *m = NULL;
-    jt_error err;
-    jt_status st = jt_mesh_load(path, NULL, &m, &err);
-    fz_check(st, &err);
-    if (st == JT_OK) {
-        volatile int n = jt_mesh_get_report(m)->triangles;
-        (void)n;
-    }
-    jt_mesh_destroy(m);
+    fz_load_mesh(path);
     return 0;
 }

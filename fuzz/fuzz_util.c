@@ -7,6 +7,7 @@
 
 #include "fuzz_util.h"
 
+#include "jettison/mesh.h"
 #include "jettison/polar.h"
 
 #include <errno.h>
@@ -297,4 +298,35 @@ void fz_case_files(void)
     fz_write("trims.csv", (const uint8_t *)trims, sizeof trims - 1, path);
     make_polar("tank.h5", JT_KIND_AERO);
     make_polar("mount.h5", JT_KIND_FLOW);
+}
+
+void fz_import_history(size_t size)
+{
+    jt_import_opts opts = jt_import_opts_default();
+    opts.part = (jt_force_part)(size % 3);
+    jt_history h;
+    jt_error err;
+    jt_status st = jt_history_import(fz_dir(), &opts, &h, &err);
+    fz_check(st, &err);
+    if (st == JT_OK) {
+        jt_average_opts ao = jt_average_opts_default();
+        ao.last_n = h.n;
+        jt_case_stats cs;
+        st = jt_history_average(&h, &ao, &cs, &err);
+        fz_check(st, &err);
+        jt_history_free(&h);
+    }
+}
+
+void fz_load_mesh(const char *path)
+{
+    jt_mesh *m = NULL;
+    jt_error err;
+    jt_status st = jt_mesh_load(path, NULL, &m, &err);
+    fz_check(st, &err);
+    if (st == JT_OK) {
+        volatile int n = jt_mesh_get_report(m)->triangles;
+        (void)n;
+    }
+    jt_mesh_destroy(m);
 }

@@ -45,5 +45,11 @@ const jt_units *fz_units(void);
  * and a message. An internal error (a bug by docs/cli.md) or a failure without its message
  * aborts. */
 void fz_check(jt_status st, const jt_error *err);
+/* The CFD history targets' common end: jt_history_import of the case laid out in the scratch
+ * folder (the force part, total, pressure or viscous, chosen by size % 3, so all three are
+ * reached), then jt_history_average over all the rows it read. */
+void fz_import_history(size_t size);
+/* The mesh targets' common end: jt_mesh_load of path with its checks, its report read back. */
+void fz_load_mesh(const char *path);
 
 #endif
