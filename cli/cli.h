@@ -26,6 +26,8 @@ int cli_usage_error(const char *command, const char *fmt, ...) JT_PRINTF(2, 3);
 #endif
 /* A warning sink that prints "warning: path:line: field: message" to stderr. */
 jt_sink cli_warning_sink(void);
+/* Warns of each file the configuration at path names out of its folder (jt_cfg_warn_outside). */
+void cli_warn_outside(const char *path);
 
 /* A small argument walker: flags are --name VALUE, --name=VALUE, -o VALUE, or bare --name. */
 typedef struct cli_args {

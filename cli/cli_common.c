@@ -1,5 +1,6 @@
 /* Shared pieces of the command-line program: exit codes, messages, argument walking. */
 #include "cli.h"
+#include "jettison/config.h"
 
 #include "core/util.h"
 
@@ -139,4 +140,10 @@ void cli_json_string(const char *s)
         }
     }
     putchar('"');
+}
+
+void cli_warn_outside(const char *path)
+{
+    jt_sink sink = cli_warning_sink();
+    (void)jt_cfg_warn_outside(path, &sink);
 }

@@ -111,6 +111,9 @@ static int load(const cfd_cli *c, jt_cfd_job **job)
     if (st == JT_OK) {
         st = jt_cfd_job_load(c->config, u, job, &err);
     }
+    if (st == JT_OK) {
+        cli_warn_outside(c->config);
+    }
     jt_units_destroy(u);
     return st == JT_OK ? EXIT_OK : cli_report(&err);
 }

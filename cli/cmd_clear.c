@@ -155,6 +155,9 @@ static jt_status run(const clear_args *c, jt_units *u, jt_clear_traj_result *res
     jt_sink sink = cli_warning_sink();
     jt_status st = jt_drop_case_load(c->case_path, u, &dc, err);
     st = st == JT_OK ? jt_clear_case_load(c->case_path, c->helicopter, u, &sink, &cc, err) : st;
+    if (st == JT_OK) {
+        cli_warn_outside(c->case_path);
+    }
     for (int k = 0; st == JT_OK && k < c->n; k++) {
         jt_traj motion;
         jt_mass_props store = jt_drop_store_mass(dc);

@@ -85,6 +85,9 @@ int cmd_drop(int argc, char **argv)
     jt_status st = jt_units_create(&u, &err);
     st = st == JT_OK ? cli_flight_state(u, &c.flight, &q, &err) : st;
     st = st == JT_OK ? jt_drop_case_load(c.path, u, &dc, &err) : st;
+    if (st == JT_OK) {
+        cli_warn_outside(c.path);
+    }
     st = st == JT_OK ? jt_drop_run(dc, &q, &r, &err) : st;
     if (st == JT_OK && c.output != NULL) {
         size_t n = strlen(c.output);

@@ -47,6 +47,7 @@ int cmd_fly(int argc, char **argv)
     jt_traj tr = {0};
     jt_status st = jt_fly_case_load(body, NULL, &c, &err);
     if (st == JT_OK) {
+        cli_warn_outside(body);
         st = jt_fly_run(&c, &tr, &err);
         if (st != JT_OK) {
             jt_error_locate(&err, body, 0, "");

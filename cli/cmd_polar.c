@@ -329,6 +329,9 @@ static int build_from_config(const polar_cli *c, const char *cmd)
             rc = cli_usage_error(cmd, "%s holds %d polars: -o needs --name", c->config, n);
         }
     }
+    if (rc == EXIT_OK && c->config != NULL) {
+        cli_warn_outside(c->config);
+    }
     /* with no polar in the file, one attempt reports why (no 'polar:' or 'polars:' map) */
     int count = c->name != NULL || n == 0 ? 1 : n;
     for (int i = 0; i < count && rc == EXIT_OK; i++) {

@@ -165,6 +165,9 @@ int cmd_trim(int argc, char **argv)
         st = jt_heli_case_load(c.path, u, &hc, &err);
     }
     if (st == JT_OK) {
+        cli_warn_outside(c.path);
+    }
+    if (st == JT_OK) {
         st = jt_atmosphere(q.altitude, q.dt, &air, &err);
     }
     if (st == JT_OK) {

@@ -17,6 +17,12 @@ typedef enum jt_cfg_kind { JT_CFG_SCALAR, JT_CFG_MAP, JT_CFG_SEQ } jt_cfg_kind;
 
 /* Loads a YAML file (one document). Syntax errors carry the line and column. */
 JT_API jt_status jt_cfg_load(const char *path, jt_cfg **out, jt_error *err);
+/* Warns (to sink) of every file the YAML file at path names, directly or through a YAML file
+ * it names, that resolves out of path's folder (an absolute path, "..", a symbolic link out):
+ * such a file is read, but never silently. A value names a file when it is the path of an
+ * existing regular file, relative to the folder of the file that holds it. Returns how many;
+ * a file that cannot be read is not reported here (its loader does that). */
+JT_API int jt_cfg_warn_outside(const char *path, const jt_sink *sink);
 /* Parses YAML text; name is used as the path in messages. */
 JT_API jt_status jt_cfg_parse(const char *text, size_t len, const char *name, jt_cfg **out,
                               jt_error *err);

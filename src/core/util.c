@@ -3,7 +3,7 @@
  * Number parsing avoids strtod's locale dependence by checking the token's characters first and
  * never calling setlocale: the library never changes the locale, and a program that does must
  * keep LC_NUMERIC at "C" (documented in docs/api.md). */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* realpath */
 #include "core/util.h"
 
 #include <ctype.h>
@@ -291,6 +291,17 @@ bool jt_path_is_file(const char *path)
 {
     struct stat st;
     return stat(path, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+bool jt_path_outside(const char *dir, const char *path, char *real, size_t size)
+{
+    char r[4096];
+    size_t n = strlen(dir);
+    if (dir[0] == '\0' || realpath(path, r) == NULL) {
+        return false; /* no folder to be in, or nothing there: nothing is followed */
+    }
+    snprintf(real, size, "%s", r);
+    return strncmp(r, dir, n) != 0 || (r[n] != '/' && strcmp(dir, "/") != 0);
 }
 
 double *jt_alloc_doubles(size_t n)

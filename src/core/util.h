@@ -85,6 +85,9 @@ void jt_path_dirname(const char *path, char *dir, size_t size);
 /* base + "/" + rel unless rel is absolute. JT_ERR_INPUT when too long. */
 jt_status jt_path_join(const char *base, const char *rel, char *out, size_t size, jt_error *err);
 bool jt_path_is_dir(const char *path);
+/* Whether path, resolved (symbolic links too) into real, lies outside dir (itself resolved):
+ * an absolute path elsewhere, a "..", a link out. False when path does not exist. */
+bool jt_path_outside(const char *dir, const char *path, char *real, size_t size);
 /* snprintf for paths built from other paths; false when the result did not fit (out is then
  * truncated and must not be used). */
 bool jt_pathf(char *out, size_t size, const char *fmt, ...) JT_PRINTF(3, 4);

@@ -1,7 +1,7 @@
 /* The case file's `envelope:` section: calculation series expanded into flight states, each
  * series' cases built from the case merged with its overrides, and the content hashes that key
  * every stored result (docs/envelope.md). */
-#define _XOPEN_SOURCE 700 /* realpath */
+#define _POSIX_C_SOURCE 200809L
 #include "envelope/env_case.h"
 
 #include "jettison/atmosphere.h"
@@ -428,26 +428,14 @@ static jt_status hash_one_file(env_inputs *in, const char *path, int depth, jt_s
     return st;
 }
 
-bool env_path_outside(const char *case_dir, const char *path)
-{
-    char real[4096];
-    size_t n = strlen(case_dir);
-    if (case_dir[0] == '\0' || realpath(path, real) == NULL) {
-        return false; /* no case folder yet, or not a file: nothing followed */
-    }
-    return strncmp(real, case_dir, n) != 0 || (real[n] != '/' && strcmp(case_dir, "/") != 0);
-}
-
 /* A file the case names outside its own folder (an absolute path, "..", a symbolic link) is
  * read, as the user may mean it, but said so once, where it is named. */
 static void warn_outside(const env_inputs *in, int entry, const jt_cfg_node *n, const char *text,
                          const char *path)
 {
-    if (entry < in->n && in->file[entry].outside && strcmp(in->file[entry].path, path) == 0) {
-        char real[4096];
-        if (realpath(in->file[entry].path, real) == NULL) {
-            snprintf(real, sizeof real, "%s", in->file[entry].path);
-        }
+    char real[4096];
+    if (entry < in->n && in->file[entry].outside && strcmp(in->file[entry].path, path) == 0 &&
+        jt_path_outside(in->case_dir, path, real, sizeof real)) {
         jt_warn(in->sink, jt_cfg_node_file(n), jt_cfg_node_line(n), jt_cfg_node_field(n),
                 "'%s' is outside the case's folder %s: reading %s", text, in->case_dir, real);
     }

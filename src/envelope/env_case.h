@@ -61,8 +61,6 @@ jt_status env_parse_envelope(jt_envelope *e, const jt_units *u, jt_error *err);
 void env_series_free(env_series *s);
 
 jt_status env_inputs_file_hash(env_inputs *in, const char *path, char hex[65], jt_error *err);
-/* Whether path, resolved (symbolic links too), lies outside case_dir (resolved). */
-bool env_path_outside(const char *case_dir, const char *path);
 jt_status env_sections_hash(env_inputs *in, const jt_cfg *cfg, const char *const *sections,
                             int n_sections, const char *extra, char hex[65], jt_error *err);
 jt_status env_sim_hash(env_inputs *in, const jt_cfg *cfg, char hex[65], jt_error *err);

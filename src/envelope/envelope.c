@@ -29,7 +29,8 @@ jt_status env_inputs_file_hash(env_inputs *in, const char *path, char hex[65], j
     if (st == JT_OK && in->n < ENV_MAX_INPUTS && strlen(path) < sizeof in->file[0].path) {
         snprintf(in->file[in->n].path, sizeof in->file[0].path, "%s", path);
         memcpy(in->file[in->n].hash, hex, 65);
-        in->file[in->n].outside = env_path_outside(in->case_dir, path);
+        char real[4096];
+        in->file[in->n].outside = jt_path_outside(in->case_dir, path, real, sizeof real);
         in->n++;
     }
     return st;

@@ -113,8 +113,16 @@ static void test_trim_and_drop(void **state)
     in_dir(case_path, sizeof case_path, "case.yaml");
     in_dir(csv, sizeof csv, "drop.csv");
     in_dir(h5, sizeof h5, "drop.h5");
-    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "trim", case_path, "--V", "80kt", "--R",
-                                         "500ft/min", "--json", NULL});
+    char *err = NULL;
+    assert_int_equal(jt_test_run((const char *const[]){JT_CLI_PATH, "trim", case_path, "--V",
+                                                       "80kt", "--R", "500ft/min", "--json", NULL},
+                                 NULL, &err),
+                     0);
+    /* the single-state commands say so too: the Puma's data is named out of the folder */
+    assert_non_null(err);
+    assert_non_null(strstr(err, "case.yaml:8: helicopter.data: '"));
+    assert_non_null(strstr(err, "puma.yaml' is outside the case's folder"));
+    free(err);
     jt_test_run_ok((const char *const[]){JT_CLI_PATH, "drop", case_path, "--V", "80kt", "--R",
                                          "500ft/min", "-o", csv, NULL});
     jt_test_run_ok((const char *const[]){JT_CLI_PATH, "drop", case_path, "--V", "80kt", "-o", h5,

@@ -1,12 +1,15 @@
 /* The YAML loader. Oracle throughout: the YAML texts written in each test, whose lines and
  * columns are counted by hand (1-based), and the exact unit definitions (1 kt = 1852/3600 m/s,
  * 1 ft = 0.3048 m). */
+#define _POSIX_C_SOURCE 200809L /* symlink */
 #include "jt_test.h"
 #include "jettison/config.h"
 
 #include <locale.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 static jt_cfg *parse_ok(const char *text)
 {
@@ -414,6 +417,59 @@ static void test_load_file(void **state)
     jt_test_rmtree(dir);
 }
 
+/* Collects warnings: their fields and messages, one per line. */
+typedef struct warn_log {
+    char text[4096];
+    int n;
+} warn_log;
+
+static void log_warning(void *ctx, const char *path, int line, const char *field,
+                        const char *message)
+{
+    warn_log *w = ctx;
+    size_t used = strlen(w->text);
+    snprintf(w->text + used, sizeof w->text - used, "%s:%d: %s: %s\n",
+             strrchr(path, '/') != NULL ? strrchr(path, '/') + 1 : path, line, field, message);
+    w->n++;
+}
+
+/* A case names files inside its folder, one by "..", one through a symbolic link out, and a
+ * data set inside that names one out: the three out of the folder are reported where they are
+ * named, the two inside are not, and a value that names no file is no file. */
+static void test_files_outside_the_folder(void **state)
+{
+    (void)state;
+    char top[256], dir[300], path[400], target[400];
+    jt_test_mkdtemp(top, sizeof top);
+    snprintf(dir, sizeof dir, "%s/case", top);
+    assert_int_equal(mkdir(dir, 0700), 0);
+    snprintf(path, sizeof path, "%s/up.csv", top);
+    jt_test_write_file(path, "x\n");
+    snprintf(path, sizeof path, "%s/in.csv", dir);
+    jt_test_write_file(path, "x\n");
+    snprintf(target, sizeof target, "%s/up.csv", top);
+    snprintf(path, sizeof path, "%s/link.csv", dir);
+    assert_int_equal(symlink(target, path), 0);
+    snprintf(path, sizeof path, "%s/data.yaml", dir);
+    jt_test_write_file(path, "table: ../up.csv\nown: in.csv\n");
+    snprintf(path, sizeof path, "%s/case.yaml", dir);
+    jt_test_write_file(path, "a: in.csv\n"
+                             "b: ../up.csv\n"
+                             "c: [1 m, link.csv]\n"
+                             "d: {data: data.yaml}\n"
+                             "e: no-such.csv\n");
+    warn_log w = {{0}, 0};
+    jt_sink sink = {log_warning, &w};
+    assert_int_equal(jt_cfg_warn_outside(path, &sink), 3);
+    assert_int_equal(w.n, 3);
+    assert_non_null(strstr(w.text, "case.yaml:2: b: '../up.csv' is outside the case's folder"));
+    assert_non_null(strstr(w.text, "case.yaml:3: c[1]: 'link.csv' is outside"));
+    assert_non_null(strstr(w.text, "data.yaml:1: table: '../up.csv' is outside"));
+    assert_null(strstr(w.text, "in.csv"));
+    assert_int_equal(jt_cfg_warn_outside("/no/such/case.yaml", &sink), 0);
+    jt_test_rmtree(top);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -428,6 +484,7 @@ int main(void)
         cmocka_unit_test(test_required_and_optional),
         cmocka_unit_test(test_quantities),
         cmocka_unit_test(test_load_file),
+        cmocka_unit_test(test_files_outside_the_folder),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
