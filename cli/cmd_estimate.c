@@ -305,6 +305,9 @@ static int cmd_store(int argc, char **argv)
     double(*dirs)[2] = NULL, (*coef)[6] = NULL;
     int n = 0;
     jt_status st = load_store(c.config, &e, &err);
+    if (st == JT_OK) {
+        cli_warn_outside(c.config);
+    }
     st = st == JT_OK ? jt_store_estimate_resolve(&e, &r, &err) : st;
     st = st == JT_OK ? jt_estimate_sphere_grid(step, &dirs, &n, &err) : st;
     if (st == JT_OK && (coef = malloc((size_t)n * sizeof *coef)) == NULL) {
