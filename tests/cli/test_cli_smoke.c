@@ -65,12 +65,7 @@ static void write_case(void)
              JT_TEST_DATA_DIR, JT_TEST_DATA_DIR, JT_TEST_DATA_DIR);
     char path[512];
     in_dir(path, sizeof path, "case.yaml");
-    size_t n = strlen(b) + strlen(extra) + 1;
-    char *all = malloc(n);
-    assert_non_null(all);
-    snprintf(all, n, "%s%s", b, extra);
-    jt_test_write_file(path, all);
-    free(all);
+    jt_test_write_concat(path, b, "", extra);
     free(b);
     free(a);
     free(text);

@@ -66,12 +66,7 @@ static bool exists(const char *path)
 static void write_case(const char *name, const char *envelope, char *out, size_t size)
 {
     path_in(out, size, name);
-    size_t n = strlen(base_text) + strlen(envelope) + 2;
-    char *text = malloc(n);
-    assert_non_null(text);
-    snprintf(text, n, "%s%s", base_text, envelope);
-    jt_test_write_file(out, text);
-    free(text);
+    jt_test_write_concat(out, base_text, "", envelope);
 }
 
 /* the 1-based line of the first occurrence of needle in the file's text */

@@ -75,12 +75,7 @@ static const char *write_case(const char *name, const char *envelope)
     static int slot;
     char *p = path[slot++ % 4];
     snprintf(p, 600, "%s/%s.yaml", folder, name);
-    size_t n = strlen(base_case) + strlen(envelope) + 2;
-    char *text = malloc(n);
-    assert_non_null(text);
-    snprintf(text, n, "%s\n%s", base_case, envelope);
-    jt_test_write_file(p, text);
-    free(text);
+    jt_test_write_concat(p, base_case, "\n", envelope);
     return p;
 }
 

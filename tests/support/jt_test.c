@@ -52,11 +52,18 @@ void jt_test_rmtree(const char *path)
 
 void jt_test_write_file(const char *path, const char *text)
 {
+    jt_test_write_concat(path, text, "", "");
+}
+
+void jt_test_write_concat(const char *path, const char *a, const char *between, const char *b)
+{
     FILE *fp = fopen(path, "wb");
     if (fp == NULL) {
         fail_msg("cannot write %s: %s", path, strerror(errno));
     }
-    fputs(text, fp);
+    fputs(a, fp);
+    fputs(between, fp);
+    fputs(b, fp);
     fclose(fp);
 }
 
@@ -218,12 +225,7 @@ void jt_test_make_example_run(const char *envelope, const char *duration, const 
     assert_non_null(strstr(with_history, "  history: true\n"));
     free(flight);
     flight = with_history;
-    size_t n = strlen(flight) + strlen(envelope) + 2;
-    char *full = malloc(n);
-    assert_non_null(full);
-    snprintf(full, n, "%s\n%s", flight, envelope);
-    jt_test_write_file(case_path, full);
-    free(full);
+    jt_test_write_concat(case_path, flight, "\n", envelope);
     free(flight);
     free(fixed);
     free(text);

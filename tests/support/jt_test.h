@@ -23,6 +23,9 @@ void jt_test_assert_close(double a, double b, double tol, const char *ea, const 
 void jt_test_mkdtemp(char *out, size_t size);
 void jt_test_rmtree(const char *path);
 void jt_test_write_file(const char *path, const char *text);
+/* Writes a, then between (e.g. "" or "\n"), then b to path: a case file from its parts, without
+ * building the joined text; fails the test when it cannot open the file. */
+void jt_test_write_concat(const char *path, const char *a, const char *between, const char *b);
 /* A group fixture: a fresh temporary folder for the test program (kept when JT_KEEP is set),
  * and paths in it. */
 int jt_test_tmpdir_setup(void **state);
