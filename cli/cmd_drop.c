@@ -56,6 +56,22 @@ static int parse_args(int argc, char **argv, drop_args *c)
     return EXIT_OK;
 }
 
+static void print_coverage(const jt_drop_coverage *cov)
+{
+    if (cov->gap_deg >= 0) {
+        printf("inflow met after the release: at most %.1f deg from a CFD sample of the store's "
+               "polar (alpha %.1f, beta %.1f deg at t = %.3g s; nearest '%s')\n",
+               cov->gap_deg, cov->alpha_deg, cov->beta_deg, cov->t, cov->nearest);
+    } else {
+        printf("inflow met after the release: none above the store's min_airspeed\n");
+    }
+    if (cov->has_dv && cov->dv_gap_deg >= 0) {
+        printf("helicopter's inflow at the mount: alpha %.1f, beta %.1f deg, %.1f deg from a CFD "
+               "sample of the difference-vector polar (nearest '%s')\n",
+               cov->dv_alpha_deg, cov->dv_beta_deg, cov->dv_gap_deg, cov->dv_nearest);
+    }
+}
+
 static void print_summary(const drop_args *c, const jt_drop_result *r)
 {
     const double deg = 180.0 / 3.14159265358979323846;
@@ -96,7 +112,12 @@ int cmd_drop(int argc, char **argv)
                 : jt_drop_write_csv(dc, &r, c.output, &err);
     }
     if (st == JT_OK) {
+        jt_drop_coverage cov;
+        jt_drop_coverage_check(dc, &r, &cov);
+        jt_sink sink = cli_warning_sink();
+        jt_drop_coverage_warn(dc, &cov, "", &sink);
         print_summary(&c, &r);
+        print_coverage(&cov);
     }
     jt_drop_result_free(&r);
     jt_drop_case_destroy(dc);

@@ -165,6 +165,12 @@ static void print_outcome(const run_args *c, const char *dir, const jt_envelope 
                 strcmp(c->verb, "clear") == 0 ? ": they have no trajectory (jettison simulate)"
                                               : " (jettison clear, or run)");
     }
+    if (s->extrapolated > 0) {
+        fprintf(stderr, "warning: %ld state%s met inflow further from the CFD samples of a polar "
+                "than its coverage warning: their forces are interpolated far from the data "
+                "(polar_coverage 'extrapolated' in the summary; jettison plan names the worst "
+                "corners)\n", s->extrapolated, s->extrapolated == 1 ? "" : "s");
+    }
     const char *set = jt_envelope_result_set(e);
     bool main_set = strcmp(set, "main") == 0;
     for (int i = 0; i < jt_envelope_series_count(e); i++) {
@@ -245,14 +251,19 @@ static int plan(const run_args *c, jt_units *u)
         total += n;
         printf("series %s: %d states\n", jt_envelope_series_name(e, i), n);
     }
-    int corners = 0, failed = 0;
-    st = jt_envelope_check_corners(e, &sink, &corners, &failed, &err);
+    jt_corner_report cr;
+    st = jt_envelope_check_corners(e, &sink, &cr, &err);
     int rc = st == JT_OK ? EXIT_OK : cli_report(&err);
     if (st == JT_OK) {
         printf("%ld states in %d series; inputs read and checked; %d corner state%s flown, %d "
-               "failed%s\n", total, jt_envelope_series_count(e), corners, corners == 1 ? "" : "s",
-               failed, failed > 0 ? " (see the warnings: those states will be recorded as "
-                                    "failed)" : "");
+               "failed%s\n", total, jt_envelope_series_count(e), cr.corners,
+               cr.corners == 1 ? "" : "s", cr.failed,
+               cr.failed > 0 ? " (see the warnings: those states will be recorded as failed)"
+                             : "");
+        if (cr.uncovered > 0) {
+            printf("%d corner flight%s met inflow far from the polars' CFD samples (see the "
+                   "warnings)\n", cr.uncovered, cr.uncovered == 1 ? "" : "s");
+        }
     }
     jt_envelope_destroy(e);
     return rc;

@@ -69,8 +69,52 @@ JT_API jt_status jt_drop_run(const jt_drop_case *c, const jt_trim_query *state,
                              jt_drop_result *out, jt_error *err);
 JT_API void jt_drop_result_free(jt_drop_result *r);
 
+/* ---- the air the store meets, and how well its polars cover it ---- */
+
+/* The store's inflow at sample k of its flight: its velocity relative to the local air
+ * (freestream, rotor downwash and the fading difference-vector gust: what its polar is looked
+ * up at), in store axes. Before the release (t < delay) it is the air at the mount, which the
+ * store's forces do not use. */
+typedef struct jt_drop_inflow {
+    double t;                   /* s */
+    jt_vec3 v_air_store;        /* m/s */
+    double airspeed;            /* m/s */
+    double alpha_deg, beta_deg; /* the direction's inflow angles (docs/frames.md) */
+} jt_drop_inflow;
+
+JT_API jt_drop_inflow jt_drop_inflow_at(const jt_drop_case *c, const jt_drop_result *r, int k);
+
+/* Whether the CFD samples behind the polars cover the directions a flight meets. A polar
+ * answers for every direction, but far from its samples it is an interpolation over tens of
+ * degrees: there the forces are a guess. The check takes every sample after the release whose
+ * airspeed is at least the store's damping.min_airspeed (slower, the direction means little and
+ * the forces vanish) and finds its angle to the nearest CFD sample of the store's polar
+ * (jt_polar_nearest_sample); and, with a difference-vector polar, the helicopter's inflow at
+ * the mount (one direction per flight state) against that polar's samples. */
+typedef struct jt_drop_coverage {
+    double limit_deg;           /* store.polar_coverage_warning (default 30 deg) */
+    double gap_deg;             /* the largest angle met; -1 when no sample qualified */
+    double t, alpha_deg, beta_deg, airspeed; /* the first sample with that angle */
+    const char *nearest;        /* the nearest CFD sample's name (borrowed from the polar) */
+    double nearest_alpha_deg, nearest_beta_deg;
+    bool has_dv;                /* the case has a difference-vector polar: */
+    double dv_limit_deg;        /* interaction.difference_vector.coverage_warning (30 deg) */
+    double dv_gap_deg;          /* -1 in still air */
+    double dv_alpha_deg, dv_beta_deg; /* the helicopter's inflow angles at the mount */
+    const char *dv_nearest;
+} jt_drop_coverage;
+
+JT_API void jt_drop_coverage_check(const jt_drop_case *c, const jt_drop_result *r,
+                                   jt_drop_coverage *out);
+/* Warns through sink, at the case's store.polar (or difference_vector.polar) line, for each
+ * polar whose gap exceeds its limit; what names the flight state in the message (may be "").
+ * Returns the number of warnings (0, 1 or 2). */
+JT_API int jt_drop_coverage_warn(const jt_drop_case *c, const jt_drop_coverage *cov,
+                                 const char *what, const jt_sink *sink);
+
 /* The trajectory as CSV (SI; angles in degrees): time, the store's NED position, Euler angles,
- * velocity and rates, its c.g. in helicopter axes and its distance from the mount; written
+ * velocity and rates, its c.g. in helicopter axes and its distance from the mount, the
+ * helicopter's position and attitude, the store's airspeed and inflow angles; written
  * through a temporary file renamed over path. */
 JT_API jt_status jt_drop_write_csv(const jt_drop_case *c, const jt_drop_result *r,
                                    const char *path, jt_error *err);
@@ -79,6 +123,7 @@ JT_API jt_status jt_drop_write_csv(const jt_drop_case *c, const jt_drop_result *
  * acc_ned, omega_body, omega_dot_body [n][3], /store/q_ned_from_body [n][4] (w, x, y, z: what
  * Hermite interpolation between samples needs), /store/mount_heli [3]; /helicopter/pos_ned
  * [n][3] and /helicopter/q_ned_from_heli [n][4] at the same times (jt_drop_heli_pose),
+ * /store/v_air_store [n][3] (jt_drop_inflow_at),
  * /helicopter/trim_vel_ned [3], /helicopter/trim_q_ned_from_heli [4]; and the motion relative
  * to the helicopter (jt_drop_relative_motion) as /relative/time [n], pos_heli, vel_heli,
  * acc_heli, omega_store, omega_dot_store [n][3], q_heli_from_store [n][4]; SI throughout

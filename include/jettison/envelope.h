@@ -53,11 +53,22 @@ JT_API const jt_clear_case *jt_envelope_clear_case(const jt_envelope *e, int ser
 /* The result set the clearance results go to ("main" unless another helicopter is given). */
 JT_API const char *jt_envelope_result_set(const jt_envelope *e);
 
-/* The checks of `jettison plan`: trims at the corners of every series' box of states (each
- * distinct extreme of V, R, S, T, A). Each failing corner is reported through sink as a warning;
- * *failed counts them. Returns JT_OK unless something could not be evaluated at all. */
+/* What `jettison plan` found at the corners. */
+typedef struct jt_corner_report {
+    int corners;           /* flown */
+    int failed;            /* whose trim or flight failed */
+    int uncovered;         /* (corner, polar) pairs whose inflow is further from the polar's CFD
+                              samples than its coverage warning (jt_drop_coverage) */
+    int coverage_warnings; /* warnings about that: at most one per series and polar */
+} jt_corner_report;
+
+/* The checks of `jettison plan`: trims and flies the corners of every series' box of states
+ * (each distinct extreme of V, R, S, T, A). Each failing corner is reported through sink as a
+ * warning. For each series and polar (the store's, the difference vector's) one warning names
+ * the corners whose inflow the polar's CFD samples do not cover and the worst of them.
+ * Returns JT_OK unless something could not be evaluated at all. */
 JT_API jt_status jt_envelope_check_corners(const jt_envelope *e, const jt_sink *sink,
-                                           int *corners, int *failed, jt_error *err);
+                                           jt_corner_report *out, jt_error *err);
 
 /* ---- runs ---------------------------------------------------------------------------------- */
 
@@ -87,6 +98,8 @@ typedef struct jt_run_stats {
     long skipped_simulate, skipped_clear; /* found finished */
     long failed, collisions, margin_violations; /* over the whole envelope, from the database */
     long pending;              /* states without a trajectory, or without a clearance result */
+    long extrapolated;         /* flown states that met inflow further from a polar's CFD
+                                  samples than its coverage warning (jt_drop_coverage) */
     double wall_simulate, wall_clear, wall_total; /* s */
     int threads, ranks;
 } jt_run_stats;

@@ -385,6 +385,11 @@ JT_API jt_polar_info jt_polar_get_info(const jt_polar *p);
  * name first. Pure, allocation-free. */
 JT_API jt_coeffs jt_polar_lookup(const jt_polar *p, double alpha_deg, double beta_deg);
 JT_API jt_coeffs jt_polar_lookup_dir(const jt_polar *p, jt_vec3 u_store);
+/* How far the CFD data is from a direction: the angle (deg) from u_store (any length > 0) to
+ * the nearest of the samples the polar was fitted to, mirrored ones included, and that
+ * sample's index in jt_polar_info.samples. NaN and index -1 for a zero or non-finite u. What
+ * the trajectory stage checks the inflow a store meets against (jt_drop_coverage). Pure. */
+JT_API double jt_polar_nearest_sample(const jt_polar *p, jt_vec3 u_store, int *index);
 /* jt_polar_lookup of a difference-vector polar as a vector (helicopter body axes). */
 JT_API jt_vec3 jt_polar_lookup_vector(const jt_polar *p, double alpha_deg, double beta_deg);
 /* The grid value at node (i, j), alpha index i, beta index j. */

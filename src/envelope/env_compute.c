@@ -78,6 +78,16 @@ static void put_trim(env_traj_rec *rec, const jt_trim *t)
     memcpy(rec->trim, v, sizeof v);
 }
 
+static void put_cover(env_traj_rec *rec, const jt_drop_coverage *c)
+{
+    bool met = c->gap_deg >= 0, dv = c->has_dv && c->dv_gap_deg >= 0;
+    const double v[ENV_COVER_VALUES] = {
+        met ? c->gap_deg : NAN,      met ? c->t : NAN,         met ? c->alpha_deg : NAN,
+        met ? c->beta_deg : NAN,     c->limit_deg,             dv ? c->dv_gap_deg : NAN,
+        dv ? c->dv_alpha_deg : NAN,  dv ? c->dv_beta_deg : NAN, c->has_dv ? c->dv_limit_deg : NAN};
+    memcpy(rec->cover, v, sizeof v);
+}
+
 jt_status env_compute_traj(const jt_drop_case *c, const jt_trim_query *q, env_traj_rec *rec,
                            jt_error *err)
 {
@@ -87,6 +97,9 @@ jt_status env_compute_traj(const jt_drop_case *c, const jt_trim_query *q, env_tr
     jt_status st = jt_drop_run(c, q, &r, &e);
     if (st == JT_OK) {
         put_trim(rec, &r.trim);
+        jt_drop_coverage cov;
+        jt_drop_coverage_check(c, &r, &cov);
+        put_cover(rec, &cov);
         st = jt_drop_relative_motion(c, &r, &rel, &e);
         st = st == JT_OK ? pack_columns(c, &r, &rel, rec, &e) : st;
         jt_traj_free(&rel);
@@ -100,6 +113,9 @@ jt_status env_compute_traj(const jt_drop_case *c, const jt_trim_query *q, env_tr
     if (st != JT_OK) {
         for (int i = 0; i < ENV_TRIM_VALUES; i++) {
             rec->trim[i] = NAN;
+        }
+        for (int i = 0; i < ENV_COVER_VALUES; i++) {
+            rec->cover[i] = NAN;
         }
         failure(rec->reason, sizeof rec->reason, &e);
     }

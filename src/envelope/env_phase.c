@@ -77,6 +77,9 @@ static jt_status put_traj(env_db *d, sqlite3_stmt *q, const env_item *it, jt_err
     } else {
         sqlite3_bind_null(q, 12);
     }
+    for (int k = 0; k < ENV_COVER_VALUES; k++) {
+        bind_real(q, 13 + k, t->cover[k]);
+    }
     return env_db_step_done(d, q, err);
 }
 
@@ -125,7 +128,7 @@ static jt_status put_clear(env_db *d, sqlite3_stmt *q, const env_item *it, jt_er
 }
 
 static const char SQL_PUT_TRAJ[] = "INSERT OR REPLACE INTO trajectories VALUES(?,?,?,?,?,?,?,?,?,"
-                                   "?,?,?)";
+                                   "?,?,?,?,?,?,?,?,?,?,?,?)";
 static const char SQL_PUT_CLEAR[] = "INSERT OR REPLACE INTO clearance VALUES(?,?,?,?,?,?,?,?,?,?,"
                                     "?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)";
 

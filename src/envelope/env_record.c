@@ -44,10 +44,11 @@ static void write_series(FILE *fp, const jt_run *r, const env_counts *c)
         fprintf(fp, "%s\n    {\"name\": ", s > 0 ? "," : "");
         json_string(fp, ser->name);
         fprintf(fp, ", \"states\": %d, \"clear\": %ld, \"margin\": %ld, \"collision\": %ld, "
-                    "\"failed\": %ld, \"pending\": %ld, \"trajectory_setup\": \"%s\", "
+                    "\"failed\": %ld, \"pending\": %ld, \"extrapolated\": %ld, "
+                    "\"trajectory_setup\": \"%s\", "
                     "\"clearance_setup\": \"%s\"}",
                 ser->n_states, c[s].clear, c[s].margin, c[s].collisions, c[s].failed,
-                c[s].pending, ser->sim_hash, ser->clear_hash);
+                c[s].pending, c[s].extrapolated, ser->sim_hash, ser->clear_hash);
     }
     fprintf(fp, "\n  ],\n");
 }
@@ -58,8 +59,8 @@ static void write_stats(FILE *fp, const jt_run_stats *st)
                 "\"found_simulated\": %ld, \"found_cleared\": %ld,\n",
             st->states, st->simulated, st->cleared, st->skipped_simulate, st->skipped_clear);
     fprintf(fp, "  \"failed\": %ld, \"collisions\": %ld, \"margin_violations\": %ld, "
-                "\"pending\": %ld,\n",
-            st->failed, st->collisions, st->margin_violations, st->pending);
+                "\"pending\": %ld, \"extrapolated\": %ld,\n",
+            st->failed, st->collisions, st->margin_violations, st->pending, st->extrapolated);
     fprintf(fp, "  \"threads\": %d, \"ranks\": %d,\n", st->threads, st->ranks);
     fprintf(fp, "  \"wall_time_s\": {\"simulate\": %.3f, \"clear\": %.3f, \"total\": %.3f}\n",
             st->wall_simulate, st->wall_clear, st->wall_total);
@@ -103,13 +104,14 @@ jt_status jt_run_write_outputs(jt_run *r, jt_run_stats *stats, jt_error *err)
     }
     jt_status st = env_write_summaries(r, c, err);
     stats->states = stats->failed = stats->collisions = stats->margin_violations = 0;
-    stats->pending = 0;
+    stats->pending = stats->extrapolated = 0;
     for (int s = 0; s < r->e->n_series; s++) {
         stats->states += r->e->series[s].n_states;
         stats->failed += c[s].failed;
         stats->collisions += c[s].collisions;
         stats->margin_violations += c[s].margin;
         stats->pending += c[s].pending;
+        stats->extrapolated += c[s].extrapolated;
     }
     st = st == JT_OK ? write_json(r, stats, c, err) : st;
     free(c);

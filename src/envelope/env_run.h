@@ -40,6 +40,7 @@ typedef struct env_work {
 /* One series' verdicts, as the summary counts them. */
 typedef struct env_counts {
     long clear, margin, collisions, failed, pending;
+    long extrapolated; /* flown states whose inflow lies beyond a polar's coverage warning */
 } env_counts;
 
 double env_now(void);

@@ -22,7 +22,9 @@ static const char SQL_SUMMARY[] =
     " c.min_part_store, c.t_margin, c.t_contact, c.contact_part_heli,"                /* 20-23 */
     " c.contact_part_store, c.energy_seed, c.energy_normal, c.normal_speed,"          /* 24-27 */
     " c.contact_x, c.contact_y, c.contact_z, c.contact_u, c.contact_v, c.contact_w,"  /* 28-33 */
-    " c.contact_p, c.contact_q, c.contact_r"                                          /* 34-36 */
+    " c.contact_p, c.contact_q, c.contact_r,"                                         /* 34-36 */
+    " t.inflow_gap, t.inflow_alpha, t.inflow_beta, t.inflow_t, t.mount_gap,"         /* 37-41 */
+    " t.inflow_limit, t.mount_limit"                                                  /* 42-43 */
     " FROM states s LEFT JOIN trajectories t ON t.hash = s.traj"
     " LEFT JOIN clearance c ON c.traj = s.traj AND c.setup = ?"
     " WHERE s.series = ? ORDER BY s.idx";
@@ -32,7 +34,9 @@ static const char *const TAIL_HEADER =
     "result,min_distance_m,t_min_distance_s,min_part_helicopter,min_part_store,t_margin_s,"
     "t_first_contact_s,contact_part_helicopter,contact_part_store,energy_seed_J,"
     "energy_normal_J,normal_speed_mps,contact_x_m,contact_y_m,contact_z_m,contact_u_mps,"
-    "contact_v_mps,contact_w_mps,contact_p_radps,contact_q_radps,contact_r_radps,reason";
+    "contact_v_mps,contact_w_mps,contact_p_radps,contact_q_radps,contact_r_radps,"
+    "inflow_gap_deg,inflow_alpha_deg,inflow_beta_deg,t_inflow_gap_s,mount_inflow_gap_deg,"
+    "polar_coverage,reason";
 
 /* "ft/min" -> "ft_per_min": a column name scripts can use as an identifier. */
 static void column_unit(const char *unit, char *out, size_t size)
@@ -131,6 +135,28 @@ static void verdict(sqlite3_stmt *q, const char **result, const char **reason)
     }
 }
 
+static bool beyond(sqlite3_stmt *q, int gap, int limit)
+{
+    return sqlite3_column_type(q, gap) != SQLITE_NULL &&
+           sqlite3_column_double(q, gap) > sqlite3_column_double(q, limit);
+}
+
+/* How far the flight's inflow lay from the polars' CFD samples: "extrapolated" beyond a
+ * polar's coverage warning. */
+static void put_coverage(FILE *fp, sqlite3_stmt *q, bool flown, env_counts *n)
+{
+    for (int k = 37; k <= 41; k++) {
+        if (flown) {
+            put_real(fp, q, k, 1.0);
+        } else {
+            fputc(',', fp);
+        }
+    }
+    bool out = flown && (beyond(q, 37, 42) || beyond(q, 41, 43));
+    put_text(fp, !flown ? "" : out ? "extrapolated" : "covered");
+    n->extrapolated += out;
+}
+
 static void put_row(FILE *fp, sqlite3_stmt *q, const env_units *u, env_counts *n)
 {
     const double deg = 1.0 / JT_DEG;
@@ -158,6 +184,7 @@ static void put_row(FILE *fp, sqlite3_stmt *q, const env_units *u, env_counts *n
             put_real(fp, q, k, 1.0);
         }
     }
+    put_coverage(fp, q, strcmp(result, "pending") != 0 && strcmp(result, "failed") != 0, n);
     put_text(fp, reason);
     fputc('\n', fp);
 }

@@ -288,8 +288,30 @@ static void series_box(const env_series *s, double lo[5], double hi[5])
     }
 }
 
+/* The worst corner of a series for one polar's coverage, and how many corners exceed its limit. */
+typedef struct corner_worst {
+    int beyond;
+    double gap;
+    jt_trim_query q;
+    jt_drop_coverage cov;
+} corner_worst;
+
+static void keep_worst(corner_worst *w, double gap, double limit, const jt_trim_query *q,
+                       const jt_drop_coverage *cov)
+{
+    if (!(gap > limit)) {
+        return;
+    }
+    w->beyond++;
+    if (gap > w->gap) {
+        w->gap = gap;
+        w->q = *q;
+        w->cov = *cov;
+    }
+}
+
 static void check_corner(const env_series *s, const jt_trim_query *q, const jt_sink *sink,
-                         const char *path, int *failed)
+                         const char *path, int *failed, corner_worst worst[2])
 {
     jt_drop_result r;
     jt_error e = {0};
@@ -300,17 +322,49 @@ static void check_corner(const env_series *s, const jt_trim_query *q, const jt_s
                 q->V, q->R, q->S, q->dt, q->altitude, e.message);
         return;
     }
+    jt_drop_coverage cov;
+    jt_drop_coverage_check(s->drop, &r, &cov);
+    keep_worst(&worst[0], cov.gap_deg, cov.limit_deg, q, &cov);
+    if (cov.has_dv) {
+        keep_worst(&worst[1], cov.dv_gap_deg, cov.dv_limit_deg, q, &cov);
+    }
     jt_drop_result_free(&r);
 }
 
-jt_status jt_envelope_check_corners(const jt_envelope *e, const jt_sink *sink, int *corners,
-                                    int *failed, jt_error *err)
+/* One warning per series and polar: how many corners meet inflow the CFD samples do not
+ * cover, and the worst of them. */
+static int warn_coverage(const env_series *s, int corners, corner_worst worst[2],
+                         const jt_sink *sink)
+{
+    int n = 0;
+    for (int k = 0; k < 2; k++) {
+        if (worst[k].beyond == 0) {
+            continue;
+        }
+        jt_drop_coverage cov = worst[k].cov; /* only the polar this warning is about */
+        cov.gap_deg = k == 0 ? cov.gap_deg : -1.0;
+        cov.has_dv = k == 1;
+        const jt_trim_query *q = &worst[k].q;
+        char what[512];
+        snprintf(what, sizeof what,
+                 "series %s, %d of %d corners; the worst, V %.6g m/s, R %.6g m/s, S %.6g rad, "
+                 "dT %.6g K, A %.6g m", s->name, worst[k].beyond, corners, q->V, q->R, q->S,
+                 q->dt, q->altitude);
+        n += jt_drop_coverage_warn(s->drop, &cov, what, sink);
+    }
+    return n;
+}
+
+jt_status jt_envelope_check_corners(const jt_envelope *e, const jt_sink *sink,
+                                    jt_corner_report *out, jt_error *err)
 {
     (void)err;
-    *corners = *failed = 0;
+    *out = (jt_corner_report){0};
     for (int si = 0; si < e->n_series; si++) {
         const env_series *s = &e->series[si];
         double lo[5] = {0}, hi[5] = {0};
+        corner_worst worst[2] = {{.gap = -1.0}, {.gap = -1.0}};
+        int corners = 0;
         series_box(s, lo, hi);
         for (int mask = 0; mask < 32; mask++) {
             double v[5];
@@ -322,10 +376,13 @@ jt_status jt_envelope_check_corners(const jt_envelope *e, const jt_sink *sink, i
             if (!repeat) {
                 jt_trim_query q = {.V = v[0], .R = v[1], .S = v[2], .dt = v[3],
                                    .altitude = v[4]};
-                check_corner(s, &q, sink, e->path, failed);
-                (*corners)++;
+                check_corner(s, &q, sink, e->path, &out->failed, worst);
+                corners++;
             }
         }
+        out->corners += corners;
+        out->uncovered += worst[0].beyond + worst[1].beyond;
+        out->coverage_warnings += warn_coverage(s, corners, worst, sink);
     }
     return JT_OK;
 }

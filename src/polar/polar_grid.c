@@ -548,6 +548,29 @@ jt_coeffs jt_polar_lookup_dir(const jt_polar *p, jt_vec3 u_store)
     return bilinear(p, a, b);
 }
 
+double jt_polar_nearest_sample(const jt_polar *p, jt_vec3 u_store, int *index)
+{
+    *index = -1;
+    double n = jt_vec3_norm(u_store), best_dot = -2.0;
+    if (!(n > 0) || !isfinite(n)) {
+        return NAN;
+    }
+    jt_vec3 u = jt_vec3_scale(u_store, 1.0 / n), best_dir = u;
+    for (int k = 0; k < p->samples.n; k++) {
+        jt_vec3 d = jt_dir_from_angles_deg(p->samples.v[k].alpha_deg, p->samples.v[k].beta_deg);
+        double c = jt_vec3_dot(u, d);
+        if (c > best_dot) { /* the first of equals: the same index on every machine */
+            best_dot = c;
+            best_dir = d;
+            *index = k;
+        }
+    }
+    if (*index < 0) {
+        return NAN;
+    }
+    return atan2(jt_vec3_norm(jt_vec3_cross(u, best_dir)), jt_vec3_dot(u, best_dir)) / JT_DEG;
+}
+
 jt_vec3 jt_polar_lookup_vector(const jt_polar *p, double alpha_deg, double beta_deg)
 {
     jt_coeffs c = jt_polar_lookup(p, alpha_deg, beta_deg);

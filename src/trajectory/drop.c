@@ -26,11 +26,20 @@
 
 enum { MAX_EJECTORS = 8 };
 
+/* Where a polar was named, and how far its CFD samples may lie from the inflow met. */
+typedef struct coverage_rule {
+    char file[512];
+    int line;
+    const char *field; /* the polar's key, for messages */
+    double limit_deg;
+} coverage_rule;
+
 struct jt_drop_case {
     char path[512];
     jt_heli_case heli;
     jt_mass_props mass;
     jt_polar *polar, *dv_polar; /* dv_polar may be NULL */
+    coverage_rule polar_cov, dv_cov;
     jt_store_aero aero;
     jt_vec3 mount_heli;         /* the store's c.g. on the mount, heli axes (m) */
     jt_mat3 heli_from_mount;    /* store axes on the mount, in heli axes */
@@ -100,9 +109,30 @@ static jt_status read_inertia(jt_drop_case *c, const jt_cfg_node *n, const jt_un
     return st;
 }
 
-static jt_status load_polar(const jt_cfg_node *map, const char *key, const char *base,
-                            jt_polar_kind want, jt_polar **out, jt_error *err)
+/* The largest angle allowed from the inflow met to the nearest CFD sample (default 30 deg, the
+ * polar build's own coverage warning). */
+static jt_status read_coverage(const jt_cfg_node *map, const char *key, const jt_units *u,
+                               coverage_rule *rule, jt_error *err)
 {
+    double limit = 30.0 * JT_DEG;
+    jt_status st = jt_cfg_quantity(map, key, false, u, "rad", "deg", &limit, err);
+    if (st == JT_OK && !(limit > 0 && limit <= 180.0 * JT_DEG)) {
+        st = jt_cfg_fail(jt_cfg_get(map, key), err, "expected an angle above 0 and at most 180 "
+                                                    "deg");
+    }
+    rule->limit_deg = limit / JT_DEG;
+    return st;
+}
+
+static jt_status load_polar(const jt_cfg_node *map, const char *key, const char *base,
+                            jt_polar_kind want, jt_polar **out, coverage_rule *where,
+                            jt_error *err)
+{
+    const jt_cfg_node *at = jt_cfg_get(map, key);
+    if (at != NULL) {
+        snprintf(where->file, sizeof where->file, "%s", jt_cfg_node_file(at));
+        where->line = jt_cfg_node_line(at);
+    }
     const char *rel = NULL;
     char path[1024];
     jt_status st = jt_cfg_string(map, key, true, &rel, err);
@@ -167,7 +197,7 @@ static jt_status read_store(jt_drop_case *c, const jt_cfg_node *n, const char *b
                             const jt_units *u, jt_error *err)
 {
     static const char *const keys[] = {"mass", "cg_offset", "inertia", "polar", "damping",
-                                       "mount", "release", NULL};
+                                       "mount", "release", "polar_coverage_warning", NULL};
     static const char *const damp_keys[] = {"clp", "cmq", "cnr", "min_airspeed", NULL};
     static const char *const rel_keys[] = {"delay", "ejectors", NULL};
     if (n == NULL) {
@@ -189,7 +219,9 @@ static jt_status read_store(jt_drop_case *c, const jt_cfg_node *n, const char *b
     if (st != JT_OK) {
         return jt_error_locate(err, jt_cfg_node_file(n), jt_cfg_node_line(n), "store");
     }
-    st = load_polar(n, "polar", base, JT_KIND_AERO, &c->polar, err);
+    c->polar_cov.field = "store.polar";
+    st = load_polar(n, "polar", base, JT_KIND_AERO, &c->polar, &c->polar_cov, err);
+    st = st == JT_OK ? read_coverage(n, "polar_coverage_warning", u, &c->polar_cov, err) : st;
     jt_vec3 offset = {0, 0, 0};
     st = st == JT_OK ? get_vec(n, "cg_offset", false, u, "m", &offset, err) : st;
     const jt_cfg_node *d = jt_cfg_get(n, "damping");
@@ -254,7 +286,7 @@ static jt_status read_interaction(jt_drop_case *c, const jt_cfg_node *n, const c
                                   const jt_units *u, jt_error *err)
 {
     static const char *const keys[] = {"downwash", "rotor", "difference_vector", NULL};
-    static const char *const dv_keys[] = {"polar", "fade", "distance", NULL};
+    static const char *const dv_keys[] = {"polar", "fade", "distance", "coverage_warning", NULL};
     static const char *const fades[] = {"linear", "cosine", "exponential", NULL};
     c->downwash = true;
     c->fade = JT_FADE_COSINE;
@@ -277,7 +309,10 @@ static jt_status read_interaction(jt_drop_case *c, const jt_cfg_node *n, const c
     }
     int fade = (int)c->fade;
     st = jt_cfg_check_keys(dv, dv_keys, err);
-    st = st == JT_OK ? load_polar(dv, "polar", base, JT_KIND_FLOW, &c->dv_polar, err) : st;
+    c->dv_cov.field = "interaction.difference_vector.polar";
+    st = st == JT_OK ? load_polar(dv, "polar", base, JT_KIND_FLOW, &c->dv_polar, &c->dv_cov, err)
+                     : st;
+    st = st == JT_OK ? read_coverage(dv, "coverage_warning", u, &c->dv_cov, err) : st;
     st = st == JT_OK ? jt_cfg_enum(dv, "fade", false, fades, &fade, err) : st;
     st = st == JT_OK ? jt_cfg_quantity(dv, "distance", false, u, "m", "m", &c->fade_length, err)
                      : st;
@@ -420,6 +455,21 @@ static jt_vec3 local_wind_ned(const drop_ctx *x, jt_mat3 ned_from_heli, jt_vec3 
     return jt_mat3_apply(ned_from_heli, w);
 }
 
+/* The store's velocity relative to the local air (store axes) at time t, and where it is in
+ * helicopter axes (p_heli): what its polar is looked up at. */
+static jt_vec3 store_air_velocity(const drop_ctx *x, double t, jt_vec3 pos_ned, jt_vec3 vel_ned,
+                                  jt_quat q_ned_from_store, jt_vec3 *p_heli)
+{
+    jt_vec3 heli_pos_ned;
+    jt_quat heli_q;
+    jt_drop_heli_pose(x->c, x->r, t, &heli_pos_ned, &heli_q);
+    jt_mat3 ned_from_heli = jt_quat_to_mat3(heli_q);
+    *p_heli = jt_mat3_apply(jt_mat3_transpose(ned_from_heli), jt_vec3_sub(pos_ned, heli_pos_ned));
+    jt_mat3 store_from_ned = jt_mat3_transpose(jt_quat_to_mat3(q_ned_from_store));
+    jt_vec3 v_air_ned = jt_vec3_sub(vel_ned, local_wind_ned(x, ned_from_heli, *p_heli));
+    return jt_mat3_apply(store_from_ned, v_air_ned);
+}
+
 static jt_status drop_loads(void *ctx, double t, const jt_rb_state *s, jt_loads *out,
                             jt_error *err)
 {
@@ -430,22 +480,16 @@ static jt_status drop_loads(void *ctx, double t, const jt_rb_state *s, jt_loads 
         out->force_ned = (jt_vec3){0, 0, -c->mass.mass * g};
         return JT_OK;
     }
-    jt_vec3 heli_pos_ned;
-    jt_quat heli_q;
-    jt_drop_heli_pose(c, x->r, t, &heli_pos_ned, &heli_q);
-    jt_mat3 ned_from_heli = jt_quat_to_mat3(heli_q);
-    jt_vec3 p_heli = jt_mat3_apply(jt_mat3_transpose(ned_from_heli),
-                                   jt_vec3_sub(s->pos_ned, heli_pos_ned));
+    jt_vec3 p_heli;
+    jt_vec3 v_air_store = store_air_velocity(x, t, s->pos_ned, s->vel_ned, s->q_ned_from_body,
+                                             &p_heli);
     jt_air air;
     jt_status st = jt_atmosphere(x->altitude - s->pos_ned.z, x->dt, &air, err);
     if (st != JT_OK) {
         return st;
     }
-    jt_mat3 store_from_ned = jt_mat3_transpose(jt_quat_to_mat3(s->q_ned_from_body));
-    jt_vec3 v_air_ned = jt_vec3_sub(s->vel_ned, local_wind_ned(x, ned_from_heli, p_heli));
     jt_vec3 f, m, fe, me;
-    jt_store_aero_forces(&c->aero, jt_mat3_apply(store_from_ned, v_air_ned), s->omega_body,
-                         air.density, &f, &m);
+    jt_store_aero_forces(&c->aero, v_air_store, s->omega_body, air.density, &f, &m);
     jt_vec3 disp = jt_mat3_apply(jt_mat3_transpose(c->heli_from_mount),
                                  jt_vec3_sub(p_heli, c->mount_heli));
     jt_ejector_forces(c->ejectors, c->n_ejectors, disp, &fe, &me);
@@ -461,6 +505,14 @@ static void heli_motion(const jt_trim *tr, const jt_trim_query *q, drop_ctx *x)
     x->heli_vel_ned = (jt_vec3){q->V, 0, q->R};
 }
 
+/* The air's velocity relative to the helicopter at the mount (heli axes): the freestream and
+ * the downwash, what the difference-vector polar is looked up at. */
+static jt_vec3 air_at_mount_heli(const jt_drop_case *c, const jt_trim *tr, const drop_ctx *x)
+{
+    jt_vec3 u = jt_vec3_scale(tr->v_heli, -1.0);
+    return x->has_wake ? jt_vec3_add(u, jt_rotor_wake_velocity(&x->wake, c->mount_heli)) : u;
+}
+
 static void airflow_setup(const jt_drop_case *c, const jt_trim *tr, drop_ctx *x)
 {
     jt_vec3 u_air_heli = jt_vec3_scale(tr->v_heli, -1.0);
@@ -472,11 +524,7 @@ static void airflow_setup(const jt_drop_case *c, const jt_trim *tr, drop_ctx *x)
         x->wake.mu_over_lambda = tr->lambda0 > 0 ? tr->mu / tr->lambda0 : 0;
     }
     if (c->dv_polar != NULL) {
-        jt_vec3 at_mount = u_air_heli;
-        if (x->has_wake) {
-            at_mount = jt_vec3_add(at_mount, jt_rotor_wake_velocity(&x->wake, c->mount_heli));
-        }
-        x->gust_at_mount_heli = jt_fuselage_gust(c->dv_polar, at_mount, 1.0);
+        x->gust_at_mount_heli = jt_fuselage_gust(c->dv_polar, air_at_mount_heli(c, tr, x), 1.0);
     }
 }
 
@@ -546,9 +594,125 @@ jt_status jt_drop_run(const jt_drop_case *c, const jt_trim_query *state, jt_drop
     return st;
 }
 
-static void write_row(FILE *fp, const jt_drop_case *c, const jt_drop_result *r,
-                      const jt_traj_sample *s)
+/* ---- the inflow met, and the polars' coverage of it ---- */
+
+/* The airflow of a flown result: what jt_drop_run set up for its forces, from the trim. */
+static void airflow_of(const jt_drop_case *c, const jt_drop_result *r, drop_ctx *x)
 {
+    *x = (drop_ctx){.c = c, .r = r};
+    airflow_setup(c, &r->trim, x);
+}
+
+static jt_drop_inflow inflow_of(const drop_ctx *x, const jt_traj_sample *s)
+{
+    jt_vec3 p_heli;
+    jt_drop_inflow in = {.t = s->t};
+    in.v_air_store = store_air_velocity(x, s->t, s->pos_ned, s->vel_ned, s->q_ned_from_body,
+                                        &p_heli);
+    in.airspeed = jt_vec3_norm(in.v_air_store);
+    jt_dir_to_angles_deg(in.v_air_store, &in.alpha_deg, &in.beta_deg);
+    return in;
+}
+
+jt_drop_inflow jt_drop_inflow_at(const jt_drop_case *c, const jt_drop_result *r, int k)
+{
+    drop_ctx x;
+    airflow_of(c, r, &x);
+    return inflow_of(&x, &r->store.samples[k]);
+}
+
+static void store_coverage(const jt_drop_case *c, const jt_drop_result *r, const drop_ctx *x,
+                           jt_drop_coverage *out)
+{
+    const jt_polar_info info = jt_polar_get_info(c->polar);
+    double v_min = c->aero.v_floor > 0 ? c->aero.v_floor : 1.0;
+    for (int k = 0; k < r->store.n; k++) {
+        const jt_traj_sample *s = &r->store.samples[k];
+        if (s->t < c->delay) { /* on the mount: the polar is not used */
+            continue;
+        }
+        jt_drop_inflow in = inflow_of(x, s);
+        int near = -1;
+        double gap = in.airspeed >= v_min
+                         ? jt_polar_nearest_sample(c->polar, in.v_air_store, &near)
+                         : NAN;
+        if (near >= 0 && gap > out->gap_deg) {
+            out->gap_deg = gap;
+            out->t = in.t;
+            out->alpha_deg = in.alpha_deg;
+            out->beta_deg = in.beta_deg;
+            out->airspeed = in.airspeed;
+            out->nearest = info.samples[near].name;
+            out->nearest_alpha_deg = info.samples[near].alpha_deg;
+            out->nearest_beta_deg = info.samples[near].beta_deg;
+        }
+    }
+}
+
+/* The difference-vector polar is looked up once per state, at the helicopter's inflow
+ * direction at the mount (jt_fuselage_gust). */
+static void dv_coverage(const jt_drop_case *c, const jt_drop_result *r, const drop_ctx *x,
+                        jt_drop_coverage *out)
+{
+    jt_vec3 d = jt_vec3_scale(air_at_mount_heli(c, &r->trim, x), -1.0);
+    int near = -1;
+    double gap = jt_polar_nearest_sample(c->dv_polar, d, &near);
+    if (near >= 0) {
+        out->dv_gap_deg = gap;
+        jt_dir_to_angles_deg(d, &out->dv_alpha_deg, &out->dv_beta_deg);
+        out->dv_nearest = jt_polar_get_info(c->dv_polar).samples[near].name;
+    }
+}
+
+void jt_drop_coverage_check(const jt_drop_case *c, const jt_drop_result *r,
+                            jt_drop_coverage *out)
+{
+    *out = (jt_drop_coverage){.limit_deg = c->polar_cov.limit_deg, .gap_deg = -1.0,
+                              .t = NAN, .alpha_deg = NAN, .beta_deg = NAN, .airspeed = NAN,
+                              .nearest = "", .nearest_alpha_deg = NAN, .nearest_beta_deg = NAN,
+                              .has_dv = c->dv_polar != NULL,
+                              .dv_limit_deg = c->dv_cov.limit_deg, .dv_gap_deg = -1.0,
+                              .dv_alpha_deg = NAN, .dv_beta_deg = NAN, .dv_nearest = ""};
+    drop_ctx x;
+    airflow_of(c, r, &x);
+    store_coverage(c, r, &x, out);
+    if (out->has_dv) {
+        dv_coverage(c, r, &x, out);
+    }
+}
+
+int jt_drop_coverage_warn(const jt_drop_case *c, const jt_drop_coverage *cov, const char *what,
+                          const jt_sink *sink)
+{
+    const char *sep = what[0] != '\0' ? ": " : "";
+    int n = 0;
+    if (cov->gap_deg > cov->limit_deg) {
+        n++;
+        jt_warn(sink, c->polar_cov.file, c->polar_cov.line, c->polar_cov.field,
+                "%s%sthe store meets the inflow alpha %.1f, beta %.1f deg (t = %.3g s, %.3g m/s), "
+                "%.1f deg from the nearest CFD sample of its polar ('%s', alpha %g, beta %g deg; "
+                "store.polar_coverage_warning is %g deg): its forces there are interpolated far "
+                "from the data; add CFD cases near that direction",
+                what, sep, cov->alpha_deg, cov->beta_deg, cov->t, cov->airspeed, cov->gap_deg,
+                cov->nearest, cov->nearest_alpha_deg, cov->nearest_beta_deg, cov->limit_deg);
+    }
+    if (cov->has_dv && cov->dv_gap_deg > cov->dv_limit_deg) {
+        n++;
+        jt_warn(sink, c->dv_cov.file, c->dv_cov.line, c->dv_cov.field,
+                "%s%sthe helicopter's inflow at the mount, alpha %.1f, beta %.1f deg, is %.1f deg "
+                "from the nearest CFD sample of the difference-vector polar ('%s'; "
+                "difference_vector.coverage_warning is %g deg): the fuselage's gust there is "
+                "interpolated far from the data; add CFD cases near that direction",
+                what, sep, cov->dv_alpha_deg, cov->dv_beta_deg, cov->dv_gap_deg, cov->dv_nearest,
+                cov->dv_limit_deg);
+    }
+    return n;
+}
+
+static void write_row(FILE *fp, const drop_ctx *x, const jt_traj_sample *s)
+{
+    const jt_drop_case *c = x->c;
+    const jt_drop_result *r = x->r;
     const double deg = 180.0 / 3.14159265358979323846;
     double psi, theta, phi;
     jt_quat_to_euler321(s->q_ned_from_body, &psi, &theta, &phi);
@@ -560,12 +724,14 @@ static void write_row(FILE *fp, const jt_drop_case *c, const jt_drop_result *r,
     double hpsi, htheta, hphi;
     jt_quat_to_euler321(heli_q, &hpsi, &htheta, &hphi);
     fprintf(fp, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,"
-                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
+                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g",
             s->t, s->pos_ned.x, s->pos_ned.y, s->pos_ned.z, phi * deg, theta * deg, psi * deg,
             s->vel_ned.x, s->vel_ned.y, s->vel_ned.z, s->omega_body.x * deg,
             s->omega_body.y * deg, s->omega_body.z * deg, p.x, p.y, p.z,
             jt_vec3_dist(p, c->mount_heli), heli_pos.x, heli_pos.y, heli_pos.z, hphi * deg,
             htheta * deg, hpsi * deg);
+    jt_drop_inflow in = inflow_of(x, s);
+    fprintf(fp, ",%.9g,%.9g,%.9g\n", in.airspeed, in.alpha_deg, in.beta_deg);
 }
 
 jt_status jt_drop_write_csv(const jt_drop_case *c, const jt_drop_result *r, const char *path,
@@ -579,9 +745,11 @@ jt_status jt_drop_write_csv(const jt_drop_case *c, const jt_drop_result *r, cons
     fprintf(f.fp, "time_s,x_ned_m,y_ned_m,z_ned_m,roll_deg,pitch_deg,yaw_deg,vn_m_s,ve_m_s,"
                   "vd_m_s,p_deg_s,q_deg_s,r_deg_s,x_heli_m,y_heli_m,z_heli_m,"
                   "distance_from_mount_m,heli_x_ned_m,heli_y_ned_m,heli_z_ned_m,"
-                  "heli_roll_deg,heli_pitch_deg,heli_yaw_deg\n");
+                  "heli_roll_deg,heli_pitch_deg,heli_yaw_deg,airspeed_m_s,alpha_deg,beta_deg\n");
+    drop_ctx x;
+    airflow_of(c, r, &x);
     for (int i = 0; i < r->store.n; i++) {
-        write_row(f.fp, c, r, &r->store.samples[i]);
+        write_row(f.fp, &x, &r->store.samples[i]);
     }
     return jt_atomic_commit(&f, err);
 }
@@ -716,6 +884,26 @@ jt_status jt_drop_read_motion(const char *path, jt_traj *out, jt_error *err)
     return st;
 }
 
+/* /store/v_air_store [n][3]: what the polar was looked up at (jt_drop_inflow_at). */
+static jt_status put_inflow(const jt_h5f *f, const jt_drop_case *c, const jt_drop_result *r)
+{
+    int n = r->store.n;
+    double *v = malloc(sizeof *v * 3 * (size_t)(n > 0 ? n : 1));
+    if (v == NULL) {
+        return jt_fail(f->err, JT_ERR_NOMEM, f->path, 0, "", "out of memory");
+    }
+    drop_ctx x;
+    airflow_of(c, r, &x);
+    for (int i = 0; i < n; i++) {
+        jt_vec3 a = inflow_of(&x, &r->store.samples[i]).v_air_store;
+        memcpy(v + 3 * i, (const double[]){a.x, a.y, a.z}, sizeof(double[3]));
+    }
+    hsize_t d3[2] = {(hsize_t)n, 3};
+    jt_status st = jt_h5_put_doubles(f, "/store/v_air_store", 2, d3, v);
+    free(v);
+    return st;
+}
+
 static jt_status write_traj_h5(const jt_h5f *f, const void *ctx)
 {
     const h5_ctx *x = ctx;
@@ -751,6 +939,7 @@ static jt_status write_traj_h5(const jt_h5f *f, const void *ctx)
     st = st == JT_OK ? put_heli_poses(f, x->c, x->r) : st;
     st = st == JT_OK ? put_vec(f, "/store/mount_heli", x->c->mount_heli) : st;
     st = st == JT_OK ? put_relative(f, x->c, x->r) : st;
+    st = st == JT_OK ? put_inflow(f, x->c, x->r) : st;
     return st;
 }
 

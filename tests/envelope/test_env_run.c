@@ -353,15 +353,21 @@ static void test_threads_identical_and_failed_state(void **state)
     /* state 12 is 300 kt, R 0, S 0: failed, with the trim's reason; state 0 is flown */
     char *f[64];
     int n = summary_row(summary_path(sub("t1"), "full"), 12, f);
-    assert_int_equal(n, 34);
+    assert_int_equal(n, 40);
     assert_string_equal(f[0], "12");
     assert_string_equal(f[1], "300");
     assert_string_equal(f[12], "failed");
-    assert_non_null(strstr(f[33], "no trim"));
+    for (int k = 33; k <= 38; k++) { /* no flight: no inflow met */
+        assert_string_equal(f[k], "");
+    }
+    assert_non_null(strstr(f[39], "no trim"));
     n = summary_row(summary_path(sub("t1"), "full"), 0, f);
     assert_true(strcmp(f[12], "clear") == 0 || strcmp(f[12], "margin") == 0 ||
                 strcmp(f[12], "collision") == 0);
     assert_true(atof(f[13]) > 0 && atof(f[13]) < 10); /* metres from the helicopter */
+    /* the inflow's gap to the polar's samples, an angle, and the verdict on it */
+    assert_true(atof(f[33]) >= 0 && atof(f[33]) <= 180);
+    assert_true(strcmp(f[38], atof(f[33]) > 30 ? "extrapolated" : "covered") == 0);
     jt_envelope_destroy(e);
 }
 

@@ -390,6 +390,130 @@ static void test_merged_override(void **state)
     assert_non_null(strstr(err.message, "did you mean 'mass'?"));
 }
 
+/* ---- the inflow met and the polars' coverage of it ---- */
+
+typedef struct seen_warning {
+    int n;
+    char path[512], field[128], message[1024];
+    int line;
+} seen_warning;
+
+static void keep_warning(void *ctx, const char *path, int line, const char *field,
+                         const char *message)
+{
+    seen_warning *w = ctx;
+    w->n++;
+    snprintf(w->path, sizeof w->path, "%s", path);
+    snprintf(w->field, sizeof w->field, "%s", field);
+    snprintf(w->message, sizeof w->message, "%s", message);
+    w->line = line;
+}
+
+/* The angle (deg) from d to the nearest of the zero polar's six axis samples, by acos. */
+static double axis_gap_deg(jt_vec3 d)
+{
+    const jt_vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    double u = jt_vec3_norm(d), best = 180.0;
+    for (int k = 0; k < 6; k++) {
+        double c = jt_vec3_dot(d, axes[k]) / u;
+        double a = acos(c > 1 ? 1 : c < -1 ? -1 : c) * 180.0 / 3.14159265358979323846;
+        best = a < best ? a : best;
+    }
+    return best;
+}
+
+static jt_drop_case *load_ok(void)
+{
+    jt_drop_case *c = NULL;
+    jt_error err = {0};
+    if (load(&c, &err) != JT_OK) {
+        fail_msg("%s:%d: %s: %s", err.path, err.line, err.field, err.message);
+    }
+    return c;
+}
+
+/* No downwash and no aerodynamic forces: the store falls through still air, so the air meets it
+ * at its velocity over ground, (V, 0, R + g tau) in NED, seen in the trimmed helicopter's axes
+ * (the mount's attitude is zero and nothing turns the store). The gap to the nearest of the
+ * polar's six axis samples is brute-forced with acos. The difference vector is looked up at the
+ * helicopter's own inflow, v_heli. */
+static void test_inflow_and_coverage(void **state)
+{
+    (void)state;
+    write_case("  release: {delay: 0.1 s}\n  polar_coverage_warning: 10 deg\n",
+               "interaction: {downwash: false, difference_vector: {polar: dv.h5}}\n"
+               "simulation: {duration: 1.5 s, rate: 100 Hz}\n");
+    jt_drop_case *c = load_ok();
+    jt_trim_query q = {.V = 41.16, .R = 2.54, .S = 0, .dt = 0, .altitude = 300};
+    jt_drop_result r;
+    jt_error err = {0};
+    assert_int_equal(jt_drop_run(c, &q, &r, &err), JT_OK);
+    jt_mat3 heli_from_ned = jt_mat3_transpose(jt_quat_to_mat3(r.heli_q_ned_from_heli));
+    double want_gap = -1, want_t = NAN;
+    for (int k = 0; k < r.store.n; k++) {
+        double t = r.store.samples[k].t, tau = t > 0.1 ? t - 0.1 : 0;
+        jt_vec3 v = jt_mat3_apply(heli_from_ned, (jt_vec3){q.V, 0, q.R + g0 * tau});
+        /* less the fuselage's gust, dv = (0.1, 0, 0) times the speed at the mount, faded
+           (cosine over the default 2 m) as the store falls 0.5 g tau^2 from the mount */
+        double fall = 0.5 * g0 * tau * tau, fade = fall < 2 ? 0.5 * (1 + cos(3.14159265358979323846 * fall / 2)) : 0;
+        v.x -= 0.1 * jt_vec3_norm((jt_vec3){q.V, 0, q.R}) * fade;
+        jt_drop_inflow in = jt_drop_inflow_at(c, &r, k);
+        assert_close(in.t, t, 0);
+        assert_close(in.v_air_store.x, v.x, 1e-6);
+        assert_close(in.v_air_store.y, v.y, 1e-6);
+        assert_close(in.v_air_store.z, v.z, 1e-6);
+        assert_close(in.airspeed, jt_vec3_norm(v), 1e-6);
+        jt_vec3 d = jt_dir_from_angles_deg(in.alpha_deg, in.beta_deg);
+        assert_close(d.x, in.v_air_store.x / in.airspeed, 1e-12);
+        assert_close(d.z, in.v_air_store.z / in.airspeed, 1e-12);
+        double gap = axis_gap_deg(v);
+        if (t >= 0.1 && gap > want_gap + 1e-9) {
+            want_gap = gap;
+            want_t = t;
+        }
+    }
+    jt_drop_coverage cov;
+    jt_drop_coverage_check(c, &r, &cov);
+    assert_true(want_gap > 15 && want_gap < 30); /* the fall tilts the inflow by ~20 deg */
+    assert_close(cov.gap_deg, want_gap, 1e-6);
+    assert_close(cov.t, want_t, 1e-12);
+    assert_close(cov.limit_deg, 10, 1e-12);
+    assert_string_equal(cov.nearest, "axis0");
+    assert_true(cov.has_dv);
+    jt_vec3 v_heli = jt_mat3_apply(heli_from_ned, (jt_vec3){q.V, 0, q.R});
+    assert_close(cov.dv_gap_deg, axis_gap_deg(v_heli), 1e-6);
+    assert_close(cov.dv_limit_deg, 30, 1e-12);
+
+    seen_warning w = {0};
+    jt_sink sink = {.fn = keep_warning, .ctx = &w};
+    assert_int_equal(jt_drop_coverage_warn(c, &cov, "state 3", &sink), 1);
+    assert_non_null(strstr(w.path, "case.yaml"));
+    assert_int_equal(w.line, 6); /* polar: zero.h5 */
+    assert_string_equal(w.field, "store.polar");
+    assert_non_null(strstr(w.message, "state 3: the store meets the inflow"));
+    assert_non_null(strstr(w.message, "nearest CFD sample of its polar ('axis0'"));
+    jt_drop_result_free(&r);
+    jt_drop_case_destroy(c);
+
+    /* the default limit, 30 deg, covers the same flight */
+    write_case("  release: {delay: 0.1 s}\n", "interaction: {downwash: false}\n"
+                                             "simulation: {duration: 1.5 s, rate: 100 Hz}\n");
+    c = load_ok();
+    assert_int_equal(jt_drop_run(c, &q, &r, &err), JT_OK);
+    jt_drop_coverage_check(c, &r, &cov);
+    assert_close(cov.gap_deg, want_gap, 1e-6);
+    assert_false(cov.has_dv);
+    assert_int_equal(jt_drop_coverage_warn(c, &cov, "", &sink), 0);
+    jt_drop_result_free(&r);
+    jt_drop_case_destroy(c);
+
+    /* a limit that is no angle in (0, 180] deg is refused at its line */
+    write_case("  polar_coverage_warning: 0 deg\n", "");
+    assert_int_equal(load(&c, &err), JT_ERR_INPUT);
+    assert_int_equal(err.line, 8);
+    assert_string_equal(err.field, "store.polar_coverage_warning");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -402,6 +526,7 @@ int main(void)
         cmocka_unit_test(test_trim_table_case),
         cmocka_unit_test(test_bad_cases),
         cmocka_unit_test(test_merged_override),
+        cmocka_unit_test(test_inflow_and_coverage),
     };
     return cmocka_run_group_tests(tests, group_setup, group_teardown);
 }
