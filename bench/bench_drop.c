@@ -21,7 +21,7 @@ static void fail(const jt_error *err)
 }
 
 /* The tank polar and a case file in a temporary folder. */
-static void prepare(char *dir, size_t size, const jt_units *u)
+static void prepare(char *dir, size_t size, const jt_units *u, int *n_samples)
 {
     bench_mkdtemp(dir, size);
     jt_error err = {0};
@@ -37,6 +37,7 @@ static void prepare(char *dir, size_t size, const jt_units *u)
     if (jt_polar_save(p, path, &err) != JT_OK) {
         fail(&err);
     }
+    *n_samples = jt_polar_get_info(p).n_samples;
     jt_polar_destroy(p);
     jt_polar_job_destroy(job);
 }
@@ -126,6 +127,29 @@ static void run_trim(const jt_drop_case *c, const jt_units *u, const jt_trim_que
     jt_heli_case_free(&h);
 }
 
+/* The coverage check every flight of an envelope now makes: the inflow at each of the 301
+ * samples against every CFD sample of the polar. */
+static void run_coverage(const jt_drop_case *c, const jt_trim_query *q, int n_samples)
+{
+    jt_drop_result r;
+    jt_error err = {0};
+    if (jt_drop_run(c, q, &r, &err) != JT_OK) {
+        fail(&err);
+    }
+    double t[RUNS], median, min;
+    jt_drop_coverage cov;
+    for (int i = 0; i < RUNS; i++) {
+        double t0 = bench_now();
+        jt_drop_coverage_check(c, &r, &cov);
+        t[i] = bench_now() - t0;
+    }
+    bench_stats(t, RUNS, &median, &min);
+    printf("%-28s %8.3f ms (min %8.3f)  %d polar samples, largest gap %.1f deg\n",
+           "coverage check", 1e3 * median, 1e3 * min,
+           n_samples, cov.gap_deg);
+    jt_drop_result_free(&r);
+}
+
 int main(void)
 {
     bench_print_machine();
@@ -135,13 +159,15 @@ int main(void)
         fail(&err);
     }
     char dir[256], path[512];
-    prepare(dir, sizeof dir, u);
+    int n_samples = 0;
+    prepare(dir, sizeof dir, u, &n_samples);
     jt_trim_query q = {.V = 80 * 0.514444, .R = 500 * 0.00508, .S = 0, .dt = 0, .altitude = 0};
     printf("Puma, 80 kt, 500 ft/min down, ISA, sea level; 3 s at 100 Hz; %d runs each "
            "(median, min)\n", RUNS);
     jt_drop_case *c = load_case(dir, "{}", u);
     run_trim(c, u, &q);
     run("trim + drop, dopri5 1e-8", c, &q);
+    run_coverage(c, &q, n_samples);
     jt_drop_case_destroy(c);
     c = load_case(dir, "{integrator: rk4, step: 1 ms}", u);
     run("trim + drop, rk4 1 ms", c, &q);

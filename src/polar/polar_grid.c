@@ -127,6 +127,7 @@ void jt_polar_destroy(jt_polar *p)
         free(p->values[k]);
     }
     free_samples(&p->samples);
+    free(p->sample_dir);
     free(p->config_text);
     free(p);
 }
@@ -252,7 +253,7 @@ static jt_status tabulate(jt_polar *p, const jt_model *m, jt_error *err)
 
 static jt_status sample_dirs(const jt_samples *s, jt_vec3 **out, jt_error *err)
 {
-    *out = malloc((size_t)s->n * sizeof **out);
+    *out = malloc((size_t)(s->n > 0 ? s->n : 1) * sizeof **out);
     if (*out == NULL) {
         return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "out of memory for %d sample directions",
                        s->n);
@@ -431,6 +432,9 @@ jt_status jt_polar_build(const jt_samples *s, const jt_polar_opts *opts, const j
     if (st == JT_OK) {
         st = copy_samples(&p->samples, s, err);
     }
+    if (st == JT_OK) {
+        st = jt_polar_cache_sample_dirs(p, err);
+    }
     if (st != JT_OK) {
         jt_polar_destroy(p);
         return st;
@@ -548,6 +552,13 @@ jt_coeffs jt_polar_lookup_dir(const jt_polar *p, jt_vec3 u_store)
     return bilinear(p, a, b);
 }
 
+jt_status jt_polar_cache_sample_dirs(jt_polar *p, jt_error *err)
+{
+    free(p->sample_dir);
+    p->sample_dir = NULL;
+    return sample_dirs(&p->samples, &p->sample_dir, err);
+}
+
 double jt_polar_nearest_sample(const jt_polar *p, jt_vec3 u_store, int *index)
 {
     *index = -1;
@@ -557,7 +568,7 @@ double jt_polar_nearest_sample(const jt_polar *p, jt_vec3 u_store, int *index)
     }
     jt_vec3 u = jt_vec3_scale(u_store, 1.0 / n), best_dir = u;
     for (int k = 0; k < p->samples.n; k++) {
-        jt_vec3 d = jt_dir_from_angles_deg(p->samples.v[k].alpha_deg, p->samples.v[k].beta_deg);
+        jt_vec3 d = p->sample_dir[k];
         double c = jt_vec3_dot(u, d);
         if (c > best_dot) { /* the first of equals: the same index on every machine */
             best_dot = c;

@@ -983,6 +983,7 @@ static jt_status read_all(const jt_h5f *f, jt_polar **out)
     }
     if (st == JT_OK) {
         st = read_samples(f, p);
+        st = st == JT_OK ? jt_polar_cache_sample_dirs(p, f->err) : st;
     }
     if (st == JT_OK) {
         st = read_provenance(f, p);

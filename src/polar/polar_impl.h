@@ -28,6 +28,7 @@ struct jt_polar {
 
     /* the samples the model was fitted to (mirrored ones flagged) */
     jt_samples samples;
+    jt_vec3 *sample_dir; /* their unit directions, for jt_polar_nearest_sample */
 
     /* provenance */
     char *config_text;  /* may be NULL */
@@ -39,6 +40,8 @@ struct jt_polar {
 jt_status jt_polar_alloc_kind(double step_deg, jt_polar_kind kind, jt_polar **out, jt_error *err);
 /* jt_polar_alloc_kind of JT_KIND_AERO. */
 jt_status jt_polar_alloc(double step_deg, jt_polar **out, jt_error *err);
+/* Fills sample_dir from samples (after a build or a load). */
+jt_status jt_polar_cache_sample_dirs(jt_polar *p, jt_error *err);
 /* jt_kind_components of the polar's kind. */
 int jt_polar_components(const jt_polar *p);
 

@@ -98,7 +98,8 @@ static void test_edges_every_method(void **state)
     jt_samples_free(&s);
 }
 
-/* A built polar, saved and loaded, answers every lookup with the same bits. */
+/* A built polar, saved and loaded, answers every lookup with the same bits, and finds the same
+ * nearest CFD sample as a brute-force search. */
 static void test_built_round_trip(void **state)
 {
     (void)state;
@@ -119,6 +120,26 @@ static void test_built_round_trip(void **state)
         jt_coeffs x = jt_polar_lookup(p, a, b), y = jt_polar_lookup(q, a, b);
         assert_memory_equal(&x, &y, sizeof x);
     }
+    /* the nearest CFD sample of a direction, built and loaded, against acos over them all */
+    for (int n = 0; n < 500; n++) {
+        jt_vec3 u = jt_dir_from_angles_deg(-89 + 0.357 * n, -179 + 0.7171 * n);
+        u = jt_vec3_scale(u, 1.0 + n); /* any length */
+        double best = 400;
+        int want = -1;
+        for (int k = 0; k < s.n; k++) {
+            jt_vec3 d = jt_dir_from_angles_deg(s.v[k].alpha_deg, s.v[k].beta_deg);
+            double a = acos(fmin(1.0, jt_vec3_dot(d, u) / jt_vec3_norm(u))) / JT_DEG;
+            want = a < best ? k : want;
+            best = a < best ? a : best;
+        }
+        int kp = -1, kq = -1;
+        double gp = jt_polar_nearest_sample(p, u, &kp), gq = jt_polar_nearest_sample(q, u, &kq);
+        assert_close(gp, best, 1e-6);
+        assert_int_equal(kp, want);
+        assert_true(gp == gq && kp == kq);
+    }
+    int none = 0;
+    assert_true(isnan(jt_polar_nearest_sample(p, (jt_vec3){0, 0, 0}, &none)) && none == -1);
     jt_polar_info ip = jt_polar_get_info(p), iq = jt_polar_get_info(q);
     assert_memory_equal(&ip.cv, &iq.cv, sizeof ip.cv);
     assert_true(ip.max_gap_deg == iq.max_gap_deg);
