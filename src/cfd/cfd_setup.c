@@ -32,8 +32,9 @@ jt_status jt_cfd_write_file(const char *path, const char *text, jt_error *err)
         return st;
     }
     if (fputs(text, f.fp) == EOF) {
+        int saved = errno;
         jt_atomic_abort(&f);
-        return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot write: %s", JT_ERRNO_TEXT(errno));
+        return jt_fail(err, JT_ERR_IO, path, 0, "", "write failed: %s", JT_ERRNO_TEXT(saved));
     }
     return jt_atomic_commit(&f, err);
 }
@@ -143,40 +144,34 @@ static jt_status make_dirs_for(const char *path, jt_error *err)
     return JT_OK;
 }
 
+/* Copies src to dst byte for byte (text or binary) through a temporary file beside dst, renamed
+ * only when complete (jt_atomic_open): a full disk or a failed write leaves no partial dst. */
 static jt_status copy_file(const char *src, const char *dst, jt_error *err)
 {
-    jt_text t;
-    jt_status st = jt_text_read(src, 0, &t, err);
-    if (st == JT_ERR_FORMAT) { /* binary (a NUL inside): copy bytes */
-        jt_error_clear(err);
-        FILE *in = fopen(src, "rb"), *out = in != NULL ? fopen(dst, "wb") : NULL;
-        char buf[1 << 15];
-        size_t got;
-        bool ok = in != NULL && out != NULL;
-        while (ok && (got = fread(buf, 1, sizeof buf, in)) > 0) {
-            ok = fwrite(buf, 1, got, out) == got;
-        }
-        ok = ok && !ferror(in);
-        if (in != NULL) {
-            fclose(in);
-        }
-        if (out != NULL && fclose(out) != 0) {
-            ok = false;
-        }
-        return ok ? JT_OK : jt_fail(err, JT_ERR_IO, dst, 0, "", "cannot copy %s: %s", src,
-                                    JT_ERRNO_TEXT(errno));
+    FILE *in = fopen(src, "rb");
+    if (in == NULL) {
+        return jt_fail(err, JT_ERR_IO, src, 0, "", "cannot open: %s", JT_ERRNO_TEXT(errno));
     }
-    if (st != JT_OK) {
-        return st;
+    jt_atomic_file out;
+    jt_status st = jt_atomic_open(&out, dst, err);
+    char buf[1 << 15];
+    size_t got;
+    while (st == JT_OK && (got = fread(buf, 1, sizeof buf, in)) > 0) {
+        if (fwrite(buf, 1, got, out.fp) != got) {
+            st = jt_fail(err, JT_ERR_IO, dst, 0, "", "write failed: %s", JT_ERRNO_TEXT(errno));
+        }
     }
-    FILE *out = fopen(dst, "wb");
-    bool ok = out != NULL && fwrite(t.data, 1, t.len, out) == t.len;
-    if (out != NULL && fclose(out) != 0) {
-        ok = false;
+    if (st == JT_OK && ferror(in)) {
+        st = jt_fail(err, JT_ERR_IO, src, 0, "", "cannot read: %s", JT_ERRNO_TEXT(errno));
     }
-    jt_text_free(&t);
-    return ok ? JT_OK : jt_fail(err, JT_ERR_IO, dst, 0, "", "cannot write: %s",
-                                JT_ERRNO_TEXT(errno));
+    fclose(in);
+    if (st == JT_OK) {
+        return jt_atomic_commit(&out, err); /* checks the stream: a full disk often fails here */
+    }
+    if (out.fp != NULL) { /* NULL: jt_atomic_open failed and left nothing behind */
+        jt_atomic_abort(&out);
+    }
+    return st;
 }
 
 static jt_status copy_one(void *ctx, const char *src, const char *rel, jt_error *err)
@@ -567,6 +562,22 @@ static void temp_dir_of(const char *work_dir, const char *name, char *out, size_
     snprintf(out, size, "%s/.%s.tmp", work_dir, name);
 }
 
+/* A folder is written as tmp and renamed to dir when complete, so a failed write inside tmp
+ * is reported where the file belongs (dir/...), as jt_atomic_commit names its target rather
+ * than its temporary file: tmp is removed, and the user knows the case by its folder. */
+static void name_final_path(jt_error *err, const char *tmp, const char *dir)
+{
+    size_t n = strlen(tmp);
+    if (err == NULL || err->status != JT_ERR_IO || strncmp(err->path, tmp, n) != 0 ||
+        err->path[n] != '/') {
+        return;
+    }
+    char final[sizeof err->path];
+    if (jt_pathf(final, sizeof final, "%s%s", dir, err->path + n)) { /* else keep the tmp name */
+        memcpy(err->path, final, sizeof final);
+    }
+}
+
 jt_status jt_cfd_write_case(const jt_cfd_job *job, int i, jt_error *err)
 {
     char tmp[PATH_MAX];
@@ -579,6 +590,7 @@ jt_status jt_cfd_write_case(const jt_cfd_job *job, int i, jt_error *err)
         st = replace_dir(tmp, job->cases[i].dir, err);
     }
     if (st != JT_OK) {
+        name_final_path(err, tmp, job->cases[i].dir);
         jt_error dummy;
         remove_tree(tmp, &dummy);
     }
@@ -659,6 +671,11 @@ jt_status jt_cfd_make_mesh(const jt_cfd_job *job, jt_error *err)
     }
     if (st == JT_OK) { /* a failed mesh is kept too, for its logs */
         st = replace_dir(tmp, job->mesh_dir, err);
+    }
+    if (st != JT_OK) { /* no half-copied mesh folder left behind */
+        name_final_path(err, tmp, job->mesh_dir);
+        jt_error dummy;
+        remove_tree(tmp, &dummy);
     }
     free(marker);
     if (st == JT_OK && strcmp(r.state, "done") != 0) {

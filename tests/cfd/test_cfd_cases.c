@@ -10,9 +10,12 @@
 
 #include "cfd/foam_dict.h"
 
+#include <dirent.h>
 #include <math.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -401,6 +404,121 @@ static void test_bad_configurations(void **state)
     assert_non_null(strstr(err.message, "alpha in [-90, 90]"));
 }
 
+/* Runs jt_cfd_setup in a child whose file size limit is limit bytes (SIGXFSZ ignored): a write
+ * past it fails with EFBIG, as on a full disk. Returns the status; the error's path and message
+ * come back through a pipe (which the limit does not apply to). */
+static jt_status setup_with_size_limit(long limit, char *report, size_t size)
+{
+    int fds[2];
+    assert_int_equal(pipe(fds), 0);
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        close(fds[0]);
+        signal(SIGXFSZ, SIG_IGN);
+        struct rlimit rl = {(rlim_t)limit, (rlim_t)limit};
+        jt_cfd_job *job = NULL;
+        jt_error err = {0};
+        jt_status st = setrlimit(RLIMIT_FSIZE, &rl) == 0 ? load(&job, &err) : JT_ERR_INTERNAL;
+        if (st == JT_OK) {
+            st = jt_cfd_setup(job, NULL, NULL, &err);
+        }
+        char text[1200];
+        int n = snprintf(text, sizeof text, "%s: %s", err.path, err.message);
+        ssize_t wrote = write(fds[1], text, n > 0 ? (size_t)n : 0);
+        (void)wrote;
+        jt_cfd_job_destroy(job);
+        _exit((int)st);
+    }
+    close(fds[1]);
+    ssize_t got = read(fds[0], report, size - 1);
+    report[got > 0 ? got : 0] = '\0';
+    close(fds[0]);
+    int status = 0;
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    assert_true(WIFEXITED(status));
+    return (jt_status)WEXITSTATUS(status);
+}
+
+/* Entries in the work folder (none: setup left nothing half-written, not even its temporary
+ * folders, which start with '.'). */
+static int entries_in_cases(void)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/cases", root);
+    DIR *d = opendir(path);
+    assert_non_null(d);
+    int n = 0;
+    for (struct dirent *e; (e = readdir(d)) != NULL;) {
+        n += strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
+    }
+    closedir(d);
+    return n;
+}
+
+static bool same_bytes(const char *a, const char *b)
+{
+    FILE *fa = fopen(a, "rb"), *fb = fopen(b, "rb");
+    bool same = fa != NULL && fb != NULL;
+    for (int ca = 0, cb = 0; same && ca != EOF;) {
+        ca = fgetc(fa);
+        cb = fgetc(fb);
+        same = ca == cb;
+    }
+    if (fa != NULL) {
+        fclose(fa);
+    }
+    if (fb != NULL) {
+        fclose(fb);
+    }
+    return same;
+}
+
+/* Every file setup writes goes through a temporary file and a rename, and every case and the
+ * mesh folder through a temporary folder: a write that fails (here past a file size limit)
+ * stops setup with JT_ERR_IO naming the file where it belongs, and leaves no case, no mesh
+ * folder and no temporary file. Without the limit the copies are byte for byte, NUL bytes
+ * included. Oracle: the listing of the work folder and a byte comparison with the template. */
+static void test_full_disk_leaves_nothing_half_written(void **state)
+{
+    (void)state;
+    enum { LIMIT = 4096, BIG = 3 * LIMIT };
+    char big[1024];
+    snprintf(big, sizeof big, "%s/template/constant/big", root);
+    FILE *fp = fopen(big, "wb");
+    assert_non_null(fp);
+    for (int i = 0; i < BIG; i++) {
+        fputc(i % 7 == 0 ? '\0' : 'a' + i % 26, fp); /* binary: NUL bytes inside */
+    }
+    assert_int_equal(fclose(fp), 0);
+    char report[1200];
+
+    write_config("  commands: [[true]]\n"); /* the cases, on the template's mesh */
+    assert_int_equal(setup_with_size_limit(LIMIT, report, sizeof report), JT_ERR_IO);
+    if (strstr(report, "/cases/a10_b0/constant/big: write failed: File too large") == NULL) {
+        fail_msg("unexpected report: %s", report);
+    }
+    assert_int_equal(entries_in_cases(), 0);
+
+    write_config("  commands: [[true]]\n  mesh:\n    commands: [[true]]\n"); /* the mesh folder */
+    assert_int_equal(setup_with_size_limit(LIMIT, report, sizeof report), JT_ERR_IO);
+    if (strstr(report, "/cases/mesh/constant/big: write failed: File too large") == NULL) {
+        fail_msg("unexpected report: %s", report);
+    }
+    assert_int_equal(entries_in_cases(), 0);
+
+    write_config("  commands: [[true]]\n");
+    assert_int_equal(setup_with_size_limit(1L << 30, report, sizeof report), JT_OK);
+    const char *const copied[] = {"constant/big", "constant/transportProperties"};
+    for (int i = 0; i < 2; i++) {
+        char from[1024], to[1024];
+        snprintf(from, sizeof from, "%s/template/%s", root, copied[i]);
+        snprintf(to, sizeof to, "%s/cases/a10_b0/%s", root, copied[i]);
+        assert_true(same_bytes(from, to));
+    }
+    assert_int_equal(unlink(big), 0); /* the template of the other tests */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -409,6 +527,7 @@ int main(void)
         cmocka_unit_test_setup(test_failures_are_reported, fresh_cases),
         cmocka_unit_test_setup(test_interrupted_case_is_rerun, fresh_cases),
         cmocka_unit_test_setup(test_bad_configurations, fresh_cases),
+        cmocka_unit_test_setup(test_full_disk_leaves_nothing_half_written, fresh_cases),
     };
     return cmocka_run_group_tests(tests, group_setup, group_teardown);
 }
