@@ -32,8 +32,8 @@ static void in_dir(char *out, size_t size, const char *name)
 }
 
 /* The tank-drop example's case, with absolute paths, a one-second drop, unit cubes as meshes
- * and an envelope of two states. */
-static void write_case(void)
+ * and an envelope of two states, as name; store_extra goes below the store's polar. */
+static void write_case(const char *name, const char *store_extra)
 {
     char *text = jt_test_read_file(JT_EXAMPLES_DIR "/tank-drop/case.yaml");
     assert_non_null(text);
@@ -42,7 +42,11 @@ static void write_case(void)
     assert_non_null(clear);
     clear[1] = '\0';
     char *a = jt_test_replace_all(text, "../../data/", JT_TESTS_DIR "/../data/");
-    char *b = jt_test_replace_all(a, "duration: 3 s", "duration: 1 s");
+    char *b0 = jt_test_replace_all(a, "duration: 3 s", "duration: 1 s");
+    char polar_line[256];
+    snprintf(polar_line, sizeof polar_line, "  polar: tank.h5%s", store_extra);
+    char *b = jt_test_replace_all(b0, "  polar: tank.h5", polar_line);
+    free(b0);
     char extra[2048];
     snprintf(extra, sizeof extra,
              "clearance:\n"
@@ -64,7 +68,7 @@ static void write_case(void)
              "      A: [1000]\n",
              JT_TEST_DATA_DIR, JT_TEST_DATA_DIR, JT_TEST_DATA_DIR);
     char path[512];
-    in_dir(path, sizeof path, "case.yaml");
+    in_dir(path, sizeof path, name);
     jt_test_write_concat(path, b, "", extra);
     free(b);
     free(a);
@@ -159,6 +163,9 @@ static void test_envelope_and_views(void **state)
     }
     assert_int_equal(rows, 3); /* the header and the two states */
     assert_null(strstr(text, "failed"));
+    /* the tank's 40 CFD cases lie within 30 deg of the inflow its drop meets */
+    assert_non_null(strstr(strstr(text, ",covered,") + 1, ",covered,"));
+    assert_null(strstr(text, "extrapolated"));
     free(text);
     jt_test_run_ok((const char *const[]){JT_CLI_PATH, "export", run, "-o", csv, NULL});
     assert_true(exists("export.csv"));
@@ -211,11 +218,49 @@ static void test_inputs_outside_case_folder(void **state)
     free(json);
 }
 
+/* A limit below the inflow's distance from the tank's CFD cases (about 15 deg): drop, plan and
+ * run say so, the summary marks both states and run.json counts them. */
+static void test_inflow_beyond_the_cfd_data(void **state)
+{
+    (void)state;
+    write_case("strict.yaml", "\n  polar_coverage_warning: 5 deg");
+    char case_path[512], run[512], summary[512], run_json[512];
+    in_dir(case_path, sizeof case_path, "strict.yaml");
+    in_dir(run, sizeof run, "strict-run");
+    in_dir(summary, sizeof summary, "strict-run/summary-smoke.csv");
+    in_dir(run_json, sizeof run_json, "strict-run/run.json");
+    char *out = NULL, *err = NULL;
+    assert_int_equal(jt_test_run((const char *const[]){JT_CLI_PATH, "drop", case_path, "--V",
+                                                       "80kt", NULL}, &out, &err), 0);
+    assert_non_null(strstr(err, "strict.yaml:12: store.polar: the store meets the inflow alpha"));
+    assert_non_null(strstr(err, "store.polar_coverage_warning is 5 deg"));
+    assert_non_null(strstr(out, "inflow met after the release: at most"));
+    free(out);
+    free(err);
+    assert_int_equal(jt_test_run((const char *const[]){JT_CLI_PATH, "plan", case_path, NULL},
+                                 &out, &err), 0);
+    assert_non_null(strstr(err, "store.polar: series smoke, 2 of 2 corners; the worst, V "));
+    assert_non_null(strstr(out, "2 corner flights met inflow far from the polars' CFD samples"));
+    free(out);
+    free(err);
+    assert_int_equal(jt_test_run((const char *const[]){JT_CLI_PATH, "run", case_path, "-o", run,
+                                                       "-q", NULL}, NULL, &err), 0);
+    assert_non_null(strstr(err, "warning: 2 states met inflow further from the CFD samples"));
+    free(err);
+    char *text = jt_test_read_file(summary);
+    assert_non_null(text);
+    assert_non_null(strstr(strstr(text, ",extrapolated,") + 1, ",extrapolated,"));
+    free(text);
+    char *json = jt_test_read_file(run_json);
+    assert_non_null(strstr(json, "\"pending\": 0, \"extrapolated\": 2,"));
+    free(json);
+}
+
 static int setup(void **state)
 {
     (void)state;
     jt_test_mkdtemp(dir, sizeof dir);
-    write_case();
+    write_case("case.yaml", "");
     /* the case names its polar beside it: tank.h5 */
     return 0;
 }
@@ -233,6 +278,7 @@ int main(void)
         cmocka_unit_test(test_version_and_help), cmocka_unit_test(test_polar),
         cmocka_unit_test(test_trim_and_drop),    cmocka_unit_test(test_mesh_info),
         cmocka_unit_test(test_envelope_and_views), cmocka_unit_test(test_inputs_outside_case_folder),
+        cmocka_unit_test(test_inflow_beyond_the_cfd_data),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
