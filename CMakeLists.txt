@@ -133,10 +133,13 @@ install(FILES docs/frames.md docs/polar.md docs/polar-file.md docs/cli.md docs/a
 if(JT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-  # the plot test reads its PNGs back with cairo, which the library links privately
-  if(TARGET test_polar_plot)
-    target_link_libraries(test_polar_plot PRIVATE PkgConfig::CAIRO)
-  endif()
+  # the plot tests read their PNGs back, or draw a map, with cairo, which the library links
+  # privately
+  foreach(t test_polar_plot test_env_plot)
+    if(TARGET ${t})
+      target_link_libraries(${t} PRIVATE PkgConfig::CAIRO)
+    endif()
+  endforeach()
 endif()
 if(JT_BUILD_BENCH)
   add_subdirectory(bench)

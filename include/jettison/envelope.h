@@ -189,6 +189,11 @@ typedef struct jt_state_record {
     char contact_part_heli[128], contact_part_store[128];
     double energy_seed, energy_normal, normal_speed; /* J, J, m/s at contact */
     int n_samples;              /* stored trajectory samples (0: none) */
+    double inflow_gap_deg;      /* the polars' coverage of the inflow met (jt_drop_coverage;
+                                   NaN without a flight): the store polar's gap, */
+    double mount_inflow_gap_deg; /* the difference vector's (NaN without one), */
+    bool extrapolated;          /* and whether either exceeds its limit (the summary's
+                                   polar_coverage) */
 } jt_state_record;
 
 /* The summary's row of state `index` of a series. JT_ERR_USAGE for an index out of range. */

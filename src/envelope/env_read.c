@@ -216,7 +216,8 @@ static const char SQL_STATE[] =
     " t.psi, t.n,"                                                                    /* 13-14 */
     " c.status, c.reason, c.result, c.min_distance, c.t_min, c.min_part_heli,"        /* 15-20 */
     " c.min_part_store, c.t_margin, c.t_contact, c.contact_part_heli,"                /* 21-24 */
-    " c.contact_part_store, c.energy_seed, c.energy_normal, c.normal_speed"           /* 25-28 */
+    " c.contact_part_store, c.energy_seed, c.energy_normal, c.normal_speed,"          /* 25-28 */
+    " t.inflow_gap, t.inflow_limit, t.mount_gap, t.mount_limit"                       /* 29-32 */
     " FROM states s LEFT JOIN trajectories t ON t.hash = s.traj"
     " LEFT JOIN clearance c ON c.traj = s.traj AND c.setup = ?1"
     " WHERE s.series = ?2 AND s.idx = ?3";
@@ -268,6 +269,11 @@ static void fill_record(sqlite3_stmt *q, jt_state_record *r)
                        : sqlite3_column_int(q, 14);
     r->min_distance = r->t_min = r->t_margin = r->t_contact = NAN;
     r->energy_seed = r->energy_normal = r->normal_speed = NAN;
+    bool flown = r->n_samples > 0;
+    r->inflow_gap_deg = flown ? real_or_nan(q, 29) : NAN;
+    r->mount_inflow_gap_deg = flown ? real_or_nan(q, 31) : NAN;
+    r->extrapolated = r->inflow_gap_deg > real_or_nan(q, 30) ||
+                      r->mount_inflow_gap_deg > real_or_nan(q, 32); /* NaN compares false */
     if (r->verdict == JT_VERDICT_FAILED) {
         text_into(q, sqlite3_column_int(q, 5) != 0 ? 6 : 16, r->reason, sizeof r->reason);
     }

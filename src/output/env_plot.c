@@ -96,7 +96,7 @@ static jt_status read_cells(const jt_run_data *d, int series, jt_plot_cell *cell
             states[i] = rec->state;
             cells[i] = (jt_plot_cell){i, jt_envelope_display_value(e, &rec->state, 0, &u),
                                       jt_envelope_display_value(e, &rec->state, 1, &u),
-                                      rec->verdict, rec->min_distance};
+                                      rec->verdict, rec->min_distance, rec->extrapolated};
         }
     }
     free(rec);

@@ -185,6 +185,19 @@ static jt_plot_rgb ink_on(jt_plot_rgb fill)
     return lum < 0.45 ? (jt_plot_rgb){1.0, 1.0, 1.0} : (jt_plot_rgb){0.0, 0.0, 0.0};
 }
 
+/* A state whose flight met inflow beyond its polars' CFD data: a black triangle in the fill's
+ * top right corner (x, y), where the index and the distance never go. */
+static void extrapolated_mark(cairo_t *cr, double x, double y, double cell)
+{
+    double s = fmax(6.0, fmin(14.0, 0.22 * cell));
+    jt_plot_set_rgb(cr, (jt_plot_rgb){0.0, 0.0, 0.0});
+    cairo_move_to(cr, x, y);
+    cairo_line_to(cr, x - s, y);
+    cairo_line_to(cr, x, y + s);
+    cairo_close_path(cr);
+    cairo_fill(cr);
+}
+
 static void draw_cell(cairo_t *cr, const jt_plot_vr_map *m, const jt_plot_frame *f, int k,
                       double page_font)
 {
@@ -209,6 +222,9 @@ static void draw_cell(cairo_t *cr, const jt_plot_vr_map *m, const jt_plot_frame 
         cairo_line_to(cr, r.x0 + ring, r.y0 + r.h - ring);
         cairo_stroke(cr);
         cairo_restore(cr);
+    }
+    if (c->extrapolated) {
+        extrapolated_mark(cr, r.x0 + r.w - ring, r.y0 + ring, fmin(r.w, r.h));
     }
     /* the index, and the distance when the cell is tall enough for a second line */
     char buf[32];
@@ -282,6 +298,11 @@ static void verdict_legend(cairo_t *cr, double x, double y, double font)
         jt_plot_set_rgb(cr, (jt_plot_rgb){0.0, 0.0, 0.0});
         jt_plot_text_at(cr, x + s + 8.0, y, 0.0, 0.5, names[i]);
     }
+    y += 1.6 * font;
+    fill_rect(cr, x, y - 0.5 * s, s, s, jt_plot_no_distance_colour());
+    extrapolated_mark(cr, x + s, y - 0.5 * s, 2.0 * s);
+    jt_plot_set_rgb(cr, (jt_plot_rgb){0.0, 0.0, 0.0});
+    jt_plot_text_at(cr, x + s + 8.0, y, 0.0, 0.5, "polar extrapolated");
 }
 
 /* The distance colour bar, the margin marked on it, and the verdict legend below it. */
@@ -324,6 +345,15 @@ static void vr_legend(cairo_t *cr, const jt_plot_vr_map *m, int width, int heigh
     verdict_legend(cr, x, bottom + 1.2 * font + 8.0, font);
 }
 
+static int count_extrapolated(const jt_plot_vr_map *m)
+{
+    int n = 0;
+    for (int i = 0; i < m->n; i++) {
+        n += m->cells[i].extrapolated;
+    }
+    return n;
+}
+
 static int count_verdict(const jt_plot_vr_map *m, jt_verdict v)
 {
     int n = 0;
@@ -353,10 +383,11 @@ void jt_plot_vr_draw(cairo_t *cr, const jt_plot_vr_map *m, int width, int height
     jt_plot_text_at(cr, 0.5 * width, 0.5 * VR_TOP - 6.0, 0.5, 0.5, buf);
     cairo_set_font_size(cr, font * 0.85);
     snprintf(buf, sizeof buf,
-             "%d states: %d clear, %d margin, %d collision, %d failed, %d pending or unchecked. "
-             "Fill: minimum distance; number: state",
+             "%d states: %d clear, %d margin, %d collision, %d failed, %d pending or unchecked; "
+             "%d with the polar extrapolated. Fill: minimum distance; number: state",
              m->n, count_verdict(m, JT_VERDICT_CLEAR), count_verdict(m, JT_VERDICT_MARGIN),
              count_verdict(m, JT_VERDICT_COLLISION), count_verdict(m, JT_VERDICT_FAILED),
-             count_verdict(m, JT_VERDICT_PENDING) + count_verdict(m, JT_VERDICT_UNCHECKED));
+             count_verdict(m, JT_VERDICT_PENDING) + count_verdict(m, JT_VERDICT_UNCHECKED),
+             count_extrapolated(m));
     jt_plot_text_at(cr, 0.5 * width, height - 8.0, 0.5, 1.0, buf);
 }

@@ -344,6 +344,11 @@ static void json_scene(view *v, const layout *l)
     json_finite(j, "min_distance_m", v->rec.min_distance);
     json_finite(j, "t_min_s", v->rec.t_min);
     json_finite(j, "t_contact_s", v->rec.t_contact);
+    json_finite(j, "inflow_gap_deg", v->rec.inflow_gap_deg);
+    if (v->rec.n_samples > 0) {
+        jt_gltf_json_printf(j, ",\"polar_coverage\":\"%s\"",
+                            v->rec.extrapolated ? "extrapolated" : "covered");
+    }
     if (v->rec.min_part_heli[0] != '\0') {
         jt_gltf_json_printf(j, ",\"min_part_helicopter\":");
         jt_gltf_json_string(j, v->rec.min_part_heli);

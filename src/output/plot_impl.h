@@ -85,6 +85,7 @@ typedef struct jt_plot_cell { /* one state on the map */
     double v, r;         /* V and R in the summary's units */
     jt_verdict verdict;
     double min_distance; /* m; NaN when there is none */
+    bool extrapolated;   /* the flight met inflow beyond a polar's CFD data (marked) */
 } jt_plot_cell;
 
 typedef struct jt_plot_vr_map { /* the states of one (S, T, A) slice of a series */

@@ -16,7 +16,10 @@
 
 #include "core/util.h"
 #include "jettison/output.h"
+#include "output/env_plot.h"
 #include "output/plot_impl.h"
+
+#include <cairo.h>
 
 #include <dirent.h>
 #include <math.h>
@@ -345,14 +348,43 @@ static void test_unchecked_maps(void **state)
     jt_run_data_close(d);
 }
 
+/* A state whose polar was extrapolated (cell 0) has a black corner inside its verdict ring; the
+ * others keep their fill there. */
+static void check_extrapolated_mark(const jt_plot_vr_map *m, const jt_plot_frame *f)
+{
+    char path[1024];
+    jt_test_tmpdir_path(path, sizeof path, "marks.png");
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 960, 540);
+    cairo_t *cr = cairo_create(s);
+    jt_plot_vr_draw(cr, m, 960, 540);
+    cairo_destroy(cr);
+    assert_int_equal(cairo_surface_write_to_png(s, path), CAIRO_STATUS_SUCCESS);
+    cairo_surface_destroy(s);
+    jt_plot_image im;
+    read_png(path, &im, 960, 540);
+    for (int k = 0; k < 4; k++) {
+        jt_plot_frame r = jt_plot_vr_cell(m, f, k);
+        int ring = jt_plot_vr_ring(&r);
+        jt_plot_rgb corner = jt_plot_image_at(&im, r.x0 + r.w - ring - 2, r.y0 + ring + 1);
+        jt_plot_rgb fill = jt_plot_image_at(&im, r.x0 + ring + 2, r.y0 + r.h / 2);
+        if (m->cells[k].extrapolated) {
+            assert_true(colour_diff(corner, (jt_plot_rgb){0, 0, 0}) < 0.01);
+            assert_true(colour_diff(fill, (jt_plot_rgb){0, 0, 0}) > 0.5);
+        } else if (m->cells[k].verdict != JT_VERDICT_FAILED) { /* a cross runs through those */
+            assert_true(colour_diff(corner, fill) < 0.01);
+        }
+    }
+    jt_plot_image_free(&im);
+}
+
 /* An explicit list's cells sit on its distinct values, never on top of each other. */
 static void test_cells_of_a_list(void **state)
 {
     (void)state;
-    const jt_plot_cell cells[] = {{0, 0.0, 0.0, JT_VERDICT_CLEAR, 0.5},
-                                  {1, 80.0, 500.0, JT_VERDICT_MARGIN, 0.1},
-                                  {2, 300.0, 0.0, JT_VERDICT_FAILED, NAN},
-                                  {3, 35.0, -200.0, JT_VERDICT_COLLISION, 0.0}};
+    const jt_plot_cell cells[] = {{0, 0.0, 0.0, JT_VERDICT_CLEAR, 0.5, true},
+                                  {1, 80.0, 500.0, JT_VERDICT_MARGIN, 0.1, false},
+                                  {2, 300.0, 0.0, JT_VERDICT_FAILED, NAN, false},
+                                  {3, 35.0, -200.0, JT_VERDICT_COLLISION, 0.0, false}};
     jt_plot_vr_map m = {0};
     assert_int_equal(jt_plot_vr_map_init(&m, cells, 4, NULL), JT_OK);
     assert_int_equal(m.nv, 4);
@@ -384,6 +416,7 @@ static void test_cells_of_a_list(void **state)
                                     jt_plot_verdict_colour((jt_verdict)v)) > 0.2);
         }
     }
+    check_extrapolated_mark(&m, &f);
     jt_plot_vr_map_free(&m);
 }
 
