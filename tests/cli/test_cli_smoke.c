@@ -219,10 +219,15 @@ static void test_inputs_outside_case_folder(void **state)
 }
 
 /* A limit below the inflow's distance from the tank's CFD cases (about 15 deg): drop, plan and
- * run say so, the summary marks both states and run.json counts them. */
+ * run say so, the summary marks both states and run.json counts them. Under memcheck it is
+ * skipped: the commands above already run the same check there, and three more flights of
+ * the envelope would add a minute to that pass. */
 static void test_inflow_beyond_the_cfd_data(void **state)
 {
     (void)state;
+    if (getenv("JT_TEST_CLI_VALGRIND") != NULL) {
+        skip();
+    }
     write_case("strict.yaml", "\n  polar_coverage_warning: 5 deg");
     char case_path[512], run[512], summary[512], run_json[512];
     in_dir(case_path, sizeof case_path, "strict.yaml");
