@@ -44,6 +44,10 @@ JT_API jt_status jt_cfg_merge(const jt_cfg *base, const jt_cfg_node *overlay,
  * scalar text exactly; not lines, columns, comments, quoting style or key order. NULL n hashes as
  * an empty map. */
 JT_API void jt_cfg_node_hash(const jt_cfg_node *n, char hex[65]);
+/* The same without the map entries whose key is in skip (NULL-terminated), at any depth: what a
+ * result depends on when some keys only say how to report it. skip NULL: jt_cfg_node_hash. */
+JT_API void jt_cfg_node_hash_except(const jt_cfg_node *n, const char *const *skip,
+                                    char hex[65]);
 
 JT_API const jt_cfg_node *jt_cfg_root(const jt_cfg *cfg);
 JT_API const char *jt_cfg_path(const jt_cfg *cfg); /* file name given at load */

@@ -106,6 +106,9 @@ typedef struct jt_drop_coverage {
 
 JT_API void jt_drop_coverage_check(const jt_drop_case *c, const jt_drop_result *r,
                                    jt_drop_coverage *out);
+/* The case's two limits (deg): the store polar's, and the difference vector's (NaN without
+ * one). Whether a stored gap is beyond them is judged with these when a summary is written. */
+JT_API void jt_drop_coverage_limits(const jt_drop_case *c, double *store_deg, double *dv_deg);
 /* Warns through sink, at the case's store.polar (or difference_vector.polar) line, for each
  * polar whose gap exceeds its limit; what names the flight state in the message (may be "").
  * Returns the number of warnings (0, 1 or 2). */

@@ -1172,13 +1172,17 @@ static int next_key(const jt_cfg_node *map, const char *prev)
     return best;
 }
 
-static void hash_node(jt_sha256 *h, const jt_cfg_node *n)
+static void hash_node(jt_sha256 *h, const jt_cfg_node *n, const char *const *skip)
 {
     if (n->kind == JT_CFG_SCALAR) {
         hash_text(h, n->scalar);
         return;
     }
-    hash_head(h, n->kind == JT_CFG_SEQ ? 'Q' : 'M', (size_t)n->n);
+    int count = n->n;
+    for (int k = 0; n->kind == JT_CFG_MAP && k < n->n; k++) {
+        count -= skipped(n->keys[k]->scalar, skip);
+    }
+    hash_head(h, n->kind == JT_CFG_SEQ ? 'Q' : 'M', (size_t)count);
     const char *prev = NULL;
     for (int k = 0; k < n->n; k++) {
         int i = k;
@@ -1188,18 +1192,26 @@ static void hash_node(jt_sha256 *h, const jt_cfg_node *n)
                 break; /* only with duplicate keys, which no document holds */
             }
             prev = n->keys[i]->scalar;
+            if (skipped(prev, skip)) {
+                continue;
+            }
             hash_text(h, prev);
         }
-        hash_node(h, n->items[i]);
+        hash_node(h, n->items[i], skip);
     }
 }
 
 void jt_cfg_node_hash(const jt_cfg_node *n, char hex[65])
 {
+    jt_cfg_node_hash_except(n, NULL, hex);
+}
+
+void jt_cfg_node_hash_except(const jt_cfg_node *n, const char *const *skip, char hex[65])
+{
     jt_sha256 h;
     jt_sha256_init(&h);
     if (n != NULL) {
-        hash_node(&h, n);
+        hash_node(&h, n, skip);
     } else {
         hash_head(&h, 'M', 0);
     }

@@ -465,6 +465,11 @@ static jt_status hash_files(env_inputs *in, const jt_cfg_node *n, const char *ba
     return st;
 }
 
+/* Keys that only say how a result is judged, not what it is: a changed coverage warning
+ * re-judges the stored flights (the summary compares their gaps with the case's limits) and
+ * recomputes nothing. */
+static const char *const REPORT_ONLY_KEYS[] = {"polar_coverage_warning", "coverage_warning", NULL};
+
 /* sections of cfg (canonical YAML) + the files they name + the program version: what a result
  * computed from them depends on. */
 jt_status env_sections_hash(env_inputs *in, const jt_cfg *cfg, const char *const *sections,
@@ -479,7 +484,7 @@ jt_status env_sections_hash(env_inputs *in, const jt_cfg *cfg, const char *const
     for (int i = 0; i < n_sections && st == JT_OK; i++) {
         char sec[65];
         const jt_cfg_node *n = jt_cfg_get(jt_cfg_root(cfg), sections[i]);
-        jt_cfg_node_hash(n, sec);
+        jt_cfg_node_hash_except(n, REPORT_ONLY_KEYS, sec);
         jt_sha256_update(&h, sections[i], strlen(sections[i]) + 1);
         jt_sha256_update(&h, sec, 64);
         st = n != NULL ? hash_files(in, n, base, 0, &h, err) : JT_OK;

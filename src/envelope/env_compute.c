@@ -81,10 +81,10 @@ static void put_trim(env_traj_rec *rec, const jt_trim *t)
 static void put_cover(env_traj_rec *rec, const jt_drop_coverage *c)
 {
     bool met = c->gap_deg >= 0, dv = c->has_dv && c->dv_gap_deg >= 0;
-    const double v[ENV_COVER_VALUES] = {
-        met ? c->gap_deg : NAN,      met ? c->t : NAN,         met ? c->alpha_deg : NAN,
-        met ? c->beta_deg : NAN,     c->limit_deg,             dv ? c->dv_gap_deg : NAN,
-        dv ? c->dv_alpha_deg : NAN,  dv ? c->dv_beta_deg : NAN, c->has_dv ? c->dv_limit_deg : NAN};
+    const double v[ENV_COVER_VALUES] = {met ? c->gap_deg : NAN,     met ? c->t : NAN,
+                                        met ? c->alpha_deg : NAN,   met ? c->beta_deg : NAN,
+                                        dv ? c->dv_gap_deg : NAN,   dv ? c->dv_alpha_deg : NAN,
+                                        dv ? c->dv_beta_deg : NAN};
     memcpy(rec->cover, v, sizeof v);
 }
 

@@ -5,15 +5,15 @@
 
 #include "envelope/env_impl.h"
 
-enum { ENV_TRIM_VALUES = 7, ENV_COVER_VALUES = 9, ENV_REASON_MAX = 512, ENV_PART_MAX = 128 };
+enum { ENV_TRIM_VALUES = 7, ENV_COVER_VALUES = 7, ENV_REASON_MAX = 512, ENV_PART_MAX = 128 };
 
 typedef struct env_traj_rec {
     int status;                   /* 0 flown, 1 failed (reason) */
     char reason[ENV_REASON_MAX];
     double trim[ENV_TRIM_VALUES]; /* theta, phi, theta0, theta1s, theta1c, theta0t, psi (rad) */
-    double cover[ENV_COVER_VALUES]; /* jt_drop_coverage: the store polar's gap, t, alpha, beta,
-                                       limit; the difference vector's gap, alpha, beta, limit
-                                       (deg, s); NaN where there is none */
+    double cover[ENV_COVER_VALUES]; /* jt_drop_coverage: the store polar's gap, t, alpha, beta;
+                                       the difference vector's gap, alpha, beta (deg, s); NaN
+                                       where there is none */
     int n;                        /* samples */
     unsigned char *data;          /* jt_env_pack of ENV_COLUMNS x n */
     size_t size;

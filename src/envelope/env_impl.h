@@ -16,8 +16,9 @@ enum { JT_ENV_FORMAT_VERSION = 2 }; /* 2: the polars' coverage of the inflow met
  * - trajectories: phase A results, keyed by their hash; status 0 ok, 1 failed (reason says
  *   why); the trim; n samples; data: the columns below (jt_env_pack); how far the inflow met
  *   lies from the CFD samples of the store's polar (inflow_*: the largest angle, when, the
- *   direction, the limit; deg, s) and of the difference-vector polar at the mount (mount_*),
- *   NULL where there is none (jt_drop_coverage).
+ *   direction; deg, s) and of the difference-vector polar at the mount (mount_*), NULL where
+ *   there is none (jt_drop_coverage). The limits are not stored: the summary judges the gaps
+ *   with the case's.
  * - result_sets: the clearance setup hash of each (result set, series).
  * - clearance: phase B results, keyed by (trajectory hash, setup hash). */
 #define JT_ENV_SCHEMA                                                                         \
@@ -30,8 +31,8 @@ enum { JT_ENV_FORMAT_VERSION = 2 }; /* 2: the polars' coverage of the inflow met
     "CREATE TABLE trajectories(hash TEXT PRIMARY KEY, status INTEGER NOT NULL,"               \
     " reason TEXT NOT NULL, theta REAL, phi REAL, theta0 REAL, theta1s REAL, theta1c REAL,"   \
     " theta0t REAL, psi REAL, n INTEGER NOT NULL, data BLOB, inflow_gap REAL, inflow_t REAL," \
-    " inflow_alpha REAL, inflow_beta REAL, inflow_limit REAL, mount_gap REAL,"               \
-    " mount_alpha REAL, mount_beta REAL, mount_limit REAL);"                                  \
+    " inflow_alpha REAL, inflow_beta REAL, mount_gap REAL, mount_alpha REAL,"                \
+    " mount_beta REAL);"                                                                      \
     "CREATE TABLE result_sets(name TEXT NOT NULL, series TEXT NOT NULL,"                   \
     " setup TEXT NOT NULL, PRIMARY KEY(name, series));"                                       \
     "CREATE TABLE clearance(traj TEXT NOT NULL, setup TEXT NOT NULL, status INTEGER NOT NULL," \

@@ -217,7 +217,7 @@ static const char SQL_STATE[] =
     " c.status, c.reason, c.result, c.min_distance, c.t_min, c.min_part_heli,"        /* 15-20 */
     " c.min_part_store, c.t_margin, c.t_contact, c.contact_part_heli,"                /* 21-24 */
     " c.contact_part_store, c.energy_seed, c.energy_normal, c.normal_speed,"          /* 25-28 */
-    " t.inflow_gap, t.inflow_limit, t.mount_gap, t.mount_limit"                       /* 29-32 */
+    " t.inflow_gap, t.mount_gap"                                                      /* 29-30 */
     " FROM states s LEFT JOIN trajectories t ON t.hash = s.traj"
     " LEFT JOIN clearance c ON c.traj = s.traj AND c.setup = ?1"
     " WHERE s.series = ?2 AND s.idx = ?3";
@@ -253,7 +253,9 @@ static jt_verdict verdict_of(sqlite3_stmt *q)
     return JT_VERDICT_FAILED;
 }
 
-static void fill_record(sqlite3_stmt *q, jt_state_record *r)
+/* limit: the case's coverage warnings (the store polar's, the difference vector's), what the
+ * stored gaps are judged by, as the summary does. */
+static void fill_record(sqlite3_stmt *q, const double limit[2], jt_state_record *r)
 {
     r->state.q.V = sqlite3_column_double(q, 0);
     r->state.q.R = sqlite3_column_double(q, 1);
@@ -271,9 +273,9 @@ static void fill_record(sqlite3_stmt *q, jt_state_record *r)
     r->energy_seed = r->energy_normal = r->normal_speed = NAN;
     bool flown = r->n_samples > 0;
     r->inflow_gap_deg = flown ? real_or_nan(q, 29) : NAN;
-    r->mount_inflow_gap_deg = flown ? real_or_nan(q, 31) : NAN;
-    r->extrapolated = r->inflow_gap_deg > real_or_nan(q, 30) ||
-                      r->mount_inflow_gap_deg > real_or_nan(q, 32); /* NaN compares false */
+    r->mount_inflow_gap_deg = flown ? real_or_nan(q, 30) : NAN;
+    r->extrapolated = r->inflow_gap_deg > limit[0] ||
+                      r->mount_inflow_gap_deg > limit[1]; /* NaN compares false */
     if (r->verdict == JT_VERDICT_FAILED) {
         text_into(q, sqlite3_column_int(q, 5) != 0 ? 6 : 16, r->reason, sizeof r->reason);
     }
@@ -326,7 +328,9 @@ jt_status jt_run_data_state(const jt_run_data *d, int series, int index, jt_stat
         return st;
     }
     if (rc == SQLITE_ROW) {
-        fill_record(q, out);
+        double limit[2];
+        jt_drop_coverage_limits(d->e->series[series].drop, &limit[0], &limit[1]);
+        fill_record(q, limit, out);
         out->state.series = series;
         out->state.index = index;
     } else if (rc == SQLITE_DONE) {

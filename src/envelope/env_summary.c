@@ -23,8 +23,7 @@ static const char SQL_SUMMARY[] =
     " c.contact_part_store, c.energy_seed, c.energy_normal, c.normal_speed,"          /* 24-27 */
     " c.contact_x, c.contact_y, c.contact_z, c.contact_u, c.contact_v, c.contact_w,"  /* 28-33 */
     " c.contact_p, c.contact_q, c.contact_r,"                                         /* 34-36 */
-    " t.inflow_gap, t.inflow_alpha, t.inflow_beta, t.inflow_t, t.mount_gap,"         /* 37-41 */
-    " t.inflow_limit, t.mount_limit"                                                  /* 42-43 */
+    " t.inflow_gap, t.inflow_alpha, t.inflow_beta, t.inflow_t, t.mount_gap"          /* 37-41 */
     " FROM states s LEFT JOIN trajectories t ON t.hash = s.traj"
     " LEFT JOIN clearance c ON c.traj = s.traj AND c.setup = ?"
     " WHERE s.series = ? ORDER BY s.idx";
@@ -135,15 +134,16 @@ static void verdict(sqlite3_stmt *q, const char **result, const char **reason)
     }
 }
 
-static bool beyond(sqlite3_stmt *q, int gap, int limit)
+static bool beyond(sqlite3_stmt *q, int gap, double limit)
 {
-    return sqlite3_column_type(q, gap) != SQLITE_NULL &&
-           sqlite3_column_double(q, gap) > sqlite3_column_double(q, limit);
+    return sqlite3_column_type(q, gap) != SQLITE_NULL && sqlite3_column_double(q, gap) > limit;
 }
 
 /* How far the flight's inflow lay from the polars' CFD samples: "extrapolated" beyond a
- * polar's coverage warning. */
-static void put_coverage(FILE *fp, sqlite3_stmt *q, bool flown, env_counts *n)
+ * polar's coverage warning, the case's as it is now (limit: the store polar's, the difference
+ * vector's). */
+static void put_coverage(FILE *fp, sqlite3_stmt *q, bool flown, const double limit[2],
+                         env_counts *n)
 {
     for (int k = 37; k <= 41; k++) {
         if (flown) {
@@ -152,12 +152,13 @@ static void put_coverage(FILE *fp, sqlite3_stmt *q, bool flown, env_counts *n)
             fputc(',', fp);
         }
     }
-    bool out = flown && (beyond(q, 37, 42) || beyond(q, 41, 43));
+    bool out = flown && (beyond(q, 37, limit[0]) || beyond(q, 41, limit[1]));
     put_text(fp, !flown ? "" : out ? "extrapolated" : "covered");
     n->extrapolated += out;
 }
 
-static void put_row(FILE *fp, sqlite3_stmt *q, const env_units *u, env_counts *n)
+static void put_row(FILE *fp, sqlite3_stmt *q, const env_units *u, const double limit[2],
+                    env_counts *n)
 {
     const double deg = 1.0 / JT_DEG;
     put_state(fp, q, u);
@@ -184,7 +185,8 @@ static void put_row(FILE *fp, sqlite3_stmt *q, const env_units *u, env_counts *n
             put_real(fp, q, k, 1.0);
         }
     }
-    put_coverage(fp, q, strcmp(result, "pending") != 0 && strcmp(result, "failed") != 0, n);
+    put_coverage(fp, q, strcmp(result, "pending") != 0 && strcmp(result, "failed") != 0, limit,
+                 n);
     put_text(fp, reason);
     fputc('\n', fp);
 }
@@ -222,11 +224,13 @@ static jt_status write_series(jt_run *r, int s, sqlite3_stmt *q, env_counts *n, 
         return st;
     }
     write_header(f.fp, &r->e->units);
+    double limit[2];
+    jt_drop_coverage_limits(r->e->series[s].drop, &limit[0], &limit[1]);
     sqlite3_bind_text(q, 1, r->e->series[s].clear_hash, 64, SQLITE_STATIC);
     sqlite3_bind_int(q, 2, s + 1);
     int rc;
     while ((rc = sqlite3_step(q)) == SQLITE_ROW) {
-        put_row(f.fp, q, &r->e->units, n);
+        put_row(f.fp, q, &r->e->units, limit, n);
     }
     sqlite3_reset(q);
     if (rc != SQLITE_DONE) {

@@ -681,6 +681,12 @@ void jt_drop_coverage_check(const jt_drop_case *c, const jt_drop_result *r,
     }
 }
 
+void jt_drop_coverage_limits(const jt_drop_case *c, double *store_deg, double *dv_deg)
+{
+    *store_deg = c->polar_cov.limit_deg;
+    *dv_deg = c->dv_polar != NULL ? c->dv_cov.limit_deg : NAN;
+}
+
 int jt_drop_coverage_warn(const jt_drop_case *c, const jt_drop_coverage *cov, const char *what,
                           const jt_sink *sink)
 {

@@ -219,21 +219,28 @@ static void test_inputs_outside_case_folder(void **state)
 }
 
 /* A limit below the inflow's distance from the tank's CFD cases (about 15 deg): drop, plan and
- * run say so, the summary marks both states and run.json counts them. Under memcheck it is
- * skipped: the commands above already run the same check there, and three more flights of
- * the envelope would add a minute to that pass. */
+ * run say so, the summary marks both states and run.json counts them. The limit only judges
+ * the flights: run first with the default, then with the low limit, and the second run finds
+ * every result done. Under memcheck it is skipped: the commands above already run the same
+ * check there, and four more flights of the envelope would add a minute to that pass. */
 static void test_inflow_beyond_the_cfd_data(void **state)
 {
     (void)state;
     if (getenv("JT_TEST_CLI_VALGRIND") != NULL) {
         skip();
     }
-    write_case("strict.yaml", "\n  polar_coverage_warning: 5 deg");
     char case_path[512], run[512], summary[512], run_json[512];
     in_dir(case_path, sizeof case_path, "strict.yaml");
     in_dir(run, sizeof run, "strict-run");
     in_dir(summary, sizeof summary, "strict-run/summary-smoke.csv");
     in_dir(run_json, sizeof run_json, "strict-run/run.json");
+    write_case("strict.yaml", "");
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "run", case_path, "-o", run, "-q", NULL});
+    char *text = jt_test_read_file(summary);
+    assert_null(strstr(text, "extrapolated"));
+    free(text);
+
+    write_case("strict.yaml", "\n  polar_coverage_warning: 5 deg");
     char *out = NULL, *err = NULL;
     assert_int_equal(jt_test_run((const char *const[]){JT_CLI_PATH, "drop", case_path, "--V",
                                                        "80kt", NULL}, &out, &err), 0);
@@ -249,10 +256,12 @@ static void test_inflow_beyond_the_cfd_data(void **state)
     free(out);
     free(err);
     assert_int_equal(jt_test_run((const char *const[]){JT_CLI_PATH, "run", case_path, "-o", run,
-                                                       "-q", NULL}, NULL, &err), 0);
+                                                       "-q", NULL}, &out, &err), 0);
+    assert_non_null(strstr(out, "simulated 0 (2 found done), cleared 0 (2 found done)"));
     assert_non_null(strstr(err, "warning: 2 states met inflow further from the CFD samples"));
+    free(out);
     free(err);
-    char *text = jt_test_read_file(summary);
+    text = jt_test_read_file(summary);
     assert_non_null(text);
     assert_non_null(strstr(strstr(text, ",extrapolated,") + 1, ",extrapolated,"));
     free(text);

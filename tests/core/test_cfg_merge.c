@@ -276,6 +276,36 @@ static void test_hash_sees_values(void **state)
     assert_other_hash("a: 1\n", "b: 1\n");
 }
 
+static void hash_except(const char *text, char hex[65])
+{
+    static const char *const skip[] = {"note", "limit", NULL};
+    jt_cfg *cfg = parse_as(text, "h.yaml");
+    jt_cfg_node_hash_except(jt_cfg_root(cfg), skip, hex);
+    jt_cfg_destroy(cfg);
+}
+
+static void test_hash_except(void **state)
+{
+    /* Oracle: a document with the skipped keys, at any depth, hashes as the one without them;
+     * a skipped key's name is still seen elsewhere (a value) and other keys still count. */
+    (void)state;
+    char a[65], b[65], plain[65];
+    hash_except("a: 1\nnote: x\nb: {c: 2, limit: 30 deg, d: [{limit: 1, e: 3}]}\n", a);
+    hash_of("a: 1\nb: {c: 2, d: [{e: 3}]}\n", plain);
+    assert_string_equal(a, plain);
+    hash_except("a: 1\nb: {c: 2, d: [{e: 3}]}\n", b);
+    assert_string_equal(b, plain);
+    hash_except("a: limit\nb: {c: 2}\n", a);
+    hash_except("a: note\nb: {c: 2}\n", b);
+    assert_string_not_equal(a, b);
+    hash_except("a: 1\nb: {c: 2, limit: 5}\n", a);
+    hash_except("a: 1\nb: {c: 3, limit: 5}\n", b);
+    assert_string_not_equal(a, b);
+    hash_of("a: 1\nnote: x\n", a);
+    hash_of("a: 1\n", b);
+    assert_string_not_equal(a, b); /* without skip every key counts */
+}
+
 static void test_hash_of_merge(void **state)
 {
     /* Oracle: the merged document equals, value for value, the text written out by hand. */
@@ -303,6 +333,7 @@ int main(void)
         cmocka_unit_test(test_hash_ignores_form),
         cmocka_unit_test(test_hash_sees_values),
         cmocka_unit_test(test_hash_of_merge),
+        cmocka_unit_test(test_hash_except),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
