@@ -151,8 +151,13 @@ static int split_args(char *text, const char **argv, char store[][600])
     return n;
 }
 
+/* run: fsize > 0 limits the file size; uid >= 0 runs as that user (root only). */
+typedef struct run_limits {
+    long fsize, uid;
+} run_limits;
+
 static void run_cmd(const char *const *argv, const char *cmd, const char *cwd, const char *cap,
-                    long fsize, int *code, char **err_text)
+                    run_limits lim, int *code, char **err_text)
 {
     char out_path[700], err_path[700];
     snprintf(out_path, sizeof out_path, "%s.out", cap);
@@ -160,8 +165,10 @@ static void run_cmd(const char *const *argv, const char *cmd, const char *cwd, c
     char back[4096];
     assert_non_null(getcwd(back, sizeof back));
     assert_int_equal(chdir(cwd), 0);
-    long pid = fsize > 0 ? jt_test_spawn_fsize_limit(argv, out_path, err_path, NULL, fsize)
-                         : jt_test_spawn(argv, out_path, err_path, NULL);
+    long pid = lim.fsize > 0 ? jt_test_spawn_fsize_limit(argv, out_path, err_path, NULL,
+                                                         lim.fsize)
+               : lim.uid >= 0 ? jt_test_spawn_as(argv, out_path, err_path, NULL, lim.uid)
+                              : jt_test_spawn(argv, out_path, err_path, NULL);
     assert_int_equal(chdir(back), 0);
     assert_true(pid > 0);
     /* a hang is a failure too: 300 s natively is 100 times what any case needs */
@@ -182,7 +189,7 @@ static void run_cmd(const char *const *argv, const char *cmd, const char *cwd, c
         fail_msg("'%s' crashed (signal %d); stderr:\n%s", cmd, WTERMSIG(status), *err_text);
     }
     *code = WEXITSTATUS(status);
-    if (fsize > 0 && *code > 128) { /* the limited spawn's report of a signal */
+    if (lim.fsize > 0 && *code > 128) { /* the limited spawn's report of a signal */
         fail_msg("'%s' crashed (signal %d); stderr:\n%s", cmd, *code - 128, *err_text);
     }
     unlink(out_path);
@@ -280,9 +287,11 @@ static void run_case(void **state)
         printf("  skipped under valgrind (heavy)\n");
         skip();
     }
-    if (c->n_chmod > 0 && geteuid() == 0) {
-        printf("  skipped: run as root, who reads any file whatever its mode\n");
-        skip();
+    /* root reads any file whatever its mode: the command then runs as nobody, who needs to
+       pass through the test's folders */
+    long uid = c->n_chmod > 0 && geteuid() == 0 ? JT_TEST_NOBODY : -1;
+    if (uid >= 0) {
+        assert_int_equal(chmod(jt_test_tmpdir(), 0711), 0);
     }
     char dir[700], cap[760];
     snprintf(dir, sizeof dir, "%s/%s", jt_test_tmpdir(), c->name);
@@ -313,7 +322,7 @@ static void run_case(void **state)
         split_args(text, argv, store);
         int code = 0;
         char *err = NULL;
-        run_cmd(argv, c->setup[i], dir, cap, 0, &code, &err);
+        run_cmd(argv, c->setup[i], dir, cap, (run_limits){0, -1}, &code, &err);
         if (code != 0) {
             fail_msg("%s: setup 'jettison %s' exited %d:\n%s", c->name, c->setup[i], code, err);
         }
@@ -326,7 +335,13 @@ static void run_case(void **state)
     split_args(text, argv, store);
     int code = 0;
     char *err = NULL;
-    run_cmd(argv, c->run, dir, cap, c->fsize, &code, &err);
+    run_cmd(argv, c->run, dir, cap, (run_limits){c->fsize, uid}, &code, &err);
+    if (uid >= 0 && code == JT_TEST_SPAWN_UNREACHABLE) {
+        printf("  skipped: as root the command runs as nobody, who cannot reach the program or "
+               "the case's folder here (a parent folder closed to others)\n");
+        free(err);
+        skip();
+    }
     printf("  jettison %s%s -> exit %d\n  %s", c->run, c->fsize > 0 ? " (file size limit)" : "",
            code, err);
     if (code != c->exit_code) {

@@ -1,4 +1,5 @@
 #define _POSIX_C_SOURCE 200809L
+#define _DEFAULT_SOURCE /* setgroups */
 #include "jt_test.h"
 
 #include "jettison/envelope.h"
@@ -7,6 +8,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <grp.h>
 #include <math.h>
 #include <signal.h>
 #include <stdlib.h>
@@ -141,8 +143,10 @@ static void exec_cli(const char *const *argv)
     execv(argv[0], (char *const *)argv);
 }
 
-long jt_test_spawn(const char *const *argv, const char *out_path, const char *err_path,
-                   const char *env_set)
+/* The child's side of a spawn: redirected, its environment set, as another user when uid >= 0
+ * (after its output files are open: the user may not be able to make them). */
+static long spawn_as(const char *const *argv, const char *out_path, const char *err_path,
+                     const char *env_set, long uid)
 {
     pid_t pid = fork();
     if (pid == 0) {
@@ -161,10 +165,27 @@ long jt_test_spawn(const char *const *argv, const char *out_path, const char *er
             snprintf(name, sizeof name, "%.*s", (int)(eq - env_set), env_set);
             setenv(name, eq + 1, 1);
         }
+        if (uid >= 0 && (setgroups(0, NULL) != 0 || setgid((gid_t)uid) != 0 ||
+                         setuid((uid_t)uid) != 0 || access(argv[0], X_OK) != 0 ||
+                         access(".", R_OK | X_OK) != 0)) {
+            _exit(JT_TEST_SPAWN_UNREACHABLE);
+        }
         exec_cli(argv);
         _exit(127);
     }
     return (long)pid;
+}
+
+long jt_test_spawn(const char *const *argv, const char *out_path, const char *err_path,
+                   const char *env_set)
+{
+    return spawn_as(argv, out_path, err_path, env_set, -1);
+}
+
+long jt_test_spawn_as(const char *const *argv, const char *out_path, const char *err_path,
+                      const char *env_set, long uid)
+{
+    return spawn_as(argv, out_path, err_path, env_set, uid);
 }
 
 void jt_test_run_ok(const char *const *argv)

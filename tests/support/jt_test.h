@@ -45,6 +45,13 @@ int jt_test_run(const char *const *argv, char **out, char **err);
  * ("NAME=VALUE", may be NULL) for the child only. Returns the child's pid (< 0: no fork). */
 long jt_test_spawn(const char *const *argv, const char *out_path, const char *err_path,
                    const char *env_set);
+/* jt_test_spawn as the user (and group) uid, from root: what a root test needs to see a
+ * permission fail. The child exits JT_TEST_SPAWN_UNREACHABLE when it cannot become that user,
+ * or as that user cannot run argv[0] or read its working folder (a parent folder closed to
+ * others). */
+enum { JT_TEST_SPAWN_UNREACHABLE = 125, JT_TEST_NOBODY = 65534 };
+long jt_test_spawn_as(const char *const *argv, const char *out_path, const char *err_path,
+                      const char *env_set, long uid);
 /* Runs argv and fails the test, with its stderr, unless it exits 0. */
 void jt_test_run_ok(const char *const *argv);
 /* text with every `from` replaced by `to` (malloc'd; fails the test without memory). */
