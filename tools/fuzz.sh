@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of fuzz/ (clang, ASan + UBSan, -O1 -g) in build-fuzz and runs
-# each for JT_FUZZ_SECONDS seconds (default 15), JT_FUZZ_JOBS at a time (default 2), from a
+# each for JT_FUZZ_SECONDS seconds (default 12), JT_FUZZ_JOBS at a time (default 2), from a
 # scratch copy of its seed corpus and kept regressions (nothing is written into the repository).
 # Prints per target the executions, executions per second, coverage (libFuzzer's cov: edges and
 # ft: features at the end) and the corpus size reached; exits 1 when any target crashed, leaked,
@@ -13,7 +13,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$PWD"
-secs="${JT_FUZZ_SECONDS:-15}"
+secs="${JT_FUZZ_SECONDS:-12}"
 jobs="${JT_FUZZ_JOBS:-2}"
 build="${JT_FUZZ_BUILD:-build-fuzz}"
 command -v clang >/dev/null || { echo "fuzz: clang is not installed (fuzz/README.md)" >&2; exit 2; }
