@@ -264,10 +264,11 @@ static jt_status sample_dirs(const jt_samples *s, jt_vec3 **out, jt_error *err)
     return JT_OK;
 }
 
-/* Angle (deg) from u to the nearest of the n directions d. */
-static double nearest_deg(jt_vec3 u, const jt_vec3 *d, int n)
+/* Angle (deg) from the unit u to the nearest of the n unit directions d, and its index (the
+ * first of equals: the same on every machine); -1 and NaN when n is 0. */
+static double nearest_deg(jt_vec3 u, const jt_vec3 *d, int n, int *index)
 {
-    int best = 0;
+    int best = -1;
     double best_dot = -2.0;
     for (int k = 0; k < n; k++) {
         double c = jt_vec3_dot(u, d[k]);
@@ -276,23 +277,24 @@ static double nearest_deg(jt_vec3 u, const jt_vec3 *d, int n)
             best = k;
         }
     }
+    *index = best;
+    if (best < 0) {
+        return NAN;
+    }
     /* atan2 of |u x d| and u.d: accurate at small angles, where acos is not */
     return atan2(jt_vec3_norm(jt_vec3_cross(u, d[best])), jt_vec3_dot(u, d[best])) / JT_DEG;
 }
 
-static jt_status coverage(jt_polar *p, const jt_samples *s, const jt_polar_opts *opts,
-                          jt_error *err)
+/* The largest distance from a grid point to its nearest sample (the samples and their
+ * directions already in p). */
+static void coverage(jt_polar *p, const jt_polar_opts *opts)
 {
-    jt_vec3 *d;
-    jt_status st = sample_dirs(s, &d, err);
-    if (st != JT_OK) {
-        return st;
-    }
     p->max_gap_deg = -1.0;
     for (int i = 0; i < p->n_alpha; i++) {
         for (int j = 0; j < p->n_beta; j++) {
-            double g =
-                nearest_deg(jt_dir_from_angles_deg(p->alpha_deg[i], p->beta_deg[j]), d, s->n);
+            int k;
+            double g = nearest_deg(jt_dir_from_angles_deg(p->alpha_deg[i], p->beta_deg[j]),
+                                   p->sample_dir, p->samples.n, &k);
             if (g > p->max_gap_deg) {
                 p->max_gap_deg = g;
                 p->gap_alpha_deg = p->alpha_deg[i];
@@ -300,7 +302,6 @@ static jt_status coverage(jt_polar *p, const jt_samples *s, const jt_polar_opts 
             }
         }
     }
-    free(d);
     if (p->max_gap_deg > opts->coverage_warn_deg) {
         jt_warn(&opts->sink, "", 0, "polar.coverage",
                 "the grid point alpha %g, beta %g deg is %.1f deg from the nearest CFD sample "
@@ -308,7 +309,6 @@ static jt_status coverage(jt_polar *p, const jt_samples *s, const jt_polar_opts 
                 "near that direction",
                 p->gap_alpha_deg, p->gap_beta_deg, p->max_gap_deg, opts->coverage_warn_deg);
     }
-    return JT_OK;
 }
 
 /* ---- copying inputs ------------------------------------------------------------------------- */
@@ -427,13 +427,13 @@ jt_status jt_polar_build(const jt_samples *s, const jt_polar_opts *opts, const j
         st = fill_from_model(p, s, opts, err);
     }
     if (st == JT_OK) {
-        st = coverage(p, s, opts, err);
-    }
-    if (st == JT_OK) {
         st = copy_samples(&p->samples, s, err);
     }
     if (st == JT_OK) {
         st = jt_polar_cache_sample_dirs(p, err);
+    }
+    if (st == JT_OK) {
+        coverage(p, opts);
     }
     if (st != JT_OK) {
         jt_polar_destroy(p);
@@ -562,24 +562,11 @@ jt_status jt_polar_cache_sample_dirs(jt_polar *p, jt_error *err)
 double jt_polar_nearest_sample(const jt_polar *p, jt_vec3 u_store, int *index)
 {
     *index = -1;
-    double n = jt_vec3_norm(u_store), best_dot = -2.0;
+    double n = jt_vec3_norm(u_store);
     if (!(n > 0) || !isfinite(n)) {
         return NAN;
     }
-    jt_vec3 u = jt_vec3_scale(u_store, 1.0 / n), best_dir = u;
-    for (int k = 0; k < p->samples.n; k++) {
-        jt_vec3 d = p->sample_dir[k];
-        double c = jt_vec3_dot(u, d);
-        if (c > best_dot) { /* the first of equals: the same index on every machine */
-            best_dot = c;
-            best_dir = d;
-            *index = k;
-        }
-    }
-    if (*index < 0) {
-        return NAN;
-    }
-    return atan2(jt_vec3_norm(jt_vec3_cross(u, best_dir)), jt_vec3_dot(u, best_dir)) / JT_DEG;
+    return nearest_deg(jt_vec3_scale(u_store, 1.0 / n), p->sample_dir, p->samples.n, index);
 }
 
 jt_vec3 jt_polar_lookup_vector(const jt_polar *p, double alpha_deg, double beta_deg)
