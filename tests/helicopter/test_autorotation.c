@@ -24,28 +24,9 @@
 static const double kt = 1852.0 / 3600, fpm = 0.00508, rho0 = 1.225;
 static char puma_path[1024];
 
-static jt_heli load(const char *name)
-{
-    char path[1024];
-    snprintf(path, sizeof path, "%s/../data/helicopters/%s.yaml", JT_TESTS_DIR, name);
-    jt_units *u = NULL;
-    jt_error err = {0};
-    jt_heli h;
-    assert_int_equal(jt_units_create(&u, &err), JT_OK);
-    assert_int_equal(jt_heli_load(path, u, &h, &err), JT_OK);
-    jt_units_destroy(u);
-    return h;
-}
-
 static double power_at(const jt_heli *h, double V, double R)
 {
-    jt_flight f = {V, R, 0, rho0};
-    jt_trim t;
-    jt_error err = {0};
-    if (jt_trim_solve(h, &f, NULL, &t, &err) != JT_OK) {
-        fail_msg("%s", err.message);
-    }
-    return t.power;
+    return jt_test_trim(h, V, R, 0, rho0, 0).power;
 }
 
 static double autorotation(const jt_heli *h, double V, jt_trim *t)
@@ -64,7 +45,7 @@ static void test_definition_and_energy(void **state)
     (void)state;
     const char *names[] = {"puma", "bo105"};
     for (int k = 0; k < 2; k++) {
-        jt_heli h = load(names[k]);
+        jt_heli h = jt_test_load_heli(names[k]);
         double w = h.mass * h.gravity;
         double vh = sqrt(w / (2 * rho0 * JT_PI * h.main.radius * h.main.radius));
         double p_hover = power_at(&h, 0, 0);
@@ -101,7 +82,7 @@ static void test_definition_and_energy(void **state)
 static void test_puma_plausible(void **state)
 {
     (void)state;
-    jt_heli h = load("puma");
+    jt_heli h = jt_test_load_heli("puma");
     jt_trim t;
     double r60 = autorotation(&h, 60 * kt, &t) / fpm, r80 = autorotation(&h, 80 * kt, &t) / fpm;
     assert_true(r60 > 1500 && r60 < 2500);
@@ -119,7 +100,7 @@ static void test_puma_plausible(void **state)
 static void test_errors(void **state)
 {
     (void)state;
-    jt_heli h = load("puma");
+    jt_heli h = jt_test_load_heli("puma");
     h.main.delta0 *= 12.5; /* 0.1: profile power beyond what a 4 v_h descent gives back */
     jt_flight f = {60 * kt, 0, 0, rho0};
     jt_trim t;
@@ -140,7 +121,7 @@ static void test_cli(void **state)
     jt_test_output r =
         jt_test_cli("trim", puma_path, "--V", "60kt", "--autorotation", "--json", NULL);
     assert_int_equal(r.code, 0);
-    jt_heli h = load("puma");
+    jt_heli h = jt_test_load_heli("puma");
     jt_flight f = {60 * kt, 0, 0, jt_test_json_number(r.out, "density")}; /* ISA's */
     jt_trim t;
     jt_error err = {0};

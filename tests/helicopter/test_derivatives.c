@@ -18,27 +18,10 @@ typedef struct derivs {
     double zw, lp, mq; /* 1/s: dZ/dw / m, dL/dp / Ixx, dM/dq / Iyy */
 } derivs;
 
-static jt_heli load(const char *name)
-{
-    char path[1024];
-    snprintf(path, sizeof path, "%s/../data/helicopters/%s", JT_EXAMPLES_DIR, name);
-    jt_units *u = NULL;
-    jt_error err = {0};
-    jt_heli h;
-    assert_int_equal(jt_units_create(&u, &err), JT_OK);
-    assert_int_equal(jt_heli_load(path, u, &h, &err), JT_OK);
-    jt_units_destroy(u);
-    return h;
-}
-
 /* Central differences of the loads about the trim at V (kt), level flight, sea level. */
 static derivs derivatives(const jt_heli *h, double kt)
 {
-    jt_flight f = {kt * 0.514444, 0, 0, 1.225};
-    jt_trim t;
-    jt_trim_opts o = jt_trim_opts_default();
-    jt_error err = {0};
-    assert_int_equal(jt_trim_solve(h, &f, &o, &t, &err), JT_OK);
+    jt_trim t = jt_test_trim(h, kt * 0.514444, 0, 0, 1.225, 0);
     const double dw = 0.05, dr = 0.005;
     jt_vec3 zero = {0, 0, 0}, f1, m1, f2, m2;
     jt_vec3 up = t.v_heli, down = t.v_heli;
@@ -60,7 +43,7 @@ static derivs derivatives(const jt_heli *h, double kt)
 
 static void check(const char *file, const derivs want[2])
 {
-    jt_heli h = load(file);
+    jt_heli h = jt_test_load_heli(file);
     const double kts[2] = {0, 140};
     for (int i = 0; i < 2; i++) {
         derivs d = derivatives(&h, kts[i]);
@@ -74,14 +57,14 @@ static void test_puma(void **state)
 {
     (void)state;
     const derivs helisim[2] = {{-0.32, -1.61, -0.45}, {-0.95, -1.42, -0.97}};
-    check("puma.yaml", helisim);
+    check("puma", helisim);
 }
 
 static void test_bo105(void **state)
 {
     (void)state;
     const derivs helisim[2] = {{-0.32, -14.2, -3.75}, {-0.96, -13.2, -4.35}};
-    check("bo105.yaml", helisim);
+    check("bo105", helisim);
 }
 
 int main(void)

@@ -20,39 +20,6 @@
 
 static const double kt = 1852.0 / 3600, fpm = 0.00508;
 
-static jt_heli load(const char *name)
-{
-    char path[1024];
-    snprintf(path, sizeof path, "%s/../data/helicopters/%s.yaml", JT_EXAMPLES_DIR, name);
-    jt_units *u = NULL;
-    jt_error err = {0};
-    jt_heli h;
-    assert_int_equal(jt_units_create(&u, &err), JT_OK);
-    if (jt_heli_load(path, u, &h, &err) != JT_OK) {
-        char b[1024];
-        fail_msg("%s", jt_error_format(&err, b, sizeof b));
-    }
-    jt_units_destroy(u);
-    return h;
-}
-
-/* Trim at sea level (ISA), as jt_heli_case_trim would; tol: force tolerance / weight. */
-static jt_trim trim_at(const jt_heli *h, const jt_trim_query *q, double tol)
-{
-    jt_air air;
-    jt_error err = {0};
-    assert_int_equal(jt_atmosphere(q->altitude, q->dt, &air, &err), JT_OK);
-    jt_flight f = {q->V, q->R, q->S, air.density};
-    jt_trim_opts o = jt_trim_opts_default();
-    o.tol_force = tol * h->mass * h->gravity;
-    o.tol_moment = tol * h->mass * h->gravity * h->main.radius;
-    jt_trim t;
-    if (jt_trim_solve(h, &f, &o, &t, &err) != JT_OK) {
-        fail_msg("%s", err.message);
-    }
-    return t;
-}
-
 static double density_at(const jt_trim_query *q)
 {
     jt_air air;
@@ -61,9 +28,15 @@ static double density_at(const jt_trim_query *q)
     return air.density;
 }
 
+/* Trim in the ISA, as jt_heli_case_trim would; tol: force tolerance / weight. */
+static jt_trim trim_at(const jt_heli *h, const jt_trim_query *q, double tol)
+{
+    return jt_test_trim(h, q->V, q->R, q->S, density_at(q), tol);
+}
+
 static void check_balance(const char *name, const jt_trim_query *q)
 {
-    jt_heli h = load(name);
+    jt_heli h = jt_test_load_heli(name);
     jt_trim t = trim_at(&h, q, 1e-6);
     double w = h.mass * h.gravity, wr = w * h.main.radius, res[6];
     jt_trim scratch;
@@ -110,7 +83,7 @@ static void test_loads_balance_at_trim(void **state)
 static void test_hover_flapping_rates(void **state)
 {
     (void)state;
-    jt_heli h = load("bo105");
+    jt_heli h = jt_test_load_heli("bo105");
     const double rho = 1.225, rates[3][2] = {{0.3, 0}, {0, 0.3}, {-0.2, 0.25}};
     for (int d = -1; d <= 1; d += 2) {
         jt_rotor r = h.main;
@@ -140,7 +113,7 @@ static void test_rate_damping(void **state)
     (void)state;
     const char *names[2] = {"puma", "bo105"};
     for (int n = 0; n < 2; n++) {
-        jt_heli h = load(names[n]);
+        jt_heli h = jt_test_load_heli(names[n]);
         jt_trim_query q = {80 * kt, 0, 0, 0, 0};
         jt_trim t = trim_at(&h, &q, 1e-6);
         double rho = density_at(&q), d[3];
@@ -174,8 +147,8 @@ static void departure(const jt_heli_motion *m, const jt_trim *t, const jt_trim_q
     }
 }
 
-static jt_heli_motion fly(const jt_heli *h, const jt_trim *t, const jt_trim_query *q,
-                          int released, double duration)
+static jt_heli_motion fly(const jt_heli *h, const jt_trim *t, const jt_trim_query *q, int released,
+                          double duration)
 {
     jt_traj_opts o = jt_traj_opts_default();
     o.duration = duration;
@@ -196,7 +169,7 @@ static void test_zero_release_holds_path(void **state)
     const jt_trim_query qs[3] = {
         {80 * kt, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, {60 * kt, 0, 5 * JT_DEG, 10, 500}};
     for (int n = 0; n < 2; n++) {
-        jt_heli h = load(names[n]);
+        jt_heli h = jt_test_load_heli(names[n]);
         for (int k = 0; k < 3; k++) {
             double tol[2] = {1e-6, 1e-10}, dpos[2], datt[2];
             for (int j = 0; j < 2; j++) {
@@ -220,7 +193,7 @@ static void test_zero_release_holds_path(void **state)
 static void test_descent_sees_denser_air(void **state)
 {
     (void)state;
-    jt_heli h = load("puma");
+    jt_heli h = jt_test_load_heli("puma");
     jt_trim_query q = {60 * kt, 500 * fpm, 0, 0, 0};
     jt_trim t = trim_at(&h, &q, 1e-10);
     jt_heli_motion m = fly(&h, &t, &q, -1, 2.0);
@@ -270,7 +243,7 @@ static jt_mat3 add3(jt_mat3 a, jt_mat3 b)
 static void test_mass_props(void **state)
 {
     (void)state;
-    jt_heli h = load("puma");
+    jt_heli h = jt_test_load_heli("puma");
     const jt_mat3 i0 = {{{h.ixx, 0, -h.ixz}, {0, h.iyy, 0}, {-h.ixz, 0, h.izz}}};
     jt_heli_store a = {300, {0.5, 1.6, 1.2}, {{{10, -1, 0}, {-1, 160, 0}, {0, 0, 160}}}};
     jt_heli_store b = {120, {-0.4, -1.5, 1.0}, {{{0}}}};
@@ -286,8 +259,8 @@ static void test_mass_props(void **state)
     const double m = h.mass + 420;
     assert_int_equal(jt_heli_mass_props(&h, -1, &mp, &err), JT_OK);
     assert_close(mp.mass, m, 1e-12);
-    jt_vec3 cg = jt_vec3_scale(jt_vec3_add(jt_vec3_scale(a.cg_heli, 300),
-                                           jt_vec3_scale(b.cg_heli, 120)), 1 / m);
+    jt_vec3 cg = jt_vec3_scale(
+        jt_vec3_add(jt_vec3_scale(a.cg_heli, 300), jt_vec3_scale(b.cg_heli, 120)), 1 / m);
     assert_close(jt_vec3_dist(mp.cg_body, cg), 0, 1e-15);
     jt_mat3 whole = add3(add3(i0, about_ref(a.inertia_heli, 300, a.cg_heli)),
                          about_ref(b.inertia_heli, 120, b.cg_heli));
@@ -307,7 +280,7 @@ static void test_mass_props(void **state)
 static void test_release_heaves_and_rolls(void **state)
 {
     (void)state;
-    jt_heli h = load("puma");
+    jt_heli h = jt_test_load_heli("puma");
     jt_heli_store rel = {.mass = 300, .cg_heli = {0.5, 1.6, 1.2}};
     assert_int_equal(jt_heli_add_store(&h, &rel, NULL), JT_OK);
     jt_trim_query q = {80 * kt, 0, 0, 0, 0};
@@ -382,7 +355,7 @@ static void pulse_push(void *ctx, double t, jt_vec3 pos_ned, jt_quat q, jt_vec3 
 static void test_pulse_impulse_momentum(void **state)
 {
     (void)state;
-    jt_heli h = load("puma");
+    jt_heli h = jt_test_load_heli("puma");
     jt_trim_query q = {80 * kt, 0, 0, 0, 0};
     jt_trim t = trim_at(&h, &q, 1e-10);
     const double tau = 0.005, dt = 0.01;
@@ -398,7 +371,8 @@ static void test_pulse_impulse_momentum(void **state)
     const jt_traj_sample *a = &m.traj.samples[0], *b = &m.traj.samples[1];
     jt_vec3 j = jt_vec3_scale(p.f, tau);
     jt_mat3 ned_from_heli = jt_quat_to_mat3(a->q_ned_from_body);
-    jt_vec3 dv = jt_mat3_apply(jt_mat3_transpose(ned_from_heli), jt_vec3_sub(b->vel_ned, a->vel_ned));
+    jt_vec3 dv =
+        jt_mat3_apply(jt_mat3_transpose(ned_from_heli), jt_vec3_sub(b->vel_ned, a->vel_ned));
     jt_vec3 want_dv = jt_vec3_scale(j, 1 / h.mass);
     jt_vec3 dh = jt_mat3_apply(m.mass.inertia_body, jt_vec3_sub(b->omega_body, a->omega_body));
     jt_vec3 want_dh = jt_vec3_cross(p.r, j);
@@ -412,8 +386,8 @@ static void test_pulse_impulse_momentum(void **state)
     jt_heli_motion_free(&m);
 }
 
-static void expect_bad_fly(const jt_heli *h, const jt_trim *t, const jt_trim_query *q,
-                           int released, const char *field)
+static void expect_bad_fly(const jt_heli *h, const jt_trim *t, const jt_trim_query *q, int released,
+                           const char *field)
 {
     jt_heli_motion m;
     jt_error err = {0};
@@ -436,7 +410,7 @@ static void expect_bad_store(jt_heli *h, jt_heli_store s, const char *field)
 static void test_bad_input(void **state)
 {
     (void)state;
-    jt_heli h = load("puma");
+    jt_heli h = jt_test_load_heli("puma");
     jt_trim_query q = {80 * kt, 0, 0, 0, 0};
     jt_trim t = trim_at(&h, &q, 1e-6);
     expect_bad_store(&h, (jt_heli_store){.mass = 0}, "mass");

@@ -25,19 +25,6 @@
 
 static const double rho0 = 1.225;
 
-static jt_heli load(const char *name)
-{
-    char path[1024];
-    snprintf(path, sizeof path, "%s/../data/helicopters/%s.yaml", JT_TESTS_DIR, name);
-    jt_units *u = NULL;
-    jt_error err = {0};
-    jt_heli h;
-    assert_int_equal(jt_units_create(&u, &err), JT_OK);
-    assert_int_equal(jt_heli_load(path, u, &h, &err), JT_OK);
-    jt_units_destroy(u);
-    return h;
-}
-
 /* The Bo105 main rotor in axial flight at hub velocity w (m/s, down the shaft: > 0 descent)
  * with collective theta0; *x the climb ratio V_c / v_h at its own thrust, returns v_i / v_h. */
 static double axial(const jt_rotor *r, double theta0, double w, double *x, rotor_out *o)
@@ -56,7 +43,7 @@ static double leishman(double x)
 static void test_axial_climb_and_hover(void **state)
 {
     (void)state;
-    jt_heli h = load("bo105");
+    jt_heli h = jt_test_load_heli("bo105");
     int n = 0;
     double worst = 0;
     for (double w = 0; w >= -16; w -= 1) { /* climb at up to 16 m/s: x up to 2.9 */
@@ -78,7 +65,7 @@ static void test_axial_climb_and_hover(void **state)
 static void test_axial_windmill(void **state)
 {
     (void)state;
-    jt_heli h = load("bo105");
+    jt_heli h = jt_test_load_heli("bo105");
     double xmin = 0, xmax = -HUGE_VAL, worst = 0;
     for (double th = 1; th <= 4; th += 1.5) {
         for (double w = 10; w <= 80; w += 0.5) {
@@ -110,7 +97,7 @@ static void test_axial_windmill(void **state)
 static void test_axial_descent_empirical(void **state)
 {
     (void)state;
-    jt_heli h = load("bo105");
+    jt_heli h = jt_test_load_heli("bo105");
     double vrs_max = 0, fit_dev = 0, normal_dev = 0;
     for (double w = 0.25; w < 25; w += 0.25) {
         double x;
@@ -147,7 +134,7 @@ static void test_axial_descent_empirical(void **state)
 static void test_glauert_forward_flight(void **state)
 {
     (void)state;
-    jt_heli h = load("puma");
+    jt_heli h = jt_test_load_heli("puma");
     const jt_rotor *r = &h.main;
     double vt = r->omega * r->radius;
     const double cases[][3] = {{0.1, -0.02, 0.15},  {0.158, 0.063, 0.09}, {0.2, 0.1, 0.05},
@@ -243,7 +230,7 @@ static void test_unique_coupled_root(void **state)
 static void test_rotor_sweep_continuous(void **state)
 {
     (void)state;
-    jt_heli h = load("bo105");
+    jt_heli h = jt_test_load_heli("bo105");
     double vt = h.main.omega * h.main.radius;
     const double us[] = {0, 3, 8, 15};
     for (size_t k = 0; k < sizeof us / sizeof us[0]; k++) {
@@ -273,7 +260,7 @@ static void test_rotor_sweep_continuous(void **state)
 static void test_negative_thrust_mirror(void **state)
 {
     (void)state;
-    jt_heli h = load("puma");
+    jt_heli h = jt_test_load_heli("puma");
     jt_rotor r = h.tail;
     r.twist = 0;
     const double ws[] = {-10, 0, 3, 8, 14, 30};

@@ -19,42 +19,12 @@
 
 static const double kt = 1852.0 / 3600;
 
-static jt_heli load(const char *name)
-{
-    char path[1024];
-    snprintf(path, sizeof path, "%s/../data/helicopters/%s.yaml", JT_EXAMPLES_DIR, name);
-    jt_units *u = NULL;
-    jt_error err = {0};
-    jt_heli h;
-    assert_int_equal(jt_units_create(&u, &err), JT_OK);
-    if (jt_heli_load(path, u, &h, &err) != JT_OK) {
-        char b[1024];
-        fail_msg("%s", jt_error_format(&err, b, sizeof b));
-    }
-    jt_units_destroy(u);
-    return h;
-}
-
-static jt_trim trim(const jt_heli *h, double V, double tol)
-{
-    jt_flight f = {V, 0, 0, 1.225};
-    jt_trim_opts o = jt_trim_opts_default();
-    double w = h->mass * h->gravity;
-    o.tol_force = tol * w;
-    o.tol_moment = tol * w * h->main.radius;
-    jt_trim t;
-    jt_error err = {0};
-    if (jt_trim_solve(h, &f, &o, &t, &err) != JT_OK) {
-        fail_msg("%s", err.message);
-    }
-    return t;
-}
-
 static void test_residuals_closed_form(void **state)
 {
     (void)state;
-    jt_heli bare = load("puma"), loaded = bare;
-    const jt_heli_store s[2] = {{389, {0.3, 1.45, 1.1}, {{{0}}}}, {120, {-0.4, -1.5, 0.9}, {{{0}}}}};
+    jt_heli bare = jt_test_load_heli("puma"), loaded = bare;
+    const jt_heli_store s[2] = {{389, {0.3, 1.45, 1.1}, {{{0}}}},
+                                {120, {-0.4, -1.5, 0.9}, {{{0}}}}};
     for (int i = 0; i < 2; i++) {
         assert_int_equal(jt_heli_add_store(&loaded, &s[i], NULL), JT_OK);
     }
@@ -86,12 +56,13 @@ static void test_residuals_closed_form(void **state)
 static void test_store_at_reference_point(void **state)
 {
     (void)state;
-    jt_heli h = load("puma"), heavy = h;
+    jt_heli h = jt_test_load_heli("puma"), heavy = h;
     jt_heli_store s = {389, {0, 0, 0}, {{{0}}}};
     assert_int_equal(jt_heli_add_store(&h, &s, NULL), JT_OK);
     heavy.mass += 389;
     for (int k = 0; k < 2; k++) {
-        jt_trim a = trim(&h, k * 80 * kt, 1e-10), b = trim(&heavy, k * 80 * kt, 1e-10);
+        jt_trim a = jt_test_trim(&h, k * 80 * kt, 0, 0, 1.225, 1e-10),
+                b = jt_test_trim(&heavy, k * 80 * kt, 0, 0, 1.225, 1e-10);
         assert_close(a.x.theta0, b.x.theta0, 1e-9);
         assert_close(a.x.theta1c, b.x.theta1c, 1e-9);
         assert_close(a.x.theta1s, b.x.theta1s, 1e-9);
@@ -104,12 +75,13 @@ static void test_store_at_reference_point(void **state)
 static void test_bare_unchanged(void **state)
 {
     (void)state;
-    jt_heli h = load("puma");
+    jt_heli h = jt_test_load_heli("puma");
     jt_heli_store s = {389, {0.3, 1.45, 1.1}, {{{0}}}};
     jt_heli with = h;
     assert_int_equal(jt_heli_add_store(&with, &s, NULL), JT_OK);
     with.n_stores = 0; /* carries nothing again */
-    jt_trim a = trim(&h, 80 * kt, 1e-6), b = trim(&with, 80 * kt, 1e-6);
+    jt_trim a = jt_test_trim(&h, 80 * kt, 0, 0, 1.225, 1e-6),
+            b = jt_test_trim(&with, 80 * kt, 0, 0, 1.225, 1e-6);
     assert_memory_equal(&a, &b, sizeof a);
 }
 
@@ -122,21 +94,23 @@ static void test_bare_unchanged(void **state)
 static void test_example_tank_rolls(void **state)
 {
     (void)state;
-    jt_heli h = load("puma");
+    jt_heli h = jt_test_load_heli("puma");
     jt_vec3 mount = jt_example_mount_position_heli();
     const double ms = 389;
     jt_heli loaded = h;
     assert_int_equal(jt_heli_add_store(&loaded, &(jt_heli_store){ms, mount, {{{0}}}}, NULL), JT_OK);
     for (int k = 0; k < 2; k++) {
         double V = (k == 0 ? 0 : 80) * kt;
-        jt_trim a = trim(&h, V, 1e-8), b = trim(&loaded, V, 1e-8);
+        jt_trim a = jt_test_trim(&h, V, 0, 0, 1.225, 1e-8),
+                b = jt_test_trim(&loaded, V, 0, 0, 1.225, 1e-8);
         double dphi = (b.x.phi - a.x.phi) / JT_DEG, dth0 = (b.x.theta0 - a.x.theta0) / JT_DEG;
         double arm = -h.main.hub_heli.z; /* hub above the c.g. */
         double upper = atan(ms * mount.y / ((h.mass + ms) * arm)) / JT_DEG;
         double w = (h.mass + ms) * h.gravity, spring = h.main.blades * h.main.hub_stiffness / 2;
         double closed = ms * h.gravity * mount.y / (w * arm + spring) / JT_DEG;
         printf("# Puma %.0f kt, %g kg at (%.2f, %.2f, %.2f) m: dphi %.3f deg (moment balance "
-               "%.3f deg, no-spring bound %.3f deg), dtheta0 %.3f deg, dtheta1c %.3f deg, power %.0f -> %.0f kW\n",
+               "%.3f deg, no-spring bound %.3f deg), dtheta0 %.3f deg, dtheta1c %.3f deg, power "
+               "%.0f -> %.0f kW\n",
                V / kt, ms, mount.x, mount.y, mount.z, dphi, closed, upper, dth0,
                (b.x.theta1c - a.x.theta1c) / JT_DEG, a.power / 1e3, b.power / 1e3);
         /* a store on the right (y > 0) rolls the helicopter right (phi > 0), within the bound */

@@ -19,34 +19,6 @@
 
 static const double kt = 1852.0 / 3600, fpm = 0.00508, rho0 = 1.225;
 
-static jt_heli load(const char *name)
-{
-    char path[1024];
-    snprintf(path, sizeof path, "%s/../data/helicopters/%s.yaml", JT_TESTS_DIR, name);
-    jt_units *u = NULL;
-    jt_error err = {0};
-    jt_heli h;
-    assert_int_equal(jt_units_create(&u, &err), JT_OK);
-    jt_status st = jt_heli_load(path, u, &h, &err);
-    if (st != JT_OK) {
-        char b[1024];
-        fail_msg("%s", jt_error_format(&err, b, sizeof b));
-    }
-    jt_units_destroy(u);
-    return h;
-}
-
-static jt_trim trim_at(const jt_heli *h, double V, double R, double S, double rho)
-{
-    jt_flight f = {V, R, S, rho};
-    jt_trim t;
-    jt_error err = {0};
-    if (jt_trim_solve(h, &f, NULL, &t, &err) != JT_OK) {
-        fail_msg("%s", err.message);
-    }
-    return t;
-}
-
 /* strtod that also reads the typographic minus U+2212 of the README */
 static double read_number(const char *p, char **end)
 {
@@ -100,19 +72,19 @@ static int readme_points(const char *label, double *x, double *y, int max)
 static void test_bo105_flight_test(void **state)
 {
     (void)state;
-    jt_heli h = load("bo105");
+    jt_heli h = jt_test_load_heli("bo105");
     double x[16], y[16];
     int n = readme_points("| collective θ0 |", x, y, 16);
     assert_int_equal(n, 7);
     for (int i = 0; i < n; i++) {
-        jt_trim t = trim_at(&h, x[i] * kt, 0, 0, rho0);
+        jt_trim t = jt_test_trim(&h, x[i] * kt, 0, 0, rho0, 0);
         double tol = x[i] <= 60 ? 0.5 : 1.6;
         assert_close(t.x.theta0 / JT_DEG, y[i], tol);
     }
     n = readme_points("| pitch attitude Θ |", x, y, 16);
     assert_int_equal(n, 4);
     for (int i = 0; i < n; i++) {
-        jt_trim t = trim_at(&h, x[i] * kt, 0, 0, rho0);
+        jt_trim t = jt_test_trim(&h, x[i] * kt, 0, 0, rho0, 0);
         assert_close(t.x.theta / JT_DEG, y[i], 1.0);
     }
 }
@@ -123,13 +95,13 @@ static void test_bo105_flight_test(void **state)
 static void test_bo105_independent_trim(void **state)
 {
     (void)state;
-    jt_heli h = load("bo105");
+    jt_heli h = jt_test_load_heli("bo105");
     static const double ref[4][4] = {{0, 14.19, 2.1, 10.78},
                                      {40, 12.26, 1.1, 5.40},
                                      {80, 12.22, -1.8, 2.78},
                                      {100, 13.02, -4.0, 2.25}};
     for (int i = 0; i < 4; i++) {
-        jt_trim t = trim_at(&h, ref[i][0] * kt, 0, 0, rho0);
+        jt_trim t = jt_test_trim(&h, ref[i][0] * kt, 0, 0, rho0, 0);
         assert_close(t.x.theta0 / JT_DEG, ref[i][1], 0.05);
         assert_close(t.x.theta / JT_DEG, ref[i][2], 0.1);
         assert_close(t.v_i, ref[i][3], 0.02);
@@ -142,19 +114,20 @@ static void test_bo105_independent_trim(void **state)
 static void test_bo105_inflow_gradient(void **state)
 {
     (void)state;
-    jt_heli h = load("bo105"), g = h;
+    jt_heli h = jt_test_load_heli("bo105"), g = h;
     g.main.inflow_gradient = true;
     const double v[4] = {25, 40, 61, 100}, ft[4] = {2.85, 2.35, 1.71, 1.15};
     for (int i = 0; i < 4; i++) {
-        jt_trim a = trim_at(&h, v[i] * kt, 0, 0, rho0), b = trim_at(&g, v[i] * kt, 0, 0, rho0);
+        jt_trim a = jt_test_trim(&h, v[i] * kt, 0, 0, rho0, 0),
+                b = jt_test_trim(&g, v[i] * kt, 0, 0, rho0, 0);
         assert_true(fabs(a.x.theta1c / JT_DEG) < 0.2);
         assert_true(b.x.theta1c / JT_DEG > 0.5 * ft[i]); /* most of the hump */
         assert_true(b.x.theta1c / JT_DEG < ft[i]);
         assert_close(b.x.theta0, a.x.theta0, 0.05 * JT_DEG); /* the rest is unchanged */
         assert_close(b.x.theta, a.x.theta, 0.05 * JT_DEG);
     }
-    jt_trim hover = trim_at(&g, 0, 0, 0, rho0); /* no gradient in hover (chi = 0) */
-    assert_close(hover.x.theta1c, trim_at(&h, 0, 0, 0, rho0).x.theta1c, 1e-9);
+    jt_trim hover = jt_test_trim(&g, 0, 0, 0, rho0, 0); /* no gradient in hover (chi = 0) */
+    assert_close(hover.x.theta1c, jt_test_trim(&h, 0, 0, 0, rho0, 0).x.theta1c, 1e-9);
 }
 
 /* README: "Puma longitudinal flapping β1c (Padfield Fig 4.7): −3.30° at 3 kt, −3.25° at 40 kt,
@@ -163,13 +136,13 @@ static void test_bo105_inflow_gradient(void **state)
 static void test_puma_flapping(void **state)
 {
     (void)state;
-    jt_heli h = load("puma");
-    jt_trim t = trim_at(&h, 0, 0, 0, rho0);
+    jt_heli h = jt_test_load_heli("puma");
+    jt_trim t = jt_test_trim(&h, 0, 0, 0, rho0, 0);
     assert_close(t.beta1c / JT_DEG, -3.30, 0.05);
     assert_close(t.v_i, 11.45, 0.02);
     static const double fig[3][2] = {{3, -3.30}, {40, -3.25}, {86, -3.15}};
     for (int i = 0; i < 3; i++) {
-        t = trim_at(&h, fig[i][0] * kt, 0, 0, rho0);
+        t = jt_test_trim(&h, fig[i][0] * kt, 0, 0, rho0, 0);
         assert_close(t.beta1c / JT_DEG, fig[i][1], 0.15);
     }
 }
@@ -180,9 +153,9 @@ static void test_hover_momentum(void **state)
     (void)state;
     const char *names[] = {"bo105", "puma"};
     for (int k = 0; k < 2; k++) {
-        jt_heli h = load(names[k]);
+        jt_heli h = jt_test_load_heli(names[k]);
         for (double rho = 0.8; rho <= 1.3; rho += 0.2125) {
-            jt_trim t = trim_at(&h, 0, 0, 0, rho);
+            jt_trim t = jt_test_trim(&h, 0, 0, 0, rho, 0);
             double area = JT_PI * h.main.radius * h.main.radius;
             assert_close(t.v_i, sqrt(t.thrust / (2 * rho * area)), 1e-9 * t.v_i);
             assert_close(t.chi, 0, 1e-12);
@@ -198,7 +171,7 @@ static void test_hover_momentum(void **state)
 static void test_thrust_closed_form(void **state)
 {
     (void)state;
-    jt_heli h = load("bo105");
+    jt_heli h = jt_test_load_heli("bo105");
     const jt_rotor *r = &h.main;
     double s = r->blades * r->chord / (JT_PI * r->radius), vt = r->omega * r->radius;
     const double cases[4][5] = {{0, 0, 0.2, 0, 0},
@@ -243,7 +216,7 @@ static void test_envelope_converges(void **state)
     const double vmax[] = {150, 160};
     const double rs[5][2] = {{0, 0}, {1000, 0}, {-1000, 0}, {0, 10}, {0, -10}};
     for (int k = 0; k < 2; k++) {
-        jt_heli h = load(names[k]);
+        jt_heli h = jt_test_load_heli(names[k]);
         for (int c = 0; c < 5; c++) {
             jt_flight f[17];
             int n = 0;
@@ -270,7 +243,7 @@ static void test_envelope_converges(void **state)
 static void test_rotation_mirror(void **state)
 {
     (void)state;
-    jt_heli h = load("bo105"), m = h;
+    jt_heli h = jt_test_load_heli("bo105"), m = h;
     m.main.direction = -1;
     for (int i = 0; i < 4; i += 2) {
         m.fus_y[i] = -h.fus_y[i];
@@ -279,8 +252,8 @@ static void test_rotation_mirror(void **state)
     const double speeds[3] = {0, 60, 120}, slips[2] = {0, 8};
     for (int i = 0; i < 3; i++) {
         for (int j = 0; j < 2; j++) {
-            jt_trim a = trim_at(&h, speeds[i] * kt, 2, slips[j] * JT_DEG, rho0);
-            jt_trim b = trim_at(&m, speeds[i] * kt, 2, -slips[j] * JT_DEG, rho0);
+            jt_trim a = jt_test_trim(&h, speeds[i] * kt, 2, slips[j] * JT_DEG, rho0, 0);
+            jt_trim b = jt_test_trim(&m, speeds[i] * kt, 2, -slips[j] * JT_DEG, rho0, 0);
             assert_close(b.x.theta0, a.x.theta0, 1e-7);
             assert_close(b.x.theta1s, a.x.theta1s, 1e-7);
             assert_close(b.x.theta1c, a.x.theta1c, 1e-7);
@@ -300,7 +273,7 @@ static void test_rotation_mirror(void **state)
 static void test_no_trim_names_residual(void **state)
 {
     (void)state;
-    jt_heli h = load("bo105");
+    jt_heli h = jt_test_load_heli("bo105");
     jt_flight f = {300 * kt, 0, 0, rho0};
     jt_trim t;
     jt_error err = {0};
@@ -318,8 +291,8 @@ static void test_no_trim_names_residual(void **state)
 static void test_velocity_state(void **state)
 {
     (void)state;
-    jt_heli h = load("puma");
-    jt_trim t = trim_at(&h, 70 * kt, 3, 5 * JT_DEG, 1.0);
+    jt_heli h = jt_test_load_heli("puma");
+    jt_trim t = jt_test_trim(&h, 70 * kt, 3, 5 * JT_DEG, 1.0, 0);
     assert_close(jt_vec3_norm(t.v_heli), hypot(70 * kt, 3), 1e-9);
     jt_mat3 ned_from_heli = jt_quat_to_mat3(jt_quat_from_euler321(t.psi, t.x.theta, t.x.phi));
     jt_vec3 v_ned = jt_mat3_apply(ned_from_heli, t.v_heli);

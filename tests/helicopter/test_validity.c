@@ -22,30 +22,6 @@ static const double kt = 1852.0 / 3600, fpm = 0.00508, rho0 = 1.225;
 
 static char puma_path[1024];
 
-static jt_heli load(const char *name)
-{
-    char path[1024];
-    snprintf(path, sizeof path, "%s/../data/helicopters/%s.yaml", JT_TESTS_DIR, name);
-    jt_units *u = NULL;
-    jt_error err = {0};
-    jt_heli h;
-    assert_int_equal(jt_units_create(&u, &err), JT_OK);
-    assert_int_equal(jt_heli_load(path, u, &h, &err), JT_OK);
-    jt_units_destroy(u);
-    return h;
-}
-
-static jt_trim trim_at(const jt_heli *h, double V, double R, double S)
-{
-    jt_flight f = {V, R, S, rho0};
-    jt_trim t;
-    jt_error err = {0};
-    if (jt_trim_solve(h, &f, NULL, &t, &err) != JT_OK) {
-        fail_msg("%s", err.message);
-    }
-    return t;
-}
-
 static bool has(const jt_trim *t, jt_validity_id id)
 {
     return (t->validity & (1u << (unsigned)id)) != 0;
@@ -94,11 +70,11 @@ static void test_flags_by_definition(void **state)
     const char *names[] = {"puma", "bo105"};
     int seen[JT_VALIDITY_COUNT] = {0};
     for (int k = 0; k < 2; k++) {
-        jt_heli h = load(names[k]);
+        jt_heli h = jt_test_load_heli(names[k]);
         for (double v = 0; v <= 120; v += 30) {
             for (double r = -2000; r <= 4000; r += 1500) {
                 for (double s = 0; s <= 24; s += 12) {
-                    jt_trim t = trim_at(&h, v * kt, r * fpm, s * JT_DEG);
+                    jt_trim t = jt_test_trim(&h, v * kt, r * fpm, s * JT_DEG, rho0, 0);
                     check_definitions(&h, &t);
                     for (int id = 0; id < JT_VALIDITY_COUNT; id++) {
                         seen[id] += has(&t, (jt_validity_id)id);
@@ -108,7 +84,7 @@ static void test_flags_by_definition(void **state)
         }
         /* wind into the tail rotor's wake side at low speed: the tail rotor's vortex ring
          * (right sideslip for the clockwise Puma, left for the Bo105) */
-        jt_trim t = trim_at(&h, 15 * kt, 0, -h.main.direction * 45 * JT_DEG);
+        jt_trim t = jt_test_trim(&h, 15 * kt, 0, -h.main.direction * 45 * JT_DEG, rho0, 0);
         check_definitions(&h, &t);
         assert_true(has(&t, JT_VALIDITY_TAIL_VORTEX_RING));
         seen[JT_VALIDITY_TAIL_VORTEX_RING]++;
@@ -126,8 +102,8 @@ static void test_flags_by_definition(void **state)
 static void test_puma_steep_descent(void **state)
 {
     (void)state;
-    jt_heli h = load("puma");
-    jt_trim t = trim_at(&h, 60 * kt, 3000 * fpm, 0);
+    jt_heli h = jt_test_load_heli("puma");
+    jt_trim t = jt_test_trim(&h, 60 * kt, 3000 * fpm, 0, rho0, 0);
     printf("Puma 60 kt 3000 ft/min: power %.1f kW (main %.1f), v_i %.3f m/s, flow through the "
            "disc %.3f m/s, chi %.2f deg, %s\n",
            t.power / 1e3, t.power_main / 1e3, t.v_i, t.v_flow, t.chi / JT_DEG,
@@ -147,16 +123,16 @@ static void test_puma_steep_descent(void **state)
 static void test_vortex_ring_states(void **state)
 {
     (void)state;
-    jt_heli h = load("puma");
+    jt_heli h = jt_test_load_heli("puma");
     const double cases[][2] = {{0, 1500}, {10, 2500}, {5, 3500}};
     for (int i = 0; i < 3; i++) {
-        jt_trim t = trim_at(&h, cases[i][0] * kt, cases[i][1] * fpm, 0);
+        jt_trim t = jt_test_trim(&h, cases[i][0] * kt, cases[i][1] * fpm, 0, rho0, 0);
         assert_true(has(&t, JT_VALIDITY_VORTEX_RING));
         assert_int_equal(t.inflow, JT_INFLOW_VORTEX_RING);
         assert_true(t.iterations < 20);
     }
     /* slow descent, 300 ft/min (0.13 v_h): before the onset */
-    jt_trim t = trim_at(&h, 0, 300 * fpm, 0);
+    jt_trim t = jt_test_trim(&h, 0, 300 * fpm, 0, rho0, 0);
     assert_false(has(&t, JT_VALIDITY_VORTEX_RING));
     assert_int_equal(t.inflow, JT_INFLOW_NORMAL);
 }
@@ -167,16 +143,16 @@ static void test_level_flight_empty(void **state)
     (void)state;
     const char *names[] = {"puma", "bo105"};
     for (int k = 0; k < 2; k++) {
-        jt_heli h = load(names[k]);
+        jt_heli h = jt_test_load_heli(names[k]);
         for (double v = 0; v <= 160; v += 20) {
-            jt_trim t = trim_at(&h, v * kt, 0, 0);
+            jt_trim t = jt_test_trim(&h, v * kt, 0, 0, rho0, 0);
             if (t.validity != 0) {
                 char b[256];
                 jt_validity_format(t.validity, b, sizeof b);
                 fail_msg("%s at %g kt: %s", names[k], v, b);
             }
         }
-        jt_trim t = trim_at(&h, 80 * kt, 0, 0);
+        jt_trim t = jt_test_trim(&h, 80 * kt, 0, 0, rho0, 0);
         assert_int_equal(t.validity, 0);
         assert_int_equal(t.inflow, JT_INFLOW_NORMAL);
     }
@@ -187,12 +163,12 @@ static void test_level_flight_empty(void **state)
 static void test_clamped_fits(void **state)
 {
     (void)state;
-    jt_heli h = load("puma");
-    jt_trim t = trim_at(&h, 60 * kt, 0, 25 * JT_DEG);
+    jt_heli h = jt_test_load_heli("puma");
+    jt_trim t = jt_test_trim(&h, 60 * kt, 0, 25 * JT_DEG, rho0, 0);
     assert_true(has(&t, JT_VALIDITY_FUSELAGE_BETA));
     assert_false(has(&t, JT_VALIDITY_FUSELAGE_ALPHA));
     assert_true(has(&t, JT_VALIDITY_FIN));
-    t = trim_at(&h, 40 * kt, 4000 * fpm, 0);
+    t = jt_test_trim(&h, 40 * kt, 4000 * fpm, 0, rho0, 0);
     assert_true(has(&t, JT_VALIDITY_FUSELAGE_ALPHA));
     assert_true(has(&t, JT_VALIDITY_TAILPLANE));
     assert_false(has(&t, JT_VALIDITY_FUSELAGE_BETA));

@@ -4,7 +4,9 @@
 
 #include "jettison/run_data.h"
 
+#include "jettison/helicopter.h"
 #include "jettison/polar.h"
+#include "jettison/units.h"
 
 #include <errno.h>
 #include <fcntl.h>
@@ -22,8 +24,8 @@ void jt_test_assert_close(double a, double b, double tol, const char *ea, const 
                           const char *file, int line)
 {
     if (!(fabs(a - b) <= tol)) {
-        fail_msg("%s:%d: %s = %.17g and %s = %.17g differ by %.3g > %.3g", file, line, ea, a, eb,
-                 b, fabs(a - b), tol);
+        fail_msg("%s:%d: %s = %.17g and %s = %.17g differ by %.3g > %.3g", file, line, ea, a, eb, b,
+                 fabs(a - b), tol);
     }
 }
 
@@ -144,9 +146,9 @@ static void exec_cli(const char *const *argv)
     const char *vg = getenv("JT_TEST_CLI_VALGRIND");
     if (vg != NULL && strcmp(vg, "1") == 0 && strcmp(argv[0], JT_CLI_PATH) == 0) {
         enum { PREFIX = 6, MAX_ARGS = 250 };
-        const char *args[PREFIX + MAX_ARGS + 1] = {"valgrind", "--error-exitcode=99",
-                                                   "--track-origins=yes", "--leak-check=no",
-                                                   "-q", "--"};
+        const char *args[PREFIX + MAX_ARGS + 1] = {
+            "valgrind", "--error-exitcode=99", "--track-origins=yes", "--leak-check=no", "-q",
+            "--"};
         int n = 0;
         while (argv[n] != NULL && n < MAX_ARGS) {
             args[PREFIX + n] = argv[n];
@@ -181,9 +183,9 @@ static long spawn_as(const char *const *argv, const char *out_path, const char *
             snprintf(name, sizeof name, "%.*s", (int)(eq - env_set), env_set);
             setenv(name, eq + 1, 1);
         }
-        if (uid >= 0 && (setgroups(0, NULL) != 0 || setgid((gid_t)uid) != 0 ||
-                         setuid((uid_t)uid) != 0 || access(argv[0], X_OK) != 0 ||
-                         access(".", R_OK | X_OK) != 0)) {
+        if (uid >= 0 &&
+            (setgroups(0, NULL) != 0 || setgid((gid_t)uid) != 0 || setuid((uid_t)uid) != 0 ||
+             access(argv[0], X_OK) != 0 || access(".", R_OK | X_OK) != 0)) {
             _exit(JT_TEST_SPAWN_UNREACHABLE);
         }
         exec_cli(argv);
@@ -208,8 +210,8 @@ void jt_test_run_ok(const char *const *argv)
 {
     jt_test_output r = jt_test_run_output(argv);
     char msg[2048];
-    snprintf(msg, sizeof msg, "%s %s: exit %d: %s", argv[0], argv[1] != NULL ? argv[1] : "",
-             r.code, r.err != NULL ? r.err : "");
+    snprintf(msg, sizeof msg, "%s %s: exit %d: %s", argv[0], argv[1] != NULL ? argv[1] : "", r.code,
+             r.err != NULL ? r.err : "");
     int code = r.code;
     jt_test_output_free(&r);
     if (code != 0) {
@@ -244,8 +246,8 @@ void jt_test_make_example_run(const char *envelope, const char *duration, const 
     jt_test_tmpdir_path(case_path, case_size, "case.yaml");
     jt_test_tmpdir_path(run_dir, run_size, run_name);
     jt_test_run_ok((const char *const[]){JT_CLI_PATH, "polar", "build",
-                                         JT_EXAMPLES_DIR "/tank/polar.yaml", "-o", polar,
-                                         "--quiet", NULL});
+                                         JT_EXAMPLES_DIR "/tank/polar.yaml", "-o", polar, "--quiet",
+                                         NULL});
     jt_test_run_ok((const char *const[]){
         JT_PYTHON, JT_EXAMPLES_DIR "/../tools/make_example_meshes.py", meshes, NULL});
     char *text = jt_test_read_file(JT_EXAMPLES_DIR "/tank-drop/case.yaml");
@@ -266,8 +268,7 @@ void jt_test_make_example_run(const char *envelope, const char *duration, const 
     free(flight);
     free(fixed);
     free(text);
-    jt_test_run_ok(
-        (const char *const[]){JT_CLI_PATH, "run", case_path, "-o", run_dir, "-q", NULL});
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "run", case_path, "-o", run_dir, "-q", NULL});
 }
 
 struct jt_run_data *jt_test_open_run(const char *run_dir, bool meshes)
@@ -363,8 +364,8 @@ jt_polar *jt_test_constant_polar(int kind, const double c[6], double area, doubl
         assert_int_equal(jt_samples_push(s, &x, &err), JT_OK);
     }
     jt_polar_opts o = jt_polar_opts_default();
-    jt_polar_meta meta = {.name = "constant", .area = area, .length = length,
-                          .store_from_cfd = jt_mat3_identity()};
+    jt_polar_meta meta = {
+        .name = "constant", .area = area, .length = length, .store_from_cfd = jt_mat3_identity()};
     jt_polar *p = NULL;
     assert_int_equal(jt_polar_build(s, &o, &meta, &p, &err), JT_OK);
     jt_samples_destroy(s);
@@ -400,7 +401,10 @@ int jt_test_tmpdir_teardown(void **state)
     return 0;
 }
 
-const char *jt_test_tmpdir(void) { return tmpdir_path; }
+const char *jt_test_tmpdir(void)
+{
+    return tmpdir_path;
+}
 
 void jt_test_tmpdir_path(char *out, size_t size, const char *name)
 {
@@ -475,7 +479,10 @@ static void keep_last_warning(void *ctx, const char *path, int line, const char 
     snprintf(w->last, sizeof w->last, "%s", message);
 }
 
-jt_sink jt_test_warning_sink(jt_test_warnings *w) { return (jt_sink){keep_last_warning, w}; }
+jt_sink jt_test_warning_sink(jt_test_warnings *w)
+{
+    return (jt_sink){keep_last_warning, w};
+}
 
 /* Appends to buf (size bytes, NUL-terminated) what printf would write, cut at the end. */
 static void append(char *buf, size_t size, const char *fmt, ...) JT_PRINTF(3, 4);
@@ -564,13 +571,13 @@ void jt_test_assert_error_at(const char *file, int line, jt_status got, const jt
              "  got:      status %s, %s:%d:%d, field '%s', message '%s'\n"
              "  text:     %s\n"
              "  expected: %s",
-             file, line, wrong, jt_status_name(got), err->path, err->line, err->column,
-             err->field, err->message, text, expected);
+             file, line, wrong, jt_status_name(got), err->path, err->line, err->column, err->field,
+             err->message, text, expected);
 }
 
 void jt_test_polar_lookup(const char *polar, const char *alpha, const char *beta, double c[6])
 {
-    const char *argv[] = {JT_CLI_PATH, "polar", "lookup", polar,    "--alpha",
+    const char *argv[] = {JT_CLI_PATH, "polar",  "lookup", polar,    "--alpha",
                           alpha,       "--beta", beta,     "--json", NULL};
     jt_test_output r = jt_test_run_output(argv);
     assert_int_equal(r.code, 0);
@@ -581,8 +588,8 @@ void jt_test_polar_lookup(const char *polar, const char *alpha, const char *beta
     jt_test_output_free(&r);
 }
 
-long jt_test_spawn_fsize_limit(const char *const *argv, const char *out_path,
-                               const char *err_path, const char *env_set, long max_bytes)
+long jt_test_spawn_fsize_limit(const char *const *argv, const char *out_path, const char *err_path,
+                               const char *env_set, long max_bytes)
 {
     pid_t pid = fork();
     if (pid == 0) {
@@ -600,4 +607,39 @@ long jt_test_spawn_fsize_limit(const char *const *argv, const char *out_path,
         _exit(WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
     }
     return (long)pid;
+}
+
+jt_heli jt_test_load_heli(const char *name)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/../data/helicopters/%s.yaml", JT_EXAMPLES_DIR, name);
+    jt_units *u = NULL;
+    jt_error err = {0};
+    jt_heli h;
+    assert_int_equal(jt_units_create(&u, &err), JT_OK);
+    jt_status st = jt_heli_load(path, u, &h, &err);
+    jt_units_destroy(u);
+    if (st != JT_OK) {
+        char b[1024];
+        fail_msg("%s", jt_error_format(&err, b, sizeof b));
+    }
+    return h;
+}
+
+jt_trim jt_test_trim(const jt_heli *h, double V, double R, double S, double rho, double tol)
+{
+    jt_flight f = {V, R, S, rho};
+    jt_trim_opts o = jt_trim_opts_default();
+    if (tol > 0) {
+        double w = h->mass * h->gravity;
+        o.tol_force = tol * w;
+        o.tol_moment = tol * w * h->main.radius;
+    }
+    jt_trim t;
+    jt_error err = {0};
+    if (jt_trim_solve(h, &f, &o, &t, &err) != JT_OK) {
+        char b[1024];
+        fail_msg("%s", jt_error_format(&err, b, sizeof b));
+    }
+    return t;
 }

@@ -75,6 +75,15 @@ void jt_test_strip_envelope(char *text);
  * Fails the test on any error. */
 void jt_test_make_example_run(const char *envelope, const char *duration, const char *run_name,
                               char *case_path, size_t case_size, char *run_dir, size_t run_size);
+/* A helicopter data set of data/helicopters/<name>.yaml (e.g. "puma"); fails the test, with the
+ * error, when it does not load. */
+struct jt_heli jt_test_load_heli(const char *name);
+/* jt_trim_solve at airspeed V, rate of descent R, sideslip S (SI) and density rho; tol > 0: the
+ * force tolerance as a fraction of the data set's weight (the moment's: that times the rotor
+ * radius), tol <= 0: the default options. Fails the test, with the error, when it does not trim. */
+struct jt_trim jt_test_trim(const struct jt_heli *h, double V, double R, double S, double rho,
+                            double tol);
+
 /* jt_run_data_open of a run folder, with or without its meshes; fails the test, with the
  * error's file and message, when it cannot. Close with jt_run_data_close. */
 struct jt_run_data *jt_test_open_run(const char *run_dir, bool meshes);
