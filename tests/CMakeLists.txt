@@ -11,7 +11,7 @@ pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 set(JT_MEMCHECK_NATIVE test_clear_query test_fcl_cross test_clear_case test_heli_flight
     test_polar_plot test_interp test_trim test_tri_dist test_vector_polar test_env_run
     test_env_cli test_example test_panel test_example_case test_render test_gltf test_env_plot
-    test_env_kill test_env_faults)
+    test_env_kill test_env_faults test_rotor_sections)
 
 # The CLI smoke tests: in the valgrind pass each jettison they start runs under memcheck
 # (jt_test_spawn), the test program itself natively.

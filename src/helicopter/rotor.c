@@ -10,8 +10,12 @@
  * polynomials in psi (order <= 5), so 4 radial and 16 azimuthal points are exact: the numbers
  * are Padfield's expressions without their truncated higher-order terms, sideslip needs no
  * hub-wind rotation, and a clockwise rotor is the same code with the blade's direction mirrored.
- * Loads are linear in the flapping and in lambda0, so the flapping is one 3x3 solve and the
- * thrust a straight line in lambda0, which leaves a scalar inflow equation for lambda0. */
+ * The flap residual and the thrust are affine in the flapping, lambda0 and lambda0 k1c, so one
+ * sweep of the sections gives their coefficients; the flapping is then one 3x3 solve and the
+ * thrust a straight line in lambda0, which leaves a scalar inflow equation for lambda0; a second
+ * sweep gives the loads (with profile drag, quadratic in u_p) at the solution. Two sweeps per
+ * evaluation instead of one per trial flapping and inflow: the 6DoF helicopter's cost (tests:
+ * test_rotor_sections checks the result against a brute-force integration). */
 #include "helicopter/heli_impl.h"
 
 #include <math.h>
@@ -32,33 +36,36 @@ typedef struct rotor_in {
     jt_vec3 wind;   /* unit in-plane hub velocity (0 in hover) */
     jt_vec3 rate;   /* body rates / Omega, shaft axes (0 in the trim) */
     double th0, th1s, th1c;
-    double beta[3]; /* beta0, beta1c, beta1s */
+    double beta[3];                      /* beta0, beta1c, beta1s */
+    double lb2, gamma;                   /* flap frequency squared, Lock number */
+    double cos_psi[NPSI], sin_psi[NPSI]; /* the azimuth rule's points, computed once */
 } rotor_in;
 
-/* Blade direction and direction of motion at azimuth psi (from the tail, along the rotation):
- * d = +1 anticlockwise seen from above, -1 clockwise. */
-static jt_vec3 blade_dir(double psi, int d)
+/* Blade direction and direction of motion at azimuth psi (cos c, sin s; from the tail, along the
+ * rotation): d = +1 anticlockwise seen from above, -1 clockwise. */
+static jt_vec3 blade_dir(double c, double s, int d)
 {
-    return jt_vec3_make(-cos(psi), d * sin(psi), 0);
+    return jt_vec3_make(-c, d * s, 0);
 }
-static jt_vec3 blade_motion(double psi, int d)
+static jt_vec3 blade_motion(double c, double s, int d)
 {
-    return jt_vec3_make(sin(psi), d * cos(psi), 0);
+    return jt_vec3_make(s, d * c, 0);
 }
 
-/* Section velocities (per Omega R): u_t against the blade's motion, u_p up through it. */
-static void section(const rotor_in *in, double psi, double r, double *u_t, double *u_p,
-                    double *theta, double *beta)
+/* Section velocities (per Omega R) at azimuth point k: u_t against the blade's motion, u_p up
+ * through it. */
+static void section(const rotor_in *in, int k, double r, double *u_t, double *u_p, double *theta,
+                    double *beta)
 {
     int d = in->r->direction;
-    double c = cos(psi), s = sin(psi);
+    double c = in->cos_psi[k], s = in->sin_psi[k];
     double b = in->beta[0] + in->beta[1] * c + in->beta[2] * s;
     double db = -in->beta[1] * s + in->beta[2] * c; /* d beta / d psi */
-    jt_vec3 rd = blade_dir(psi, d);
+    jt_vec3 rd = blade_dir(c, s, d), t = blade_motion(c, s, d);
     /* the section's own velocity from the body rates, r (omega x r_blade): along the motion (yaw
      * rate) and down the shaft (Padfield's r (p sin psi + q cos psi) for d = +1) */
     jt_vec3 vr = jt_vec3_scale(jt_vec3_cross(in->rate, rd), r);
-    *u_t = r + jt_vec3_dot(in->mu, blade_motion(psi, d)) + jt_vec3_dot(vr, blade_motion(psi, d));
+    *u_t = r + jt_vec3_dot(in->mu, t) + jt_vec3_dot(vr, t);
     /* the hub's axial velocity (down) and the induced flow; the flapping velocity; the radial
      * flow seen by a coned blade (Padfield's mu_z - lambda0 - r beta' - mu beta cos psi for mu_y =
      * 0) */
@@ -67,33 +74,6 @@ static void section(const rotor_in *in, double psi, double r, double *u_t, doubl
     *u_p += in->lambda0 * in->k1c * r * jt_vec3_dot(rd, in->wind);
     *theta = in->th0 + in->r->twist * r + in->th1s * s + in->th1c * c;
     *beta = b;
-}
-
-/* Harmonics (mean, 2 mean cos, 2 mean sin) of the flap equation's residual
- * beta'' + lambda_beta^2 beta + 2 (w x t).n - (gamma / 2) int r (u_t^2 theta + u_t u_p) dr,
- * w the body rates / Omega, t the blade's motion, n = -z - beta r_blade its flap direction: the
- * Coriolis (gyroscopic) term of a blade in a rotating hub, 2 (d p cos psi - q sin psi) on the
- * right for a rigid hub (Padfield §3.2.1); the rates' derivatives are left out (quasi-steady). */
-static void flap_residual(const rotor_in *in, double lb2, double gamma, double e[3])
-{
-    e[0] = e[1] = e[2] = 0;
-    for (int k = 0; k < NPSI; k++) {
-        double psi = 2 * JT_PI * k / NPSI, c = cos(psi), s = sin(psi);
-        double aero = 0, b = 0;
-        for (int j = 0; j < NR; j++) {
-            double ut, up, th;
-            section(in, psi, gl_r[j], &ut, &up, &th, &b);
-            aero += gl_w[j] * gl_r[j] * (ut * ut * th + ut * up);
-        }
-        double ddb = -in->beta[1] * c - in->beta[2] * s;
-        int d = in->r->direction;
-        jt_vec3 n = jt_vec3_sub(jt_vec3_make(0, 0, -1), jt_vec3_scale(blade_dir(psi, d), b));
-        double gyro = 2 * jt_vec3_dot(jt_vec3_cross(in->rate, blade_motion(psi, d)), n);
-        double res = ddb + lb2 * b + gyro - 0.5 * gamma * aero;
-        e[0] += res / NPSI;
-        e[1] += 2 * res * c / NPSI;
-        e[2] += 2 * res * s / NPSI;
-    }
 }
 
 /* Solves a 3x3 system by Cramer's rule; the flap matrix is well conditioned (diagonally
@@ -117,26 +97,117 @@ static void solve3(double a[3][3], const double b[3], double x[3])
     }
 }
 
-/* Quasi-steady flapping at in->lambda0 (the residual is linear in beta). */
-static void solve_flapping(rotor_in *in, double rho)
+/* The flap equation's residual, harmonics (mean, 2 mean cos, 2 mean sin) of
+ * beta'' + lambda_beta^2 beta + 2 (w x t).n - (gamma / 2) int r (u_t^2 theta + u_t u_p) dr,
+ * w the body rates / Omega, t the blade's motion, n = -z - beta r_blade its flap direction (the
+ * Coriolis term of a blade in a rotating hub, 2 (d p cos psi - q sin psi) on the right for a
+ * rigid hub, Padfield §3.2.1; the rates' derivatives left out: quasi-steady), and the thrust
+ * coefficient (the lift along -z: the blade's motion has no z) are affine in (beta, lambda0,
+ * lambda0 k1c), as u_p is (section()) and u_t depends on none of them:
+ * e = e00 + A beta + lambda0 (ga + k1c gb), ct = t00 + tb.beta + lambda0 (ta + k1c tk).
+ * One sweep of the sections gives every coefficient; the inflow's fixed point and the flapping
+ * are then 3x3 algebra. */
+typedef struct rotor_affine {
+    double a[3][3], e00[3], ga[3], gb[3];
+    double t00, tb[3], ta, tk;
+} rotor_affine;
+
+/* One section's integrand u_t^2 theta + u_t u_p as coefficients: [0] constant, [1..3] per
+ * beta0, beta1c, beta1s, [4] per lambda0, [5] per lambda0 k1c. */
+static void section_affine(const rotor_in *in, int k, double r, double out[6])
 {
-    const jt_rotor *r = in->r;
-    double lb2 = 1 + r->hub_stiffness / (r->flap_inertia * r->omega * r->omega);
-    double gamma = rho * r->lift_slope * r->chord * pow(r->radius, 4) / r->flap_inertia;
-    double e0[3], a[3][3];
-    in->beta[0] = in->beta[1] = in->beta[2] = 0;
-    flap_residual(in, lb2, gamma, e0);
-    for (int k = 0; k < 3; k++) {
-        double ek[3];
-        in->beta[k] = 1;
-        flap_residual(in, lb2, gamma, ek);
-        in->beta[k] = 0;
-        for (int i = 0; i < 3; i++) {
-            a[i][k] = ek[i] - e0[i];
+    int d = in->r->direction;
+    double c = in->cos_psi[k], s = in->sin_psi[k];
+    jt_vec3 rd = blade_dir(c, s, d), t = blade_motion(c, s, d);
+    jt_vec3 vr = jt_vec3_scale(jt_vec3_cross(in->rate, rd), r);
+    double ut = r + jt_vec3_dot(in->mu, t) + jt_vec3_dot(vr, t);
+    double th = in->th0 + in->r->twist * r + in->th1s * s + in->th1c * c;
+    double murd = jt_vec3_dot(in->mu, rd);
+    out[0] = ut * ut * th + ut * (in->mu.z + vr.z);
+    out[1] = ut * murd;
+    out[2] = ut * (r * s + c * murd);
+    out[3] = ut * (-r * c + s * murd);
+    out[4] = -ut;
+    out[5] = ut * r * jt_vec3_dot(rd, in->wind);
+}
+
+/* Adds azimuth point k's flap residual and lift (coefficients as section_affine's) to m. */
+static void affine_add_azimuth(const rotor_in *in, int k, rotor_affine *m)
+{
+    int d = in->r->direction;
+    double c = in->cos_psi[k], s = in->sin_psi[k];
+    double aero[6] = {0}, lift[6] = {0};
+    for (int j = 0; j < NR; j++) {
+        double f[6];
+        section_affine(in, k, gl_r[j], f);
+        for (int i = 0; i < 6; i++) {
+            aero[i] += gl_w[j] * gl_r[j] * f[i];
+            lift[i] += gl_w[j] * f[i];
         }
     }
-    double rhs[3] = {-e0[0], -e0[1], -e0[2]};
-    solve3(a, rhs, in->beta);
+    jt_vec3 w_t = jt_vec3_cross(in->rate, blade_motion(c, s, d));
+    double gyro_b = -2 * jt_vec3_dot(w_t, blade_dir(c, s, d)); /* per unit beta(psi) */
+    const double bc[3] = {1, c, s};    /* beta(psi) per beta0, beta1c, beta1s */
+    const double ddb[3] = {0, -c, -s}; /* beta''(psi) likewise */
+    const double h[3] = {1.0 / NPSI, 2 * c / NPSI, 2 * s / NPSI};
+    double res[6];
+    res[0] = -2 * w_t.z - 0.5 * in->gamma * aero[0];
+    for (int i = 0; i < 3; i++) {
+        res[1 + i] = ddb[i] + (in->lb2 + gyro_b) * bc[i] - 0.5 * in->gamma * aero[1 + i];
+    }
+    res[4] = -0.5 * in->gamma * aero[4];
+    res[5] = -0.5 * in->gamma * aero[5];
+    for (int e = 0; e < 3; e++) {
+        m->e00[e] += h[e] * res[0];
+        for (int i = 0; i < 3; i++) {
+            m->a[e][i] += h[e] * res[1 + i];
+        }
+        m->ga[e] += h[e] * res[4];
+        m->gb[e] += h[e] * res[5];
+    }
+    m->t00 += lift[0];
+    for (int i = 0; i < 3; i++) {
+        m->tb[i] += lift[1 + i];
+    }
+    m->ta += lift[4];
+    m->tk += lift[5];
+}
+
+static void affine_build(const rotor_in *in, rotor_affine *m)
+{
+    *m = (rotor_affine){0};
+    for (int k = 0; k < NPSI; k++) {
+        affine_add_azimuth(in, k, m);
+    }
+    /* the lift sums to ct: a0 / NPSI, and (rho/2) c (OR)^2 R Nb / (rho pi R^2 (OR)^2) = s / 2
+       with s = Nb c / (pi R) */
+    const jt_rotor *r = in->r;
+    double k = r->lift_slope / NPSI * (r->blades * r->chord / (JT_PI * r->radius)) / 2;
+    m->t00 *= k;
+    m->ta *= k;
+    m->tk *= k;
+    for (int i = 0; i < 3; i++) {
+        m->tb[i] *= k;
+    }
+}
+
+/* Quasi-steady flapping (when flapping is on; else none) and the thrust at lambda0, k1c. */
+static double affine_ct(const rotor_affine *m, bool flapping, double lambda0, double k1c,
+                        double beta[3])
+{
+    beta[0] = beta[1] = beta[2] = 0;
+    if (flapping) {
+        double a[3][3], rhs[3];
+        for (int i = 0; i < 3; i++) {
+            rhs[i] = -(m->e00[i] + lambda0 * (m->ga[i] + k1c * m->gb[i]));
+            for (int k = 0; k < 3; k++) {
+                a[i][k] = m->a[i][k];
+            }
+        }
+        solve3(a, rhs, beta);
+    }
+    return m->t00 + m->tb[0] * beta[0] + m->tb[1] * beta[1] + m->tb[2] * beta[2] +
+           lambda0 * (m->ta + k1c * m->tk);
 }
 
 /* Integrated loads per (rho/2) c (Omega R)^2 R Nb: force in shaft axes; the mean of r times the
@@ -149,12 +220,12 @@ static void loads(const rotor_in *in, double delta, jt_vec3 *f, double *rft, jt_
     *spring = jt_vec3_make(0, 0, 0);
     *rft = 0;
     for (int k = 0; k < NPSI; k++) {
-        double psi = 2 * JT_PI * k / NPSI;
-        jt_vec3 rd = blade_dir(psi, d), t = blade_motion(psi, d);
+        double c = in->cos_psi[k], s = in->sin_psi[k];
+        jt_vec3 rd = blade_dir(c, s, d), t = blade_motion(c, s, d);
         double b = 0;
         for (int j = 0; j < NR; j++) {
             double ut, up, th, w = gl_w[j] / NPSI;
-            section(in, psi, gl_r[j], &ut, &up, &th, &b);
+            section(in, k, gl_r[j], &ut, &up, &th, &b);
             double lift = a0 * (ut * ut * th + ut * up);
             double inplane = a0 * (ut * th * up + up * up) - delta * ut * ut;
             /* the lift acts along the flapped blade's normal -z - beta r (small angles) */
@@ -170,39 +241,20 @@ static void loads(const rotor_in *in, double delta, jt_vec3 *f, double *rft, jt_
     }
 }
 
-static double thrust_coeff(const rotor_in *in)
+/* lambda0 for the current controls, with in->k1c and in->beta set there. Uniform inflow: one
+ * solve of the inflow relation (inflow.c: Glauert's momentum theory, or the empirical curve in
+ * the vortex-ring state) for the thrust line ct = c0 + c1 lambda0. With the Pitt-Peters gradient
+ * lambda1c = lambda0 (15 pi / 32) tan(chi / 2) (README, Padfield §3.2.1 form), chi depends on
+ * lambda0, so the gradient is iterated to a fixed point (a few passes: it changes lambda0 only
+ * through the flapping). */
+static double solve_inflow(rotor_in *in, bool flapping, double mu2, double *ct)
 {
-    jt_vec3 f, s;
-    double rft;
-    loads(in, 0, &f, &rft, &s);
-    const jt_rotor *r = in->r;
-    /* (rho/2) c (OR)^2 R Nb / (rho pi R^2 (OR)^2) = s / 2 with s = Nb c / (pi R) */
-    double sol = r->blades * r->chord / (JT_PI * r->radius);
-    return -f.z * sol / 2;
-}
-
-/* Thrust at lambda0 (with flapping solved there when flapping is on). */
-static double ct_at(rotor_in *in, double rho, bool flapping, double lambda0)
-{
-    in->lambda0 = lambda0;
-    if (flapping) {
-        solve_flapping(in, rho);
-    }
-    return thrust_coeff(in);
-}
-
-/* lambda0 for the current controls. Uniform inflow: one solve of the inflow relation
- * (inflow.c: Glauert's momentum theory, or the empirical curve in the vortex-ring state). With the
- * Pitt-Peters gradient lambda1c = lambda0 (15 pi / 32) tan(chi / 2) (README, Padfield §3.2.1 form),
- * chi depends on lambda0, so the gradient is iterated to a fixed point (a few passes: it changes
- * lambda0 only through the flapping). */
-static double solve_inflow(rotor_in *in, double rho, bool flapping, double mu2)
-{
-    const double probe = 0.05;
-    double lam = 0;
+    rotor_affine m;
+    affine_build(in, &m);
+    double lam = 0, k1c = 0, beta[3];
     for (int pass = 0; pass < 50; pass++) {
-        double c0 = ct_at(in, rho, flapping, 0);
-        double c1 = (ct_at(in, rho, flapping, probe) - c0) / probe;
+        double c0 = affine_ct(&m, flapping, 0, k1c, beta);
+        double c1 = affine_ct(&m, flapping, 1, k1c, beta) - c0;
         double next = inflow_solve(c0, c1, sqrt(mu2), in->mu.z);
         bool done = fabs(next - lam) < 1e-14 || !in->r->inflow_gradient;
         lam = next;
@@ -210,8 +262,11 @@ static double solve_inflow(rotor_in *in, double rho, bool flapping, double mu2)
             break;
         }
         double chi = fmin(atan2(sqrt(mu2), lam - in->mu.z), JT_PI / 2);
-        in->k1c = (15 * JT_PI / 32) * tan(chi / 2);
+        k1c = (15 * JT_PI / 32) * tan(chi / 2);
     }
+    *ct = affine_ct(&m, flapping, lam, k1c, in->beta);
+    in->lambda0 = lam;
+    in->k1c = k1c;
     return lam;
 }
 
@@ -239,12 +294,18 @@ void rotor_eval_rates(const jt_rotor *r, double rho, jt_vec3 v_shaft, jt_vec3 om
                    .th0 = theta0,
                    .th1s = theta1s,
                    .th1c = theta1c};
+    in.lb2 = 1 + r->hub_stiffness / (r->flap_inertia * r->omega * r->omega);
+    in.gamma = rho * r->lift_slope * r->chord * pow(r->radius, 4) / r->flap_inertia;
+    for (int k = 0; k < NPSI; k++) {
+        double psi = 2 * JT_PI * k / NPSI;
+        in.cos_psi[k] = cos(psi);
+        in.sin_psi[k] = sin(psi);
+    }
     double mu2 = in.mu.x * in.mu.x + in.mu.y * in.mu.y;
     if (mu2 > 0) {
         in.wind = jt_vec3_normalize(jt_vec3_make(in.mu.x, in.mu.y, 0));
     }
-    double lam = solve_inflow(&in, rho, flapping, mu2);
-    double ct = ct_at(&in, rho, flapping, lam);
+    double ct, lam = solve_inflow(&in, flapping, mu2, &ct);
     jt_vec3 f, spring;
     double rft;
     loads(&in, r->delta0 + r->delta2 * ct * ct, &f, &rft, &spring);
