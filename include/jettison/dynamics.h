@@ -175,6 +175,11 @@ typedef struct jt_traj_opts {
                                                        ends the run there (the flight has done
                                                        what it was for, before duration) */
     void *stop_ctx;
+    const double *breaks; /* s, in order (may be NULL with n_breaks 0): times at which the
+                             forces jump (a release). DOPRI5 ends a step on each, that step
+                             sees the forces just before it, the next starts with those at it;
+                             so no step straddles the jump (RK4: not used) */
+    int n_breaks;
 } jt_traj_opts;
 
 JT_API jt_traj_opts jt_traj_opts_default(void);

@@ -10,6 +10,9 @@
  * not interpolants; the step-size controller keeps its own proposal across the shortening.
  * The quaternion is renormalised after each accepted step (its drift is of the order of the
  * local error); the stored q_dot is rescaled with it, which is exact since q_dot is linear in q.
+ * Breaks (opts->breaks, a release): a step ends on each, evaluating its stages there at the
+ * instant before, and the next starts from the derivative at it, so no trial step straddles a
+ * force jump (the controller would creep up on it, rejecting one step after another).
  * Every loop is bounded by max_steps: a stiff or broken model fails, never hangs. */
 #include "jettison/dynamics.h"
 
@@ -146,9 +149,11 @@ static const double E[7] = {71.0 / 57600,      0,          -71.0 / 16695, 71.0 /
                             -17253.0 / 339200, 22.0 / 525, -1.0 / 40};
 
 /* One trial step of size h from (t, y) with k[0] = f(t, y). Fills ynew, k[6] = f(t+h, ynew) and
- * the scaled error norm. */
+ * the scaled error norm. A step that ends on a break (before: the break's time, else NaN)
+ * evaluates its stages there just before it: the forces' left limit, so the jump is not in the
+ * step. */
 static jt_status dopri_step(run *r, double t, double h, const double y[NY], double k[7][NY],
-                            double ynew[NY], double *enorm)
+                            double ynew[NY], double *enorm, double before)
 {
     double yt[NY];
     for (int s = 1; s < 7; s++) {
@@ -162,7 +167,9 @@ static jt_status dopri_step(run *r, double t, double h, const double y[NY], doub
         if (s == 6) {
             memcpy(ynew, yt, sizeof yt);
         }
-        jt_status st = rhs(r, t + C[s] * h, yt, k[s]);
+        double ts = t + C[s] * h;
+        ts = ts >= before ? nextafter(before, -INFINITY) : ts;
+        jt_status st = rhs(r, ts, yt, k[s]);
         if (st != JT_OK) {
             return st;
         }
@@ -186,6 +193,16 @@ static bool stopped(const run *r)
     return r->o->stop != NULL && r->o->stop(r->o->stop_ctx, r->out);
 }
 
+/* The step's end: the next sample ts, or a break before it (*at_break, breaks[*next]). */
+static double step_target(const jt_traj_opts *o, double t, double ts, int *next, bool *at_break)
+{
+    while (*next < o->n_breaks && o->breaks[*next] <= t) {
+        (*next)++;
+    }
+    *at_break = *next < o->n_breaks && o->breaks[*next] <= ts;
+    return *at_break ? o->breaks[*next] : ts;
+}
+
 static jt_status run_dopri(run *r, double y[NY])
 {
     const jt_traj_opts *o = r->o;
@@ -196,7 +213,7 @@ static jt_status run_dopri(run *r, double y[NY])
     if (st == JT_OK) {
         st = push_sample(r, t, y, k[0]);
     }
-    int nsamp = sample_count(o);
+    int nsamp = sample_count(o), next_break = 0;
     long attempts = 0;
     for (int ks = 1; ks < nsamp && st == JT_OK; ks++) {
         double ts = sample_time(o, ks);
@@ -204,9 +221,11 @@ static jt_status run_dopri(run *r, double y[NY])
             if (++attempts > o->max_steps) {
                 return too_many_steps(r, t);
             }
-            bool lands = t + h >= ts * (1.0 - 1e-15);
-            double hu = lands ? ts - t : h, en = 0.0, ynew[NY];
-            st = dopri_step(r, t, hu, y, k, ynew, &en);
+            bool at_break;
+            double te = step_target(o, t, ts, &next_break, &at_break);
+            bool lands = t + h >= te * (1.0 - 1e-15);
+            double hu = lands ? te - t : h, en = 0.0, ynew[NY];
+            st = dopri_step(r, t, hu, y, k, ynew, &en, lands && at_break ? te : NAN);
             if (st != JT_OK) {
                 break;
             }
@@ -214,12 +233,14 @@ static jt_status run_dopri(run *r, double y[NY])
             double fac = en > 0.0 ? 0.9 * pow(en, -0.2) : 10.0;
             fac = !isfinite(en) ? 0.2 : fmin(10.0, fmax(0.2, fac));
             if (en <= 1.0) {
-                t = lands ? ts : t + hu;
+                t = lands ? te : t + hu;
                 normalise(ynew, k[6]);
                 memcpy(y, ynew, sizeof ynew);
                 memcpy(k[0], k[6], sizeof k[0]);
                 r->out->steps++;
                 h = fmin(hmax, lands ? fmax(h, hu * fac) : hu * fac);
+                /* past a break the forces are the new ones: the derivative there again */
+                st = lands && at_break ? rhs(r, t, y, k[0]) : JT_OK;
             } else {
                 r->out->rejected++;
                 h = hu * fmin(1.0, fac);
@@ -308,6 +329,20 @@ static jt_status run_rk4(run *r, double y[NY])
 
 /* ---- driver ---- */
 
+/* Finite and in order (none is fine). */
+static bool breaks_ok(const jt_traj_opts *o)
+{
+    if (o->n_breaks < 0 || (o->n_breaks > 0 && o->breaks == NULL)) {
+        return false;
+    }
+    for (int i = 0; i < o->n_breaks; i++) {
+        if (!isfinite(o->breaks[i]) || (i > 0 && o->breaks[i] < o->breaks[i - 1])) {
+            return false;
+        }
+    }
+    return true;
+}
+
 static jt_status check_opts(const jt_traj_opts *o, jt_error *err)
 {
     const char *bad = NULL;
@@ -328,10 +363,15 @@ static jt_status check_opts(const jt_traj_opts *o, jt_error *err)
         bad = "max_steps";
     } else if (o->method != JT_INTEG_DOPRI5 && o->method != JT_INTEG_RK4) {
         bad = "method";
+    } else if (!breaks_ok(o)) {
+        bad = "breaks";
     }
     if (bad != NULL) {
         return jt_fail(err, JT_ERR_INPUT, "", 0, bad,
-                       "expected a positive, finite value (rtol >= 1e-15, at most 1e8 samples)");
+                       strcmp(bad, "breaks") == 0
+                           ? "expected finite times in increasing order"
+                           : "expected a positive, finite value (rtol >= 1e-15, at most 1e8 "
+                             "samples)");
     }
     return JT_OK;
 }

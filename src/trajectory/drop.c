@@ -41,14 +41,28 @@ static void heli_motion(const jt_trim *tr, const jt_trim_query *q, drop_ctx *x)
 
 /* The store leaves the helicopter at the end of the delay: fly the lighter helicopter from
  * there (its own time starts at the release) for `duration`, pushed by the ejectors' reaction
- * when `store` (a flight of the store) is given. */
+ * when `store` (a flight of the store, whose strokes ended at x's stroke_end) is given: the
+ * reaction steps down there, so the integrator ends a step on each. */
 static jt_status fly_helicopter(const jt_drop_case *c, const jt_trim_query *state,
-                                const jt_traj *store, double duration, jt_drop_result *out,
-                                jt_error *err)
+                                const drop_ctx *x, const jt_traj *store, double duration,
+                                jt_drop_result *out, jt_error *err)
 {
     jt_traj_opts o = c->opts;
     o.duration = duration;
-    jt_drop_reaction reaction = {c, store, out->heli_vel_ned};
+    double ends[MAX_EJECTORS];
+    o.n_breaks = 0;
+    for (int i = 0; store != NULL && i < c->n_ejectors; i++) {
+        double t = x->stroke_end[i] - c->delay; /* the helicopter's time */
+        int j = t > 0 ? o.n_breaks++ : -1;
+        for (; j > 0 && ends[j - 1] > t; j--) {
+            ends[j] = ends[j - 1];
+        }
+        if (j >= 0) {
+            ends[j] = t;
+        }
+    }
+    o.breaks = ends;
+    jt_drop_reaction reaction = {c, store, out->heli_vel_ned, x->stroke_end};
     jt_heli_push push = {jt_drop_reaction_push, &reaction};
     jt_heli_motion m;
     jt_status st = jt_heli_fly(&c->heli.heli, &out->trim, state, c->released_store,
@@ -100,6 +114,8 @@ static jt_status fly_store(const jt_drop_case *c, drop_ctx *x, const jt_danger_v
                       .omega_body = {0, 0, 0}};
     jt_traj_opts o = c->opts;
     o.duration = duration;
+    o.breaks = &c->delay; /* the hooks open: the rack's hold ends, the ejectors push */
+    o.n_breaks = 1;
     horizon_ctx h = {c, out, horizon, false, false};
     if (horizon != NULL) {
         o.stop = left_danger;
@@ -112,6 +128,7 @@ static jt_status fly_store(const jt_drop_case *c, drop_ctx *x, const jt_danger_v
     st = st == JT_OK ? jt_drop_relative_motion(c, out, &rel, err) : st;
     if (st == JT_OK) {
         jt_drop_find_separation(c, &rel, &out->separation);
+        jt_drop_stroke_ends(c, &rel, x->stroke_end);
     }
     jt_rel_motion_free(&rel);
     return st == JT_OK && out->separation.reached ? jt_drop_refine_separation(c, x, out, err)
@@ -143,7 +160,7 @@ static jt_status couple_passes(const jt_drop_case *c, const jt_trim_query *state
     int pass = 0;
     for (; st == JT_OK && pass < JT_DROP_COUPLING_PASSES && !(change < JT_DROP_COUPLING_TOL);
          pass++) {
-        st = fly_helicopter(c, state, prev, window, out, err);
+        st = fly_helicopter(c, state, x, prev, window, out, err);
         st = st == JT_OK ? fly_store(c, x, NULL, c->delay + window, out, err) : st;
         change = st == JT_OK ? flight_change(prev, &out->store) : change;
         jt_traj_free(prev);
@@ -185,7 +202,7 @@ static jt_status fly_coupled(const jt_drop_case *c, const jt_trim_query *state, 
         window = full;
         st = couple_passes(c, state, x, window, &prev, out, err);
     }
-    st = st == JT_OK ? fly_helicopter(c, state, &prev, full, out, err) : st;
+    st = st == JT_OK ? fly_helicopter(c, state, x, &prev, full, out, err) : st;
     jt_traj_free(&prev);
     return st == JT_OK ? fly_store(c, x, horizon, c->delay + full, out, err) : st;
 }
@@ -198,21 +215,36 @@ static jt_status fly_6dof(const jt_drop_case *c, const jt_trim_query *state, dro
     if (c->n_ejectors > 0) {
         return fly_coupled(c, state, x, horizon, span, out, err);
     }
-    jt_status st = fly_helicopter(c, state, NULL, span, out, err);
+    jt_status st = fly_helicopter(c, state, x, NULL, span, out, err);
     return st == JT_OK ? fly_store(c, x, horizon, c->delay + span, out, err) : st;
+}
+
+/* How far to fly the 6DoF helicopter first: twice as long as the store takes to leave the
+ * danger volume beside the trimmed helicopter (and a tenth of a second), or JT_DROP_HELI_SPAN
+ * when it does not leave that way. */
+static double first_span(const jt_drop_case *c, drop_ctx *x, const jt_danger_volume *horizon,
+                         jt_drop_result *out, jt_error *err)
+{
+    jt_status st = fly_store(c, x, horizon, c->opts.duration, out, err);
+    double t_left = out->store.n > 0 ? out->store.samples[out->store.n - 1].t - c->delay : 0;
+    bool left = st == JT_OK && out->left;
+    jt_traj_free(&out->store);
+    out->left = false;
+    return left ? 2 * t_left + 0.1 : JT_DROP_HELI_SPAN;
 }
 
 /* The 6DoF helicopter is flown as far as the store's flight needs it: a flight that ends when
  * the store has left the danger volume (about a second) needs the helicopter for that long,
- * not for the whole duration (10 s by default), so both are flown over JT_DROP_HELI_SPAN first,
- * and again over twice that while the store has not left, up to the duration. The store's
- * flight over the span it needs is the same whatever span was flown beyond it. */
-static jt_status fly_with_helicopter(const jt_drop_case *c, const jt_trim_query *state,
-                                     drop_ctx *x, const jt_danger_volume *horizon,
-                                     jt_drop_result *out, jt_error *err)
+ * not for the whole duration (10 s by default), so both are flown over a first span (twice the
+ * time the store takes to leave beside the trimmed helicopter), and again over twice that while
+ * the store has not left, up to the duration. The store's flight over the span it needs is the
+ * same whatever span was flown beyond it. */
+static jt_status fly_with_helicopter(const jt_drop_case *c, const jt_trim_query *state, drop_ctx *x,
+                                     const jt_danger_volume *horizon, jt_drop_result *out,
+                                     jt_error *err)
 {
     double full = c->opts.duration - c->delay;
-    double span = horizon != NULL ? fmin(full, JT_DROP_HELI_SPAN) : full;
+    double span = horizon != NULL ? fmin(full, first_span(c, x, horizon, out, err)) : full;
     for (;;) {
         jt_status st = fly_6dof(c, state, x, horizon, span, out, err);
         if (st != JT_OK || out->left || span >= full) {

@@ -9,8 +9,7 @@
 
 #include <math.h>
 
-jt_status jt_drop_loads(void *ctx, double t_run, const jt_rb_state *s, jt_loads *out,
-                        jt_error *err)
+jt_status jt_drop_loads(void *ctx, double t_run, const jt_rb_state *s, jt_loads *out, jt_error *err)
 {
     const drop_ctx *x = ctx;
     const jt_drop_case *c = x->c;
@@ -23,8 +22,7 @@ jt_status jt_drop_loads(void *ctx, double t_run, const jt_rb_state *s, jt_loads 
     jt_vec3 p_heli;
     jt_mat3 heli_from_store;
     jt_vec3 v_air_store = jt_drop_store_air_velocity(x, t, s->pos_ned, s->vel_ned,
-                                                     s->q_ned_from_body, &p_heli,
-                                                     &heli_from_store);
+                                                     s->q_ned_from_body, &p_heli, &heli_from_store);
     jt_air air;
     jt_status st = jt_atmosphere(x->altitude - s->pos_ned.z, x->dt, &air, err);
     if (st != JT_OK) {
@@ -54,13 +52,18 @@ jt_status jt_drop_refine_separation(const jt_drop_case *c, drop_ctx *x, jt_drop_
     const jt_traj_sample *a = &tr->samples[k];
     jt_traj_sample at_s = *a;
     if (t_s > a->t) {
-        jt_rigid_body body = {.mass = c->mass, .gravity = c->gravity,
-                              .origin_altitude = x->origin_z, .force = jt_drop_loads,
+        jt_rigid_body body = {.mass = c->mass,
+                              .gravity = c->gravity,
+                              .origin_altitude = x->origin_z,
+                              .force = jt_drop_loads,
                               .force_ctx = x};
         jt_rb_state s0 = {a->pos_ned, a->vel_ned, a->q_ned_from_body, a->omega_body};
         jt_traj_opts o = c->opts;
         o.duration = o.sample_dt = t_s - a->t;
         o.first_step = o.max_step = 0.0;
+        double hooks_open = c->delay - a->t; /* the piece's own time */
+        o.breaks = &hooks_open;
+        o.n_breaks = hooks_open > 0 ? 1 : 0;
         jt_traj piece = {0};
         x->t_offset = a->t;
         jt_status st = jt_traj_run(&body, &s0, &o, &piece, err);
@@ -80,6 +83,23 @@ jt_status jt_drop_refine_separation(const jt_drop_case *c, drop_ctx *x, jt_drop_
 
 /* ---- the ejectors' reaction on the 6DoF helicopter ---- */
 
+/* Ejector i's push on the store at the helicopter's time t_heli and stroke s. While the store's
+ * last flight says the stroke lasts (t_heli before its end there, in the helicopter's time as
+ * its integrator's break is, to the bit), it pushes with the stroke held short of the
+ * end: action and reaction end at the same instant, a step the helicopter's integrator lands
+ * on, rather than where the stroke measured from this flight's pose runs out, a switch that
+ * moves within each step (the passes make the two agree). Without an end (never reached in that
+ * flight) the stroke decides. */
+static double reaction_push(const jt_drop_reaction *r, int i, double t_heli, double s)
+{
+    const jt_ejector *e = &r->c->ejectors[i];
+    double end = r->stroke_end != NULL ? r->stroke_end[i] : NAN;
+    if (isnan(end)) {
+        return jt_ejector_push(e, s);
+    }
+    return t_heli < end - r->c->delay ? jt_ejector_push(e, fmin(s, nextafter(e->stroke, 0))) : 0.0;
+}
+
 void jt_drop_reaction_push(void *ctx, double t_heli, jt_vec3 pos_ned, jt_quat q_ned_from_heli,
                            jt_vec3 *force_heli, jt_vec3 *moment_heli)
 {
@@ -96,10 +116,14 @@ void jt_drop_reaction_push(void *ctx, double t_heli, jt_vec3 pos_ned, jt_quat q_
     jt_mat3 heli_from_ned = jt_mat3_transpose(jt_quat_to_mat3(q_ned_from_heli));
     jt_vec3 cg_heli = jt_mat3_apply(heli_from_ned, jt_vec3_sub(p.pos_ned, ref_ned));
     jt_mat3 heli_from_store = jt_mat3_mul(heli_from_ned, jt_quat_to_mat3(p.q_ned_from_body));
-    jt_ejector_loads ej;
-    jt_ejector_loads_at(r->c->ejectors, r->c->n_ejectors, cg_heli, heli_from_store, &ej);
-    *force_heli = jt_vec3_add(*force_heli, ej.force_heli);
-    *moment_heli = jt_vec3_add(*moment_heli, ej.moment_heli);
+    for (int i = 0; i < r->c->n_ejectors; i++) {
+        const jt_ejector *e = &r->c->ejectors[i];
+        double push = reaction_push(r, i, t_heli, jt_ejector_stroke(e, cg_heli, heli_from_store));
+        /* the rack takes -F on the axis's line through the foot's start */
+        jt_vec3 f_heli = jt_vec3_scale(e->axis_heli, push);
+        *force_heli = jt_vec3_sub(*force_heli, f_heli);
+        *moment_heli = jt_vec3_sub(*moment_heli, jt_vec3_cross(e->start_heli, f_heli));
+    }
 }
 
 /* ---- the end of the constrained phase ---- */
@@ -158,4 +182,40 @@ void jt_drop_find_separation(const jt_drop_case *c, const jt_rel_motion *rel,
     }
     jt_rel_pose p = jt_rel_pose_at(rel, hi);
     *out = (jt_drop_separation){true, hi, p.vel_heli, p.omega_store};
+}
+
+static bool stroke_done(const jt_drop_case *c, int i, double t, jt_vec3 cg_heli,
+                        jt_quat q_heli_from_store)
+{
+    const jt_ejector *e = &c->ejectors[i];
+    return t >= c->delay &&
+           jt_ejector_stroke(e, cg_heli, jt_quat_to_mat3(q_heli_from_store)) >= e->stroke;
+}
+
+/* The first time ejector i's stroke is done in rel, or NaN. */
+static double stroke_end(const jt_drop_case *c, const jt_rel_motion *rel, int i)
+{
+    int k = 0;
+    while (k < rel->n && !stroke_done(c, i, rel->samples[k].t, rel->samples[k].pos_heli,
+                                      rel->samples[k].q_heli_from_store)) {
+        k++;
+    }
+    if (k == rel->n) {
+        return NAN;
+    }
+    double lo = k > 0 ? rel->samples[k - 1].t : rel->samples[0].t, hi = rel->samples[k].t;
+    while (hi - lo > 1e-7) {
+        double mid = 0.5 * (lo + hi);
+        jt_rel_pose p = jt_rel_pose_at(rel, mid);
+        *(stroke_done(c, i, mid, p.pos_heli, p.q_heli_from_store) ? &hi : &lo) = mid;
+    }
+    return hi;
+}
+
+void jt_drop_stroke_ends(const jt_drop_case *c, const jt_rel_motion *rel,
+                         double t_end[MAX_EJECTORS])
+{
+    for (int i = 0; i < MAX_EJECTORS; i++) {
+        t_end[i] = i < c->n_ejectors ? stroke_end(c, rel, i) : NAN;
+    }
 }

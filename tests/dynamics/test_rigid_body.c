@@ -1,11 +1,13 @@
 /* The rigid-body core and its integrator. Oracles: conservation laws (energy, angular momentum
  * in NED), closed forms (free fall, a uniform spin), the integrator itself at a finer output
- * rate (interpolation), RK4's fourth order (error ratio on halving the step), and hand-built
+ * rate (interpolation), RK4's fourth order (error ratio on halving the step), a hold released
+ * at a break (free fall from it, exact, no rejected step), and hand-built
  * bad inputs whose messages must name the field. */
 #include "jt_test.h"
 
 #include "jettison/dynamics.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -276,6 +278,63 @@ static jt_status failing_force(void *ctx, double t, const jt_rb_state *s, jt_loa
     return t > 0.25 ? jt_fail(err, JT_ERR_INPUT, "", 0, "polar", "outside the table") : JT_OK;
 }
 
+/* A hold released at t_b: the force balances gravity until t_b (a store on its hooks), then
+ * nothing: free fall from t_b, z = g (t - t_b)^2 / 2 after it, 0 before. */
+static jt_status hold_until(void *ctx, double t, const jt_rb_state *s, jt_loads *out, jt_error *err)
+{
+    (void)s;
+    (void)err;
+    const double *t_b = ctx;
+    if (t < *t_b) {
+        out->force_ned.z -= 120.0 * 9.80665;
+    }
+    return JT_OK;
+}
+
+static void test_breaks(void **state)
+{
+    /* Oracle: the closed form above at every sample. A break at t_b (not a sample time) ends a
+       step there: no step straddles the jump, so nothing is rejected and DOPRI5 is exact on
+       the quadratic; without it the controller creeps up on the jump, rejecting steps. */
+    (void)state;
+    jt_rigid_body b = tumbler();
+    b.gravity.kind = JT_GRAVITY_CONSTANT;
+    double t_b = 0.0537;
+    b.force = hold_until;
+    b.force_ctx = &t_b;
+    jt_rb_state s0 = {{0, 0, 0}, {0, 0, 0}, jt_quat_identity(), {0, 0, 0}};
+    jt_traj_opts o = jt_traj_opts_default();
+    o.duration = 0.5;
+    jt_traj plain = run_ok(&b, &s0, &o);
+    o.breaks = &t_b;
+    o.n_breaks = 1;
+    jt_traj broken = run_ok(&b, &s0, &o);
+    printf("rejected steps: %ld without the break, %ld with it\n", plain.rejected, broken.rejected);
+    assert_true(plain.rejected > 5);
+    assert_int_equal(broken.rejected, 0);
+    for (int i = 0; i < broken.n; i++) {
+        double t = broken.samples[i].t, fall = t > t_b ? t - t_b : 0;
+        assert_close(broken.samples[i].pos_ned.z, 0.5 * 9.80665 * fall * fall, 1e-12);
+    }
+    jt_traj_free(&plain);
+    jt_traj_free(&broken);
+    /* a break at a sample time: the sample holds the derivative after it */
+    t_b = 0.05;
+    broken = run_ok(&b, &s0, &o);
+    assert_int_equal(broken.rejected, 0);
+    assert_close(broken.samples[5].acc_ned.z, 9.80665, 1e-12);
+    assert_close(broken.samples[4].acc_ned.z, 0, 1e-12);
+    jt_traj_free(&broken);
+    /* breaks out of order are refused, by name */
+    double bad[2] = {0.2, 0.1};
+    o.breaks = bad;
+    o.n_breaks = 2;
+    jt_traj tr;
+    jt_error err = {0};
+    assert_int_equal(jt_traj_run(&b, &s0, &o, &tr, &err), JT_ERR_INPUT);
+    assert_string_equal(err.field, "breaks");
+}
+
 static void test_failures_are_clean(void **state)
 {
     (void)state;
@@ -320,7 +379,7 @@ int main(void)
         cmocka_unit_test(test_mass_props_checks),       cmocka_unit_test(test_free_fall_exact),
         cmocka_unit_test(test_energy_and_momentum),     cmocka_unit_test(test_uniform_spin),
         cmocka_unit_test(test_rk4_order_and_agreement), cmocka_unit_test(test_interpolation_error),
-        cmocka_unit_test(test_failures_are_clean),
+        cmocka_unit_test(test_failures_are_clean),      cmocka_unit_test(test_breaks),
     };
     return cmocka_run_group_tests_name("trajectory_rigid_body", tests, NULL, NULL);
 }

@@ -381,10 +381,11 @@ static void test_horizon(void **state)
 }
 
 /* Leaving a box: clear of it by the radius, moving away, not accelerated back. */
-/* With the 6DoF helicopter, a flight that ends at the danger volume flies the helicopter only
- * 2 s first (JT_DROP_HELI_SPAN) instead of the whole 10 s: the store's flight is the one of a
- * helicopter flown over the whole duration, sample for sample, and a store that has not left
- * within 2 s (a volume too large to leave at once) gets the helicopter flown further. */
+/* With the 6DoF helicopter, a flight that ends at the danger volume flies the helicopter first
+ * only twice as long as the store takes to leave beside the trimmed helicopter, plus 0.1 s,
+ * instead of the whole 10 s: the store's flight is the one of a helicopter flown over the whole
+ * duration, sample for sample, and a store that has not left by then (a volume too large to
+ * leave at once) gets the helicopter flown further. */
 static void test_horizon_6dof_span(void **state)
 {
     (void)state;
@@ -400,10 +401,21 @@ static void test_horizon_6dof_span(void **state)
     assert_int_equal(jt_drop_run_until(c, &q, &v, &cut, &err), JT_OK);
     assert_true(cut.left && cut.store.n < full.store.n);
     double t_heli = cut.heli.traj.samples[cut.heli.traj.n - 1].t;
+    /* the same store beside the trimmed helicopter */
+    write_case("  release: {delay: 0.05 s}\n", "simulation: {duration: 10 s, rate: 100 Hz}\n");
+    jt_drop_case *steady = NULL;
+    assert_int_equal(load(&steady, &err), JT_OK);
+    jt_drop_result beside;
+    assert_int_equal(jt_drop_run_until(steady, &q, &v, &beside, &err), JT_OK);
+    assert_true(beside.left);
+    double t_beside = beside.store.samples[beside.store.n - 1].t - 0.05;
+    jt_drop_result_free(&beside);
+    jt_drop_case_destroy(steady);
     printf("# 6DoF, left at %.2f s: helicopter flown %.2f s of %.2f s\n",
            cut.store.samples[cut.store.n - 1].t, t_heli,
            full.heli.traj.samples[full.heli.traj.n - 1].t);
-    assert_close(t_heli, 2.0, 1e-9);
+    assert_close(t_heli, 2 * t_beside + 0.1, 1e-9);
+    assert_true(t_heli < 9.95 - 1);
     double worst = 0;
     for (int i = 0; i < cut.store.n; i++) {
         worst = fmax(worst, jt_vec3_dist(cut.store.samples[i].pos_ned, full.store.samples[i].pos_ned));
@@ -412,13 +424,23 @@ static void test_horizon_6dof_span(void **state)
     assert_memory_equal(cut.store.samples, full.store.samples,
                         sizeof *cut.store.samples * (size_t)cut.store.n);
     jt_drop_result_free(&cut);
-    /* a volume it leaves only after 2 s: the helicopter is flown on (to 4 s) */
+    /* a volume it leaves after 2 s: the first span is as long as that takes */
     jt_danger_volume big = {.lo = {-8, -3, -3}, .hi = {8, 3, 25}, .radius = 1.5};
     assert_int_equal(jt_drop_run_until(c, &q, &big, &cut, &err), JT_OK);
     double t_left = cut.store.samples[cut.store.n - 1].t;
     t_heli = cut.heli.traj.samples[cut.heli.traj.n - 1].t;
     printf("# left at %.2f s: helicopter flown %.2f s\n", t_left, t_heli);
     assert_true(cut.left && t_left > 2.05 && t_heli >= t_left - 0.05 && t_heli <= 8.0 + 1e-9);
+    jt_drop_result_free(&cut);
+    /* one it never leaves: 2 s (JT_DROP_HELI_SPAN) first, then twice as far until the
+       duration, and the store's flight is the whole-duration helicopter's */
+    jt_danger_volume never = {.lo = {-1e4, -1e4, -3}, .hi = {1e4, 1e4, 1e4}, .radius = 1.5};
+    assert_int_equal(jt_drop_run_until(c, &q, &never, &cut, &err), JT_OK);
+    assert_false(cut.left);
+    assert_close(cut.heli.traj.samples[cut.heli.traj.n - 1].t, 9.95, 1e-9);
+    assert_int_equal(cut.store.n, full.store.n);
+    assert_memory_equal(cut.store.samples, full.store.samples,
+                        sizeof *cut.store.samples * (size_t)cut.store.n);
     jt_drop_result_free(&cut);
     jt_drop_result_free(&full);
     jt_drop_case_destroy(c);
