@@ -42,8 +42,8 @@ static void prepare(char *dir, size_t size, const jt_units *u, int *n_samples)
     jt_polar_job_destroy(job);
 }
 
-/* The case file in dir, with the given simulation section. */
-static void write_case(const char *dir, const char *simulation)
+/* The case file in dir, with the given simulation section and extra store keys. */
+static void write_case(const char *dir, const char *simulation, const char *store_extra)
 {
     char path[1024];
     snprintf(path, sizeof path, "%s/case.yaml", dir);
@@ -59,15 +59,21 @@ static void write_case(const char *dir, const char *simulation)
                 "      - {point: [0.4, 0, -0.25], axis: [0, 0, 1], force: 10 kN, "
                 "stroke: 0.1}\n"
                 "      - {point: [-0.4, 0, -0.25], axis: [0, 0, 1], force: 10 kN, "
-                "stroke: 0.1}\n"
+                "stroke: 0.1}\n%s"
                 "simulation: %s\n",
-            JT_SOURCE_DIR, simulation);
+            JT_SOURCE_DIR, store_extra, simulation);
     fclose(fp);
 }
 
-static jt_drop_case *load_case(const char *dir, const char *simulation, const jt_units *u)
+/* The tank's profile for the strip correction: 2.5 m x 0.5 m, its c.g. 1.2 m behind the nose,
+ * ogive ends of 0.5 m drawn as two cones each */
+static const char strips[] = "  strips:\n    x: [-1.3, -1.05, -0.8, 0.7, 0.95, 1.2]\n"
+                             "    radius: [0, 0.1875, 0.25, 0.25, 0.1875, 0]\n";
+
+static jt_drop_case *load_case_with(const char *dir, const char *simulation,
+                                    const char *store_extra, const jt_units *u)
 {
-    write_case(dir, simulation);
+    write_case(dir, simulation, store_extra);
     char path[1024];
     snprintf(path, sizeof path, "%s/case.yaml", dir);
     jt_drop_case *c = NULL;
@@ -76,6 +82,11 @@ static jt_drop_case *load_case(const char *dir, const char *simulation, const jt
         fail(&err);
     }
     return c;
+}
+
+static jt_drop_case *load_case(const char *dir, const char *simulation, const jt_units *u)
+{
+    return load_case_with(dir, simulation, "", u);
 }
 
 /* A flight over the whole duration (v NULL), or until the store has left the danger volume v,
@@ -180,6 +191,10 @@ int main(void)
     jt_drop_case_destroy(c);
     c = load_case(dir, "{helicopter: 6dof}", u);
     run("trim + 6dof heli + drop", c, &q, NULL);
+    run("  ... to the danger volume", c, &q, &puma);
+    jt_drop_case_destroy(c);
+    c = load_case_with(dir, "{helicopter: 6dof}", strips, u);
+    run("trim + 6dof + drop, strips", c, &q, NULL);
     run("  ... to the danger volume", c, &q, &puma);
     jt_drop_case_destroy(c);
     jt_units_destroy(u);

@@ -147,6 +147,14 @@ typedef struct jt_drop_coverage {
 
 JT_API void jt_drop_coverage_check(const jt_drop_case *c, const jt_drop_result *r,
                                    jt_drop_coverage *out);
+
+/* The strip correction's range (store.strips, docs/flight-mechanics.md "Strip correction"): the
+ * largest angle (deg) between a station's velocity through the air and the c.g.'s, seen across
+ * the flow (jt_store_strip_angle), over the samples of the free flight from the hooks' opening;
+ * *t_at (may be NULL) its time, NaN when none. 0 without strips. Beyond JT_STRIP_SLENDER_DEG
+ * the summary's validity says JT_DROP_VALIDITY_STRIPS. */
+#define JT_DROP_VALIDITY_STRIPS "strips-beyond-slender-body"
+JT_API double jt_drop_strip_angle(const jt_drop_case *c, const jt_drop_result *r, double *t_at);
 /* The case's two limits (deg): the store polar's, and the difference vector's (NaN without
  * one). Whether a stored gap is beyond them is judged with these when a summary is written. */
 JT_API void jt_drop_coverage_limits(const jt_drop_case *c, double *store_deg, double *dv_deg);

@@ -25,6 +25,51 @@ typedef struct jt_store_aero {
 JT_API void jt_store_aero_forces(const jt_store_aero *a, jt_vec3 v_air_store, jt_vec3 omega_store,
                                  double rho, jt_vec3 *force_store, jt_vec3 *moment_store);
 
+/* The strip correction for a non-uniform inflow along the store (docs/flight-mechanics.md,
+ * "Strip correction"): the polar gives the loads at the c.g.'s inflow; each station of the
+ * body then adds the slender-body (Munk) normal force of the difference between its own
+ * cross-flow and the c.g.'s. The body is a profile of radii along the store's x axis, joined
+ * by straight lines (cones); the stations are its points and the midpoints between them. */
+enum { JT_STRIP_PROFILE_MAX = 64 };
+typedef struct jt_store_strips {
+    int n;                               /* profile points, 2 .. JT_STRIP_PROFILE_MAX; 0: none */
+    double x[JT_STRIP_PROFILE_MAX];      /* m, store axes from the c.g. (x forward), increasing:
+                                            tail first */
+    double radius[JT_STRIP_PROFILE_MAX]; /* m, >= 0 */
+    bool pitch_rate, yaw_rate;           /* the rotation's cross-flow (omega x r) enters the
+                                            strips in pitch / in yaw: false where store.damping
+                                            gives cmq / cnr, which then replaces it */
+} jt_store_strips;
+
+/* The strip stations: 2 n - 1 (0 for no profile); station j's x (m, store axes from the c.g.):
+ * profile point j / 2 for even j, the midpoint after it for odd j. */
+JT_API int jt_store_strip_count(const jt_store_strips *s);
+JT_API double jt_store_strip_x(const jt_store_strips *s, int j);
+
+/* The strips' force and moment about the c.g. (store axes) added to the polar's: the store
+ * flies at airspeed v (m/s, the c.g.'s) in air of density rho, rotating at omega_store (rad/s),
+ * and dwind_store[j] is the air's velocity at station j minus at the c.g. (store axes, m/s).
+ * Per unit length, with u(x) the cross-flow (y, z) of the station's velocity through the air
+ * minus the c.g.'s, u = (omega x r) - dwind, and u_rot its rotation part:
+ *     f(x) = rho v [d(S u)/dx + S du_rot/dx],  S = pi r^2
+ * (the second term is the incidence-rate part that store.damping's estimate lumps with the
+ * rate, docs/estimate.md "Damping"). Integrated exactly for the conical profile and a u linear
+ * over each cone. Returns false, and zero loads, when every u is exactly zero (uniform air and
+ * no rotation the strips take): the caller then adds nothing, so uniform flow is unchanged bit
+ * for bit. */
+JT_API bool jt_store_strip_loads(const jt_store_strips *s, double v, double rho,
+                                 jt_vec3 omega_store, const jt_vec3 *dwind_store,
+                                 jt_vec3 *force_store, jt_vec3 *moment_store);
+
+/* The slender-body range of the strips: linear in each station's incidence difference, the
+ * theory's sin 2a / 2 drawn as a is 4.5 % high at 15 deg (docs/flight-mechanics.md). */
+#define JT_STRIP_SLENDER_DEG 15.0
+/* The largest angle (rad) between a station's velocity through the air and the c.g.'s, seen
+ * across the flow: atan(|u| / v) over the stations (the arguments of jt_store_strip_loads); 0
+ * without strips, pi / 2 for a u != 0 at v = 0. */
+JT_API double jt_store_strip_angle(const jt_store_strips *s, double v, jt_vec3 omega_store,
+                                   const jt_vec3 *dwind_store);
+
 enum { JT_EJECTOR_TABLE_MAX = 32 };
 
 /* An ejector: a piston in its rack, which is fixed in the helicopter, pushing along the rack's

@@ -2,6 +2,7 @@
  * the drop and packs its columns; phase B checks the meshes along the stored relative motion. */
 #define _POSIX_C_SOURCE 200809L
 #include "envelope/env_compute.h"
+#include "jettison/store.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -112,6 +113,16 @@ static void put_separation(env_traj_rec *rec, const jt_drop_result *r)
     rec->left = r->left;
 }
 
+/* The strip correction's slender-body range, after the trim's reasons */
+static void put_strip_validity(env_traj_rec *rec, const jt_drop_case *c, const jt_drop_result *r)
+{
+    if (jt_drop_strip_angle(c, r, NULL) > JT_STRIP_SLENDER_DEG) {
+        size_t k = strlen(rec->validity);
+        snprintf(rec->validity + k, sizeof rec->validity - k, "%s%s", k > 0 ? ", " : "",
+                 JT_DROP_VALIDITY_STRIPS);
+    }
+}
+
 jt_status env_compute_traj(const jt_drop_case *c, const jt_danger_volume *horizon,
                            const jt_trim_query *q, env_traj_rec *rec, jt_error *err)
 {
@@ -123,6 +134,7 @@ jt_status env_compute_traj(const jt_drop_case *c, const jt_danger_volume *horizo
     if (st == JT_OK) {
         put_trim(rec, &r.trim);
         (void)jt_validity_format(r.trim.validity, rec->validity, sizeof rec->validity);
+        put_strip_validity(rec, c, &r);
         put_separation(rec, &r);
         jt_drop_coverage cov;
         jt_drop_coverage_check(c, &r, &cov);

@@ -239,7 +239,8 @@ static jt_status read_store_mass(jt_drop_case *c, const jt_cfg_node *n, const jt
                                  jt_error *err)
 {
     static const char *const keys[] = {"mass", "cg_offset", "inertia", "polar", "damping",
-                                       "mount", "release", "polar_coverage_warning", NULL};
+                                       "mount", "release", "polar_coverage_warning", "strips",
+                                       NULL};
     if (n == NULL) {
         return jt_fail(err, JT_ERR_INPUT, c->path, 0, "store", "missing section 'store:'");
     }
@@ -260,6 +261,41 @@ static jt_status read_store_mass(jt_drop_case *c, const jt_cfg_node *n, const jt
         return jt_error_locate(err, jt_cfg_node_file(n), jt_cfg_node_line(n), "store");
     }
     return read_mount(c, jt_cfg_get(n, "mount"), u, err);
+}
+
+/* strips: {x: [...], radius: [...], enabled: true}: the body's radius profile along the store's
+ * x axis (from the c.g., tail first), on unless enabled is false. */
+static jt_status read_strips(jt_drop_case *c, const jt_cfg_node *n, const jt_units *u,
+                             jt_error *err)
+{
+    static const char *const keys[] = {"x", "radius", "enabled", NULL};
+    jt_store_strips *s = &c->strips;
+    bool on = true;
+    const jt_cfg_node *xs = jt_cfg_get(n, "x"), *rs = jt_cfg_get(n, "radius");
+    jt_status st = jt_cfg_check_keys(n, keys, err);
+    st = st == JT_OK ? jt_cfg_bool(n, "enabled", false, &on, err) : st;
+    int k = jt_cfg_size(xs);
+    if (st == JT_OK && (xs == NULL || rs == NULL || jt_cfg_node_kind(xs) != JT_CFG_SEQ ||
+                        jt_cfg_node_kind(rs) != JT_CFG_SEQ || jt_cfg_size(rs) != k || k < 2 ||
+                        k > JT_STRIP_PROFILE_MAX)) {
+        return jt_cfg_fail(n, err, "expected the body's profile {x: [...], radius: [...]}: two "
+                           "lists of the same length, 2 to %d entries, x along the store's axis "
+                           "from its c.g. (forward +), tail first", JT_STRIP_PROFILE_MAX);
+    }
+    st = st == JT_OK ? jt_cfg_quantity_array(n, "x", true, u, "m", "m", s->x, k, err) : st;
+    st = st == JT_OK ? jt_cfg_quantity_array(n, "radius", true, u, "m", "m", s->radius, k, err)
+                     : st;
+    for (int i = 0; st == JT_OK && i < k; i++) {
+        if (i > 0 && !(s->x[i] > s->x[i - 1])) {
+            return jt_cfg_fail(jt_cfg_at(xs, i), err, "the profile's x must increase (tail "
+                               "first, forward +)");
+        }
+        if (!(s->radius[i] >= 0) || !isfinite(s->radius[i])) {
+            return jt_cfg_fail(jt_cfg_at(rs, i), err, "expected a radius >= 0");
+        }
+    }
+    s->n = st == JT_OK && on ? k : 0;
+    return st;
 }
 
 /* The store's aerodynamics and release; read_store_mass has read the rest. */
@@ -286,6 +322,12 @@ static jt_status read_store(jt_drop_case *c, const jt_cfg_node *n, const char *b
         st = st == JT_OK ? jt_cfg_quantity(d, "min_airspeed", false, u, "m/s", "m/s",
                                            &c->aero.v_floor, err)
                          : st;
+    }
+    /* a damping derivative the case gives replaces the strips' own (docs/flight-mechanics.md) */
+    c->strips.pitch_rate = jt_cfg_get(d, "cmq") == NULL;
+    c->strips.yaw_rate = jt_cfg_get(d, "cnr") == NULL;
+    if (st == JT_OK && jt_cfg_get(n, "strips") != NULL) {
+        st = read_strips(c, jt_cfg_get(n, "strips"), u, err);
     }
     const jt_cfg_node *r = jt_cfg_get(n, "release");
     if (st == JT_OK && r != NULL) {

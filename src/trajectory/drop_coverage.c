@@ -99,3 +99,33 @@ int jt_drop_coverage_warn(const jt_drop_case *c, const jt_drop_coverage *cov, co
     }
     return n;
 }
+
+double jt_drop_strip_angle(const jt_drop_case *c, const jt_drop_result *r, double *t_at)
+{
+    double worst = 0.0, at = NAN;
+    if (jt_store_strip_count(&c->strips) == 0) {
+        return t_at != NULL ? (*t_at = at, 0.0) : 0.0;
+    }
+    drop_ctx x;
+    jt_drop_airflow_of(c, r, &x);
+    jt_vec3 dwind[2 * JT_STRIP_PROFILE_MAX], p_heli;
+    jt_mat3 heli_from_store;
+    for (int k = 0; k < r->store.n; k++) {
+        const jt_traj_sample *s = &r->store.samples[k];
+        if (s->t < c->delay) { /* on the mount: no air loads */
+            continue;
+        }
+        jt_vec3 v = jt_drop_store_air_velocity(&x, s->t, s->pos_ned, s->vel_ned, s->q_ned_from_body,
+                                               &p_heli, &heli_from_store);
+        jt_drop_strip_winds(&x, p_heli, heli_from_store, dwind);
+        double a = jt_store_strip_angle(&c->strips, jt_vec3_norm(v), s->omega_body, dwind) / JT_DEG;
+        if (a > worst) {
+            worst = a;
+            at = s->t;
+        }
+    }
+    if (t_at != NULL) {
+        *t_at = at;
+    }
+    return worst;
+}

@@ -30,6 +30,7 @@ struct jt_drop_case {
     jt_polar *polar, *dv_polar; /* dv_polar may be NULL */
     coverage_rule polar_cov, dv_cov;
     jt_store_aero aero;
+    jt_store_strips strips;     /* the strip correction; n = 0: off */
     jt_vec3 mount_heli;         /* the store's c.g. on the mount, heli axes (m) */
     char mount_file[512];       /* where store.mount.position is written */
     int mount_line, mount_column;
@@ -106,6 +107,10 @@ void jt_drop_airflow_of(const jt_drop_case *c, const jt_drop_result *r, drop_ctx
 jt_vec3 jt_drop_store_air_velocity(const drop_ctx *x, double t, jt_vec3 pos_ned,
                                    jt_vec3 vel_ned, jt_quat q_ned_from_store, jt_vec3 *p_heli,
                                    jt_mat3 *heli_from_store);
+/* The air's velocity at each of the strip stations of the case's store.strips minus at the
+ * c.g. at p_heli (store axes), for the strip correction (jt_store_strip_loads). */
+void jt_drop_strip_winds(const drop_ctx *x, jt_vec3 p_heli, jt_mat3 heli_from_store,
+                         jt_vec3 *dwind_store);
 /* The inflow at the store's sample s (jt_drop_inflow_at). */
 jt_drop_inflow jt_drop_inflow_of(const drop_ctx *x, const jt_traj_sample *s);
 

@@ -9,6 +9,23 @@
 
 #include <math.h>
 
+/* The strip correction on top of the polar's loads at the c.g.'s inflow; nothing is added in
+ * uniform air (the sums stay the polar's bit for bit). */
+static void add_strip_loads(const drop_ctx *x, jt_vec3 v_air_store, jt_vec3 omega_store, double rho,
+                            jt_vec3 p_heli, jt_mat3 heli_from_store, jt_vec3 *f, jt_vec3 *m)
+{
+    const jt_store_strips *s = &x->c->strips;
+    if (jt_store_strip_count(s) == 0) {
+        return;
+    }
+    jt_vec3 dwind[2 * JT_STRIP_PROFILE_MAX], fs, ms;
+    jt_drop_strip_winds(x, p_heli, heli_from_store, dwind);
+    if (jt_store_strip_loads(s, jt_vec3_norm(v_air_store), rho, omega_store, dwind, &fs, &ms)) {
+        *f = jt_vec3_add(*f, fs);
+        *m = jt_vec3_add(*m, ms);
+    }
+}
+
 jt_status jt_drop_loads(void *ctx, double t_run, const jt_rb_state *s, jt_loads *out,
                         jt_error *err)
 {
@@ -32,6 +49,7 @@ jt_status jt_drop_loads(void *ctx, double t_run, const jt_rb_state *s, jt_loads 
     }
     jt_vec3 f, m;
     jt_store_aero_forces(&c->aero, v_air_store, s->omega_body, air.density, &f, &m);
+    add_strip_loads(x, v_air_store, s->omega_body, air.density, p_heli, heli_from_store, &f, &m);
     jt_ejector_loads ej;
     jt_ejector_loads_at(c->ejectors, c->n_ejectors, p_heli, heli_from_store, &ej);
     out->force_body = jt_vec3_add(f, ej.force_store);

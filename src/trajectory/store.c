@@ -33,6 +33,113 @@ void jt_store_aero_forces(const jt_store_aero *a, jt_vec3 v_air_store, jt_vec3 o
     *moment_store = m;
 }
 
+/* ---- the strip correction ---- */
+
+int jt_store_strip_count(const jt_store_strips *s)
+{
+    return s != NULL && s->n >= 2 ? 2 * s->n - 1 : 0;
+}
+
+double jt_store_strip_x(const jt_store_strips *s, int j)
+{
+    int i = j / 2;
+    return j % 2 == 0 ? s->x[i] : 0.5 * (s->x[i] + s->x[i + 1]);
+}
+
+static double strip_radius(const jt_store_strips *s, int j)
+{
+    int i = j / 2;
+    return j % 2 == 0 ? s->radius[i] : 0.5 * (s->radius[i] + s->radius[i + 1]);
+}
+
+/* Station j's cross-flow difference: its velocity through the air minus the c.g.'s, (y, z) */
+static jt_vec3 strip_crossflow(const jt_store_strips *s, jt_vec3 omega, const jt_vec3 *dwind, int j)
+{
+    jt_vec3 rot = jt_vec3_cross(omega, (jt_vec3){jt_store_strip_x(s, j), 0, 0});
+    jt_vec3 u = jt_vec3_sub(rot, dwind[j]);
+    u.x = 0.0;
+    return u;
+}
+
+/* The rotation the strips take: pitch and yaw unless store.damping replaces them; a roll rate
+ * moves no station (on the axis) across the flow */
+static jt_vec3 strip_omega(const jt_store_strips *s, jt_vec3 omega_store)
+{
+    return (jt_vec3){0, s->pitch_rate ? omega_store.y : 0.0, s->yaw_rate ? omega_store.z : 0.0};
+}
+
+/* The integrals the loads need, Simpson's rule over each cone: exact, as S is quadratic and
+ * u linear there (x S u cubic at most). */
+typedef struct strip_sums {
+    double s, xs; /* int S dx, int x S dx */
+    jt_vec3 su;   /* int S u dx */
+    bool any;     /* some u is not zero */
+} strip_sums;
+
+static strip_sums strip_integrals(const jt_store_strips *s, jt_vec3 omega, const jt_vec3 *dwind)
+{
+    const double pi = 3.14159265358979323846;
+    strip_sums z = {0, 0, {0, 0, 0}, false};
+    for (int j = 0; j + 2 < 2 * s->n; j += 2) {
+        double h = (s->x[j / 2 + 1] - s->x[j / 2]) / 6.0;
+        for (int k = 0; k < 3; k++) {
+            double w = h * (k == 1 ? 4.0 : 1.0), r = strip_radius(s, j + k);
+            double area = pi * r * r, x = jt_store_strip_x(s, j + k);
+            jt_vec3 u = strip_crossflow(s, omega, dwind, j + k);
+            z.any = z.any || u.y != 0.0 || u.z != 0.0;
+            z.s += w * area;
+            z.xs += w * x * area;
+            z.su = jt_vec3_add(z.su, jt_vec3_scale(u, w * area));
+        }
+    }
+    return z;
+}
+
+bool jt_store_strip_loads(const jt_store_strips *s, double v, double rho, jt_vec3 omega_store,
+                          const jt_vec3 *dwind_store, jt_vec3 *force_store, jt_vec3 *moment_store)
+{
+    const double pi = 3.14159265358979323846;
+    *force_store = *moment_store = (jt_vec3){0, 0, 0};
+    if (jt_store_strip_count(s) == 0) {
+        return false;
+    }
+    jt_vec3 omega = strip_omega(s, omega_store);
+    strip_sums z = strip_integrals(s, omega, dwind_store);
+    if (!z.any) {
+        return false;
+    }
+    int last = 2 * s->n - 2;
+    double x0 = s->x[0], x1 = s->x[s->n - 1];
+    double s0 = pi * s->radius[0] * s->radius[0],
+           s1 = pi * s->radius[s->n - 1] * s->radius[s->n - 1];
+    jt_vec3 u0 = strip_crossflow(s, omega, dwind_store, 0);
+    jt_vec3 u1 = strip_crossflow(s, omega, dwind_store, last);
+    jt_vec3 g = {0, omega.z, -omega.y}; /* du_rot / dx */
+    double k = rho * v;
+    /* int f dx = rho v ([S u] + g int S); int x f dx = rho v ([x S u] - int S u + g int x S) */
+    jt_vec3 f = jt_vec3_add(jt_vec3_sub(jt_vec3_scale(u1, s1), jt_vec3_scale(u0, s0)),
+                            jt_vec3_scale(g, z.s));
+    jt_vec3 xf =
+        jt_vec3_sub(jt_vec3_sub(jt_vec3_scale(u1, x1 * s1), jt_vec3_scale(u0, x0 * s0)), z.su);
+    xf = jt_vec3_add(xf, jt_vec3_scale(g, z.xs));
+    *force_store = jt_vec3_scale(f, k);
+    /* r x f with r = (x, 0, 0): (0, -x f_z, x f_y) */
+    *moment_store = (jt_vec3){0, -k * xf.z, k * xf.y};
+    return true;
+}
+
+double jt_store_strip_angle(const jt_store_strips *s, double v, jt_vec3 omega_store,
+                            const jt_vec3 *dwind_store)
+{
+    double worst = 0.0;
+    jt_vec3 omega = strip_omega(s, omega_store);
+    for (int j = 0; j < jt_store_strip_count(s); j++) {
+        double a = atan2(jt_vec3_norm(strip_crossflow(s, omega, dwind_store, j)), v);
+        worst = a > worst ? a : worst;
+    }
+    return worst;
+}
+
 double jt_ejector_stroke(const jt_ejector *e, jt_vec3 cg_heli, jt_mat3 heli_from_store)
 {
     jt_vec3 foot = jt_vec3_add(cg_heli, jt_mat3_apply(heli_from_store, e->foot_store));

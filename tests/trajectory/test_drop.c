@@ -20,9 +20,8 @@
 static char dir[512];
 static const double g0 = 9.80665; /* the default constant gravity */
 
-static void save_constant_polar(const char *name, jt_polar_kind kind, double value)
+static void save_polar(const char *name, jt_polar_kind kind, const double c[6])
 {
-    const double c[6] = {value};
     jt_polar *p = jt_test_constant_polar(kind, c, 0.2, 2.5);
     char path[1024];
     jt_error err = {0};
@@ -31,12 +30,20 @@ static void save_constant_polar(const char *name, jt_polar_kind kind, double val
     jt_polar_destroy(p);
 }
 
+static void save_constant_polar(const char *name, jt_polar_kind kind, double value)
+{
+    const double c[6] = {value};
+    save_polar(name, kind, c);
+}
+
 static int group_setup(void **state)
 {
     (void)state;
     jt_test_mkdtemp(dir, sizeof dir);
     save_constant_polar("zero", JT_KIND_AERO, 0.0);
     save_constant_polar("dv", JT_KIND_FLOW, 0.1);
+    const double down[6] = {0, 0, 0.1}; /* a gust down, across the store */
+    save_polar("dv_down", JT_KIND_FLOW, down);
     return 0;
 }
 
@@ -462,6 +469,52 @@ static void test_deterministic(void **state)
     jt_drop_result_free(&b);
 }
 
+/* The strip correction (store.strips) adds the difference of each station's cross-flow from the
+ * c.g.'s: in uniform air (no downwash, no fuselage gust) with store.damping's cmq and cnr given
+ * (which replace the strips' rotation) there is none, and the flight is the one without strips
+ * bit for bit; in the fuselage's gust, which fades along the store away from the mount, it is
+ * not. The stations' cross-flow angle (jt_drop_strip_angle, the validity's slender-body range)
+ * is 0 in uniform air and, in the gust, at most the angle of the whole gust across the flow. */
+static void test_strips_uniform_air(void **state)
+{
+    (void)state;
+    const char *damp = "  damping: {clp: -0.5, cmq: -30, cnr: -30}\n";
+    char with[512];
+    snprintf(with, sizeof with, "%s  strips: {x: [-1.25 m, -0.8 m, 0.8 m, 1.25 m], radius: [0, "
+             "0.25, 0.25, 0]}\n", damp);
+    const char *uniform = "interaction: {downwash: false}\nsimulation: {duration: 1 s}\n";
+    const char *gust = "interaction: {downwash: false, difference_vector: {polar: dv_down.h5, "
+                       "fade: cosine, distance: 2 m}}\nsimulation: {duration: 1 s}\n";
+    jt_trim_query q = {.V = 30, .R = -2, .S = 0.1, .dt = 15, .altitude = 500};
+    jt_drop_result r[4];
+    const char *store[4] = {damp, with, damp, with}, *rest[4] = {uniform, uniform, gust, gust};
+    double angle[4];
+    for (int i = 0; i < 4; i++) {
+        write_case(store[i], rest[i]);
+        jt_drop_case *c = NULL;
+        jt_error err = {0};
+        assert_int_equal(load(&c, &err), JT_OK);
+        assert_int_equal(jt_drop_run(c, &q, &r[i], &err), JT_OK);
+        angle[i] = jt_drop_strip_angle(c, &r[i], NULL);
+        jt_drop_case_destroy(c);
+    }
+    assert_int_equal(r[0].store.n, r[1].store.n);
+    assert_memory_equal(r[0].store.samples, r[1].store.samples,
+                        sizeof *r[0].store.samples * (size_t)r[0].store.n);
+    assert_int_equal(r[2].store.n, r[3].store.n);
+    assert_true(memcmp(r[2].store.samples, r[3].store.samples,
+                       sizeof *r[2].store.samples * (size_t)r[2].store.n) != 0);
+    assert_true(angle[0] == 0 && angle[1] == 0 && angle[2] == 0);
+    /* the gust is 0.1 of the inflow speed, down: a station's difference from the c.g.'s is
+       a fraction of it, its angle below atan(0.1) (the airspeed stays near the inflow's) */
+    assert_true(angle[3] > 0.1 && angle[3] < atan(0.1) / JT_DEG);
+    print_message("# strips in the fading gust: stations' cross-flow angle up to %.3f deg\n",
+                  angle[3]);
+    for (int i = 0; i < 4; i++) {
+        jt_drop_result_free(&r[i]);
+    }
+}
+
 /* With the 6DoF helicopter, losing 300 kg on its right side makes it rise and roll left
  * (its c.g. moves left of the rotor's thrust line); before the release it is on its trim. */
 static void test_helicopter_responds(void **state)
@@ -600,6 +653,11 @@ static void test_bad_cases(void **state)
     expect_error("  release:\n    ejectors:\n      - {point: [0, 0, -0.25], stroke: 0.1 m,\n"
                  "         force: {stroke: [0 mm, 100 mm], force: [9 kN]}}\n", "",
                  "two lists of the same length");
+    expect_error("  strips: {x: [1 m, -1 m], radius: [0.2 m, 0.2 m]}\n", "", "must increase");
+    expect_error("  strips: {x: [-1 m, 1 m], radius: [0.2 m, -0.1 m]}\n", "", "radius >= 0");
+    expect_error("  strips: {x: [-1 m, 0 m, 1 m], radius: [0.2 m, 0.2 m]}\n", "",
+                 "the body's profile");
+    expect_error("  strips: {x: [-1 m, 1 m], radius: [0.2 m, 0.2 m], on: true}\n", "", "on");
     /* a mount above the fuselage, in the disc: z is down */
     char path[1024], text[2048];
     snprintf(path, sizeof path, "%s/case.yaml", dir);
@@ -986,6 +1044,7 @@ int main(void)
         cmocka_unit_test(test_horizon_6dof_span),
         cmocka_unit_test(test_inverse_square_gravity),
         cmocka_unit_test(test_deterministic),
+        cmocka_unit_test(test_strips_uniform_air),
         cmocka_unit_test(test_h5_output),
         cmocka_unit_test(test_helicopter_responds),
         cmocka_unit_test(test_trim_table_case),
