@@ -33,15 +33,19 @@ JT_API void jt_store_aero_forces(const jt_store_aero *a, jt_vec3 v_air_store, jt
 enum { JT_STRIP_PROFILE_MAX = 64 };
 typedef struct jt_store_strips {
     int n;                               /* profile points, 2 .. JT_STRIP_PROFILE_MAX; 0: none */
-    double x[JT_STRIP_PROFILE_MAX];      /* m, store axes from the c.g. (x forward), increasing:
-                                            tail first */
+    double x[JT_STRIP_PROFILE_MAX];      /* m, along the store's x axis (forward) from the
+                                            profile's origin, increasing: tail first */
     double radius[JT_STRIP_PROFILE_MAX]; /* m, >= 0 */
+    jt_vec3 origin_store;                /* the profile's origin minus the c.g., store axes (m):
+                                            the polar's reference point (store.cg_offset) */
     bool pitch_rate, yaw_rate;           /* the rotation's cross-flow (omega x r) enters the
                                             strips in pitch / in yaw: false where store.damping
                                             gives cmq / cnr, which then replaces it */
 } jt_store_strips;
 
-/* The strip stations: 2 n - 1 (0 for no profile); station j's x (m, store axes from the c.g.):
+/* Station j's position from the c.g. (store axes, m): origin_store + (x_j, 0, 0). */
+JT_API jt_vec3 jt_store_strip_point(const jt_store_strips *s, int j);
+/* The strip stations: 2 n - 1 (0 for no profile); station j's x (m, from the profile's origin):
  * profile point j / 2 for even j, the midpoint after it for odd j. */
 JT_API int jt_store_strip_count(const jt_store_strips *s);
 JT_API double jt_store_strip_x(const jt_store_strips *s, int j);
@@ -50,11 +54,11 @@ JT_API double jt_store_strip_x(const jt_store_strips *s, int j);
  * flies at airspeed v (m/s, the c.g.'s) in air of density rho, rotating at omega_store (rad/s),
  * and dwind_store[j] is the air's velocity at station j minus at the c.g. (store axes, m/s).
  * Per unit length, with u(x) the cross-flow (y, z) of the station's velocity through the air
- * minus the c.g.'s, u = (omega x r) - dwind, and u_rot its rotation part:
+ * minus the c.g.'s, u = (omega x r) - dwind (r from the c.g.), and u_rot its rotation part:
  *     f(x) = rho v [d(S u)/dx + S du_rot/dx],  S = pi r^2
  * (the second term is the incidence-rate part that store.damping's estimate lumps with the
- * rate, docs/estimate.md "Damping"). Integrated exactly for the conical profile and a u linear
- * over each cone. Returns false, and zero loads, when every u is exactly zero (uniform air and
+ * rate, docs/estimate.md "Damping"), the moment taken about the origin and moved to the c.g.
+ * as the polar's is. Integrated exactly for the conical profile and a u linear over each cone. Returns false, and zero loads, when every u is exactly zero (uniform air and
  * no rotation the strips take): the caller then adds nothing, so uniform flow is unchanged bit
  * for bit. */
 JT_API bool jt_store_strip_loads(const jt_store_strips *s, double v, double rho,

@@ -346,6 +346,38 @@ static jt_store_damping tank_damping(const jt_example_tank_props *tp)
     return d;
 }
 
+/* The tank's shape for the strip correction (docs/flight-mechanics.md, "Strip correction"):
+ * its exact radius at the ends of STRIP_CONES cones along each ogive, x forward from the
+ * polar's reference point (the full tank's c.g., the store origin), tail first. */
+#define STRIP_CONES 8
+static void put_strips(FILE *fp, const jt_example_tank_props *tp)
+{
+    jt_body_shape shape = {.length = tp->length, .diameter = JT_EXAMPLE_TANK_DIAMETER,
+                           .nose_length = JT_EXAMPLE_TANK_NOSE, .nose_shape = JT_END_OGIVE,
+                           .tail_length = JT_EXAMPLE_TANK_TAIL, .tail_shape = JT_END_OGIVE,
+                           .base_diameter = 0};
+    double xs[2 * STRIP_CONES + 2]; /* from the nose tip, aft */
+    int n = 0;
+    for (int k = 0; k <= STRIP_CONES; k++) {
+        xs[n++] = JT_EXAMPLE_TANK_NOSE * k / STRIP_CONES;
+    }
+    for (int k = STRIP_CONES; k >= 0; k--) {
+        xs[n++] = tp->length - JT_EXAMPLE_TANK_TAIL * k / STRIP_CONES;
+    }
+    fputs("  # the tank's radius along its axis for the strip correction: each station adds the\n"
+          "  # slender-body force of its own inflow's difference from the c.g.'s (the downwash's\n"
+          "  # edge, the fuselage's fading flow); x from the polar's point, tail first\n"
+          "  strips:\n    x: [", fp);
+    for (int i = n - 1; i >= 0; i--) {
+        fprintf(fp, "%s%.4f", i == n - 1 ? "" : ", ", tp->nose_x_store - xs[i] + 0.0);
+    }
+    fputs("]   # m\n    radius: [", fp);
+    for (int i = n - 1; i >= 0; i--) {
+        fprintf(fp, "%s%.4f", i == n - 1 ? "" : ", ", jt_body_shape_radius(&shape, xs[i]));
+    }
+    fputs("]   # m\n", fp);
+}
+
 static void put_store(FILE *fp, const jt_example_tank_props *tp, jt_vec3 mount)
 {
     jt_example_mass m = part_full(tp);
@@ -367,7 +399,11 @@ static void put_store(FILE *fp, const jt_example_tank_props *tp, jt_vec3 mount)
             "  cg_offset: [%.5f m, %.5f m, %.5f m]   # the polar's point minus the c.g.\n"
             "  # slender-body damping of the tank's shape (jt_estimate_store_damping): a pointed\n"
             "  # body has none, the viscous cross-flow's is left out (less than a real tank's)\n"
-            "  damping: {clp: %g, cmq: %g, cnr: %g}   # per rad of rate l / 2V (l = %.1f m)\n"
+            "  damping: {clp: %g, cmq: %g, cnr: %g}   # per rad of rate l / 2V (l = %.1f m)\n",
+            /* + 0.0: a zero derivative is written 0, not -0 */
+            -m.cg.x, -m.cg.y, -m.cg.z, dmp.clp + 0.0, dmp.cmq + 0.0, dmp.cnr + 0.0, tp->length);
+    put_strips(fp, tp);
+    fprintf(fp,
             "  mount:\n"
             "    position: [%.5f m, %.5f m, %.5f m]   # the c.g. under the right side pylon,\n"
             "                                 # the tank's top 10 mm below the pylon's face\n"
@@ -385,8 +421,6 @@ static void put_store(FILE *fp, const jt_example_tank_props *tp, jt_vec3 mount)
             "  rate: 100 Hz\n"
             "  helicopter: 6dof                # after the release it heaves and rolls, lighter by\n"
             "                                  # the tank and pushed by its ejectors' reaction\n",
-            /* + 0.0: a zero derivative is written 0, not -0 */
-            -m.cg.x, -m.cg.y, -m.cg.z, dmp.clp + 0.0, dmp.cmq + 0.0, dmp.cnr + 0.0, tp->length,
             cg.x, cg.y, cg.z, MOUNT_PITCH_DEG, SPRINGS);
 }
 

@@ -7,34 +7,41 @@
 
 #include <math.h>
 
-/* The downwash and the fading fuselage gust at p_heli (heli axes) */
-static jt_vec3 local_wind_heli(const drop_ctx *x, jt_vec3 p_heli)
+/* The downwash and the fuselage's gust at p_heli (heli axes), a point of the store carried at
+ * carried_heli: the gust fades as that point moves away from where it was carried (for the
+ * c.g. the mount) */
+static jt_vec3 local_wind_heli(const drop_ctx *x, jt_vec3 p_heli, jt_vec3 carried_heli)
 {
     jt_vec3 w = {0, 0, 0};
     if (x->has_wake) {
         w = jt_rotor_wake_velocity(&x->wake, p_heli);
     }
-    double s = jt_vec3_dist(p_heli, x->c->mount_heli);
+    double s = jt_vec3_dist(p_heli, carried_heli);
     return jt_vec3_add(
         w, jt_vec3_scale(x->gust_at_mount_heli, jt_fade(x->c->fade, x->c->fade_length, s)));
 }
 
 static jt_vec3 local_wind_ned(const drop_ctx *x, jt_mat3 ned_from_heli, jt_vec3 p_heli)
 {
-    return jt_mat3_apply(ned_from_heli, local_wind_heli(x, p_heli));
+    return jt_mat3_apply(ned_from_heli, local_wind_heli(x, p_heli, x->c->mount_heli));
 }
 
 /* The air's velocity at each strip station minus at the c.g. (store axes): the wind field
- * moves with the helicopter, so only where the stations are in it matters. */
+ * moves with the helicopter, so only where the stations are in it matters; the fuselage's gust
+ * is as even along the store on its mount as the polar's single value says, and fades at each
+ * station with how far that station has moved. */
 void jt_drop_strip_winds(const drop_ctx *x, jt_vec3 p_heli, jt_mat3 heli_from_store,
                          jt_vec3 *dwind_store)
 {
-    const jt_store_strips *s = &x->c->strips;
+    const jt_drop_case *c = x->c;
+    const jt_store_strips *s = &c->strips;
     jt_mat3 store_from_heli = jt_mat3_transpose(heli_from_store);
-    jt_vec3 w_cg = local_wind_heli(x, p_heli);
+    jt_vec3 w_cg = local_wind_heli(x, p_heli, c->mount_heli);
     for (int j = 0; j < jt_store_strip_count(s); j++) {
-        jt_vec3 r_heli = jt_mat3_apply(heli_from_store, (jt_vec3){jt_store_strip_x(s, j), 0, 0});
-        jt_vec3 w = local_wind_heli(x, jt_vec3_add(p_heli, r_heli));
+        jt_vec3 r = jt_store_strip_point(s, j);
+        jt_vec3 at = jt_vec3_add(p_heli, jt_mat3_apply(heli_from_store, r));
+        jt_vec3 carried = jt_vec3_add(c->mount_heli, jt_mat3_apply(c->heli_from_mount, r));
+        jt_vec3 w = local_wind_heli(x, at, carried);
         dwind_store[j] = jt_mat3_apply(store_from_heli, jt_vec3_sub(w, w_cg));
     }
 }

@@ -264,7 +264,7 @@ static jt_status read_store_mass(jt_drop_case *c, const jt_cfg_node *n, const jt
 }
 
 /* strips: {x: [...], radius: [...], enabled: true}: the body's radius profile along the store's
- * x axis (from the c.g., tail first), on unless enabled is false. */
+ * x axis (from the polar's reference point, tail first), on unless enabled is false. */
 static jt_status read_strips(jt_drop_case *c, const jt_cfg_node *n, const jt_units *u,
                              jt_error *err)
 {
@@ -280,7 +280,8 @@ static jt_status read_strips(jt_drop_case *c, const jt_cfg_node *n, const jt_uni
                         k > JT_STRIP_PROFILE_MAX)) {
         return jt_cfg_fail(n, err, "expected the body's profile {x: [...], radius: [...]}: two "
                            "lists of the same length, 2 to %d entries, x along the store's axis "
-                           "from its c.g. (forward +), tail first", JT_STRIP_PROFILE_MAX);
+                           "from the polar's reference point (forward +), tail first",
+                           JT_STRIP_PROFILE_MAX);
     }
     st = st == JT_OK ? jt_cfg_quantity_array(n, "x", true, u, "m", "m", s->x, k, err) : st;
     st = st == JT_OK ? jt_cfg_quantity_array(n, "radius", true, u, "m", "m", s->radius, k, err)
@@ -355,6 +356,7 @@ static jt_status read_store(jt_drop_case *c, const jt_cfg_node *n, const char *b
         c->aero.area = in.area;
         c->aero.length = in.length;
         c->aero.ref_offset_store = offset; /* cg_offset: the polar's reference point - c.g. */
+        c->strips.origin_store = offset; /* the profile is the body's: from the same point */
     }
     return st;
 }

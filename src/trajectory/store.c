@@ -46,6 +46,11 @@ double jt_store_strip_x(const jt_store_strips *s, int j)
     return j % 2 == 0 ? s->x[i] : 0.5 * (s->x[i] + s->x[i + 1]);
 }
 
+jt_vec3 jt_store_strip_point(const jt_store_strips *s, int j)
+{
+    return jt_vec3_add(s->origin_store, (jt_vec3){jt_store_strip_x(s, j), 0, 0});
+}
+
 static double strip_radius(const jt_store_strips *s, int j)
 {
     int i = j / 2;
@@ -55,7 +60,7 @@ static double strip_radius(const jt_store_strips *s, int j)
 /* Station j's cross-flow difference: its velocity through the air minus the c.g.'s, (y, z) */
 static jt_vec3 strip_crossflow(const jt_store_strips *s, jt_vec3 omega, const jt_vec3 *dwind, int j)
 {
-    jt_vec3 rot = jt_vec3_cross(omega, (jt_vec3){jt_store_strip_x(s, j), 0, 0});
+    jt_vec3 rot = jt_vec3_cross(omega, jt_store_strip_point(s, j));
     jt_vec3 u = jt_vec3_sub(rot, dwind[j]);
     u.x = 0.0;
     return u;
@@ -123,8 +128,9 @@ bool jt_store_strip_loads(const jt_store_strips *s, double v, double rho, jt_vec
         jt_vec3_sub(jt_vec3_sub(jt_vec3_scale(u1, x1 * s1), jt_vec3_scale(u0, x0 * s0)), z.su);
     xf = jt_vec3_add(xf, jt_vec3_scale(g, z.xs));
     *force_store = jt_vec3_scale(f, k);
-    /* r x f with r = (x, 0, 0): (0, -x f_z, x f_y) */
-    *moment_store = (jt_vec3){0, -k * xf.z, k * xf.y};
+    /* about the origin, r x f with r = (x, 0, 0): (0, -x f_z, x f_y); then to the c.g. */
+    jt_vec3 m_origin = {0, -k * xf.z, k * xf.y};
+    *moment_store = jt_vec3_add(m_origin, jt_vec3_cross(s->origin_store, *force_store));
     return true;
 }
 

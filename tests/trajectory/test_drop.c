@@ -473,12 +473,16 @@ static void test_deterministic(void **state)
  * c.g.'s: in uniform air (no downwash, no fuselage gust) with store.damping's cmq and cnr given
  * (which replace the strips' rotation) there is none, and the flight is the one without strips
  * bit for bit; in the fuselage's gust, which fades along the store away from the mount, it is
- * not. The stations' cross-flow angle (jt_drop_strip_angle, the validity's slender-body range)
- * is 0 in uniform air and, in the gust, at most the angle of the whole gust across the flow. */
+ * not once the store pitches and its stations have moved apart. The stations' cross-flow angle
+ * (jt_drop_strip_angle, the validity's slender-body range) is 0 in uniform air and, in the
+ * gust, below the angle of the whole gust across the flow. */
 static void test_strips_uniform_air(void **state)
 {
     (void)state;
-    const char *damp = "  damping: {clp: -0.5, cmq: -30, cnr: -30}\n";
+    /* one ejector ahead of the c.g. pitches the store nose down: its stations move apart */
+    const char *damp = "  damping: {clp: -0.5, cmq: -30, cnr: -30}\n  release:\n    ejectors:\n"
+                       "      - {point: [0.6, 0, -0.25], axis: [0, 0, 1], force: 10 kN, "
+                       "stroke: 0.1 m}\n";
     char with[512];
     snprintf(with, sizeof with, "%s  strips: {x: [-1.25 m, -0.8 m, 0.8 m, 1.25 m], radius: [0, "
              "0.25, 0.25, 0]}\n", damp);

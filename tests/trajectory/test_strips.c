@@ -9,7 +9,9 @@
  *  - pitch (and yaw) damping from the rotation's cross-flow q x: M = -rho V q S_b a^2, i.e.
  *    Cmq = Cnr = -4 (A_b / A_r) ((l - x_m) / l_r)^2, the slender-body value of
  *    jt_estimate_store_damping for the same body (docs/estimate.md "Damping"); zero moment for a
- *    closed (pointed) body; nothing when store.damping's cmq / cnr replaces the strips'. */
+ *    closed (pointed) body; nothing when store.damping's cmq / cnr replaces the strips';
+ *  - the profile's origin (the polar's reference point) e ahead of the c.g.: the same loads as
+ *    the profile moved by e with its origin at the c.g. (a rigid shift of the body). */
 #include "jt_test.h"
 
 #include "jettison/estimate.h"
@@ -163,12 +165,35 @@ static void test_damping_override(void **state)
     assert_memory_equal(&m, &m0, sizeof m);
 }
 
+static void test_origin_shift(void **state)
+{
+    (void)state;
+    const double e = 0.3;
+    jt_store_strips s = based_body(), moved = based_body();
+    s.origin_store = (jt_vec3){e, 0, 0};
+    for (int i = 0; i < moved.n; i++) {
+        moved.x[i] += e;
+    }
+    jt_vec3 dw[2 * JT_STRIP_PROFILE_MAX], f, m, f2, m2;
+    downwash_gradient(&s, 0.0, 0.8, dw); /* k x with x from the profile's origin: */
+    for (int j = 0; j < jt_store_strip_count(&s); j++) {
+        dw[j].z += 0.8 * e; /* from the c.g. */
+    }
+    jt_vec3 omega = {0.2, 0.7, -0.4};
+    assert_true(jt_store_strip_loads(&s, V, rho, omega, dw, &f, &m));
+    assert_true(jt_store_strip_loads(&moved, V, rho, omega, dw, &f2, &m2));
+    double scale = jt_vec3_norm(m) + jt_vec3_norm(f);
+    assert_true(jt_vec3_dist(f, f2) < 1e-12 * scale && jt_vec3_dist(m, m2) < 1e-12 * scale);
+    assert_close(jt_store_strip_point(&s, 0).x, a + e, 1e-15);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_uniform_is_nothing), cmocka_unit_test(test_linear_downwash_gradient),
         cmocka_unit_test(test_pitch_damping),      cmocka_unit_test(test_closed_body_no_damping),
         cmocka_unit_test(test_damping_override),
+        cmocka_unit_test(test_origin_shift),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
