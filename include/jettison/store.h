@@ -58,9 +58,10 @@ JT_API double jt_store_strip_x(const jt_store_strips *s, int j);
  *     f(x) = rho v [d(S u)/dx + S du_rot/dx],  S = pi r^2
  * (the second term is the incidence-rate part that store.damping's estimate lumps with the
  * rate, docs/estimate.md "Damping"), the moment taken about the origin and moved to the c.g.
- * as the polar's is. Integrated exactly for the conical profile and a u linear over each cone. Returns false, and zero loads, when every u is exactly zero (uniform air and
- * no rotation the strips take): the caller then adds nothing, so uniform flow is unchanged bit
- * for bit. */
+ * as the polar's is. Integrated exactly for the conical profile and a u linear over each
+ * cone. Returns false, and zero loads, when every u is exactly zero (uniform air and no
+ * rotation the strips take): the caller then adds nothing, so uniform flow is unchanged bit for
+ * bit. */
 JT_API bool jt_store_strip_loads(const jt_store_strips *s, double v, double rho,
                                  jt_vec3 omega_store, const jt_vec3 *dwind_store,
                                  jt_vec3 *force_store, jt_vec3 *moment_store);
