@@ -186,6 +186,9 @@ int main(void)
     run("  ... to the danger volume", c, &q, &puma);
     run_coverage(c, &q, n_samples);
     jt_drop_case_destroy(c);
+    c = load_case_with(dir, "{}", strips, u);
+    run("trim + drop, strips", c, &q, NULL);
+    jt_drop_case_destroy(c);
     c = load_case(dir, "{integrator: rk4, step: 1 ms}", u);
     run("trim + drop, rk4 1 ms", c, &q, NULL);
     jt_drop_case_destroy(c);
