@@ -248,7 +248,7 @@ static jt_status autorotation(const jt_heli_case *hc, jt_trim_query *q, double d
                        "a trim table gives no power: --autorotation needs the built-in model "
                        "(helicopter: {data: HELI.yaml})");
     }
-    jt_flight f = {q->V, 0, q->S, density};
+    jt_flight f = {.V = q->V, .R = 0, .S = q->S, .density = density};
     jt_status st = jt_trim_autorotation(&hc->heli, &f, NULL, &q->R, t, err);
     if (st != JT_OK && err != NULL) {
         (void)jt_error_locate(err, hc->source, 0, "");

@@ -89,10 +89,15 @@ JT_API jt_status jt_heli_read(const jt_cfg_node *map, const jt_units *u, jt_heli
 /* A steady flight state. V is the horizontal airspeed (m/s), R the rate of descent (m/s,
  * positive down: climb is negative), S the sideslip angle (rad, docs/frames.md: positive with
  * the wind from the right; ignored when V = 0), density the air's (kg/m3). Flight is straight,
- * without wind (air-relative = ground-relative) and with zero body rates. */
+ * without wind (air-relative = ground-relative) and with zero body rates. With ground true the
+ * main rotor is in ground effect (docs/helicopter.md, "Ground effect"): height is the reference
+ * point's (the c.g.'s) height above a flat, horizontal ground (m, > 0); ground false (the zero
+ * value): out of ground effect, height unused. */
 typedef struct jt_flight {
     double V, R, S;
     double density;
+    bool ground;
+    double height;
 } jt_flight;
 
 /* The controls and attitudes the trim solves for (rad). Blade pitch at azimuth psi (from the
@@ -138,7 +143,10 @@ JT_API const char *jt_inflow_state_name(jt_inflow_state s);
  *                               are held at their end
  *   fuselage-fit-clamped:beta   |sideslip at the fuselage| > alpha_max: the Y and N fits held
  *   tailplane-lift-clamped      |tailplane incidence| > its alpha_max: its lift curve held
- *   fin-lift-clamped            |fin incidence| > its alpha_max */
+ *   fin-lift-clamped            |fin incidence| > its alpha_max
+ *   ground-effect-fit:height    the main rotor's hub is less than half a radius above the
+ *                               ground: below the range of Cheeseman-Bennett's formula
+ *                               (jt_ground_effect_factor; its floor of 0.5 is near) */
 #define JT_TRIM_VALIDITY_LIST(X)                                                                   \
     X(JT_VALIDITY_NEGATIVE_POWER, "negative-power")                                                \
     X(JT_VALIDITY_VORTEX_RING, "vortex-ring")                                                      \
@@ -146,7 +154,8 @@ JT_API const char *jt_inflow_state_name(jt_inflow_state s);
     X(JT_VALIDITY_FUSELAGE_ALPHA, "fuselage-fit-clamped:alpha")                                    \
     X(JT_VALIDITY_FUSELAGE_BETA, "fuselage-fit-clamped:beta")                                      \
     X(JT_VALIDITY_TAILPLANE, "tailplane-lift-clamped")                                             \
-    X(JT_VALIDITY_FIN, "fin-lift-clamped")
+    X(JT_VALIDITY_FIN, "fin-lift-clamped")                                                         \
+    X(JT_VALIDITY_GROUND_EFFECT, "ground-effect-fit:height")
 typedef enum jt_validity_id { JT_TRIM_VALIDITY_LIST(JT_HELI_LIST_ID) } jt_validity_id;
 enum { JT_VALIDITY_COUNT = 0 JT_TRIM_VALIDITY_LIST(JT_HELI_LIST_ONE) };
 /* The name of reason id (e.g. "negative-power"); NULL outside [0, JT_VALIDITY_COUNT). */
@@ -183,6 +192,14 @@ typedef struct jt_trim {
     double moment_residual;               /* largest |moment| left, N m */
     int iterations;
 } jt_trim;
+
+/* Cheeseman & Bennett (ARC R&M 3021, 1957) in Padfield's form (Helicopter Flight Dynamics, eq.
+ * 3.218): the main rotor's induced velocity in ground effect over that out of it at the same
+ * thrust, 1 - (R / 4z)^2 / (1 + (mu / lambda)^2) for a hub height z above the ground, floored at
+ * 0.5 (the formula is meant for z / R above about 0.5); 1 out of ground effect (z <= 0 or not
+ * finite). In hover this is the ratio of induced powers, the inverse of T / T_inf at equal
+ * power. */
+JT_API double jt_ground_effect_factor(double radius, double hub_height, double mu_over_lambda);
 
 /* Residual forces and moments at x: body axes about the c.g., N and N m (F then M). Fills the
  * derived quantities of *t (everything but the residual norms and iterations). Pure. */
@@ -226,9 +243,12 @@ JT_API jt_status jt_trim_autorotation(const jt_heli *h, const jt_flight *f,
 typedef struct jt_trim_table jt_trim_table; /* opaque, immutable */
 
 /* Inputs of a table lookup. dt is the temperature offset from ISA (K), altitude geopotential
- * (m); V, R, S as in jt_flight. */
+ * (m); V, R, S as in jt_flight. ground and height as jt_flight's: false (the zero value) flies
+ * out of ground effect; a trim table has no such input and ignores them. */
 typedef struct jt_trim_query {
     double V, R, S, dt, altitude;
+    bool ground;   /* false: no ground */
+    double height; /* m, the reference point's (c.g.'s) height above the ground, with ground */
 } jt_trim_query;
 
 /* Reads a CSV table with a header row. Input columns V, R, S, dT, A; output columns theta, phi,
@@ -271,14 +291,15 @@ JT_API jt_status jt_heli_case_trim(const jt_heli_case *c, const jt_trim_query *q
 
 /* ---- the helicopter after a release: loads and its own 6DoF flight ---------------------- */
 
-/* The aerodynamic and rotor loads of the model (no gravity) in body axes about the data set's
- * c.g. (the reference point, origin of _heli), for an arbitrary state: v_air_heli the reference
- * point's velocity relative to the air (m/s, body axes), omega_heli the body rates (rad/s),
- * density (kg/m3), and the controls theta0, theta1s, theta1c, theta0t of *controls (its theta and
- * phi are not used). Quasi-steady: the main rotor's inflow and flapping are solved for this
- * instant as in the trim. Every surface sees v + omega x r at its own point; the main rotor's
- * blades also see the rates themselves (docs/helicopter.md, "After the release"). At a trim's
- * state with zero rates, these loads plus the weight are jt_trim_eval's residuals. Pure. */
+/* The aerodynamic and rotor loads of the model (no gravity), out of ground effect, in body axes
+ * about the data set's c.g. (the reference point, origin of _heli), for an arbitrary state:
+ * v_air_heli the reference point's velocity relative to the air (m/s, body axes), omega_heli the
+ * body rates (rad/s), density (kg/m3), and the controls theta0, theta1s, theta1c, theta0t of
+ * *controls (its theta and phi are not used). Quasi-steady: the main rotor's inflow and flapping
+ * are solved for this instant as in the trim. Every surface sees v + omega x r at its own point;
+ * the main rotor's blades also see the rates themselves (docs/helicopter.md, "After the release").
+ * At a trim's state with zero rates, these loads plus the weight are jt_trim_eval's residuals.
+ * Pure. */
 JT_API void jt_heli_loads(const jt_heli *h, const jt_trim_x *controls, jt_vec3 v_air_heli,
                           jt_vec3 omega_heli, double density, jt_vec3 *force_heli,
                           jt_vec3 *moment_heli);
@@ -325,9 +346,11 @@ typedef struct jt_heli_push {
  * nothing else). The frame is drop.h's: the NED
  * origin at the reference point at t = 0, x_ned along the horizontal flight path, attitude
  * Rz(psi) Ry(theta) Rx(phi) of the trim, velocity (V, 0, R); no wind. Loads: jt_heli_loads at
- * the reference point plus the data set's gravity. opts NULL: jt_traj_opts_default().
- * JT_ERR_INPUT for a bad release (jt_heli_mass_props), a trim that does not belong to (V, R),
- * a state outside the atmosphere; integrator failures as jt_traj_run. */
+ * the reference point plus the data set's gravity; with state->ground, the main rotor in ground
+ * effect at its hub's height above the ground, which lies state->height below the reference
+ * point at t = 0 (the trim must then have been solved with the same ground). opts NULL:
+ * jt_traj_opts_default(). JT_ERR_INPUT for a bad release (jt_heli_mass_props), a trim that does not
+ * belong to (V, R), a state outside the atmosphere; integrator failures as jt_traj_run. */
 JT_API jt_status jt_heli_fly(const jt_heli *h, const jt_trim *trim, const jt_trim_query *state,
                              int released, const jt_heli_push *push, const jt_traj_opts *opts,
                              jt_heli_motion *out, jt_error *err);

@@ -154,7 +154,7 @@ jt_status jt_heli_case_trim(const jt_heli_case *c, const jt_trim_query *q, const
     if (st != JT_OK) {
         return st;
     }
-    jt_flight f = {q->V, q->R, q->S, air.density};
+    jt_flight f = {q->V, q->R, q->S, air.density, q->ground, q->height};
     st = jt_trim_solve(&c->heli, &f, opts, out, err);
     /* a trim that fails is the data set's at that state: name the file it came from */
     if (st != JT_OK && err != NULL) {

@@ -63,8 +63,8 @@ static bool vec3_finite(jt_vec3 v)
 jt_status jt_heli_add_store(jt_heli *h, const jt_heli_store *store, jt_error *err)
 {
     if (h->n_stores >= JT_HELI_MAX_STORES) {
-        return jt_fail(err, JT_ERR_INPUT, "", 0, "stores",
-                       "expected at most %d carried stores", JT_HELI_MAX_STORES);
+        return jt_fail(err, JT_ERR_INPUT, "", 0, "stores", "expected at most %d carried stores",
+                       JT_HELI_MAX_STORES);
     }
     if (!(store->mass > 0) || !isfinite(store->mass)) {
         return jt_fail(err, JT_ERR_INPUT, "", 0, "mass",
@@ -160,6 +160,7 @@ typedef struct fly_ctx {
     jt_vec3 cg_heli;        /* the flown c.g. from the reference point */
     double origin_altitude; /* m, geometric, of the NED origin */
     double dt;              /* K, ISA offset */
+    double height;          /* m, the reference point's above the ground at t = 0; 0: none */
 } fly_ctx;
 
 static jt_status fly_loads(void *ctx, double t, const jt_rb_state *s, jt_loads *out, jt_error *err)
@@ -177,8 +178,11 @@ static jt_status fly_loads(void *ctx, double t, const jt_rb_state *s, jt_loads *
     }
     jt_vec3 v_heli = jt_vec3_add(jt_mat3_apply(jt_mat3_transpose(ned_from_heli), s->vel_ned),
                                  jt_vec3_cross(s->omega_body, ref_from_cg));
-    jt_vec3 f, m;
-    jt_heli_loads(x->h, &x->controls, v_heli, s->omega_body, air.density, &f, &m);
+    /* the ground stays where it was at the release: the hub's height changes as it flies */
+    double hub_height = x->height > 0 ? heli_hub_height(x->h, x->height - z_ref, ned_from_heli) : 0;
+    heli_loads_out lo;
+    heli_loads_eval_ground(x->h, &x->controls, v_heli, s->omega_body, air.density, hub_height, &lo);
+    jt_vec3 f = lo.force_heli, m = lo.moment_heli;
     if (x->push != NULL) {
         jt_vec3 fp = {0, 0, 0}, mp = {0, 0, 0};
         jt_vec3 ref_ned = jt_vec3_add(s->pos_ned, jt_mat3_apply(ned_from_heli, ref_from_cg));
@@ -226,7 +230,8 @@ jt_status jt_heli_fly(const jt_heli *h, const jt_trim *trim, const jt_trim_query
                  .controls = trim->x,
                  .cg_heli = out->mass.cg_body,
                  .origin_altitude = jt_geometric_altitude(state->altitude),
-                 .dt = state->dt};
+                 .dt = state->dt,
+                 .height = state->ground ? state->height : 0};
     jt_rigid_body body = {.mass = out->mass,
                           .gravity = jt_gravity_default(),
                           .origin_altitude = x.origin_altitude,

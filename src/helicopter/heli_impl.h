@@ -46,6 +46,12 @@ void rotor_eval(const jt_rotor *r, double rho, jt_vec3 v_shaft, double theta0, d
  * derivatives, no hub acceleration). rotor_eval is this with zero rates. */
 void rotor_eval_rates(const jt_rotor *r, double rho, jt_vec3 v_shaft, jt_vec3 omega_shaft,
                       double theta0, double theta1s, double theta1c, bool flapping, rotor_out *out);
+/* The same with the hub hub_height (m) above a ground parallel to the disc: the induced
+ * velocity takes the ground effect (jt_ground_effect_factor); hub_height <= 0: none
+ * (rotor_eval_rates). */
+void rotor_eval_ground(const jt_rotor *r, double rho, jt_vec3 v_shaft, jt_vec3 omega_shaft,
+                       double theta0, double theta1s, double theta1c, bool flapping,
+                       double hub_height, rotor_out *out);
 
 /* The helicopter's aerodynamic and rotor loads (no gravity), body axes about the c.g. (the data
  * set's reference point), for the c.g.'s air-relative velocity v_heli and body rates omega_heli,
@@ -60,6 +66,14 @@ typedef struct heli_loads_out {
 } heli_loads_out;
 void heli_loads_eval(const jt_heli *h, const jt_trim_x *x, jt_vec3 v_heli, jt_vec3 omega_heli,
                      double rho, heli_loads_out *out);
+/* The same with the main rotor's hub hub_height (m) above the ground (<= 0: no ground): its
+ * inflow in ground effect, and JT_VALIDITY_GROUND_EFFECT below half a radius. The tail rotor
+ * and the fuselage do not see the ground. */
+void heli_loads_eval_ground(const jt_heli *h, const jt_trim_x *x, jt_vec3 v_heli,
+                            jt_vec3 omega_heli, double rho, double hub_height, heli_loads_out *out);
+/* The main rotor hub's height above the ground (m) for the reference point height above it and
+ * the attitude ned_from_heli. */
+double heli_hub_height(const jt_heli *h, double height, jt_mat3 ned_from_heli);
 
 /* The data set's mass plus every carried store's (kg). */
 double heli_total_mass(const jt_heli *h);

@@ -32,7 +32,8 @@ typedef struct rotor_in {
     jt_vec3 wind;   /* unit in-plane hub velocity (0 in hover) */
     jt_vec3 rate;   /* body rates / Omega, shaft axes (0 in the trim) */
     double th0, th1s, th1c;
-    double beta[3]; /* beta0, beta1c, beta1s */
+    double beta[3];    /* beta0, beta1c, beta1s */
+    double hub_height; /* m above the ground; <= 0: out of ground effect */
 } rotor_in;
 
 /* Blade direction and direction of motion at azimuth psi (from the tail, along the rotation):
@@ -196,14 +197,15 @@ static double ct_at(rotor_in *in, double rho, bool flapping, double lambda0)
  * Pitt-Peters gradient lambda1c = lambda0 (15 pi / 32) tan(chi / 2) (README, Padfield §3.2.1 form),
  * chi depends on lambda0, so the gradient is iterated to a fixed point (a few passes: it changes
  * lambda0 only through the flapping). */
-static double solve_inflow(rotor_in *in, double rho, bool flapping, double mu2)
+static double solve_inflow_oge(rotor_in *in, double rho, bool flapping, double mu2, double k)
 {
     const double probe = 0.05;
     double lam = 0;
     for (int pass = 0; pass < 50; pass++) {
         double c0 = ct_at(in, rho, flapping, 0);
         double c1 = (ct_at(in, rho, flapping, probe) - c0) / probe;
-        double next = inflow_solve(c0, c1, sqrt(mu2), in->mu.z);
+        /* lambda = k g(c0 + c1 lambda) is lambda' = g(c0 + c1 k lambda') with lambda = k lambda' */
+        double next = k * inflow_solve(c0, c1 * k, sqrt(mu2), in->mu.z);
         bool done = fabs(next - lam) < 1e-14 || !in->r->inflow_gradient;
         lam = next;
         if (done) {
@@ -211,6 +213,26 @@ static double solve_inflow(rotor_in *in, double rho, bool flapping, double mu2)
         }
         double chi = fmin(atan2(sqrt(mu2), lam - in->mu.z), JT_PI / 2);
         in->k1c = (15 * JT_PI / 32) * tan(chi / 2);
+    }
+    return lam;
+}
+
+/* In ground effect the induced velocity is k_G times the free one at the same thrust
+ * (jt_ground_effect_factor); k_G depends on mu / lambda0, so it is iterated to a fixed point
+ * (constant in hover: one pass; it changes by a fraction of a percent per pass in forward
+ * flight). */
+static double solve_inflow(rotor_in *in, double rho, bool flapping, double mu2)
+{
+    double radius = in->r->radius, mu = sqrt(mu2);
+    double k = jt_ground_effect_factor(radius, in->hub_height, 0);
+    double lam = solve_inflow_oge(in, rho, flapping, mu2, k);
+    for (int pass = 0; pass < 50 && k != 1.0; pass++) {
+        double next_k = jt_ground_effect_factor(radius, in->hub_height, lam != 0 ? mu / lam : 1e9);
+        if (fabs(next_k - k) < 1e-15) {
+            break;
+        }
+        k = next_k;
+        lam = solve_inflow_oge(in, rho, flapping, mu2, k);
     }
     return lam;
 }
@@ -232,8 +254,16 @@ void rotor_eval(const jt_rotor *r, double rho, jt_vec3 v_shaft, double theta0, d
 void rotor_eval_rates(const jt_rotor *r, double rho, jt_vec3 v_shaft, jt_vec3 omega_shaft,
                       double theta0, double theta1s, double theta1c, bool flapping, rotor_out *out)
 {
+    rotor_eval_ground(r, rho, v_shaft, omega_shaft, theta0, theta1s, theta1c, flapping, 0, out);
+}
+
+void rotor_eval_ground(const jt_rotor *r, double rho, jt_vec3 v_shaft, jt_vec3 omega_shaft,
+                       double theta0, double theta1s, double theta1c, bool flapping,
+                       double hub_height, rotor_out *out)
+{
     double vtip = r->omega * r->radius;
     rotor_in in = {.r = r,
+                   .hub_height = hub_height,
                    .mu = jt_vec3_scale(v_shaft, 1 / vtip),
                    .rate = jt_vec3_scale(omega_shaft, 1 / r->omega),
                    .th0 = theta0,

@@ -141,11 +141,23 @@ static jt_vec3 at_point(jt_vec3 v, jt_vec3 omega, jt_vec3 p)
 void heli_loads_eval(const jt_heli *h, const jt_trim_x *x, jt_vec3 v, jt_vec3 omega, double rho,
                      heli_loads_out *out)
 {
+    heli_loads_eval_ground(h, x, v, omega, rho, 0, out);
+}
+
+double heli_hub_height(const jt_heli *h, double height, jt_mat3 ned_from_heli)
+{
+    return height - jt_mat3_apply(ned_from_heli, h->main.hub_heli).z; /* z_ned is down */
+}
+
+void heli_loads_eval_ground(const jt_heli *h, const jt_trim_x *x, jt_vec3 v, jt_vec3 omega,
+                            double rho, double hub_height, heli_loads_out *out)
+{
     jt_vec3 ft = jt_vec3_make(0, 0, 0), mt = ft;
     jt_mat3 hs = heli_from_main_shaft(&h->main), sh = jt_mat3_transpose(hs);
     rotor_out *mr = &out->main, *tr = &out->tail;
-    rotor_eval_rates(&h->main, rho, jt_mat3_apply(sh, at_point(v, omega, h->main.hub_heli)),
-                     jt_mat3_apply(sh, omega), x->theta0, x->theta1s, x->theta1c, true, mr);
+    rotor_eval_ground(&h->main, rho, jt_mat3_apply(sh, at_point(v, omega, h->main.hub_heli)),
+                      jt_mat3_apply(sh, omega), x->theta0, x->theta1s, x->theta1c, true, hub_height,
+                      mr);
     add_load(&ft, &mt, h->main.hub_heli, jt_mat3_apply(hs, mr->force_shaft),
              jt_mat3_apply(hs, mr->moment_shaft));
 
@@ -170,6 +182,9 @@ void heli_loads_eval(const jt_heli *h, const jt_trim_x *x, jt_vec3 v, jt_vec3 om
     if (tr->state == JT_INFLOW_VORTEX_RING) {
         flags |= bit(JT_VALIDITY_TAIL_VORTEX_RING);
     }
+    if (hub_height > 0 && hub_height < 0.5 * h->main.radius) {
+        flags |= bit(JT_VALIDITY_GROUND_EFFECT);
+    }
     out->force_heli = ft;
     out->moment_heli = mt;
     out->validity = flags;
@@ -190,11 +205,13 @@ void jt_trim_eval(const jt_heli *h, const jt_flight *f, const jt_trim_x *x, doub
     memset(t, 0, sizeof *t);
     t->x = *x;
     jt_vec3 v = heli_air_velocity(f->V, f->R, f->S, x->theta, x->phi, &t->psi);
-    jt_mat3 heli_from_ned = jt_mat3_transpose(ned_from_heli(t->psi, x->theta, x->phi));
+    jt_mat3 ned_heli = ned_from_heli(t->psi, x->theta, x->phi);
+    jt_mat3 heli_from_ned = jt_mat3_transpose(ned_heli);
     t->v_heli = v;
     t->alpha_fus = atan2(v.z, v.x);
     heli_loads_out lo;
-    heli_loads_eval(h, x, v, jt_vec3_make(0, 0, 0), f->density, &lo);
+    double hub_height = f->ground ? heli_hub_height(h, f->height, ned_heli) : 0;
+    heli_loads_eval_ground(h, x, v, jt_vec3_make(0, 0, 0), f->density, hub_height, &lo);
     jt_vec3 g_heli = jt_mat3_apply(heli_from_ned, jt_vec3_make(0, 0, h->gravity));
     jt_vec3 ft = jt_vec3_add(jt_vec3_scale(g_heli, h->mass), lo.force_heli);
     jt_vec3 mt = lo.moment_heli;
@@ -410,6 +427,10 @@ static jt_status check_flight(const jt_flight *f, jt_error *err)
     if (!(f->density > 0) || !isfinite(f->density)) {
         return jt_fail(err, JT_ERR_INPUT, "", 0, "trim", "expected air density > 0, found %g",
                        f->density);
+    }
+    if (f->ground && (!(f->height > 0) || !isfinite(f->height))) {
+        return jt_fail(err, JT_ERR_INPUT, "", 0, "trim",
+                       "expected a height above the ground > 0 m, found %g m", f->height);
     }
     return JT_OK;
 }

@@ -7,7 +7,9 @@
  * (0.2 < V_z / v_h < 2, V_x / v_h < 1); fuselage-fit-clamped from the body velocity's incidence
  * and sideslip against the data set's fuselage alpha_max; and the issue's own cases: the Puma at
  * 60 kt and 3000 ft/min "trims" with about -396 kW (-415 kW at the main rotor), now flagged;
- * level flight from hover to 160 kt, inside every model, has an empty list. */
+ * level flight from hover to 160 kt, inside every model, has an empty list;
+ * ground-effect-fit:height from the hub's height above the ground (from the trim's attitude)
+ * against half a radius. */
 #include "jt_test.h"
 
 #include "helicopter/heli_impl.h"
@@ -49,6 +51,21 @@ static bool tail_in_vrs_box(const jt_heli *h, const jt_trim *t)
     return x < 1 && z > 0.2 && z < 2;
 }
 
+/* A trim over a ground with the main rotor's hub near z_over_r radii above it: the flag's own
+ * definition, the hub's height from the trim's attitude below half a radius. */
+static jt_trim check_ground(const jt_heli *h, double V, double z_over_r)
+{
+    double H = z_over_r * h->main.radius + h->main.hub_heli.z;
+    jt_flight f = {.V = V, .density = rho0, .ground = true, .height = H};
+    jt_trim t;
+    jt_error err = {0};
+    assert_int_equal(jt_trim_solve(h, &f, NULL, &t, &err), JT_OK);
+    jt_quat q = jt_quat_from_euler321(t.psi, t.x.theta, t.x.phi);
+    double z = H - jt_quat_rotate(q, h->main.hub_heli).z;
+    assert_int_equal(has(&t, JT_VALIDITY_GROUND_EFFECT), z < 0.5 * h->main.radius);
+    return t;
+}
+
 /* Each flag against its definition over a grid of speeds, descent rates and sideslips. */
 static void check_definitions(const jt_heli *h, const jt_trim *t)
 {
@@ -79,6 +96,18 @@ static void test_flags_by_definition(void **state)
                     for (int id = 0; id < JT_VALIDITY_COUNT; id++) {
                         seen[id] += has(&t, (jt_validity_id)id);
                     }
+                }
+            }
+        }
+        for (double v = 0; v <= 40; v += 20) {
+            for (double z = 0.4; z < 1.6; z += 0.2) {
+                if (z * h.main.radius + h.main.hub_heli.z < 0.2) {
+                    continue; /* the c.g. would be at or below the ground */
+                }
+                jt_trim t = check_ground(&h, v * kt, z);
+                check_definitions(&h, &t);
+                for (int id = 0; id < JT_VALIDITY_COUNT; id++) {
+                    seen[id] += has(&t, (jt_validity_id)id);
                 }
             }
         }
