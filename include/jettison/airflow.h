@@ -8,8 +8,9 @@
  * of the distance s from the disc along the axis: 0 far above, v_i at the disc, 2 v_i far below
  * (momentum theory's fully developed wake). Below the disc the wake contracts as continuity
  * asks, R_w(s) = R sqrt(v_i / v(s)), to R / sqrt(2) far below. The edge is smoothed over a band
- * of the wake's radius, and near the ground the induced velocity drops by the ground-effect
- * factor.
+ * of the wake's radius. The induced velocity at the disc is the trim's, which holds the ground
+ * effect when the trim had a ground (jt_ground_effect_factor); within a rotor radius of the
+ * ground the flow towards it stagnates and turns outward (jt_rotor_wake_velocity).
  *
  * Difference vector: the fuselage bends the local flow at the store's mount; a polar of kind
  * difference-vector gives dv per inflow direction; scaled by the inflow speed it is a gust on
@@ -32,9 +33,8 @@ typedef struct jt_rotor_wake {
     double chi;          /* wake skew angle from the normal (rad, [0, pi]): above pi/2 the flow
                             through the disc goes up (windmill-brake) and the wake with it */
     double edge;         /* half-width of the smoothed edge, fraction of the radius; 0.1 */
-    double hub_height;   /* hub height above the ground (m); <= 0 or inf: out of ground effect */
-    double mu_over_lambda; /* advance ratio over inflow ratio, mu / lambda0 (ground effect
-                              fades with speed); 0 in hover */
+    double hub_height;   /* hub height above the ground (m), which is taken parallel to the
+                            disc; <= 0 or inf: no ground */
 } jt_rotor_wake;
 
 /* A wake from the trim: the skew direction is the in-plane part of the air's velocity relative
@@ -43,14 +43,12 @@ JT_API jt_rotor_wake jt_rotor_wake_make(jt_vec3 hub_heli, jt_vec3 normal_heli, d
                                         double v_induced, double chi, jt_vec3 u_air_heli);
 
 /* The downwash at a point: the air's velocity (m/s, heli axes) that the wake adds there, along
- * the wake axis (away from the disc); zero outside the cylinder and below the ground. */
+ * the wake axis (away from the disc); zero outside the cylinder and below the ground. Within
+ * one rotor radius delta of the ground (hub_height > 0) its component towards the ground, w,
+ * is w zeta (2 - zeta) at zeta = height above the ground / delta (0 at the ground), and the
+ * flux lost turns outward: rho w (1 - zeta) / delta for the point's offset rho, parallel to
+ * the ground, from where the wake axis meets it (an axisymmetric stagnation flow). */
 JT_API jt_vec3 jt_rotor_wake_velocity(const jt_rotor_wake *w, jt_vec3 p_heli);
-
-/* Cheeseman-Bennett in Padfield's form (eq. 3.218): the induced velocity in ground effect
- * relative to out of it at the same thrust, 1 - (R / 4z)^2 / (1 + (mu / lambda)^2) for a hub
- * height z above the ground, floored at 0.5 (the formula is meant for z / R above about 0.5);
- * 1 out of ground effect. */
-JT_API double jt_ground_effect_factor(double radius, double hub_height, double mu_over_lambda);
 
 typedef enum jt_fade_law {
     JT_FADE_LINEAR,      /* 1 - s / L, 0 beyond L */

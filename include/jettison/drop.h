@@ -63,6 +63,17 @@ typedef struct jt_drop_result {
     jt_drop_separation separation;
     bool left;                    /* the flight ended when the store had left the danger volume
                                      it was flown with (jt_drop_run_until), not at the duration */
+    /* The ground (state->ground): the plane z_ned = ground_z_ned, the state's height below the
+     * helicopter's reference point at the release command (docs/frames.md, "The ground").
+     * landed: the flight ended at the first sample where the store's lowest point had reached
+     * it (jt_drop_run_ground); t_ground (s from the release command) and ground_pos_ned (m, that
+     * point at the ground, x and y from the release point) are interpolated linearly between
+     * that sample and the one before; NaN when it did not land. */
+    bool ground;
+    double ground_z_ned;
+    bool landed;
+    double t_ground;
+    jt_vec3 ground_pos_ned;
 } jt_drop_result;
 
 /* The helicopter's reference point (NED, m) and attitude at time t (from the release command):
@@ -108,6 +119,15 @@ JT_API jt_status jt_drop_run(const jt_drop_case *c, const jt_trim_query *state,
 JT_API jt_status jt_drop_run_until(const jt_drop_case *c, const jt_trim_query *state,
                                    const jt_danger_volume *horizon, jt_drop_result *out,
                                    jt_error *err);
+/* The same, with the store's shape for the ground: the flight also ends once the store's lowest
+ * point reaches the ground of a state with ground true (jt_drop_result.landed). points: the
+ * store mesh's vertices (m, store axes, from the store's reference point, where its mesh hangs),
+ * n of them; NULL or n = 0: its c.g. stands for its lowest point, which flies the store at most
+ * its own size further (the later end, so the clearance check sees more of the flight, not
+ * less). jt_drop_run_until is this without points. */
+JT_API jt_status jt_drop_run_ground(const jt_drop_case *c, const jt_trim_query *state,
+                                    const jt_danger_volume *horizon, const jt_vec3 *points, int n,
+                                    jt_drop_result *out, jt_error *err);
 JT_API void jt_drop_result_free(jt_drop_result *r);
 
 /* ---- the air the store meets, and how well its polars cover it ---- */

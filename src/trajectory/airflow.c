@@ -24,19 +24,38 @@ jt_rotor_wake jt_rotor_wake_make(jt_vec3 hub_heli, jt_vec3 normal_heli, double r
         jt_vec3 any = fabs(n.x) < 0.9 ? (jt_vec3){1, 0, 0} : (jt_vec3){0, 1, 0};
         skew = jt_vec3_normalize(jt_vec3_sub(any, jt_vec3_scale(n, jt_vec3_dot(any, n))));
     }
-    return (jt_rotor_wake){.hub_heli = hub_heli, .normal_heli = n, .skew_heli = skew,
-                           .radius = radius, .v_induced = v_induced, .chi = chi, .edge = 0.1,
-                           .hub_height = 0, .mu_over_lambda = 0};
+    return (jt_rotor_wake){.hub_heli = hub_heli,
+                           .normal_heli = n,
+                           .skew_heli = skew,
+                           .radius = radius,
+                           .v_induced = v_induced,
+                           .chi = chi,
+                           .edge = 0.1,
+                           .hub_height = 0};
 }
 
-double jt_ground_effect_factor(double radius, double hub_height, double mu_over_lambda)
+/* The ground's stagnation layer (docs/flight-mechanics.md, "Local air"): within one rotor radius
+ * delta of the ground the velocity's component towards it, w, becomes w f(zeta), f = zeta (2 -
+ * zeta), zeta the height over delta (0 at the ground, 1 with zero slope at the layer's top), and
+ * the flux it loses turns outward from where the wake axis meets the ground, u = rho w f'(zeta) /
+ * (2 delta) for the in-plane offset rho: the axisymmetric stagnation flow, divergence-free for a
+ * w constant across the layer. rel: the point from the hub, along: the wake's direction. */
+static jt_vec3 ground_layer(const jt_rotor_wake *w, jt_vec3 rel, jt_vec3 along, double depth,
+                            jt_vec3 v)
 {
-    if (!(hub_height > 0) || !isfinite(hub_height)) {
-        return 1.0;
+    double delta = w->radius, height = w->hub_height - depth;
+    if (!(w->hub_height > 0) || !isfinite(w->hub_height) || !(height < delta)) {
+        return v;
     }
-    double q = radius / (4.0 * hub_height);
-    double k = 1.0 - q * q / (1.0 + mu_over_lambda * mu_over_lambda);
-    return k > 0.5 ? k : 0.5;
+    jt_vec3 down = jt_vec3_scale(w->normal_heli, -1.0);
+    double zeta = height / delta, wn = jt_vec3_dot(v, down), a = jt_vec3_dot(along, down);
+    jt_vec3 centre = jt_vec3_scale(along, w->hub_height / a); /* the axis at the ground */
+    jt_vec3 off = jt_vec3_sub(rel, centre);
+    off = jt_vec3_sub(off, jt_vec3_scale(down, jt_vec3_dot(off, down)));
+    jt_vec3 tangential = jt_vec3_sub(v, jt_vec3_scale(down, wn));
+    jt_vec3 normal = jt_vec3_scale(down, wn * zeta * (2.0 - zeta));
+    jt_vec3 outward = jt_vec3_scale(off, wn * (1.0 - zeta) / delta);
+    return jt_vec3_add(jt_vec3_add(tangential, normal), outward);
 }
 
 /* 1 inside, 0 outside, a cubic smoothstep across r = R +- e */
@@ -87,10 +106,10 @@ jt_vec3 jt_rotor_wake_velocity(const jt_rotor_wake *w, jt_vec3 p_heli)
     if (f == 0.0) {
         return zero;
     }
-    double k = jt_ground_effect_factor(r, w->hub_height, w->mu_over_lambda);
     /* the induced velocity opposes the thrust: along the wake where it goes down; down the
        shaft (-n) in the windmill-brake state, slowing the air that comes up from below */
-    return jt_vec3_scale(along, w->v_induced * k * growth * f);
+    jt_vec3 v = jt_vec3_scale(along, w->v_induced * growth * f);
+    return ground_layer(w, rel, along, depth, v);
 }
 
 const char *jt_fade_law_name(jt_fade_law f)

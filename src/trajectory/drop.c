@@ -12,6 +12,7 @@
 #include "trajectory/drop_impl.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 void jt_drop_result_free_helicopter(jt_drop_result *r)
@@ -67,17 +68,56 @@ static jt_status fly_helicopter(const jt_drop_case *c, const jt_trim_query *stat
  * outside the volume (a mount far off the helicopter): it is a hang-up flown to the end. */
 typedef struct horizon_ctx {
     const jt_drop_case *c;
-    const jt_drop_result *r;
-    const jt_danger_volume *v;
-    bool separated; /* at some sample so far, so t_s is at or before this one */
+    jt_drop_result *r;
+    const jt_danger_volume *v; /* NULL: the flight does not end there */
+    const drop_ctx *x;         /* the store's lowest-point candidates */
+    bool separated;            /* at some sample so far, so t_s is at or before this one */
     bool left;
 } horizon_ctx;
+
+/* The store's lowest point (largest z_ned) at sample s, over x's points (its c.g. without). */
+static jt_vec3 lowest_point(const drop_ctx *x, const jt_traj_sample *s)
+{
+    jt_vec3 low = s->pos_ned;
+    for (int i = 0; i < x->n_points; i++) {
+        jt_vec3 p = jt_vec3_add(s->pos_ned, jt_quat_rotate(s->q_ned_from_body, x->points[i]));
+        low = i == 0 || p.z > low.z ? p : low;
+    }
+    return low;
+}
+
+/* Ends the flight at the first sample whose lowest point is at or below the ground, where the
+ * landing is interpolated from the sample before. */
+static bool landed(horizon_ctx *h, const jt_traj *so_far)
+{
+    jt_drop_result *r = h->r;
+    int n = so_far->n;
+    if (!r->ground || n < 1) {
+        return false;
+    }
+    jt_vec3 b = lowest_point(h->x, &so_far->samples[n - 1]);
+    if (!(b.z >= r->ground_z_ned)) {
+        return false;
+    }
+    jt_vec3 a = n > 1 ? lowest_point(h->x, &so_far->samples[n - 2]) : b;
+    double ta = so_far->samples[n > 1 ? n - 2 : 0].t, tb = so_far->samples[n - 1].t;
+    double u = b.z > a.z ? (r->ground_z_ned - a.z) / (b.z - a.z) : 1.0;
+    u = fmin(1.0, fmax(0.0, u));
+    r->landed = true;
+    r->t_ground = ta + u * (tb - ta);
+    r->ground_pos_ned = jt_vec3_add(a, jt_vec3_scale(jt_vec3_sub(b, a), u));
+    r->ground_pos_ned.z = r->ground_z_ned;
+    return true;
+}
 
 static bool left_danger(void *ctx, const jt_traj *so_far)
 {
     horizon_ctx *h = ctx;
     int n = so_far->n;
-    if (n < 2) {
+    if (landed(h, so_far)) {
+        return true;
+    }
+    if (n < 2 || h->v == NULL) {
         return false;
     }
     jt_rel_sample rel = jt_drop_relative_at(h->c, h->r, so_far->samples, n, n - 2);
@@ -100,8 +140,11 @@ static jt_status fly_store(const jt_drop_case *c, drop_ctx *x, const jt_danger_v
                       .omega_body = {0, 0, 0}};
     jt_traj_opts o = c->opts;
     o.duration = duration;
-    horizon_ctx h = {c, out, horizon, false, false};
-    if (horizon != NULL) {
+    horizon_ctx h = {c, out, horizon, x, false, false};
+    out->landed = false;
+    out->t_ground = NAN;
+    out->ground_pos_ned = (jt_vec3){NAN, NAN, NAN};
+    if (horizon != NULL || out->ground) {
         o.stop = left_danger;
         o.stop_ctx = &h;
     }
@@ -215,23 +258,66 @@ static jt_status fly_with_helicopter(const jt_drop_case *c, const jt_trim_query 
     double span = horizon != NULL ? fmin(full, JT_DROP_HELI_SPAN) : full;
     for (;;) {
         jt_status st = fly_6dof(c, state, x, horizon, span, out, err);
-        if (st != JT_OK || out->left || span >= full) {
+        if (st != JT_OK || out->left || out->landed || span >= full) {
             return st;
         }
         span = fmin(full, 2 * span);
     }
 }
 
+/* The store's mesh vertices from its c.g. (store axes), what lowest_point takes. */
+static jt_vec3 *points_from_cg(const jt_drop_case *c, const jt_vec3 *points, int n)
+{
+    jt_vec3 *out = n > 0 && points != NULL ? malloc((size_t)n * sizeof *out) : NULL;
+    for (int i = 0; out != NULL && i < n; i++) {
+        out[i] = jt_vec3_sub(points[i], c->mass.cg_body);
+    }
+    return out;
+}
+
 jt_status jt_drop_run_until(const jt_drop_case *c, const jt_trim_query *state,
                             const jt_danger_volume *horizon, jt_drop_result *out, jt_error *err)
 {
+    return jt_drop_run_ground(c, state, horizon, NULL, 0, out, err);
+}
+
+static jt_status run_flight(const jt_drop_case *c, const jt_trim_query *state,
+                            const jt_danger_volume *horizon, const jt_vec3 *points, int n,
+                            jt_drop_result *out, jt_error *err);
+
+jt_status jt_drop_run_ground(const jt_drop_case *c, const jt_trim_query *state,
+                             const jt_danger_volume *horizon, const jt_vec3 *points, int n,
+                             jt_drop_result *out, jt_error *err)
+{
     memset(out, 0, sizeof *out);
+    jt_vec3 *from_cg = state->ground ? points_from_cg(c, points, n) : NULL;
+    if (state->ground && n > 0 && points != NULL && from_cg == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, c->path, 0, "store", "out of memory");
+    }
+    jt_status st = run_flight(c, state, horizon, from_cg, from_cg != NULL ? n : 0, out, err);
+    free(from_cg);
+    return st;
+}
+
+static jt_status run_flight(const jt_drop_case *c, const jt_trim_query *state,
+                            const jt_danger_volume *horizon, const jt_vec3 *points, int n,
+                            jt_drop_result *out, jt_error *err)
+{
+    out->ground = state->ground;
+    out->ground_z_ned = state->ground ? state->height : NAN;
+    out->t_ground = NAN;
+    out->ground_pos_ned = (jt_vec3){NAN, NAN, NAN};
     jt_trim_opts to = jt_trim_opts_default();
     jt_status st = jt_heli_case_trim(&c->heli, state, &to, &out->trim, err);
     if (st != JT_OK) {
         return st;
     }
-    drop_ctx x = {.c = c, .r = out, .altitude = state->altitude, .dt = state->dt};
+    drop_ctx x = {.c = c,
+                  .r = out,
+                  .altitude = state->altitude,
+                  .dt = state->dt,
+                  .points = points,
+                  .n_points = n};
     heli_motion(&out->trim, state, &x);
     out->heli_q_ned_from_heli = jt_quat_from_mat3(x.ned_from_heli);
     out->heli_vel_ned = x.heli_vel_ned;

@@ -7,11 +7,28 @@
 
 #include <math.h>
 
-static jt_vec3 local_wind_ned(const drop_ctx *x, jt_mat3 ned_from_heli, jt_vec3 p_heli)
+/* The wake with its hub's height above the ground for the helicopter at heli_pos_ned with
+ * attitude ned_from_heli: the ground stays where it was at the release, the helicopter moves. */
+static jt_rotor_wake wake_over_ground(const drop_ctx *x, jt_vec3 heli_pos_ned,
+                                      jt_mat3 ned_from_heli)
+{
+    jt_rotor_wake w = x->wake;
+    if (x->r->ground) {
+        jt_vec3 hub_ned = jt_vec3_add(heli_pos_ned, jt_mat3_apply(ned_from_heli, w.hub_heli));
+        w.hub_height = x->r->ground_z_ned - hub_ned.z;
+        w.hub_height = w.hub_height > 0 ? w.hub_height : 1e-9; /* the hub at the ground: all of
+                                                                 the wake is below it */
+    }
+    return w;
+}
+
+static jt_vec3 local_wind_ned(const drop_ctx *x, jt_vec3 heli_pos_ned, jt_mat3 ned_from_heli,
+                              jt_vec3 p_heli)
 {
     jt_vec3 w = {0, 0, 0};
     if (x->has_wake) {
-        w = jt_rotor_wake_velocity(&x->wake, p_heli);
+        jt_rotor_wake wake = wake_over_ground(x, heli_pos_ned, ned_from_heli);
+        w = jt_rotor_wake_velocity(&wake, p_heli);
     }
     double s = jt_vec3_dist(p_heli, x->c->mount_heli);
     w = jt_vec3_add(w, jt_vec3_scale(x->gust_at_mount_heli,
@@ -33,7 +50,8 @@ jt_vec3 jt_drop_store_air_velocity(const drop_ctx *x, double t, jt_vec3 pos_ned,
     jt_mat3 ned_from_store = jt_quat_to_mat3(q_ned_from_store);
     *heli_from_store = jt_mat3_mul(heli_from_ned, ned_from_store);
     jt_mat3 store_from_ned = jt_mat3_transpose(ned_from_store);
-    jt_vec3 v_air_ned = jt_vec3_sub(vel_ned, local_wind_ned(x, ned_from_heli, *p_heli));
+    jt_vec3 v_air_ned =
+        jt_vec3_sub(vel_ned, local_wind_ned(x, heli_pos_ned, ned_from_heli, *p_heli));
     return jt_mat3_apply(store_from_ned, v_air_ned);
 }
 
@@ -42,7 +60,12 @@ jt_vec3 jt_drop_store_air_velocity(const drop_ctx *x, double t, jt_vec3 pos_ned,
 jt_vec3 jt_drop_air_at_mount_heli(const jt_drop_case *c, const jt_trim *tr, const drop_ctx *x)
 {
     jt_vec3 u = jt_vec3_scale(tr->v_heli, -1.0);
-    return x->has_wake ? jt_vec3_add(u, jt_rotor_wake_velocity(&x->wake, c->mount_heli)) : u;
+    if (!x->has_wake) {
+        return u;
+    }
+    jt_mat3 ned_from_heli = jt_quat_to_mat3(jt_quat_from_euler321(tr->psi, tr->x.theta, tr->x.phi));
+    jt_rotor_wake wake = wake_over_ground(x, (jt_vec3){0, 0, 0}, ned_from_heli);
+    return jt_vec3_add(u, jt_rotor_wake_velocity(&wake, c->mount_heli));
 }
 
 void jt_drop_airflow_setup(const jt_drop_case *c, const jt_trim *tr, drop_ctx *x)
@@ -51,9 +74,8 @@ void jt_drop_airflow_setup(const jt_drop_case *c, const jt_trim *tr, drop_ctx *x
     x->has_wake = c->downwash && c->has_rotor && tr->v_i > 0;
     if (x->has_wake) {
         jt_vec3 normal = {sin(c->rotor_tilt), 0, -cos(c->rotor_tilt)};
-        x->wake = jt_rotor_wake_make(c->rotor_hub_heli, normal, c->rotor_radius, tr->v_i,
-                                     tr->chi, u_air_heli);
-        x->wake.mu_over_lambda = tr->lambda0 > 0 ? tr->mu / tr->lambda0 : 0;
+        x->wake = jt_rotor_wake_make(c->rotor_hub_heli, normal, c->rotor_radius, tr->v_i, tr->chi,
+                                     u_air_heli);
     }
     if (c->dv_polar != NULL) {
         x->gust_at_mount_heli =

@@ -65,6 +65,9 @@ typedef struct drop_ctx {
     double t_offset;            /* s: the flight's time at the integrator's 0 (a re-flight of
                                    a piece of it starts later) */
     double origin_z;            /* geometric altitude of the NED origin (m) */
+    const jt_vec3 *points;      /* the store's lowest-point candidates, store axes from its c.g.
+                                   (m); n_points 0: the c.g. itself */
+    int n_points;
 } drop_ctx;
 
 /* ---- the flight (drop.c) ---- */

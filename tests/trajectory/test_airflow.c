@@ -1,8 +1,10 @@
 /* Rotor downwash against the actuator-disc law of momentum theory, the skewed wake's geometry,
- * ground effect, the fade laws, and the fuselage gust from a difference-vector polar. */
+ * the ground's stagnation layer, the fade laws, and the fuselage gust from a difference-vector
+ * polar. */
 #include "jt_test.h"
 
 #include "jettison/airflow.h"
+#include "jettison/helicopter.h"
 #include "jettison/polar.h"
 
 #include <math.h>
@@ -113,6 +115,37 @@ static void test_windmill_wake(void **state)
     assert_true(jt_rotor_wake_velocity(&n, (jt_vec3){-0.5, 0, 1}).z > 0);
 }
 
+/* The divergence of the wake's field at p by central differences (1/s). */
+static double divergence(const jt_rotor_wake *w, jt_vec3 p)
+{
+    const double e = 1e-5;
+    double d = 0;
+    for (int i = 0; i < 3; i++) {
+        jt_vec3 a = p, b = p;
+        double *pa = i == 0   ? &a.x
+                     : i == 1 ? &a.y
+                              : &a.z,
+               *pb = i == 0   ? &b.x
+                     : i == 1 ? &b.y
+                              : &b.z;
+        *pa += e;
+        *pb -= e;
+        jt_vec3 va = jt_rotor_wake_velocity(w, a), vb = jt_rotor_wake_velocity(w, b);
+        d += ((i == 0   ? va.x
+               : i == 1 ? va.y
+                        : va.z) -
+              (i == 0   ? vb.x
+               : i == 1 ? vb.y
+                        : vb.z)) /
+             (2 * e);
+    }
+    return d;
+}
+
+/* Cheeseman-Bennett's factor (Padfield eq. 3.218) by hand; the ground's stagnation layer: the
+ * flow towards the ground vanishes at it, turns outward as rho w / delta there, is the free
+ * wake's from one radius above it, and conserves mass: its divergence is the free wake's times
+ * f = zeta (2 - zeta) (the layer itself adds none). */
 static void test_ground(void **state)
 {
     (void)state;
@@ -120,11 +153,32 @@ static void test_ground(void **state)
     assert_close(jt_ground_effect_factor(5, 5, 2), 1 - 1.0 / 16 / 5, 1e-15); /* fades with mu */
     assert_close(jt_ground_effect_factor(5, 0, 0), 1, 0);
     assert_close(jt_ground_effect_factor(5, 0.5, 0), 0.5, 0);
-    jt_rotor_wake w = hover();
-    w.hub_height = 3.0;
-    double k = 1 - pow(5.0 / 12.0, 2);
-    assert_close(jt_rotor_wake_velocity(&w, (jt_vec3){0, 0, -2}).z, 10.0 * k, 1e-12);
-    assert_close(jt_rotor_wake_velocity(&w, (jt_vec3){0, 0, 1.5}).z, 0, 0); /* underground */
+    jt_rotor_wake w = hover(), free = hover(); /* hub at z -2, R 5, v_i 10 */
+    w.hub_height = 20.0;                       /* the ground at z_heli = 18 */
+    const double r = 5.0, z_ground = 18.0;
+    /* from one radius above the ground, the free wake; the disc's own value is v_i */
+    for (double z = -10; z <= z_ground - r; z += 0.5) {
+        jt_vec3 p = {1.0, 0.5, z}, a = jt_rotor_wake_velocity(&w, p),
+                b = jt_rotor_wake_velocity(&free, p);
+        assert_close(a.x, b.x, 0);
+        assert_close(a.z, b.z, 0);
+    }
+    assert_close(jt_rotor_wake_velocity(&w, (jt_vec3){0, 0, -2}).z, 10.0, 1e-12);
+    for (double x = 0; x <= 3; x += 1) {
+        jt_vec3 at = jt_rotor_wake_velocity(&w, (jt_vec3){x, 0, z_ground - 1e-12});
+        double wn = jt_rotor_wake_velocity(&free, (jt_vec3){x, 0, z_ground - 1e-12}).z;
+        assert_close(at.z, 0, 1e-11);
+        assert_close(at.x, x * wn / r, 1e-9); /* outward, rho w / delta */
+        assert_close(at.y, 0, 1e-12);
+    }
+    for (double zeta = 0.1; zeta < 1; zeta += 0.2) {
+        jt_vec3 p = {1.5, 0.7, z_ground - zeta * r};
+        double f = zeta * (2 - zeta);
+        assert_close(jt_rotor_wake_velocity(&w, p).z, f * jt_rotor_wake_velocity(&free, p).z,
+                     1e-12);
+        assert_close(divergence(&w, p), f * divergence(&free, p), 1e-5);
+    }
+    assert_close(jt_rotor_wake_velocity(&w, (jt_vec3){0, 0, 18.5}).z, 0, 0); /* underground */
 }
 
 static void test_fade(void **state)

@@ -380,6 +380,59 @@ static void test_horizon(void **state)
     jt_drop_case_destroy(c);
 }
 
+/* The ground ends the flight: a store without aerodynamics falls as z0 + g (t - delay)^2 / 2 from
+ * its mount; its lowest point (the c.g. without points; else the lowest of them, fixed in store
+ * axes since nothing turns it) reaches the plane H below the release point at the root of that
+ * quadratic, interpolated between samples (to g dt^2 / 8 over the fall speed); the flight ends at
+ * the first sample at or past it, and the point where it lands moves with the helicopter's
+ * speed. A state without ground flies on. */
+static void test_ground_ends_flight(void **state)
+{
+    (void)state;
+    write_case("  release: {delay: 0.1 s}\n", "simulation: {duration: 5 s, rate: 100 Hz}\n");
+    jt_drop_case *c = NULL;
+    jt_error err = {0};
+    assert_int_equal(load(&c, &err), JT_OK);
+    const double H = 20;
+    jt_trim_query q = {.V = 30, .altitude = 300, .ground = true, .height = H};
+    jt_vec3 cg = jt_drop_store_mass(c).cg_body;
+    jt_vec3 points[2] = {jt_vec3_add(cg, (jt_vec3){1, 0, -0.2}),
+                         jt_vec3_add(cg, (jt_vec3){-0.5, 0.2, 0.4})};
+    for (int with_points = 0; with_points < 2; with_points++) {
+        jt_drop_result r;
+        assert_int_equal(jt_drop_run_ground(c, &q, NULL, with_points ? points : NULL,
+                                            with_points ? 2 : 0, &r, &err),
+                         JT_OK);
+        const jt_traj_sample *s0 = &r.store.samples[0];
+        jt_vec3 low = {0, 0, 0};
+        if (with_points) {
+            low = jt_quat_rotate(s0->q_ned_from_body, jt_vec3_sub(points[1], cg));
+        }
+        double fall = H - (s0->pos_ned.z + low.z); /* R = 0: the store falls from rest in z */
+        double t = 0.1 + sqrt(2 * fall / g0);
+        printf("ground %g m below: lands at %.5f s (closed form %.5f s) at (%.3f, %.3f) m, "
+               "flight ends at %.3f s\n",
+               H, r.t_ground, t, r.ground_pos_ned.x, r.ground_pos_ned.y,
+               r.store.samples[r.store.n - 1].t);
+        assert_true(r.landed);
+        assert_close(r.t_ground, t, 2e-4);
+        assert_close(r.ground_pos_ned.x, s0->pos_ned.x + low.x + q.V * t, 30 * 2e-4);
+        assert_close(r.ground_pos_ned.y, s0->pos_ned.y + low.y, 1e-9);
+        assert_close(r.ground_pos_ned.z, H, 0);
+        assert_true(r.store.samples[r.store.n - 1].t >= r.t_ground);
+        assert_true(r.store.samples[r.store.n - 2].t < r.t_ground);
+        jt_drop_result_free(&r);
+    }
+    q.ground = false;
+    jt_drop_result r;
+    assert_int_equal(jt_drop_run_ground(c, &q, NULL, points, 2, &r, &err), JT_OK);
+    assert_false(r.landed);
+    assert_true(isnan(r.t_ground));
+    assert_close(r.store.samples[r.store.n - 1].t, 5, 1e-9);
+    jt_drop_result_free(&r);
+    jt_drop_case_destroy(c);
+}
+
 /* Leaving a box: clear of it by the radius, moving away, not accelerated back. */
 /* With the 6DoF helicopter, a flight that ends at the danger volume flies the helicopter only
  * 2 s first (JT_DROP_HELI_SPAN) instead of the whole 10 s: the store's flight is the one of a
@@ -982,6 +1035,7 @@ int main(void)
         cmocka_unit_test(test_separation_and_hang_up),
         cmocka_unit_test(test_mount_attitude_degrees),
         cmocka_unit_test(test_horizon),
+        cmocka_unit_test(test_ground_ends_flight),
         cmocka_unit_test(test_danger_volume_left),
         cmocka_unit_test(test_horizon_6dof_span),
         cmocka_unit_test(test_inverse_square_gravity),
