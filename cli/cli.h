@@ -92,6 +92,7 @@ int cmd_run_export(int argc, char **argv); /* `export` (cmd_polar.c has a static
 /* The flight-state options of trim and drop (--V --R --S --T --A), as given. */
 typedef struct cli_flight {
     const char *v, *r, *s, *t, *a;
+    const char *h; /* --H: the height above the ground; NULL: no ground */
 } cli_flight;
 typedef struct jt_trim_query jt_trim_query;
 typedef struct jt_units jt_units;
@@ -99,7 +100,8 @@ typedef struct jt_units jt_units;
 cli_flight cli_flight_defaults(void);
 /* 1 when arg was one of the options (value stored), 0 when not, -1 when its value is missing. */
 int cli_flight_option(cli_args *a, const char *arg, cli_flight *f);
-/* The options in SI (bare numbers: kt, ft/min, deg, ft; T as ISA+dT or absolute); a bad one
+/* The options in SI (bare numbers: kt, ft/min, deg, ft; T as ISA+dT or absolute; --H, bare
+ * ft, > 0, sets q->ground); a bad one
  * fails with JT_ERR_USAGE naming the option. */
 jt_status cli_flight_state(const jt_units *u, const cli_flight *f, jt_trim_query *q,
                            jt_error *err);

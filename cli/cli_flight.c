@@ -1,4 +1,4 @@
-/* The flight-state options shared by trim and drop: --V --R --S --T --A with unit strings. */
+/* The flight-state options shared by trim and drop: --V --R --S --T --A --H with unit strings. */
 #include "cli.h"
 
 #include "jettison/atmosphere.h"
@@ -15,10 +15,10 @@ cli_flight cli_flight_defaults(void)
 
 int cli_flight_option(cli_args *a, const char *arg, cli_flight *f)
 {
-    const char *names[] = {"--V", "--R", "--S", "--T", "--A"};
-    const char **slots[] = {&f->v, &f->r, &f->s, &f->t, &f->a};
+    const char *names[] = {"--V", "--R", "--S", "--T", "--A", "--H"};
+    const char **slots[] = {&f->v, &f->r, &f->s, &f->t, &f->a, &f->h};
     const char *v = NULL;
-    for (int i = 0; i < 5; i++) {
+    for (int i = 0; i < 6; i++) {
         int r = cli_option(a, arg, names[i], &v);
         if (r == 1) {
             *slots[i] = v;
@@ -47,6 +47,15 @@ jt_status cli_flight_state(const jt_units *u, const cli_flight *f, jt_trim_query
     }
     if (st == JT_OK && (st = jt_units_parse_temperature(u, f->t, &ts, err)) != JT_OK) {
         field = "--T";
+    }
+    if (st == JT_OK && f->h != NULL) {
+        q->ground = true;
+        if ((st = jt_units_parse(u, f->h, "m", "ft", &q->height, err)) == JT_OK &&
+            !(q->height > 0)) {
+            st = jt_fail(err, JT_ERR_USAGE, "", 0, "--H",
+                         "expected a height above the ground > 0, found '%s'", f->h);
+        }
+        field = "--H";
     }
     if (st != JT_OK) {
         err->status = JT_ERR_USAGE;

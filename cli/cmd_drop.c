@@ -5,15 +5,17 @@
 #include "jettison/clearance.h"
 #include "jettison/config.h"
 #include "jettison/drop.h"
+#include "jettison/mesh.h"
 #include "jettison/units.h"
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static const char drop_help[] =
     "Usage: jettison drop CASE.yaml --V SPEED [--R RATE] [--S ANGLE] [--T TEMP] [--A ALT]\n"
-    "                     [-o TRAJ.csv|TRAJ.h5]\n"
+    "                     [--H HEIGHT] [-o TRAJ.csv|TRAJ.h5]\n"
     "\n"
     "Trims the case's helicopter at the flight state, releases the store from its mount and\n"
     "flies it in six degrees of freedom through the rotor downwash and the fuselage's\n"
@@ -26,7 +28,10 @@ static const char drop_help[] =
     "  --R  rate of descent, + down    (e.g. 500ft/min; bare: ft/min; default 0)\n"
     "  --S  sideslip, + wind from the right (e.g. 5deg; bare: deg; default 0)\n"
     "  --T  temperature: ISA, ISA+15, 288.15 K, 15 degC (bare: degC; default ISA)\n"
-    "  --A  geopotential altitude      (e.g. 5000ft; bare: ft; default 0)\n";
+    "  --A  geopotential altitude      (e.g. 5000ft; bare: ft; default 0)\n"
+    "  --H  height of the c.g. above the ground (e.g. 20ft, 6 m; bare: ft; default: no\n"
+    "       ground): the main rotor in ground effect, the flight ends when the store\n"
+    "       reaches the ground\n";
 
 typedef struct drop_args {
     const char *path, *output;
@@ -107,16 +112,54 @@ static void print_summary(const drop_args *c, const jt_drop_case *dc, const jt_d
            "c.g. (NED); %ld steps, %ld rejected, %ld evaluations\n",
            last->t, r->left ? " (it had left the danger volume)" : "", rel.z, -rel.x, rel.y,
            r->store.steps, r->store.rejected, r->store.evals);
+    if (r->landed) {
+        printf("landed %.3f s after the release command, %.2f m ahead and %.2f m right of the "
+               "release point, %.2f m below it\n",
+               r->t_ground, r->ground_pos_ned.x, r->ground_pos_ned.y, r->ground_z_ned);
+    }
     print_separation(r);
 }
 
-/* With a clearance section the flight ends once the store has left the helicopter's danger
- * volume, as in a run; the store must hang on its mount. */
+/* What a clearance section adds to the flight: the danger volume that ends it, as in a run
+ * (the store must hang on its mount), and, over a ground, the check that the helicopter's mesh
+ * is above it at the trimmed attitude and the store mesh's vertices for its lowest point. */
+typedef struct drop_extent {
+    bool has_v;
+    jt_danger_volume v;
+    jt_vec3 *points; /* store mesh vertices (store axes, from its reference point); NULL: none */
+    int n_points;
+} drop_extent;
+
+static jt_status ground_extent(const jt_drop_case *dc, const jt_trim_query *q,
+                               const jt_clear_case *cc, drop_extent *x, jt_error *err)
+{
+    jt_trim t;
+    jt_status st = jt_heli_case_trim(jt_drop_helicopter(dc), q, NULL, &t, err);
+    jt_quat q_ned = jt_quat_from_euler321(t.psi, t.x.theta, t.x.phi);
+    st = st == JT_OK ? jt_clear_ground_check(jt_clear_case_helicopter(cc), q_ned, q->height, err)
+                     : st;
+    if (st == JT_ERR_INPUT) { /* the option's value is at fault, not the case */
+        err->status = st = JT_ERR_USAGE;
+        snprintf(err->field, sizeof err->field, "--H");
+    }
+    const jt_mesh *store = jt_clear_case_store(cc);
+    int n = jt_mesh_vertex_count(store);
+    x->points = st == JT_OK && n > 0 ? malloc((size_t)n * sizeof *x->points) : NULL;
+    if (st == JT_OK && n > 0 && x->points == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for %d store vertices", n);
+    }
+    for (int i = 0; x->points != NULL && i < n; i++) {
+        x->points[i] = jt_mesh_vertex(store, i);
+    }
+    x->n_points = x->points != NULL ? n : 0;
+    return st;
+}
+
 static jt_status horizon(const char *path, const jt_units *u, const jt_drop_case *dc,
-                         jt_danger_volume *v, bool *has, jt_error *err)
+                         const jt_trim_query *q, drop_extent *x, jt_error *err)
 {
     jt_cfg *cfg = NULL;
-    *has = false;
+    *x = (drop_extent){0};
     jt_status st = jt_cfg_load(path, &cfg, err);
     if (st != JT_OK || jt_cfg_get(jt_cfg_root(cfg), "clearance") == NULL) {
         jt_cfg_destroy(cfg);
@@ -129,9 +172,10 @@ static jt_status horizon(const char *path, const jt_units *u, const jt_drop_case
     if (st == JT_OK) {
         jt_mass_props m = jt_drop_store_mass(dc);
         jt_clear_traj_opts o = jt_clear_case_opts(cc, &m, 0, INFINITY);
-        jt_clear_danger_volume(jt_clear_case_helicopter(cc), jt_clear_case_store(cc), &o, v);
-        *has = true;
+        jt_clear_danger_volume(jt_clear_case_helicopter(cc), jt_clear_case_store(cc), &o, &x->v);
+        x->has_v = true;
     }
+    st = st == JT_OK && q->ground ? ground_extent(dc, q, cc, x, err) : st;
     jt_clear_case_destroy(cc);
     jt_cfg_destroy(cfg);
     return st;
@@ -155,10 +199,12 @@ int cmd_drop(int argc, char **argv)
     if (st == JT_OK) {
         cli_warn_outside(c.path);
     }
-    jt_danger_volume v;
-    bool has_v = false;
-    st = st == JT_OK ? horizon(c.path, u, dc, &v, &has_v, &err) : st;
-    st = st == JT_OK ? jt_drop_run_until(dc, &q, has_v ? &v : NULL, &r, &err) : st;
+    drop_extent x = {0};
+    st = st == JT_OK ? horizon(c.path, u, dc, &q, &x, &err) : st;
+    st = st == JT_OK
+             ? jt_drop_run_ground(dc, &q, x.has_v ? &x.v : NULL, x.points, x.n_points, &r, &err)
+             : st;
+    free(x.points);
     if (st == JT_OK && c.output != NULL) {
         size_t n = strlen(c.output);
         bool h5 = n > 3 && strcmp(c.output + n - 3, ".h5") == 0;

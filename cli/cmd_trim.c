@@ -12,6 +12,7 @@
 
 static const char trim_help[] =
     "Usage: jettison trim CASE.yaml --V SPEED [--R RATE] [--S ANGLE] [--T TEMP] [--A ALT]\n"
+    "                     [--H HEIGHT]\n"
     "                     [--autorotation] [--json]\n"
     "\n"
     "Trims the helicopter of CASE.yaml in steady straight flight and prints the controls,\n"
@@ -26,6 +27,8 @@ static const char trim_help[] =
     "  --S  sideslip, + wind from the right (e.g. 5deg; bare: deg; default 0)\n"
     "  --T  temperature: ISA, ISA+15, ISA-10, 288.15 K, 15 degC (bare: degC; default ISA)\n"
     "  --A  geopotential altitude      (e.g. 5000ft, 1500 m; bare: ft; default 0)\n"
+    "  --H  height of the c.g. above the ground (e.g. 20ft, 6 m; bare: ft; default: no\n"
+    "       ground): the main rotor in ground effect\n"
     "  --autorotation  find the rate of descent at which the rotors need no power (main and\n"
     "       tail rotor together) at this V, S, T, A, and print it with its trim; no --R\n"
     "\n"
@@ -248,7 +251,8 @@ static jt_status autorotation(const jt_heli_case *hc, jt_trim_query *q, double d
                        "a trim table gives no power: --autorotation needs the built-in model "
                        "(helicopter: {data: HELI.yaml})");
     }
-    jt_flight f = {.V = q->V, .R = 0, .S = q->S, .density = density};
+    jt_flight f = {
+        .V = q->V, .R = 0, .S = q->S, .density = density, .ground = q->ground, .height = q->height};
     jt_status st = jt_trim_autorotation(&hc->heli, &f, NULL, &q->R, t, err);
     if (st != JT_OK && err != NULL) {
         (void)jt_error_locate(err, hc->source, 0, "");

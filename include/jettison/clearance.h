@@ -272,6 +272,13 @@ JT_API jt_status jt_clear_history_write(const char *path, const jt_mesh *helicop
                                         const jt_clear_traj_result *r, int n,
                                         const char *const *labels, jt_error *err);
 
+/* The helicopter's parts are never below the ground: JT_ERR_INPUT (field "H") when the lowest
+ * vertex of its mesh heli (helicopter axes, from the reference point) at attitude
+ * q_ned_from_heli (the trim's) is not above the ground height (m) below the reference point,
+ * naming the vertex and its depth; JT_OK otherwise, and for a mesh without vertices. */
+JT_API jt_status jt_clear_ground_check(const jt_mesh *heli, jt_quat q_ned_from_heli, double height,
+                                       jt_error *err);
+
 /* B's pose in A's frame at time t of such a motion, for B's c.g. at cg_b (B's mesh frame). */
 JT_API jt_pose jt_clear_motion_pose(const jt_rel_motion *motion, jt_vec3 cg_b, double t);
 
