@@ -29,7 +29,7 @@ static jt_heli load(const char *name)
 
 static void bench_state(const jt_heli *h, double kt)
 {
-    jt_flight f = {kt * 1852.0 / 3600, 0, 0, 1.225};
+    jt_flight f = {.V = kt * 1852.0 / 3600, .R = 0, .S = 0, .density = 1.225};
     jt_trim t;
     jt_error err = {0};
     double times[RUNS], trims[RUNS], sink = 0;

@@ -37,6 +37,7 @@ typedef struct rotor_in {
     jt_vec3 rate;   /* body rates / Omega, shaft axes (0 in the trim) */
     double th0, th1s, th1c;
     double beta[3];                      /* beta0, beta1c, beta1s */
+    double hub_height;                   /* m above the ground; <= 0: out of ground effect */
     double lb2, gamma;                   /* flap frequency squared, Lock number */
     double cos_psi[NPSI], sin_psi[NPSI]; /* the azimuth rule's points, computed once */
 } rotor_in;
@@ -241,32 +242,55 @@ static void loads(const rotor_in *in, double delta, jt_vec3 *f, double *rft, jt_
     }
 }
 
-/* lambda0 for the current controls, with in->k1c and in->beta set there. Uniform inflow: one
- * solve of the inflow relation (inflow.c: Glauert's momentum theory, or the empirical curve in
- * the vortex-ring state) for the thrust line ct = c0 + c1 lambda0. With the Pitt-Peters gradient
+/* lambda0 for the current controls with the induced flow k times the free rotor's (ground
+ * effect), k1c and beta at it into *k1c, beta, and the thrust there. Uniform inflow: one solve
+ * of the inflow relation (inflow.c: Glauert's momentum theory, or the empirical curve in the
+ * vortex-ring state) for the thrust line ct = c0 + c1 lambda0. With the Pitt-Peters gradient
  * lambda1c = lambda0 (15 pi / 32) tan(chi / 2) (README, Padfield §3.2.1 form), chi depends on
  * lambda0, so the gradient is iterated to a fixed point (a few passes: it changes lambda0 only
  * through the flapping). */
-static double solve_inflow(rotor_in *in, bool flapping, double mu2, double *ct)
+static double solve_inflow_oge(const rotor_in *in, const rotor_affine *m, bool flapping,
+                               double mu2, double k, double *k1c, double beta[3], double *ct)
 {
-    rotor_affine m;
-    affine_build(in, &m);
-    double lam = 0, k1c = 0, beta[3];
+    double lam = 0;
+    *k1c = 0;
     for (int pass = 0; pass < 50; pass++) {
-        double c0 = affine_ct(&m, flapping, 0, k1c, beta);
-        double c1 = affine_ct(&m, flapping, 1, k1c, beta) - c0;
-        double next = inflow_solve(c0, c1, sqrt(mu2), in->mu.z);
+        double c0 = affine_ct(m, flapping, 0, *k1c, beta);
+        double c1 = affine_ct(m, flapping, 1, *k1c, beta) - c0;
+        /* lambda = k g(c0 + c1 lambda) is lambda' = g(c0 + c1 k lambda') with lambda = k lambda' */
+        double next = k * inflow_solve(c0, c1 * k, sqrt(mu2), in->mu.z);
         bool done = fabs(next - lam) < 1e-14 || !in->r->inflow_gradient;
         lam = next;
         if (done) {
             break;
         }
         double chi = fmin(atan2(sqrt(mu2), lam - in->mu.z), JT_PI / 2);
-        k1c = (15 * JT_PI / 32) * tan(chi / 2);
+        *k1c = (15 * JT_PI / 32) * tan(chi / 2);
     }
-    *ct = affine_ct(&m, flapping, lam, k1c, in->beta);
+    *ct = affine_ct(m, flapping, lam, *k1c, beta);
+    return lam;
+}
+
+/* In ground effect the induced velocity is k_G times the free one at the same thrust
+ * (jt_ground_effect_factor); k_G depends on mu / lambda0, so it is iterated to a fixed point
+ * (constant in hover: one pass; it changes by a fraction of a percent per pass in forward
+ * flight). Sets in->lambda0, k1c and beta at the solution. */
+static double solve_inflow(rotor_in *in, bool flapping, double mu2, double *ct)
+{
+    rotor_affine m;
+    affine_build(in, &m);
+    double radius = in->r->radius, mu = sqrt(mu2);
+    double k = jt_ground_effect_factor(radius, in->hub_height, 0);
+    double lam = solve_inflow_oge(in, &m, flapping, mu2, k, &in->k1c, in->beta, ct);
+    for (int pass = 0; pass < 50 && k != 1.0; pass++) {
+        double next_k = jt_ground_effect_factor(radius, in->hub_height, lam != 0 ? mu / lam : 1e9);
+        if (fabs(next_k - k) < 1e-15) {
+            break;
+        }
+        k = next_k;
+        lam = solve_inflow_oge(in, &m, flapping, mu2, k, &in->k1c, in->beta, ct);
+    }
     in->lambda0 = lam;
-    in->k1c = k1c;
     return lam;
 }
 
@@ -287,8 +311,16 @@ void rotor_eval(const jt_rotor *r, double rho, jt_vec3 v_shaft, double theta0, d
 void rotor_eval_rates(const jt_rotor *r, double rho, jt_vec3 v_shaft, jt_vec3 omega_shaft,
                       double theta0, double theta1s, double theta1c, bool flapping, rotor_out *out)
 {
+    rotor_eval_ground(r, rho, v_shaft, omega_shaft, theta0, theta1s, theta1c, flapping, 0, out);
+}
+
+void rotor_eval_ground(const jt_rotor *r, double rho, jt_vec3 v_shaft, jt_vec3 omega_shaft,
+                       double theta0, double theta1s, double theta1c, bool flapping,
+                       double hub_height, rotor_out *out)
+{
     double vtip = r->omega * r->radius;
     rotor_in in = {.r = r,
+                   .hub_height = hub_height,
                    .mu = jt_vec3_scale(v_shaft, 1 / vtip),
                    .rate = jt_vec3_scale(omega_shaft, 1 / r->omega),
                    .th0 = theta0,

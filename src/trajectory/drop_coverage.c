@@ -117,7 +117,7 @@ double jt_drop_strip_angle(const jt_drop_case *c, const jt_drop_result *r, doubl
         }
         jt_vec3 v = jt_drop_store_air_velocity(&x, s->t, s->pos_ned, s->vel_ned, s->q_ned_from_body,
                                                &p_heli, &heli_from_store);
-        jt_drop_strip_winds(&x, p_heli, heli_from_store, dwind);
+        jt_drop_strip_winds(&x, s->t, p_heli, heli_from_store, dwind);
         double a = jt_store_strip_angle(&c->strips, jt_vec3_norm(v), s->omega_body, dwind) / JT_DEG;
         if (a > worst) {
             worst = a;

@@ -68,6 +68,9 @@ typedef struct drop_ctx {
     double origin_z;            /* geometric altitude of the NED origin (m) */
     double stroke_end[MAX_EJECTORS]; /* s: when each ejector's foot reached the end of its
                                         stroke in the store's last flight (NaN: never) */
+    const jt_vec3 *points;      /* the store's lowest-point candidates, store axes from its c.g.
+                                   (m); n_points 0: the c.g. itself */
+    int n_points;
 } drop_ctx;
 
 /* ---- the flight (drop.c) ---- */
@@ -113,7 +116,7 @@ jt_vec3 jt_drop_store_air_velocity(const drop_ctx *x, double t, jt_vec3 pos_ned,
                                    jt_mat3 *heli_from_store);
 /* The air's velocity at each of the strip stations of the case's store.strips minus at the
  * c.g. at p_heli (store axes), for the strip correction (jt_store_strip_loads). */
-void jt_drop_strip_winds(const drop_ctx *x, jt_vec3 p_heli, jt_mat3 heli_from_store,
+void jt_drop_strip_winds(const drop_ctx *x, double t, jt_vec3 p_heli, jt_mat3 heli_from_store,
                          jt_vec3 *dwind_store);
 /* The inflow at the store's sample s (jt_drop_inflow_at). */
 jt_drop_inflow jt_drop_inflow_of(const drop_ctx *x, const jt_traj_sample *s);
