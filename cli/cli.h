@@ -88,10 +88,11 @@ int cmd_render(int argc, char **argv); /* cmd_render.c */
 int cmd_envelope(int argc, char **argv, const char *verb);
 int cmd_run_export(int argc, char **argv); /* `export` (cmd_polar.c has a static cmd_export) */
 
-
-/* The flight-state options of trim and drop (--V --R --S --T --A), as given. */
+/* The flight-state options of trim and drop (--V --R --S --T --A; the manoeuvre's --turn-rate
+ * or --bank, and --n), as given; NULL: not given. */
 typedef struct cli_flight {
     const char *v, *r, *s, *t, *a;
+    const char *turn_rate, *bank, *n;
 } cli_flight;
 typedef struct jt_trim_query jt_trim_query;
 typedef struct jt_units jt_units;
@@ -99,9 +100,9 @@ typedef struct jt_units jt_units;
 cli_flight cli_flight_defaults(void);
 /* 1 when arg was one of the options (value stored), 0 when not, -1 when its value is missing. */
 int cli_flight_option(cli_args *a, const char *arg, cli_flight *f);
-/* The options in SI (bare numbers: kt, ft/min, deg, ft; T as ISA+dT or absolute); a bad one
- * fails with JT_ERR_USAGE naming the option. */
-jt_status cli_flight_state(const jt_units *u, const cli_flight *f, jt_trim_query *q,
-                           jt_error *err);
+/* The options in SI (bare numbers: kt, ft/min, deg, ft, deg/s; T as ISA+dT or absolute; a bank
+ * becomes the level turn's rate, jt_bank_turn_rate); a bad one fails with JT_ERR_USAGE naming
+ * the option. */
+jt_status cli_flight_state(const jt_units *u, const cli_flight *f, jt_trim_query *q, jt_error *err);
 
 #endif

@@ -15,10 +15,10 @@ cli_flight cli_flight_defaults(void)
 
 int cli_flight_option(cli_args *a, const char *arg, cli_flight *f)
 {
-    const char *names[] = {"--V", "--R", "--S", "--T", "--A"};
-    const char **slots[] = {&f->v, &f->r, &f->s, &f->t, &f->a};
+    const char *names[] = {"--V", "--R", "--S", "--T", "--A", "--turn-rate", "--bank", "--n"};
+    const char **slots[] = {&f->v, &f->r, &f->s, &f->t, &f->a, &f->turn_rate, &f->bank, &f->n};
     const char *v = NULL;
-    for (int i = 0; i < 5; i++) {
+    for (int i = 0; i < 8; i++) {
         int r = cli_option(a, arg, names[i], &v);
         if (r == 1) {
             *slots[i] = v;
@@ -30,8 +30,34 @@ int cli_flight_option(cli_args *a, const char *arg, cli_flight *f)
     return 0;
 }
 
-jt_status cli_flight_state(const jt_units *u, const cli_flight *f, jt_trim_query *q,
-                           jt_error *err)
+/* --turn-rate or --bank (one of them) and --n into q (SI); *field names a bad one. */
+static jt_status manoeuvre(const jt_units *u, const cli_flight *f, jt_trim_query *q,
+                           const char **field, jt_error *err)
+{
+    jt_status st = JT_OK;
+    double n = 1, bank = 0;
+    if (f->turn_rate != NULL && f->bank != NULL) {
+        *field = "--bank";
+        return jt_fail(err, JT_ERR_USAGE, "", 0, "", "give --turn-rate or --bank, not both");
+    }
+    if (f->turn_rate != NULL) {
+        *field = "--turn-rate";
+        st = jt_units_parse(u, f->turn_rate, "rad/s", "deg/s", &q->turn_rate, err);
+    }
+    if (st == JT_OK && f->bank != NULL) {
+        *field = "--bank";
+        st = jt_units_parse(u, f->bank, "rad", "deg", &bank, err);
+        st = st == JT_OK ? jt_bank_turn_rate(bank, q->V, &q->turn_rate, err) : st;
+    }
+    if (st == JT_OK && f->n != NULL) {
+        *field = "--n";
+        st = jt_units_parse(u, f->n, "1", "1", &n, err);
+        q->delta_n = n - 1;
+    }
+    return st;
+}
+
+jt_status cli_flight_state(const jt_units *u, const cli_flight *f, jt_trim_query *q, jt_error *err)
 {
     jt_temperature_spec ts;
     jt_status st = jt_units_parse(u, f->v, "m/s", "kt", &q->V, err);
@@ -47,6 +73,9 @@ jt_status cli_flight_state(const jt_units *u, const cli_flight *f, jt_trim_query
     }
     if (st == JT_OK && (st = jt_units_parse_temperature(u, f->t, &ts, err)) != JT_OK) {
         field = "--T";
+    }
+    if (st == JT_OK) {
+        st = manoeuvre(u, f, q, &field, err);
     }
     if (st != JT_OK) {
         err->status = JT_ERR_USAGE;

@@ -13,6 +13,7 @@
 
 static const char drop_help[] =
     "Usage: jettison drop CASE.yaml --V SPEED [--R RATE] [--S ANGLE] [--T TEMP] [--A ALT]\n"
+    "                     [--turn-rate RATE | --bank ANGLE] [--n LOAD]\n"
     "                     [-o TRAJ.csv|TRAJ.h5]\n"
     "\n"
     "Trims the case's helicopter at the flight state, releases the store from its mount and\n"
@@ -26,7 +27,9 @@ static const char drop_help[] =
     "  --R  rate of descent, + down    (e.g. 500ft/min; bare: ft/min; default 0)\n"
     "  --S  sideslip, + wind from the right (e.g. 5deg; bare: deg; default 0)\n"
     "  --T  temperature: ISA, ISA+15, 288.15 K, 15 degC (bare: degC; default ISA)\n"
-    "  --A  geopotential altitude      (e.g. 5000ft; bare: ft; default 0)\n";
+    "  --A  geopotential altitude      (e.g. 5000ft; bare: ft; default 0)\n"
+    "  --turn-rate RATE | --bank ANGLE, --n LOAD: release in a steady turn or a pull-up or\n"
+    "       push-over, as for 'jettison trim'\n";
 
 typedef struct drop_args {
     const char *path, *output;
@@ -97,8 +100,8 @@ static void print_summary(const drop_args *c, const jt_drop_case *dc, const jt_d
     const jt_traj_sample *last = &r->store.samples[r->store.n - 1];
     printf("%s: trim pitch %.2f deg, roll %.2f deg, collective %.2f deg, v_i %.2f m/s, "
            "chi %.1f deg\n",
-           c->path, r->trim.x.theta * deg, r->trim.x.phi * deg, r->trim.x.theta0 * deg,
-           r->trim.v_i, r->trim.chi * deg);
+           c->path, r->trim.x.theta * deg, r->trim.x.phi * deg, r->trim.x.theta0 * deg, r->trim.v_i,
+           r->trim.chi * deg);
     jt_vec3 heli_ned; /* where the helicopter is then: trimmed, or flown (6dof) */
     jt_quat q_heli;
     jt_drop_heli_pose(dc, r, last->t, &heli_ned, &q_heli);

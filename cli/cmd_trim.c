@@ -1,4 +1,5 @@
-/* jettison trim CASE.yaml --V ... --R ... --S ... --T ... --A ... [--autorotation] [--json] */
+/* jettison trim CASE.yaml --V ... --R ... --S ... --T ... --A ... [--turn-rate ... | --bank ...]
+ * [--n ...] [--autorotation] [--json] */
 #include "cli.h"
 
 #include "jettison/atmosphere.h"
@@ -12,9 +13,10 @@
 
 static const char trim_help[] =
     "Usage: jettison trim CASE.yaml --V SPEED [--R RATE] [--S ANGLE] [--T TEMP] [--A ALT]\n"
-    "                     [--autorotation] [--json]\n"
+    "                     [--turn-rate RATE | --bank ANGLE] [--n LOAD] [--autorotation] [--json]\n"
     "\n"
-    "Trims the helicopter of CASE.yaml in steady straight flight and prints the controls,\n"
+    "Trims the helicopter of CASE.yaml in steady flight (straight, or one of Padfield's steady\n"
+    "manoeuvres: a turn, a pull-up or push-over) and prints the controls,\n"
     "attitudes, rotor inflow, flapping, thrust and power (docs/helicopter.md). CASE.yaml has a\n"
     "'helicopter:' section {data: HELI.yaml} (the built-in Padfield Level-1 model) or\n"
     "{trim_table: TRIMS.csv} (trims from your own tool, interpolated); a helicopter data file\n"
@@ -26,6 +28,12 @@ static const char trim_help[] =
     "  --S  sideslip, + wind from the right (e.g. 5deg; bare: deg; default 0)\n"
     "  --T  temperature: ISA, ISA+15, ISA-10, 288.15 K, 15 degC (bare: degC; default ISA)\n"
     "  --A  geopotential altitude      (e.g. 5000ft, 1500 m; bare: ft; default 0)\n"
+    "  --turn-rate  heading rate of a turn, + right (e.g. 6deg/s; bare: deg/s; default 0;\n"
+    "       in hover: a pirouette)\n"
+    "  --bank  bank angle of a coordinated level turn, + right: the turn rate g tan(bank) / V\n"
+    "       (e.g. 30deg; bare: deg); the trim solves its own bank at that rate\n"
+    "  --n  load factor of a pull-up (> 1) or push-over (< 1), > 0; needs V > 0 and no turn\n"
+    "       (default 1)\n"
     "  --autorotation  find the rate of descent at which the rotors need no power (main and\n"
     "       tail rotor together) at this V, S, T, A, and print it with its trim; no --R\n"
     "\n"
@@ -69,6 +77,11 @@ static int parse_args(int argc, char **argv, trim_args *c)
     }
     if (c->path == NULL || c->flight.v == NULL) {
         return cli_usage_error("trim", "expected CASE.yaml and --V SPEED");
+    }
+    bool turn = c->flight.turn_rate != NULL || c->flight.bank != NULL || c->flight.n != NULL;
+    if (c->autorotation && turn) {
+        return cli_usage_error("trim", "--autorotation is straight 1 g flight: give no "
+                                       "--turn-rate, --bank or --n");
     }
     if (c->autorotation && c->r_given) {
         return cli_usage_error("trim", "--autorotation finds the rate of descent: give no --R");
@@ -125,6 +138,11 @@ static void print_json(const jt_trim_query *q, const jt_trim *t, double rho, con
              {"S_deg", q->S * d},
              {"dT", q->dt},
              {"A", q->altitude},
+             {"turn_rate_deg_s", q->turn_rate * d},
+             {"n", 1 + q->delta_n},
+             {"p_deg_s", t->omega_heli.x * d},
+             {"q_deg_s", t->omega_heli.y * d},
+             {"r_deg_s", t->omega_heli.z * d},
              {"density", rho},
              {"theta0_deg", t->x.theta0 * d},
              {"theta1s_deg", t->x.theta1s * d},
@@ -180,6 +198,11 @@ static void print_text(const char *source, const jt_trim_query *q, const jt_trim
     printf("flight     V %.2f m/s (%.1f kt)  R %.3f m/s  S %.2f deg  dT %.2f K  A %.1f m  "
            "rho %.4f kg/m3\n",
            q->V, q->V * 3600 / 1852, q->R, q->S * d, q->dt, q->altitude, rho);
+    if (q->turn_rate != 0 || q->delta_n != 0) {
+        printf("manoeuvre  turn rate %.3f deg/s  n %.4f  rates p %.3f  q %.3f  r %.3f deg/s\n",
+               q->turn_rate * d, 1 + q->delta_n, t->omega_heli.x * d, t->omega_heli.y * d,
+               t->omega_heli.z * d);
+    }
     printf("controls   theta0 %.3f  theta1s %.3f  theta1c %.3f  theta0T %.3f deg\n",
            t->x.theta0 * d, t->x.theta1s * d, t->x.theta1c * d, t->x.theta0t * d);
     printf("attitude   theta %.3f  phi %.3f  psi %.3f deg (heading from the air's track)\n",
@@ -248,7 +271,7 @@ static jt_status autorotation(const jt_heli_case *hc, jt_trim_query *q, double d
                        "a trim table gives no power: --autorotation needs the built-in model "
                        "(helicopter: {data: HELI.yaml})");
     }
-    jt_flight f = {q->V, 0, q->S, density};
+    jt_flight f = {.V = q->V, .R = 0, .S = q->S, .density = density};
     jt_status st = jt_trim_autorotation(&hc->heli, &f, NULL, &q->R, t, err);
     if (st != JT_OK && err != NULL) {
         (void)jt_error_locate(err, hc->source, 0, "");

@@ -15,7 +15,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     jt_status st = jt_trim_table_load(path, fz_units(), &t, &err);
     fz_check(st, &err);
     if (st == JT_OK) {
-        const jt_trim_query q[] = {{0, 0, 0, 0, 0}, {41.2, 2.5, 0.1, 10, 1000}, {1, 1, 1, 1, 1}};
+        const jt_trim_query q[] = {{.V = 0},
+                                   {.V = 41.2, .R = 2.5, .S = 0.1, .dt = 10, .altitude = 1000},
+                                   {.V = 1, .R = 1, .S = 1, .dt = 1, .altitude = 1}};
         for (int i = 0; i < (int)(sizeof q / sizeof q[0]); i++) {
             jt_trim out;
             st = jt_trim_table_lookup(t, &q[i], &out, &err);

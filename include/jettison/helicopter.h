@@ -88,12 +88,26 @@ JT_API jt_status jt_heli_read(const jt_cfg_node *map, const jt_units *u, jt_heli
 
 /* A steady flight state. V is the horizontal airspeed (m/s), R the rate of descent (m/s,
  * positive down: climb is negative), S the sideslip angle (rad, docs/frames.md: positive with
- * the wind from the right; ignored when V = 0), density the air's (kg/m3). Flight is straight,
- * without wind (air-relative = ground-relative) and with zero body rates. */
+ * the wind from the right; ignored when V = 0), density the air's (kg/m3). Without wind
+ * (air-relative = ground-relative). The trailing members, zero for straight flight with zero
+ * body rates, make it one of Padfield's steady manoeuvres (docs/helicopter.md, "Manoeuvres"):
+ * turn_rate the heading rate about the vertical (rad/s, + right turn; in hover a pirouette),
+ * delta_n the load factor less one of a pull-up (> 0) or push-over (< 0, n = 1 + delta_n > 0):
+ * the flight path turns about the horizontal normal to it at delta_n g / |(V, R)|, which needs
+ * V > 0. One or the other, not both: a pull-up in a turn is no steady manoeuvre. */
 typedef struct jt_flight {
     double V, R, S;
     double density;
+    double turn_rate; /* rad/s */
+    double delta_n;   /* n - 1 */
 } jt_flight;
+
+/* The turn rate of a coordinated level turn at bank angle bank (rad) and airspeed V (m/s):
+ * tan(bank) = turn_rate V / g with standard gravity g = 9.80665 m/s2 (the envelope's and the
+ * CLI's conversion; the trim then solves its own bank at that rate). JT_ERR_INPUT (field
+ * "bank") for |bank| >= 90 deg or a non-finite bank, and for a bank in hover (V = 0), where no
+ * turn rate gives a bank: a pirouette is given as a turn rate. */
+JT_API jt_status jt_bank_turn_rate(double bank, double V, double *turn_rate, jt_error *err);
 
 /* The controls and attitudes the trim solves for (rad). Blade pitch at azimuth psi (from the
  * tail, in the direction of rotation) and radius r/R: theta0 + twist r/R + theta1s sin psi +
@@ -159,6 +173,8 @@ typedef struct jt_trim {
     jt_trim_x x;
     double psi;             /* heading relative to the horizontal air velocity (rad) */
     jt_vec3 v_heli;         /* velocity of the c.g. relative to the air, body axes, m/s */
+    jt_vec3 omega_heli;     /* body rates of the manoeuvre (jt_flight.turn_rate, delta_n), rad/s,
+                               body axes: 0 in straight flight */
     double alpha_fus;       /* fuselage angle of attack, rad */
     double lambda0;         /* main rotor uniform induced inflow ratio, v_i / (Omega R) */
     double v_i;             /* main rotor induced velocity at the disc, m/s (down the shaft) */
@@ -229,6 +245,8 @@ typedef struct jt_trim_table jt_trim_table; /* opaque, immutable */
  * (m); V, R, S as in jt_flight. */
 typedef struct jt_trim_query {
     double V, R, S, dt, altitude;
+    double turn_rate; /* rad/s, the ground-frame heading rate, + = right turn, 0 = straight */
+    double delta_n;   /* load factor less one, n - 1, from a pull-up/push-over; 0 = 1 g */
 } jt_trim_query;
 
 /* Reads a CSV table with a header row. Input columns V, R, S, dT, A; output columns theta, phi,

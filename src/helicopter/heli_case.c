@@ -147,6 +147,12 @@ jt_status jt_heli_case_trim(const jt_heli_case *c, const jt_trim_query *q, const
                             jt_trim *out, jt_error *err)
 {
     if (c->is_table) {
+        if (q->turn_rate != 0 || q->delta_n != 0) {
+            return jt_fail(err, JT_ERR_INPUT, c->source, 0, "n",
+                           "a trim table holds straight 1 g flight only: expected no turn and "
+                           "n = 1, found turn rate %g deg/s, n %g",
+                           q->turn_rate / JT_DEG, 1 + q->delta_n);
+        }
         return jt_trim_table_lookup(c->table, q, out, err);
     }
     jt_air air;
@@ -154,7 +160,7 @@ jt_status jt_heli_case_trim(const jt_heli_case *c, const jt_trim_query *q, const
     if (st != JT_OK) {
         return st;
     }
-    jt_flight f = {q->V, q->R, q->S, air.density};
+    jt_flight f = {q->V, q->R, q->S, air.density, q->turn_rate, q->delta_n};
     st = jt_trim_solve(&c->heli, &f, opts, out, err);
     /* a trim that fails is the data set's at that state: name the file it came from */
     if (st != JT_OK && err != NULL) {

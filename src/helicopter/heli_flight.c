@@ -63,8 +63,8 @@ static bool vec3_finite(jt_vec3 v)
 jt_status jt_heli_add_store(jt_heli *h, const jt_heli_store *store, jt_error *err)
 {
     if (h->n_stores >= JT_HELI_MAX_STORES) {
-        return jt_fail(err, JT_ERR_INPUT, "", 0, "stores",
-                       "expected at most %d carried stores", JT_HELI_MAX_STORES);
+        return jt_fail(err, JT_ERR_INPUT, "", 0, "stores", "expected at most %d carried stores",
+                       JT_HELI_MAX_STORES);
     }
     if (!(store->mass > 0) || !isfinite(store->mass)) {
         return jt_fail(err, JT_ERR_INPUT, "", 0, "mass",
@@ -191,9 +191,10 @@ static jt_status fly_loads(void *ctx, double t, const jt_rb_state *s, jt_loads *
     return JT_OK;
 }
 
-/* The trim must be the steady motion of (V, R): its body velocity is heli_from_ned (V, 0, R). */
+/* The trim must be the steady motion of (V, R): its body velocity is heli_from_ned (V, 0, R),
+ * and its rates those of the state's manoeuvre. */
 static jt_status check_trim(const jt_trim *tr, const jt_trim_query *q, jt_mat3 ned_from_heli,
-                            jt_error *err)
+                            double g, jt_error *err)
 {
     jt_vec3 v_ned = {q->V, 0, q->R};
     jt_vec3 v = jt_mat3_apply(jt_mat3_transpose(ned_from_heli), v_ned);
@@ -203,6 +204,15 @@ static jt_status check_trim(const jt_trim *tr, const jt_trim_query *q, jt_mat3 n
                        "the trim is not the steady flight at V %g m/s, R %g m/s: its body "
                        "velocity (%g, %g, %g) m/s differs by %g m/s",
                        q->V, q->R, tr->v_heli.x, tr->v_heli.y, tr->v_heli.z, miss);
+    }
+    jt_flight f = {q->V, q->R, q->S, 1, q->turn_rate, q->delta_n};
+    jt_vec3 w = jt_mat3_apply(ned_from_heli, tr->omega_heli);
+    double w_miss = jt_vec3_dist(w, heli_manoeuvre_rates_ned(&f, g));
+    if (!(w_miss <= 1e-9 * (1 + jt_vec3_norm(w)))) {
+        return jt_fail(err, JT_ERR_INPUT, "", 0, "trim",
+                       "the trim's body rates are not the manoeuvre's (turn rate %g deg/s, n "
+                       "%g): they differ by %g rad/s",
+                       q->turn_rate / JT_DEG, 1 + q->delta_n, w_miss);
     }
     return JT_OK;
 }
@@ -215,7 +225,7 @@ jt_status jt_heli_fly(const jt_heli *h, const jt_trim *trim, const jt_trim_query
     jt_quat q0 = jt_quat_from_euler321(trim->psi, trim->x.theta, trim->x.phi);
     jt_mat3 ned_from_heli = jt_quat_to_mat3(q0);
     jt_status st = jt_heli_mass_props(h, released, &out->mass, err);
-    st = st == JT_OK ? check_trim(trim, state, ned_from_heli, err) : st;
+    st = st == JT_OK ? check_trim(trim, state, ned_from_heli, h->gravity, err) : st;
     jt_air air;
     st = st == JT_OK ? jt_atmosphere(state->altitude, state->dt, &air, err) : st;
     if (st != JT_OK) {
@@ -233,11 +243,14 @@ jt_status jt_heli_fly(const jt_heli *h, const jt_trim *trim, const jt_trim_query
                           .force = fly_loads,
                           .force_ctx = &x};
     body.gravity.g0 = h->gravity; /* the trim's weight */
-    /* no rates in the trim: every point moves with (V, 0, R) */
+    /* the reference point moves with (V, 0, R); the flown c.g. with the manoeuvre's rates too */
+    jt_vec3 v_cg = jt_vec3_add(
+        jt_vec3_make(state->V, 0, state->R),
+        jt_mat3_apply(ned_from_heli, jt_vec3_cross(trim->omega_heli, out->mass.cg_body)));
     jt_rb_state s0 = {.pos_ned = jt_mat3_apply(ned_from_heli, out->mass.cg_body),
-                      .vel_ned = {state->V, 0, state->R},
+                      .vel_ned = v_cg,
                       .q_ned_from_body = q0,
-                      .omega_body = {0, 0, 0}};
+                      .omega_body = trim->omega_heli};
     jt_traj_opts o = opts != NULL ? *opts : jt_traj_opts_default();
     return jt_traj_run(&body, &s0, &o, &out->traj, err);
 }

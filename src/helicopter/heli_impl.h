@@ -61,6 +61,13 @@ typedef struct heli_loads_out {
 void heli_loads_eval(const jt_heli *h, const jt_trim_x *x, jt_vec3 v_heli, jt_vec3 omega_heli,
                      double rho, heli_loads_out *out);
 
+/* The manoeuvre's angular velocity in the trim's ground axes (x along the horizontal flight
+ * path): (0, delta_n g / |(V, R)|, turn_rate), rad/s (docs/helicopter.md, "Manoeuvres"). */
+jt_vec3 heli_manoeuvre_rates_ned(const jt_flight *f, double gravity);
+/* JT_ERR_INPUT (field "n") for a manoeuvre the trim cannot hold: n <= 0, a non-finite rate, a
+ * pull-up or push-over without forward speed, or one in a turn. */
+jt_status heli_check_manoeuvre(double V, double turn_rate, double delta_n, jt_error *err);
+
 /* The data set's mass plus every carried store's (kg). */
 double heli_total_mass(const jt_heli *h);
 

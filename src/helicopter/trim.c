@@ -184,6 +184,29 @@ double heli_total_mass(const jt_heli *h)
     return m;
 }
 
+jt_vec3 heli_manoeuvre_rates_ned(const jt_flight *f, double gravity)
+{
+    double speed = hypot(f->V, f->R);
+    double q = f->delta_n != 0 && speed > 0 ? f->delta_n * gravity / speed : 0;
+    return jt_vec3_make(0, q, f->turn_rate);
+}
+
+/* The steady manoeuvre's inertial loads (Padfield §4.2.2): with the velocity and the rates
+ * constant in body axes, the c.g. accelerates at omega x v_cg and the angular momentum about
+ * it turns at omega x I omega; *m_in is about the reference point. Zero without rates. */
+static void inertial_loads(const jt_heli *h, jt_vec3 v, jt_vec3 omega, jt_vec3 *f_in, jt_vec3 *m_in)
+{
+    *f_in = *m_in = jt_vec3_make(0, 0, 0);
+    jt_mass_props mp;
+    if (jt_vec3_norm(omega) == 0 || jt_heli_mass_props(h, -1, &mp, NULL) != JT_OK) {
+        return; /* a bad mass is reported by the checks of the loaded helicopter */
+    }
+    jt_vec3 v_cg = jt_vec3_add(v, jt_vec3_cross(omega, mp.cg_body));
+    *f_in = jt_vec3_scale(jt_vec3_cross(omega, v_cg), mp.mass);
+    jt_vec3 h_cg = jt_mat3_apply(mp.inertia_body, omega);
+    *m_in = jt_vec3_add(jt_vec3_cross(omega, h_cg), jt_vec3_cross(mp.cg_body, *f_in));
+}
+
 void jt_trim_eval(const jt_heli *h, const jt_flight *f, const jt_trim_x *x, double res[6],
                   jt_trim *t)
 {
@@ -192,12 +215,15 @@ void jt_trim_eval(const jt_heli *h, const jt_flight *f, const jt_trim_x *x, doub
     jt_vec3 v = heli_air_velocity(f->V, f->R, f->S, x->theta, x->phi, &t->psi);
     jt_mat3 heli_from_ned = jt_mat3_transpose(ned_from_heli(t->psi, x->theta, x->phi));
     t->v_heli = v;
+    t->omega_heli = jt_mat3_apply(heli_from_ned, heli_manoeuvre_rates_ned(f, h->gravity));
     t->alpha_fus = atan2(v.z, v.x);
     heli_loads_out lo;
-    heli_loads_eval(h, x, v, jt_vec3_make(0, 0, 0), f->density, &lo);
+    heli_loads_eval(h, x, v, t->omega_heli, f->density, &lo);
     jt_vec3 g_heli = jt_mat3_apply(heli_from_ned, jt_vec3_make(0, 0, h->gravity));
-    jt_vec3 ft = jt_vec3_add(jt_vec3_scale(g_heli, h->mass), lo.force_heli);
-    jt_vec3 mt = lo.moment_heli;
+    jt_vec3 f_in, m_in;
+    inertial_loads(h, v, t->omega_heli, &f_in, &m_in);
+    jt_vec3 ft = jt_vec3_sub(jt_vec3_add(jt_vec3_scale(g_heli, h->mass), lo.force_heli), f_in);
+    jt_vec3 mt = jt_vec3_sub(lo.moment_heli, m_in);
     /* each carried store's weight at its own c.g.: a bare data set's sums are untouched */
     for (int i = 0; i < h->n_stores; i++) {
         const jt_heli_store *s = &h->stores[i];
@@ -335,6 +361,14 @@ static jt_trim_x hover_guess(const jt_heli *h, double rho)
     return (jt_trim_x){th0, 0, 0, 0.1, m->shaft_tilt, 0};
 }
 
+/* The hover start, banked into a turn as a coordinated one: tan phi = Omega V / g. */
+static jt_trim_x start_guess(const jt_heli *h, const jt_flight *f)
+{
+    jt_trim_x x = hover_guess(h, f->density);
+    x.phi = atan(f->turn_rate * f->V / h->gravity);
+    return x;
+}
+
 static void fill_norms(const solver *s, const double r[6], jt_trim *t, int it)
 {
     t->force_residual = t->moment_residual = 0;
@@ -358,9 +392,15 @@ static jt_status fail_residual(const solver *s, const double r[6], int it, jt_er
         }
     }
     const jt_flight *f = s->target;
-    char step[96] = "";
+    char step[160] = "";
+    int k = 0;
+    if (f->turn_rate != 0 || f->delta_n != 0) {
+        k = snprintf(step, sizeof step, ", turn rate %.4g deg/s, n %.4g", f->turn_rate / JT_DEG,
+                     1 + f->delta_n);
+    }
     if (s->f->V != f->V) {
-        snprintf(step, sizeof step, " (continuation from hover stopped at V %.4g m/s)", s->f->V);
+        snprintf(step + k, sizeof step - (size_t)k,
+                 " (continuation from hover stopped at V %.4g m/s)", s->f->V);
     }
     return jt_fail(err, JT_ERR_NUMERIC, "", 0, "trim",
                    "%s: no trim after %d iterations: %s residual %.3g %s at V %.4g m/s "
@@ -411,6 +451,47 @@ static jt_status check_flight(const jt_flight *f, jt_error *err)
         return jt_fail(err, JT_ERR_INPUT, "", 0, "trim", "expected air density > 0, found %g",
                        f->density);
     }
+    return heli_check_manoeuvre(f->V, f->turn_rate, f->delta_n, err);
+}
+
+jt_status jt_bank_turn_rate(double bank, double V, double *turn_rate, jt_error *err)
+{
+    *turn_rate = 0;
+    if (!(fabs(bank) < JT_PI / 2)) {
+        return jt_fail(err, JT_ERR_INPUT, "", 0, "bank",
+                       "expected |bank| < 90 deg, found %g deg: no level turn", bank / JT_DEG);
+    }
+    if (bank != 0 && !(V > 0)) {
+        return jt_fail(err, JT_ERR_INPUT, "", 0, "bank",
+                       "a bank of %g deg in hover (V %g m/s) gives no turn rate: expected bank 0, "
+                       "or a turn rate for a pirouette",
+                       bank / JT_DEG, V);
+    }
+    *turn_rate = bank != 0 ? 9.80665 * tan(bank) / V : 0;
+    return JT_OK;
+}
+
+jt_status heli_check_manoeuvre(double V, double turn_rate, double delta_n, jt_error *err)
+{
+    if (!isfinite(turn_rate) || !(delta_n > -1) || !isfinite(delta_n)) {
+        return jt_fail(err, JT_ERR_INPUT, "", 0, "n",
+                       "expected a finite turn rate and a load factor n > 0, found turn rate %g "
+                       "deg/s, n %g",
+                       turn_rate / JT_DEG, 1 + delta_n);
+    }
+    if (delta_n != 0 && !(V > 0)) {
+        return jt_fail(err, JT_ERR_INPUT, "", 0, "n",
+                       "a pull-up or push-over (n %g) needs forward speed: at V %g m/s the "
+                       "flight path has no direction to turn; expected n = 1",
+                       1 + delta_n, V);
+    }
+    if (delta_n != 0 && turn_rate != 0) {
+        return jt_fail(err, JT_ERR_INPUT, "", 0, "n",
+                       "a pull-up or push-over (n %g) in a turn (%g deg/s) is no steady "
+                       "manoeuvre: expected one of them (a level turn's load factor is "
+                       "1/cos(bank))",
+                       1 + delta_n, turn_rate / JT_DEG);
+    }
     return JT_OK;
 }
 
@@ -444,13 +525,13 @@ jt_status jt_trim_solve(const jt_heli *h, const jt_flight *f, const jt_trim_opts
         return st;
     }
     solver s = make_solver(h, f, f);
-    jt_trim_x x = o.guess != NULL ? *o.guess : hover_guess(h, f->density);
+    jt_trim_x x = o.guess != NULL ? *o.guess : start_guess(h, f);
     if (o.guess != NULL || f->V <= 10) {
         return newton(&s, &o, &x, out, err);
     }
     st = newton(&s, &o, &x, out, NULL);
     if (st != JT_OK) {
-        x = hover_guess(h, f->density);
+        x = start_guess(h, f);
         st = continuation(h, f, &o, &x, out, err);
     }
     return st;

@@ -31,7 +31,7 @@ static double power_at(const jt_heli *h, double V, double R)
 
 static double autorotation(const jt_heli *h, double V, jt_trim *t)
 {
-    jt_flight f = {V, 0, 0, rho0};
+    jt_flight f = {.V = V, .R = 0, .S = 0, .density = rho0};
     jt_error err = {0};
     double R = NAN;
     if (jt_trim_autorotation(h, &f, NULL, &R, t, &err) != JT_OK) {
@@ -102,7 +102,7 @@ static void test_errors(void **state)
     (void)state;
     jt_heli h = jt_test_load_heli("puma");
     h.main.delta0 *= 12.5; /* 0.1: profile power beyond what a 4 v_h descent gives back */
-    jt_flight f = {60 * kt, 0, 0, rho0};
+    jt_flight f = {.V = 60 * kt, .R = 0, .S = 0, .density = rho0};
     jt_trim t;
     double R = 0;
     jt_error err = {0};
@@ -122,7 +122,8 @@ static void test_cli(void **state)
         jt_test_cli("trim", puma_path, "--V", "60kt", "--autorotation", "--json", NULL);
     assert_int_equal(r.code, 0);
     jt_heli h = jt_test_load_heli("puma");
-    jt_flight f = {60 * kt, 0, 0, jt_test_json_number(r.out, "density")}; /* ISA's */
+    jt_flight f = {
+        .V = 60 * kt, .R = 0, .S = 0, .density = jt_test_json_number(r.out, "density")}; /* ISA's */
     jt_trim t;
     jt_error err = {0};
     double R = NAN;

@@ -128,7 +128,7 @@ static void test_case_files(void **state)
     jt_heli_case c;
     assert_int_equal(jt_heli_case_load(path, u, &c, &err), JT_OK);
     assert_false(c.is_table);
-    jt_trim_query q = {30, 0, 0, 0, 0};
+    jt_trim_query q = {.V = 30, .R = 0, .S = 0, .dt = 0, .altitude = 0};
     jt_trim t;
     assert_int_equal(jt_heli_case_trim(&c, &q, NULL, &t, &err), JT_OK);
     jt_heli_case_free(&c);

@@ -40,7 +40,7 @@ static void check_balance(const char *name, const jt_trim_query *q)
     jt_trim t = trim_at(&h, q, 1e-6);
     double w = h.mass * h.gravity, wr = w * h.main.radius, res[6];
     jt_trim scratch;
-    jt_flight f = {q->V, q->R, q->S, density_at(q)};
+    jt_flight f = {.V = q->V, .R = q->R, .S = q->S, .density = density_at(q)};
     jt_trim_eval(&h, &f, &t.x, res, &scratch);
     jt_vec3 fo, mo;
     jt_heli_loads(&h, &t.x, t.v_heli, jt_vec3_make(0, 0, 0), f.density, &fo, &mo);
@@ -62,13 +62,16 @@ static void check_balance(const char *name, const jt_trim_query *q)
 static void test_loads_balance_at_trim(void **state)
 {
     (void)state;
-    const jt_trim_query puma[] = {{0, 0, 0, 0, 0},
-                                  {40 * kt, 0, 0, 0, 0},
-                                  {80 * kt, 500 * fpm, 0, 0, 0},
-                                  {80 * kt, 0, 10 * JT_DEG, 15, 300},
-                                  {120 * kt, -500 * fpm, -5 * JT_DEG, 0, 0}};
+    const jt_trim_query puma[] = {
+        {.V = 0, .R = 0, .S = 0, .dt = 0, .altitude = 0},
+        {.V = 40 * kt, .R = 0, .S = 0, .dt = 0, .altitude = 0},
+        {.V = 80 * kt, .R = 500 * fpm, .S = 0, .dt = 0, .altitude = 0},
+        {.V = 80 * kt, .R = 0, .S = 10 * JT_DEG, .dt = 15, .altitude = 300},
+        {.V = 120 * kt, .R = -500 * fpm, .S = -5 * JT_DEG, .dt = 0, .altitude = 0}};
     const jt_trim_query bo105[] = {
-        {0, 2, 0, 0, 0}, {50 * kt, 0, -10 * JT_DEG, 0, 0}, {100 * kt, 0, 5 * JT_DEG, -10, 1000}};
+        {.V = 0, .R = 2, .S = 0, .dt = 0, .altitude = 0},
+        {.V = 50 * kt, .R = 0, .S = -10 * JT_DEG, .dt = 0, .altitude = 0},
+        {.V = 100 * kt, .R = 0, .S = 5 * JT_DEG, .dt = -10, .altitude = 1000}};
     for (size_t i = 0; i < sizeof puma / sizeof puma[0]; i++) {
         check_balance("puma", &puma[i]);
     }
@@ -114,7 +117,7 @@ static void test_rate_damping(void **state)
     const char *names[2] = {"puma", "bo105"};
     for (int n = 0; n < 2; n++) {
         jt_heli h = jt_test_load_heli(names[n]);
-        jt_trim_query q = {80 * kt, 0, 0, 0, 0};
+        jt_trim_query q = {.V = 80 * kt, .R = 0, .S = 0, .dt = 0, .altitude = 0};
         jt_trim t = trim_at(&h, &q, 1e-6);
         double rho = density_at(&q), d[3];
         for (int k = 0; k < 3; k++) {
@@ -167,7 +170,7 @@ static void test_zero_release_holds_path(void **state)
     (void)state;
     const char *names[2] = {"puma", "bo105"};
     const jt_trim_query qs[3] = {
-        {80 * kt, 0, 0, 0, 0}, {0, 0, 0, 0, 0}, {60 * kt, 0, 5 * JT_DEG, 10, 500}};
+        {.V = 80 * kt}, {.V = 0}, {.V = 60 * kt, .S = 5 * JT_DEG, .dt = 10, .altitude = 500}};
     for (int n = 0; n < 2; n++) {
         jt_heli h = jt_test_load_heli(names[n]);
         for (int k = 0; k < 3; k++) {
@@ -194,7 +197,7 @@ static void test_descent_sees_denser_air(void **state)
 {
     (void)state;
     jt_heli h = jt_test_load_heli("puma");
-    jt_trim_query q = {60 * kt, 500 * fpm, 0, 0, 0};
+    jt_trim_query q = {.V = 60 * kt, .R = 500 * fpm, .S = 0, .dt = 0, .altitude = 0};
     jt_trim t = trim_at(&h, &q, 1e-10);
     jt_heli_motion m = fly(&h, &t, &q, -1, 2.0);
     double dpos, datt;
@@ -283,7 +286,7 @@ static void test_release_heaves_and_rolls(void **state)
     jt_heli h = jt_test_load_heli("puma");
     jt_heli_store rel = {.mass = 300, .cg_heli = {0.5, 1.6, 1.2}};
     assert_int_equal(jt_heli_add_store(&h, &rel, NULL), JT_OK);
-    jt_trim_query q = {80 * kt, 0, 0, 0, 0};
+    jt_trim_query q = {.V = 80 * kt, .R = 0, .S = 0, .dt = 0, .altitude = 0};
     jt_trim t = trim_at(&h, &q, 1e-6);
     jt_heli_motion m = fly(&h, &t, &q, 0, 2.0);
     double mr = h.mass, g = h.gravity; /* the data set's, once the store has gone */
@@ -356,7 +359,7 @@ static void test_pulse_impulse_momentum(void **state)
 {
     (void)state;
     jt_heli h = jt_test_load_heli("puma");
-    jt_trim_query q = {80 * kt, 0, 0, 0, 0};
+    jt_trim_query q = {.V = 80 * kt, .R = 0, .S = 0, .dt = 0, .altitude = 0};
     jt_trim t = trim_at(&h, &q, 1e-10);
     const double tau = 0.005, dt = 0.01;
     pulse p = {{0, 0, -2e5}, {0.5, 1.6, 1.0}, tau}; /* 1000 N s up at the right pylon */
@@ -411,7 +414,7 @@ static void test_bad_input(void **state)
 {
     (void)state;
     jt_heli h = jt_test_load_heli("puma");
-    jt_trim_query q = {80 * kt, 0, 0, 0, 0};
+    jt_trim_query q = {.V = 80 * kt, .R = 0, .S = 0, .dt = 0, .altitude = 0};
     jt_trim t = trim_at(&h, &q, 1e-6);
     expect_bad_store(&h, (jt_heli_store){.mass = 0}, "mass");
     expect_bad_store(&h, (jt_heli_store){.mass = -1}, "mass");

@@ -31,7 +31,7 @@ static void test_residuals_closed_form(void **state)
     const jt_trim_x xs[2] = {{0.15, -0.05, 0.02, 0.1, 0.03, -0.04},
                              {0.25, 0.08, -0.03, -0.05, -0.2, 0.3}};
     for (int k = 0; k < 2; k++) {
-        jt_flight f = {40 * kt, 2.0, 0.1, 1.1};
+        jt_flight f = {.V = 40 * kt, .R = 2.0, .S = 0.1, .density = 1.1};
         double rb[6], rl[6];
         jt_trim tb, tl;
         jt_trim_eval(&bare, &f, &xs[k], rb, &tb);

@@ -221,7 +221,8 @@ static void test_envelope_converges(void **state)
             jt_flight f[17];
             int n = 0;
             for (double v = 0; v <= vmax[k] + 1e-9; v += 10) {
-                f[n++] = (jt_flight){v * kt, rs[c][0] * fpm, rs[c][1] * JT_DEG, rho0};
+                f[n++] = (jt_flight){
+                    .V = v * kt, .R = rs[c][0] * fpm, .S = rs[c][1] * JT_DEG, .density = rho0};
             }
             jt_trim t[17];
             jt_error err = {0};
@@ -274,7 +275,7 @@ static void test_no_trim_names_residual(void **state)
 {
     (void)state;
     jt_heli h = jt_test_load_heli("bo105");
-    jt_flight f = {300 * kt, 0, 0, rho0};
+    jt_flight f = {.V = 300 * kt, .R = 0, .S = 0, .density = rho0};
     jt_trim t;
     jt_error err = {0};
     assert_int_equal(jt_trim_solve(&h, &f, NULL, &t, &err), JT_ERR_NUMERIC);

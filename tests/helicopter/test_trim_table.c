@@ -96,7 +96,7 @@ static void test_nodes_and_between(void **state)
                              {13 * kt, 1.7, 250},
                              {71.5 * kt, -4.9, 999}};
     for (int i = 0; i < 5; i++) {
-        jt_trim_query q = {qs[i][0], qs[i][1], 0, 0, qs[i][2]};
+        jt_trim_query q = {.V = qs[i][0], .R = qs[i][1], .S = 0, .dt = 0, .altitude = qs[i][2]};
         jt_trim o;
         assert_int_equal(jt_trim_table_lookup(t, &q, &o, &err), JT_OK);
         double v = q.V, r = q.R, a = q.altitude;
@@ -120,14 +120,15 @@ static void test_out_of_range(void **state)
     jt_error err = {0};
     jt_trim_table *t = load(path, &err, JT_OK);
     jt_trim o;
-    jt_trim_query q = {90 * kt, 0, 0, 0, 0};
+    jt_trim_query q = {.V = 90 * kt, .R = 0, .S = 0, .dt = 0, .altitude = 0};
     assert_int_equal(jt_trim_table_lookup(t, &q, &o, &err), JT_ERR_INPUT);
     assert_string_equal(err.field, "V");
     assert_non_null(strstr(err.message, "outside the table's range [0, 41.15"));
-    q = (jt_trim_query){10, 0, 2 * deg, 0, 0}; /* S is constant in the table */
+    q = (jt_trim_query){
+        .V = 10, .R = 0, .S = 2 * deg, .dt = 0, .altitude = 0}; /* S is constant in the table */
     assert_int_equal(jt_trim_table_lookup(t, &q, &o, &err), JT_ERR_INPUT);
     assert_string_equal(err.field, "S");
-    q = (jt_trim_query){10, -6, 0, 0, 0};
+    q = (jt_trim_query){.V = 10, .R = -6, .S = 0, .dt = 0, .altitude = 0};
     assert_int_equal(jt_trim_table_lookup(t, &q, &o, &err), JT_ERR_INPUT);
     assert_string_equal(err.field, "R");
     jt_trim_table_destroy(t);

@@ -628,7 +628,7 @@ jt_heli jt_test_load_heli(const char *name)
 
 jt_trim jt_test_trim(const jt_heli *h, double V, double R, double S, double rho, double tol)
 {
-    jt_flight f = {V, R, S, rho};
+    jt_flight f = {.V = V, .R = R, .S = S, .density = rho};
     jt_trim_opts o = jt_trim_opts_default();
     if (tol > 0) {
         double w = h->mass * h->gravity;
