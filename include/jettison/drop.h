@@ -55,14 +55,17 @@ typedef struct jt_drop_separation {
 typedef struct jt_drop_result {
     jt_trim trim;
     jt_quat heli_q_ned_from_heli; /* the helicopter's trimmed attitude */
-    jt_vec3 heli_vel_ned;         /* its trimmed velocity (m/s): steady, its reference point
-                                     (the data set's c.g.) is at heli_vel_ned t */
+    jt_vec3 heli_vel_ned;         /* its trimmed velocity (m/s) at the release command */
+    jt_vec3 heli_omega_ned;       /* the manoeuvre's angular velocity (rad/s, ground frame,
+                                     constant): zero when straight, where the reference point
+                                     (the data set's c.g.) is at heli_vel_ned t; else a turn's
+                                     circle or a pull-up's arc (docs/flight-mechanics.md) */
     bool heli_6dof;               /* simulation.helicopter: 6dof: after the release it flies */
     jt_heli_motion heli;          /* that flight, its own t = 0 at the release (the delay) */
     jt_traj store;                /* the store's c.g. and attitude, t = 0 at the release command */
     jt_drop_separation separation;
-    bool left;                    /* the flight ended when the store had left the danger volume
-                                     it was flown with (jt_drop_run_until), not at the duration */
+    bool left; /* the flight ended when the store had left the danger volume
+                  it was flown with (jt_drop_run_until), not at the duration */
 } jt_drop_result;
 
 /* The helicopter's reference point (NED, m) and attitude at time t (from the release command):
@@ -79,8 +82,8 @@ JT_API jt_status jt_drop_relative_motion(const jt_drop_case *c, const jt_drop_re
 /* Reads the relative motion and the separation back from a file of jt_drop_write_h5 (what
  * `jettison clear` evaluates). JT_ERR_IO / JT_ERR_FORMAT name the file and the dataset at
  * fault. */
-JT_API jt_status jt_drop_read_motion(const char *path, jt_rel_motion *out,
-                                     jt_drop_separation *sep, jt_error *err);
+JT_API jt_status jt_drop_read_motion(const char *path, jt_rel_motion *out, jt_drop_separation *sep,
+                                     jt_error *err);
 /* The store's mass, c.g. (from its reference point, where its mesh hangs) and inertia. */
 JT_API jt_mass_props jt_drop_store_mass(const jt_drop_case *c);
 /* The case's helicopter, carrying the case's store (and its helicopter.stores) until the
@@ -95,12 +98,12 @@ JT_API void jt_drop_store_mount_where(const jt_drop_case *c, const char **file, 
                                       int *column);
 /* The release's settings: the delay (s), the lug travel (m) and the ejectors (*n of them, the
  * array borrowed from the case). */
-JT_API const jt_ejector *jt_drop_release(const jt_drop_case *c, double *delay,
-                                         double *lug_travel, int *n);
+JT_API const jt_ejector *jt_drop_release(const jt_drop_case *c, double *delay, double *lug_travel,
+                                         int *n);
 
 /* Trims at the flight state and flies the store for simulation.duration. */
-JT_API jt_status jt_drop_run(const jt_drop_case *c, const jt_trim_query *state,
-                             jt_drop_result *out, jt_error *err);
+JT_API jt_status jt_drop_run(const jt_drop_case *c, const jt_trim_query *state, jt_drop_result *out,
+                             jt_error *err);
 /* The same, but the flight ends once the store has left the danger volume (its motion relative
  * to the helicopter, jt_danger_volume_left; the clearance case's jt_clear_danger_volume), at
  * the sample after the one where it had: what a clearance check needs and no more. horizon NULL:
@@ -133,14 +136,14 @@ JT_API jt_drop_inflow jt_drop_inflow_at(const jt_drop_case *c, const jt_drop_res
  * (jt_polar_nearest_sample); and, with a difference-vector polar, the helicopter's inflow at
  * the mount (one direction per flight state) against that polar's samples. */
 typedef struct jt_drop_coverage {
-    double limit_deg;           /* store.polar_coverage_warning (default 30 deg) */
-    double gap_deg;             /* the largest angle met; -1 when no sample qualified */
+    double limit_deg; /* store.polar_coverage_warning (default 30 deg) */
+    double gap_deg;   /* the largest angle met; -1 when no sample qualified */
     double t, alpha_deg, beta_deg, airspeed; /* the first sample with that angle */
-    const char *nearest;        /* the nearest CFD sample's name (borrowed from the polar) */
+    const char *nearest; /* the nearest CFD sample's name (borrowed from the polar) */
     double nearest_alpha_deg, nearest_beta_deg;
-    bool has_dv;                /* the case has a difference-vector polar: */
-    double dv_limit_deg;        /* interaction.difference_vector.coverage_warning (30 deg) */
-    double dv_gap_deg;          /* -1 in still air */
+    bool has_dv;                      /* the case has a difference-vector polar: */
+    double dv_limit_deg;              /* interaction.difference_vector.coverage_warning (30 deg) */
+    double dv_gap_deg;                /* -1 in still air */
     double dv_alpha_deg, dv_beta_deg; /* the helicopter's inflow angles at the mount */
     const char *dv_nearest;
 } jt_drop_coverage;
@@ -160,8 +163,8 @@ JT_API int jt_drop_coverage_warn(const jt_drop_case *c, const jt_drop_coverage *
  * velocity and rates, its c.g. in helicopter axes and its distance from the mount, the
  * helicopter's position and attitude, the store's airspeed and inflow angles; written
  * through a temporary file renamed over path. */
-JT_API jt_status jt_drop_write_csv(const jt_drop_case *c, const jt_drop_result *r,
-                                   const char *path, jt_error *err);
+JT_API jt_status jt_drop_write_csv(const jt_drop_case *c, const jt_drop_result *r, const char *path,
+                                   jt_error *err);
 
 /* The same as HDF5 (readable by h5py, MATLAB): /store/time [n], /store/pos_ned, vel_ned,
  * acc_ned, omega_body, omega_dot_body [n][3], /store/q_ned_from_body [n][4] (w, x, y, z: what
@@ -174,7 +177,7 @@ JT_API jt_status jt_drop_write_csv(const jt_drop_case *c, const jt_drop_result *
  * /release/t_separation (NaN: a hang-up), /release/vel_heli [3], /release/omega_store [3] and
  * /release/left (1 when the flight ended once the store had left the danger volume); SI
  * throughout (format_version 3). */
-JT_API jt_status jt_drop_write_h5(const jt_drop_case *c, const jt_drop_result *r,
-                                  const char *path, jt_error *err);
+JT_API jt_status jt_drop_write_h5(const jt_drop_case *c, const jt_drop_result *r, const char *path,
+                                  jt_error *err);
 
 #endif

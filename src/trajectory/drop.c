@@ -32,11 +32,30 @@ void jt_drop_result_free(jt_drop_result *r)
 
 /* ---- flying ---- */
 
-/* The helicopter's steady motion: heading psi from the trim, flight path along x_ned. */
+/* The helicopter's steady motion: heading psi from the trim, flight path along x_ned, turning
+ * at the trim's rates in a manoeuvre. */
 static void heli_motion(const jt_trim *tr, const jt_trim_query *q, drop_ctx *x)
 {
     x->ned_from_heli = jt_quat_to_mat3(jt_quat_from_euler321(tr->psi, tr->x.theta, tr->x.phi));
     x->heli_vel_ned = (jt_vec3){q->V, 0, q->R};
+    x->heli_omega_ned = jt_mat3_apply(x->ned_from_heli, tr->omega_heli);
+}
+
+/* The store on its mount at the release command: its c.g. moves with the helicopter's point
+ * there (v + omega x r) and turns at the helicopter's rates (in its own axes). */
+static jt_rb_state store_on_mount(const jt_drop_case *c, const drop_ctx *x, const jt_trim *tr)
+{
+    jt_mat3 ned_from_store = jt_mat3_mul(x->ned_from_heli, c->heli_from_mount);
+    jt_vec3 r_ned = jt_mat3_apply(x->ned_from_heli, c->mount_heli);
+    jt_rb_state s0 = {.pos_ned = r_ned,
+                      .vel_ned = x->heli_vel_ned,
+                      .q_ned_from_body = jt_quat_from_mat3(ned_from_store),
+                      .omega_body = {0, 0, 0}};
+    if (jt_vec3_norm(x->heli_omega_ned) > 0) {
+        s0.vel_ned = jt_vec3_add(s0.vel_ned, jt_vec3_cross(x->heli_omega_ned, r_ned));
+        s0.omega_body = jt_mat3_apply(jt_mat3_transpose(c->heli_from_mount), tr->omega_heli);
+    }
+    return s0;
 }
 
 /* The store leaves the helicopter at the end of the delay: fly the lighter helicopter from
@@ -48,7 +67,7 @@ static jt_status fly_helicopter(const jt_drop_case *c, const jt_trim_query *stat
 {
     jt_traj_opts o = c->opts;
     o.duration = duration;
-    jt_drop_reaction reaction = {c, store, out->heli_vel_ned};
+    jt_drop_reaction reaction = {c, store, out};
     jt_heli_push push = {jt_drop_reaction_push, &reaction};
     jt_heli_motion m;
     jt_status st = jt_heli_fly(&c->heli.heli, &out->trim, state, c->released_store,
@@ -91,13 +110,12 @@ static bool left_danger(void *ctx, const jt_traj *so_far)
 static jt_status fly_store(const jt_drop_case *c, drop_ctx *x, const jt_danger_volume *horizon,
                            double duration, jt_drop_result *out, jt_error *err)
 {
-    jt_rigid_body body = {.mass = c->mass, .gravity = c->gravity, .origin_altitude = x->origin_z,
-                          .force = jt_drop_loads, .force_ctx = x};
-    jt_mat3 ned_from_store = jt_mat3_mul(x->ned_from_heli, c->heli_from_mount);
-    jt_rb_state s0 = {.pos_ned = jt_mat3_apply(x->ned_from_heli, c->mount_heli),
-                      .vel_ned = x->heli_vel_ned,
-                      .q_ned_from_body = jt_quat_from_mat3(ned_from_store),
-                      .omega_body = {0, 0, 0}};
+    jt_rigid_body body = {.mass = c->mass,
+                          .gravity = c->gravity,
+                          .origin_altitude = x->origin_z,
+                          .force = jt_drop_loads,
+                          .force_ctx = x};
+    jt_rb_state s0 = store_on_mount(c, x, &out->trim);
     jt_traj_opts o = c->opts;
     o.duration = duration;
     horizon_ctx h = {c, out, horizon, false, false};
@@ -114,8 +132,7 @@ static jt_status fly_store(const jt_drop_case *c, drop_ctx *x, const jt_danger_v
         jt_drop_find_separation(c, &rel, &out->separation);
     }
     jt_rel_motion_free(&rel);
-    return st == JT_OK && out->separation.reached ? jt_drop_refine_separation(c, x, out, err)
-                                                  : st;
+    return st == JT_OK && out->separation.reached ? jt_drop_refine_separation(c, x, out, err) : st;
 }
 
 /* The largest change of the store's position (m) or attitude (rad) between two flights of it,
@@ -207,9 +224,9 @@ static jt_status fly_6dof(const jt_drop_case *c, const jt_trim_query *state, dro
  * not for the whole duration (10 s by default), so both are flown over JT_DROP_HELI_SPAN first,
  * and again over twice that while the store has not left, up to the duration. The store's
  * flight over the span it needs is the same whatever span was flown beyond it. */
-static jt_status fly_with_helicopter(const jt_drop_case *c, const jt_trim_query *state,
-                                     drop_ctx *x, const jt_danger_volume *horizon,
-                                     jt_drop_result *out, jt_error *err)
+static jt_status fly_with_helicopter(const jt_drop_case *c, const jt_trim_query *state, drop_ctx *x,
+                                     const jt_danger_volume *horizon, jt_drop_result *out,
+                                     jt_error *err)
 {
     double full = c->opts.duration - c->delay;
     double span = horizon != NULL ? fmin(full, JT_DROP_HELI_SPAN) : full;
@@ -235,6 +252,7 @@ jt_status jt_drop_run_until(const jt_drop_case *c, const jt_trim_query *state,
     heli_motion(&out->trim, state, &x);
     out->heli_q_ned_from_heli = jt_quat_from_mat3(x.ned_from_heli);
     out->heli_vel_ned = x.heli_vel_ned;
+    out->heli_omega_ned = x.heli_omega_ned;
     /* a delay at or beyond the duration: the hooks never open, the store stays on the trimmed
        helicopter, a hang-up, as with the trimmed helicopter */
     bool fly_heli = c->heli_6dof && c->opts.duration - c->delay > 0;

@@ -14,21 +14,22 @@ static jt_vec3 local_wind_ned(const drop_ctx *x, jt_mat3 ned_from_heli, jt_vec3 
         w = jt_rotor_wake_velocity(&x->wake, p_heli);
     }
     double s = jt_vec3_dist(p_heli, x->c->mount_heli);
-    w = jt_vec3_add(w, jt_vec3_scale(x->gust_at_mount_heli,
-                                     jt_fade(x->c->fade, x->c->fade_length, s)));
+    w = jt_vec3_add(
+        w, jt_vec3_scale(x->gust_at_mount_heli, jt_fade(x->c->fade, x->c->fade_length, s)));
     return jt_mat3_apply(ned_from_heli, w);
 }
 
 /* The store's velocity relative to the local air (store axes) at time t, and where it is in
  * helicopter axes (p_heli): what its polar is looked up at. */
-jt_vec3 jt_drop_store_air_velocity(const drop_ctx *x, double t, jt_vec3 pos_ned,
-                                   jt_vec3 vel_ned, jt_quat q_ned_from_store, jt_vec3 *p_heli,
+jt_vec3 jt_drop_store_air_velocity(const drop_ctx *x, double t, jt_vec3 pos_ned, jt_vec3 vel_ned,
+                                   jt_quat q_ned_from_store, jt_vec3 *p_heli,
                                    jt_mat3 *heli_from_store)
 {
     jt_vec3 heli_pos_ned;
     jt_quat heli_q;
     jt_drop_heli_pose(x->c, x->r, t, &heli_pos_ned, &heli_q);
-    jt_mat3 ned_from_heli = jt_quat_to_mat3(heli_q), heli_from_ned = jt_mat3_transpose(ned_from_heli);
+    jt_mat3 ned_from_heli = jt_quat_to_mat3(heli_q),
+            heli_from_ned = jt_mat3_transpose(ned_from_heli);
     *p_heli = jt_mat3_apply(heli_from_ned, jt_vec3_sub(pos_ned, heli_pos_ned));
     jt_mat3 ned_from_store = jt_quat_to_mat3(q_ned_from_store);
     *heli_from_store = jt_mat3_mul(heli_from_ned, ned_from_store);
@@ -41,7 +42,9 @@ jt_vec3 jt_drop_store_air_velocity(const drop_ctx *x, double t, jt_vec3 pos_ned,
  * the downwash, what the difference-vector polar is looked up at. */
 jt_vec3 jt_drop_air_at_mount_heli(const jt_drop_case *c, const jt_trim *tr, const drop_ctx *x)
 {
-    jt_vec3 u = jt_vec3_scale(tr->v_heli, -1.0);
+    /* the mount's own motion in a manoeuvre: v + omega x r */
+    jt_vec3 v_mount = jt_vec3_add(tr->v_heli, jt_vec3_cross(tr->omega_heli, c->mount_heli));
+    jt_vec3 u = jt_vec3_scale(v_mount, -1.0);
     return x->has_wake ? jt_vec3_add(u, jt_rotor_wake_velocity(&x->wake, c->mount_heli)) : u;
 }
 
@@ -51,8 +54,8 @@ void jt_drop_airflow_setup(const jt_drop_case *c, const jt_trim *tr, drop_ctx *x
     x->has_wake = c->downwash && c->has_rotor && tr->v_i > 0;
     if (x->has_wake) {
         jt_vec3 normal = {sin(c->rotor_tilt), 0, -cos(c->rotor_tilt)};
-        x->wake = jt_rotor_wake_make(c->rotor_hub_heli, normal, c->rotor_radius, tr->v_i,
-                                     tr->chi, u_air_heli);
+        x->wake = jt_rotor_wake_make(c->rotor_hub_heli, normal, c->rotor_radius, tr->v_i, tr->chi,
+                                     u_air_heli);
         x->wake.mu_over_lambda = tr->lambda0 > 0 ? tr->mu / tr->lambda0 : 0;
     }
     if (c->dv_polar != NULL) {
@@ -76,7 +79,7 @@ jt_drop_inflow jt_drop_inflow_of(const drop_ctx *x, const jt_traj_sample *s)
     jt_drop_inflow in = {.t = s->t};
     jt_mat3 heli_from_store;
     in.v_air_store = jt_drop_store_air_velocity(x, s->t, s->pos_ned, s->vel_ned, s->q_ned_from_body,
-                                        &p_heli, &heli_from_store);
+                                                &p_heli, &heli_from_store);
     in.airspeed = jt_vec3_norm(in.v_air_store);
     jt_dir_to_angles_deg(in.v_air_store, &in.alpha_deg, &in.beta_deg);
     return in;

@@ -23,41 +23,42 @@ typedef struct coverage_rule {
 struct jt_drop_case {
     char path[512];
     jt_heli_case heli;
-    int released_store;         /* the case's store in heli.heli.stores: the built-in trim carries
-                                   it with the other stores of helicopter.stores (-1: a trim
-                                   table, whose trims are the loaded helicopter's already) */
+    int released_store; /* the case's store in heli.heli.stores: the built-in trim carries
+                           it with the other stores of helicopter.stores (-1: a trim
+                           table, whose trims are the loaded helicopter's already) */
     jt_mass_props mass;
     jt_polar *polar, *dv_polar; /* dv_polar may be NULL */
     coverage_rule polar_cov, dv_cov;
     jt_store_aero aero;
-    jt_vec3 mount_heli;         /* the store's c.g. on the mount, heli axes (m) */
-    char mount_file[512];       /* where store.mount.position is written */
+    jt_vec3 mount_heli;   /* the store's c.g. on the mount, heli axes (m) */
+    char mount_file[512]; /* where store.mount.position is written */
     int mount_line, mount_column;
-    jt_mat3 heli_from_mount;    /* store axes on the mount, in heli axes */
-    double delay;               /* s: the hooks open */
-    double lug_travel;          /* m: without ejectors, the store is free of its hooks once its
-                                   c.g. has moved this far from its carriage position */
+    jt_mat3 heli_from_mount; /* store axes on the mount, in heli axes */
+    double delay;            /* s: the hooks open */
+    double lug_travel;       /* m: without ejectors, the store is free of its hooks once its
+                                c.g. has moved this far from its carriage position */
     int n_ejectors;
     jt_ejector ejectors[MAX_EJECTORS];
     bool downwash;
-    bool has_rotor;             /* the main rotor's disc for the downwash: from the data set, or */
-    jt_vec3 rotor_hub_heli;     /* interaction.rotor (a trim table has none) */
+    bool has_rotor;         /* the main rotor's disc for the downwash: from the data set, or */
+    jt_vec3 rotor_hub_heli; /* interaction.rotor (a trim table has none) */
     double rotor_radius, rotor_tilt;
     jt_fade_law fade;
-    double fade_length;         /* m */
+    double fade_length; /* m */
     jt_traj_opts opts;
     jt_gravity gravity;
-    bool heli_6dof;             /* the helicopter flies in 6DoF after the release (frozen
-                                   controls, lighter by the store) instead of its trim */
+    bool heli_6dof; /* the helicopter flies in 6DoF after the release (frozen
+                       controls, lighter by the store) instead of its trim */
 };
 
 /* What the store's flight needs besides the case: the helicopter's motion and the airflow set
  * up from the trim. */
 typedef struct drop_ctx {
     const jt_drop_case *c;
-    const jt_drop_result *r;    /* the helicopter's motion */
-    jt_mat3 ned_from_heli;      /* at the trim */
+    const jt_drop_result *r; /* the helicopter's motion */
+    jt_mat3 ned_from_heli;   /* at the trim */
     jt_vec3 heli_vel_ned;
+    jt_vec3 heli_omega_ned; /* the manoeuvre's rates (rad/s, ground frame; 0: straight) */
     jt_rotor_wake wake;
     bool has_wake;
     jt_vec3 gust_at_mount_heli; /* the unfaded fuselage gust */
@@ -66,6 +67,18 @@ typedef struct drop_ctx {
                                    a piece of it starts later) */
     double origin_z;            /* geometric altitude of the NED origin (m) */
 } drop_ctx;
+
+/* ---- the helicopter's motion (drop_heli.c) ---- */
+
+/* The trimmed steady motion at t (s from the release command): the reference point, attitude
+ * and velocity; straight (r->heli_omega_ned zero) or turning at r->heli_omega_ned. */
+void jt_drop_heli_steady(const jt_drop_result *r, double t, jt_vec3 *pos_ned,
+                         jt_quat *q_ned_from_heli, jt_vec3 *vel_ned);
+/* Where the 6DoF flight's own frame (its NED origin at the reference point at the release, its
+ * axes those of the trim) lies in the drop's: the steady motion's position at the delay, and the
+ * rotation of the manoeuvre over the delay (identity when straight). */
+void jt_drop_heli_6dof_frame(const jt_drop_case *c, const jt_drop_result *r, jt_vec3 *origin_ned,
+                             jt_quat *ned_from_flight);
 
 /* ---- the flight (drop.c) ---- */
 
@@ -87,7 +100,7 @@ void jt_drop_result_free_helicopter(jt_drop_result *r);
 typedef struct jt_drop_reaction {
     const jt_drop_case *c;
     const jt_traj *store;
-    jt_vec3 heli_vel_ned; /* the trimmed velocity, which carries the helicopter to the release */
+    const jt_drop_result *r; /* its steady motion carries the helicopter to the release */
 } jt_drop_reaction;
 void jt_drop_reaction_push(void *ctx, double t_heli, jt_vec3 pos_ned, jt_quat q_ned_from_heli,
                            jt_vec3 *force_heli, jt_vec3 *moment_heli);
@@ -103,8 +116,8 @@ jt_vec3 jt_drop_air_at_mount_heli(const jt_drop_case *c, const jt_trim *tr, cons
 void jt_drop_airflow_of(const jt_drop_case *c, const jt_drop_result *r, drop_ctx *x);
 /* The store's velocity relative to the local air (store axes) at time t, and where it is in
  * helicopter axes (p_heli): what its polar is looked up at. */
-jt_vec3 jt_drop_store_air_velocity(const drop_ctx *x, double t, jt_vec3 pos_ned,
-                                   jt_vec3 vel_ned, jt_quat q_ned_from_store, jt_vec3 *p_heli,
+jt_vec3 jt_drop_store_air_velocity(const drop_ctx *x, double t, jt_vec3 pos_ned, jt_vec3 vel_ned,
+                                   jt_quat q_ned_from_store, jt_vec3 *p_heli,
                                    jt_mat3 *heli_from_store);
 /* The inflow at the store's sample s (jt_drop_inflow_at). */
 jt_drop_inflow jt_drop_inflow_of(const drop_ctx *x, const jt_traj_sample *s);

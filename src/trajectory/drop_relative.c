@@ -13,17 +13,24 @@
 typedef struct heli_state {
     jt_vec3 pos_ned, vel_ned; /* the reference point */
     jt_quat q_ned_from_heli;
-    jt_vec3 omega_heli;       /* rad/s, helicopter axes */
-    bool steady;              /* unaccelerated: the trimmed motion */
+    jt_vec3 omega_heli; /* rad/s, helicopter axes */
+    bool steady;        /* unaccelerated: the trimmed motion */
 } heli_state;
 
 static heli_state heli_state_at(const jt_drop_case *c, const jt_drop_result *r, double t)
 {
-    heli_state h = {.vel_ned = r->heli_vel_ned, .steady = true};
+    /* a manoeuvre's frame turns: its relative accelerations are differenced as a flight's */
+    bool straight = jt_vec3_norm(r->heli_omega_ned) == 0;
+    heli_state h = {.omega_heli = r->trim.omega_heli, .steady = straight};
+    jt_quat q;
+    jt_drop_heli_steady(r, t, &h.pos_ned, &q, &h.vel_ned);
     jt_drop_heli_pose(c, r, t, &h.pos_ned, &h.q_ned_from_heli);
     if (r->heli_6dof && t > c->delay) {
         jt_traj_pose p = jt_heli_motion_pose(&r->heli, t - c->delay);
-        h.vel_ned = p.vel_ned;
+        jt_vec3 o;
+        jt_quat frame;
+        jt_drop_heli_6dof_frame(c, r, &o, &frame);
+        h.vel_ned = straight ? p.vel_ned : jt_quat_rotate(frame, p.vel_ned);
         h.omega_heli = p.omega_body;
         h.steady = false;
     }

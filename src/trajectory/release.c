@@ -9,22 +9,42 @@
 
 #include <math.h>
 
-jt_status jt_drop_loads(void *ctx, double t_run, const jt_rb_state *s, jt_loads *out,
-                        jt_error *err)
+/* What holds the store on its mount in a manoeuvre besides its weight: the force of the mount
+ * point's centripetal acceleration omega x v_mount (the steady motion's velocity there, turned
+ * with the helicopter) and the moment omega_s x I omega_s that keeps it turning at the
+ * helicopter's rates, omega_s in its own axes (Euler's equations with no angular
+ * acceleration). */
+static void on_mount_in_manoeuvre(const drop_ctx *x, double t, const jt_rb_state *s, jt_loads *out)
+{
+    const jt_drop_case *c = x->c;
+    jt_vec3 w = x->heli_omega_ned;
+    jt_vec3 v_mount0 = jt_vec3_add(
+        x->heli_vel_ned, jt_vec3_cross(w, jt_mat3_apply(x->ned_from_heli, c->mount_heli)));
+    double a = jt_vec3_norm(w) * t;
+    jt_vec3 v_mount = jt_quat_rotate(jt_quat_from_axis_angle(jt_vec3_normalize(w), a), v_mount0);
+    out->force_ned =
+        jt_vec3_add(out->force_ned, jt_vec3_scale(jt_vec3_cross(w, v_mount), c->mass.mass));
+    jt_vec3 ws = s->omega_body;
+    out->moment_body = jt_vec3_cross(ws, jt_mat3_apply(c->mass.inertia_body, ws));
+}
+
+jt_status jt_drop_loads(void *ctx, double t_run, const jt_rb_state *s, jt_loads *out, jt_error *err)
 {
     const drop_ctx *x = ctx;
     const jt_drop_case *c = x->c;
     double t = t_run + x->t_offset;
-    if (t < c->delay) { /* on the mount: with the helicopter, which does not accelerate */
+    if (t < c->delay) { /* on the mount: with the helicopter */
         double g = jt_gravity_eval(&c->gravity, x->origin_z - s->pos_ned.z);
         out->force_ned = (jt_vec3){0, 0, -c->mass.mass * g};
+        if (jt_vec3_norm(x->heli_omega_ned) > 0) {
+            on_mount_in_manoeuvre(x, t, s, out);
+        }
         return JT_OK;
     }
     jt_vec3 p_heli;
     jt_mat3 heli_from_store;
     jt_vec3 v_air_store = jt_drop_store_air_velocity(x, t, s->pos_ned, s->vel_ned,
-                                                     s->q_ned_from_body, &p_heli,
-                                                     &heli_from_store);
+                                                     s->q_ned_from_body, &p_heli, &heli_from_store);
     jt_air air;
     jt_status st = jt_atmosphere(x->altitude - s->pos_ned.z, x->dt, &air, err);
     if (st != JT_OK) {
@@ -54,8 +74,10 @@ jt_status jt_drop_refine_separation(const jt_drop_case *c, drop_ctx *x, jt_drop_
     const jt_traj_sample *a = &tr->samples[k];
     jt_traj_sample at_s = *a;
     if (t_s > a->t) {
-        jt_rigid_body body = {.mass = c->mass, .gravity = c->gravity,
-                              .origin_altitude = x->origin_z, .force = jt_drop_loads,
+        jt_rigid_body body = {.mass = c->mass,
+                              .gravity = c->gravity,
+                              .origin_altitude = x->origin_z,
+                              .force = jt_drop_loads,
                               .force_ctx = x};
         jt_rb_state s0 = {a->pos_ned, a->vel_ned, a->q_ned_from_body, a->omega_body};
         jt_traj_opts o = c->opts;
@@ -92,8 +114,13 @@ void jt_drop_reaction_push(void *ctx, double t_heli, jt_vec3 pos_ned, jt_quat q_
     /* the store where the previous pass flew it, seen from the helicopter flown now; the
        helicopter's flight has its NED origin where it was at the release */
     jt_traj_pose p = jt_traj_pose_at(s, t);
-    jt_vec3 ref_ned = jt_vec3_add(pos_ned, jt_vec3_scale(r->heli_vel_ned, r->c->delay));
-    jt_mat3 heli_from_ned = jt_mat3_transpose(jt_quat_to_mat3(q_ned_from_heli));
+    jt_vec3 origin;
+    jt_quat frame;
+    jt_drop_heli_6dof_frame(r->c, r->r, &origin, &frame);
+    bool straight = jt_vec3_norm(r->r->heli_omega_ned) == 0;
+    jt_vec3 ref_ned = jt_vec3_add(origin, straight ? pos_ned : jt_quat_rotate(frame, pos_ned));
+    jt_quat q_drop = straight ? q_ned_from_heli : jt_quat_mul(frame, q_ned_from_heli);
+    jt_mat3 heli_from_ned = jt_mat3_transpose(jt_quat_to_mat3(q_drop));
     jt_vec3 cg_heli = jt_mat3_apply(heli_from_ned, jt_vec3_sub(p.pos_ned, ref_ned));
     jt_mat3 heli_from_store = jt_mat3_mul(heli_from_ned, jt_quat_to_mat3(p.q_ned_from_body));
     jt_ejector_loads ej;

@@ -11,7 +11,10 @@
  * side force) to within a degree; (4) a pull-up at the bottom of the manoeuvre: q = (n - 1) g / V
  * about the horizontal and the loads m (0, 0, -n g), a push-over the same with n < 1; (5) bad
  * manoeuvres fail as input errors naming the field: n <= 0, a pull-up in hover or in a turn, a
- * bank at or beyond 90 deg, a bank in hover. */
+ * bank at or beyond 90 deg, a bank in hover; (6) the 6DoF helicopter flown from a turn's trim
+ * (frozen controls, nothing released) starts with the trim's rates and the circle's centripetal
+ * acceleration omega x v (the balance the trim holds), and keeps its rates for the first 0.2 s
+ * to a percent. */
 #include "jt_test.h"
 
 #include "jettison/helicopter.h"
@@ -139,6 +142,30 @@ static void test_bad_manoeuvres(void **state)
     assert_true(r == 0);
 }
 
+static void test_6dof_starts_in_the_turn(void **state)
+{
+    (void)state;
+    jt_heli h = jt_test_load_heli("puma");
+    double V = 80 * kt, omega;
+    assert_int_equal(jt_bank_turn_rate(30 * JT_DEG, V, &omega, NULL), JT_OK);
+    jt_trim_query q = {.V = V, .turn_rate = omega};
+    jt_trim t;
+    jt_error err = {0};
+    assert_int_equal(jt_heli_case_trim(&(jt_heli_case){.heli = h}, &q, NULL, &t, &err), JT_OK);
+    jt_traj_opts o = jt_traj_opts_default();
+    o.duration = 0.2;
+    jt_heli_motion m;
+    assert_int_equal(jt_heli_fly(&h, &t, &q, -1, NULL, &o, &m, &err), JT_OK);
+    const jt_traj_sample *s0 = &m.traj.samples[0], *s1 = &m.traj.samples[m.traj.n - 1];
+    assert_close(jt_vec3_dist(s0->omega_body, t.omega_heli), 0, 1e-12);
+    jt_vec3 a = jt_vec3_cross((jt_vec3){0, 0, omega}, (jt_vec3){V, 0, 0});
+    assert_close(s0->acc_ned.x, a.x, 1e-4);
+    assert_close(s0->acc_ned.y, a.y, 1e-4);
+    assert_close(s0->acc_ned.z, a.z, 1e-4);
+    assert_close(jt_vec3_dist(s1->omega_body, t.omega_heli), 0, 0.01 * omega);
+    jt_heli_motion_free(&m);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -146,6 +173,7 @@ int main(void)
         cmocka_unit_test(test_pull_up_and_push_over),
         cmocka_unit_test(test_trends),
         cmocka_unit_test(test_bad_manoeuvres),
+        cmocka_unit_test(test_6dof_starts_in_the_turn),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
