@@ -6,6 +6,7 @@
 
 #include "jettison/atmosphere.h"
 #include "jettison/config.h"
+#include "jettison/helicopter.h"
 #include "jettison/units.h"
 
 #include "core/util.h"
@@ -111,7 +112,8 @@ static jt_status check_distinct(const axis_list *l, int axis, jt_error *err)
             if (l->v[i].si == l->v[j].si && l->v[i].isa_offset == l->v[j].isa_offset) {
                 return jt_cfg_fail(l->v[i].node, err,
                                    "%s value repeats item %d of the list: every state must be "
-                                   "distinct", AXIS_KEYS[axis], j);
+                                   "distinct",
+                                   AXIS_KEYS[axis], j);
             }
         }
     }
@@ -151,20 +153,123 @@ static jt_status parse_axis(const jt_cfg_node *series, int axis, const char *uni
     return st == JT_OK ? check_distinct(l, axis, err) : st;
 }
 
+/* ---- the manoeuvre: bank or turn_rate, and n (optional; docs/envelope.md) -------------------- */
+
+/* One manoeuvre value: a bank (rad, converted per state), a turn rate (rad/s) or n - 1. */
+typedef struct man_value {
+    double si;
+    const jt_cfg_node *node;
+} man_value;
+
+typedef struct man_lists {
+    bool bank; /* the turn list holds banks, not turn rates */
+    int n_turn, n_load;
+    man_value *turn, *load; /* one 0 each (straight, 1 g) when the key is not given */
+} man_lists;
+
+/* The values under key (one scalar or a list of them) through jt_units_parse, less offset. */
+static jt_status parse_man_list(const jt_cfg_node *series, const char *key, const char *si,
+                                const char *bare, double offset, const jt_units *u, man_value **out,
+                                int *n, jt_error *err)
+{
+    const jt_cfg_node *node = jt_cfg_get(series, key);
+    bool seq = node != NULL && jt_cfg_node_kind(node) == JT_CFG_SEQ;
+    int count = seq ? jt_cfg_size(node) : 1;
+    if (count < 1 || count > MAX_LIST) {
+        return jt_cfg_fail(node, err, "expected 1 to %d %s values", MAX_LIST, key);
+    }
+    *out = calloc((size_t)count, sizeof **out);
+    if (*out == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for %d values", count);
+    }
+    *n = count;
+    for (int i = 0; i < count && node != NULL; i++) {
+        const jt_cfg_node *v = seq ? jt_cfg_at(node, i) : node;
+        const char *text = jt_cfg_node_scalar(v);
+        jt_error e = {0};
+        double x = 0;
+        if (text == NULL) {
+            return jt_cfg_fail(v, err, "expected a %s value (or a list of them)", key);
+        }
+        if (jt_units_parse(u, text, si, bare, &x, &e) != JT_OK || !isfinite(x)) {
+            return jt_cfg_fail(v, err, "%s: %s", key, e.message[0] ? e.message : "not finite");
+        }
+        for (int j = 0; j < i; j++) {
+            if ((*out)[j].si == x - offset) {
+                return jt_cfg_fail(v, err,
+                                   "%s value repeats item %d of the list: every state "
+                                   "must be distinct",
+                                   key, j);
+            }
+        }
+        (*out)[i] = (man_value){x - offset, v};
+    }
+    return JT_OK;
+}
+
+static jt_status parse_manoeuvre(const jt_cfg_node *n, const env_units *units, const jt_units *u,
+                                 man_lists *m, jt_error *err)
+{
+    const jt_cfg_node *bank = jt_cfg_get(n, "bank"), *rate = jt_cfg_get(n, "turn_rate");
+    if (bank != NULL && rate != NULL) {
+        return jt_cfg_fail(rate, err, "give 'bank' or 'turn_rate', not both");
+    }
+    m->bank = bank != NULL;
+    jt_status st = m->bank
+                       ? parse_man_list(n, "bank", "rad", "deg", 0, u, &m->turn, &m->n_turn, err)
+                       : parse_man_list(n, "turn_rate", "rad/s", units->turn_rate, 0, u, &m->turn,
+                                        &m->n_turn, err);
+    return st == JT_OK ? parse_man_list(n, "n", "1", "1", 1, u, &m->load, &m->n_load, err) : st;
+}
+
+static void man_free(man_lists *m)
+{
+    free(m->turn);
+    free(m->load);
+}
+
+/* The manoeuvre of state q (its V known), failing at the value's line for what cannot be
+ * trimmed: n <= 0, a pull-up/push-over without forward speed or in a turn, a bank >= 90 deg or
+ * in hover. */
+static jt_status set_manoeuvre(jt_trim_query *q, const man_lists *m, const man_value *turn,
+                               const man_value *load, jt_error *err)
+{
+    jt_error e = {0};
+    q->turn_rate = turn->si;
+    if (m->bank && jt_bank_turn_rate(turn->si, q->V, &q->turn_rate, &e) != JT_OK) {
+        return jt_cfg_fail(turn->node, err, "%s", e.message);
+    }
+    q->delta_n = load->si;
+    if (load->si == 0) {
+        return JT_OK;
+    }
+    const char *why = !(load->si > -1) ? "expected a load factor n > 0"
+                      : !(q->V > 0)    ? "a pull-up or push-over needs forward speed (V > 0)"
+                      : q->turn_rate != 0
+                          ? "a pull-up or push-over in a turn is no steady manoeuvre (a level "
+                            "turn's load factor is 1/cos(bank)): give n 1 with a turn"
+                          : NULL;
+    if (why != NULL) {
+        return jt_cfg_fail(load->node, err, "n %g at V %g m/s, turn rate %g deg/s: %s",
+                           1 + load->si, q->V, q->turn_rate / JT_DEG, why);
+    }
+    return JT_OK;
+}
+
 /* ---- series ---------------------------------------------------------------------------------- */
 
 static jt_trim_query make_state(const axis_value *v[ENV_AXES])
 {
-    jt_trim_query q = {.V = v[ENV_V]->si, .R = v[ENV_R]->si, .S = v[ENV_S]->si,
-                       .altitude = v[ENV_A]->si};
+    jt_trim_query q = {
+        .V = v[ENV_V]->si, .R = v[ENV_R]->si, .S = v[ENV_S]->si, .altitude = v[ENV_A]->si};
     q.dt = v[ENV_T]->isa_offset ? v[ENV_T]->si : jt_atmosphere_offset(q.altitude, v[ENV_T]->si);
     return q;
 }
 
-static jt_status expand_lists(env_series *s, const axis_list lists[ENV_AXES],
+static jt_status expand_lists(env_series *s, const axis_list lists[ENV_AXES], const man_lists *m,
                               const jt_cfg_node *at, jt_error *err)
 {
-    long total = 1;
+    long total = (long)m->n_turn * m->n_load;
     for (int a = 0; a < ENV_AXES; a++) {
         total *= lists[a].n;
         if (total > MAX_STATES) {
@@ -176,37 +281,46 @@ static jt_status expand_lists(env_series *s, const axis_list lists[ENV_AXES],
         return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for %ld states", total);
     }
     s->n_states = (int)total;
-    for (long k = 0; k < total; k++) { /* V slowest, A fastest */
+    jt_status st = JT_OK;
+    for (long k = 0; k < total && st == JT_OK; k++) { /* V slowest, then A, turn, n fastest */
         const axis_value *v[ENV_AXES];
         long rest = k;
+        const man_value *load = &m->load[rest % m->n_load];
+        rest /= m->n_load;
+        const man_value *turn = &m->turn[rest % m->n_turn];
+        rest /= m->n_turn;
         for (int a = ENV_AXES - 1; a >= 0; a--) {
             v[a] = &lists[a].v[rest % lists[a].n];
             rest /= lists[a].n;
         }
         s->states[k] = make_state(v);
+        st = set_manoeuvre(&s->states[k], m, turn, load, err);
     }
-    return JT_OK;
+    return st;
 }
 
 static jt_status parse_lists(env_series *s, const jt_cfg_node *n, const env_units *units,
                              const jt_units *u, jt_error *err)
 {
     axis_list lists[ENV_AXES] = {{0}};
+    man_lists m = {0};
     jt_status st = JT_OK;
     for (int a = 0; a < ENV_AXES && st == JT_OK; a++) {
         st = parse_axis(n, a, units->name[a], u, &lists[a], err);
     }
-    st = st == JT_OK ? expand_lists(s, lists, n, err) : st;
+    st = st == JT_OK ? parse_manoeuvre(n, units, u, &m, err) : st;
+    st = st == JT_OK ? expand_lists(s, lists, &m, n, err) : st;
     for (int a = 0; a < ENV_AXES; a++) {
         free(lists[a].v);
     }
+    man_free(&m);
     return st;
 }
 
 static jt_status parse_explicit(env_series *s, const jt_cfg_node *list, const env_units *units,
                                 const jt_units *u, jt_error *err)
 {
-    static const char *const keys[] = {"V", "R", "S", "T", "A", NULL};
+    static const char *const keys[] = {"V", "R", "S", "T", "A", "bank", "turn_rate", "n", NULL};
     int n = jt_cfg_size(list);
     if (jt_cfg_node_kind(list) != JT_CFG_SEQ || n == 0) {
         return jt_cfg_fail(list, err, "expected a non-empty list of states {V, R, S, T, A}");
@@ -223,15 +337,22 @@ static jt_status parse_explicit(env_series *s, const jt_cfg_node *list, const en
         for (int a = 0; a < ENV_AXES && st == JT_OK; a++) {
             const jt_cfg_node *v = jt_cfg_get(item, AXIS_KEYS[a]);
             if (v != NULL && jt_cfg_node_kind(v) != JT_CFG_SCALAR) {
-                st = jt_cfg_fail(v, err, "expected one %s value in an explicit state",
-                                 AXIS_KEYS[a]);
+                st =
+                    jt_cfg_fail(v, err, "expected one %s value in an explicit state", AXIS_KEYS[a]);
             }
             st = st == JT_OK ? parse_axis(item, a, units->name[a], u, &one[a], err) : st;
         }
+        man_lists m = {0};
+        st = st == JT_OK ? parse_manoeuvre(item, units, u, &m, err) : st;
+        if (st == JT_OK && (m.n_turn > 1 || m.n_load > 1)) {
+            st = jt_cfg_fail(item, err, "expected one bank, turn_rate and n in an explicit state");
+        }
         if (st == JT_OK) {
             const axis_value *v[ENV_AXES] = {one[0].v, one[1].v, one[2].v, one[3].v, one[4].v};
-            s->states[s->n_states++] = make_state(v);
+            s->states[s->n_states] = make_state(v);
+            st = set_manoeuvre(&s->states[s->n_states++], &m, m.turn, m.load, err);
         }
+        man_free(&m);
         for (int a = 0; a < ENV_AXES; a++) {
             free(one[a].v);
         }
@@ -243,7 +364,7 @@ static jt_status parse_explicit(env_series *s, const jt_cfg_node *list, const en
 static bool same_state(const jt_trim_query *a, const jt_trim_query *b)
 {
     return a->V == b->V && a->R == b->R && a->S == b->S && a->dt == b->dt &&
-           a->altitude == b->altitude;
+           a->altitude == b->altitude && a->turn_rate == b->turn_rate && a->delta_n == b->delta_n;
 }
 
 static jt_status check_unique_states(const env_series *s, const jt_cfg_node *at, jt_error *err)
@@ -251,8 +372,10 @@ static jt_status check_unique_states(const env_series *s, const jt_cfg_node *at,
     for (int i = 0; i < s->n_states; i++) {
         for (int j = 0; j < i && s->n_states <= 20000; j++) {
             if (same_state(&s->states[i], &s->states[j])) {
-                return jt_cfg_fail(at, err, "states %d and %d of series '%s' are the same "
-                                   "flight state", j, i, s->name);
+                return jt_cfg_fail(at, err,
+                                   "states %d and %d of series '%s' are the same "
+                                   "flight state",
+                                   j, i, s->name);
             }
         }
     }
@@ -277,8 +400,8 @@ static bool valid_name(const char *name)
 static jt_status parse_series(env_series *s, const jt_cfg_node *n, const env_units *units,
                               const jt_units *u, jt_error *err)
 {
-    static const char *const keys[] = {"name", "V", "R", "S", "T", "A", "states", "override",
-                                       NULL};
+    static const char *const keys[] = {"name", "V",         "R", "S",      "T",        "A",
+                                       "bank", "turn_rate", "n", "states", "override", NULL};
     const char *name = NULL;
     jt_status st = jt_cfg_check_keys(n, keys, err);
     st = st == JT_OK ? jt_cfg_string(n, "name", true, &name, err) : st;
@@ -288,17 +411,20 @@ static jt_status parse_series(env_series *s, const jt_cfg_node *n, const env_uni
     if (!valid_name(name)) {
         return jt_cfg_fail(jt_cfg_get(n, "name"), err,
                            "series name '%s': expected 1 to %d letters, digits, '-', '_' or '.' "
-                           "(it names the summary file)", name, ENV_NAME_MAX - 1);
+                           "(it names the summary file)",
+                           name, ENV_NAME_MAX - 1);
     }
     snprintf(s->name, sizeof s->name, "%s", name);
     s->node = n;
     s->override = jt_cfg_get(n, "override");
     const jt_cfg_node *states = jt_cfg_get(n, "states");
     if (states != NULL) {
-        for (int a = 0; a < ENV_AXES; a++) {
-            if (jt_cfg_get(n, AXIS_KEYS[a]) != NULL) {
-                return jt_cfg_fail(jt_cfg_get(n, AXIS_KEYS[a]), err,
-                                   "give either lists (V, R, S, T, A) or 'states', not both");
+        static const char *const lists[] = {"V", "R", "S", "T", "A", "bank", "turn_rate", "n"};
+        for (int a = 0; a < 8; a++) {
+            if (jt_cfg_get(n, lists[a]) != NULL) {
+                return jt_cfg_fail(jt_cfg_get(n, lists[a]), err,
+                                   "give either lists (V, R, S, T, A, bank or turn_rate, n) or "
+                                   "'states', not both");
             }
         }
         st = parse_explicit(s, states, units, u, err);
@@ -308,15 +434,36 @@ static jt_status parse_series(env_series *s, const jt_cfg_node *n, const env_uni
     return st == JT_OK ? check_unique_states(s, states != NULL ? states : n, err) : st;
 }
 
-/* ---- the summary's units ---------------------------------------------------------------------- */
+/* ---- the summary's units ----------------------------------------------------------------------
+ */
 
-static jt_status parse_units(env_units *out, const jt_cfg_node *n, const jt_units *u,
-                             jt_error *err)
+/* envelope.units.turn_rate: a unit of angular velocity (default deg/s). */
+static jt_status parse_turn_unit(env_units *out, const jt_cfg_node *n, const jt_units *u,
+                                 jt_error *err)
 {
-    static const char *const keys[] = {"V", "R", "S", "T", "A", NULL};
+    const char *name = NULL;
+    jt_status st = jt_cfg_string(n, "turn_rate", false, &name, err);
+    jt_error e = {0};
+    if (st == JT_OK && name != NULL) {
+        if (strlen(name) >= sizeof out->turn_rate ||
+            jt_units_convert(u, 1.0, name, "rad/s", &out->turn_rate_si_per_unit, &e) != JT_OK) {
+            return jt_cfg_fail(jt_cfg_get(n, "turn_rate"), err,
+                               "'%s' is not a unit of turn_rate (an angular velocity)", name);
+        }
+        snprintf(out->turn_rate, sizeof out->turn_rate, "%s", name);
+    }
+    return st == JT_OK
+               ? jt_units_convert(u, 1.0, out->turn_rate, "rad/s", &out->turn_rate_si_per_unit, err)
+               : st;
+}
+
+static jt_status parse_units(env_units *out, const jt_cfg_node *n, const jt_units *u, jt_error *err)
+{
+    static const char *const keys[] = {"V", "R", "S", "T", "A", "turn_rate", NULL};
     for (int a = 0; a < ENV_AXES; a++) {
         snprintf(out->name[a], sizeof out->name[a], "%s", AXIS_DEFAULT[a]);
     }
+    snprintf(out->turn_rate, sizeof out->turn_rate, "deg/s");
     snprintf(out->name[ENV_T], sizeof out->name[ENV_T], "ISA");
     jt_status st = n != NULL ? jt_cfg_check_keys(n, keys, err) : JT_OK;
     for (int a = 0; a < ENV_AXES && st == JT_OK; a++) {
@@ -329,15 +476,14 @@ static jt_status parse_units(env_units *out, const jt_cfg_node *n, const jt_unit
         jt_error e = {0};
         bool ok = strlen(name) < sizeof out->name[a];
         if (a == ENV_T) {
-            ok = ok && (strcmp(name, "ISA") == 0 || strcmp(name, "K") == 0 ||
-                        strcmp(name, "degC") == 0);
+            ok = ok &&
+                 (strcmp(name, "ISA") == 0 || strcmp(name, "K") == 0 || strcmp(name, "degC") == 0);
         } else {
             ok = ok && jt_units_convert(u, 1.0, name, AXIS_SI[a], &probe, &e) == JT_OK;
         }
         if (!ok) {
-            return jt_cfg_fail(jt_cfg_get(n, AXIS_KEYS[a]), err,
-                               "'%s' is not a unit of %s%s", name, AXIS_KEYS[a],
-                               a == ENV_T ? " (expected ISA, K or degC)" : "");
+            return jt_cfg_fail(jt_cfg_get(n, AXIS_KEYS[a]), err, "'%s' is not a unit of %s%s", name,
+                               AXIS_KEYS[a], a == ENV_T ? " (expected ISA, K or degC)" : "");
         }
         snprintf(out->name[a], sizeof out->name[a], "%s", name);
     }
@@ -347,7 +493,7 @@ static jt_status parse_units(env_units *out, const jt_cfg_node *n, const jt_unit
             st = jt_units_convert(u, 1.0, out->name[a], AXIS_SI[a], &out->si_per_unit[a], err);
         }
     }
-    return st;
+    return st == JT_OK ? parse_turn_unit(out, n, u, err) : st;
 }
 
 jt_status env_parse_envelope(jt_envelope *e, const jt_units *u, jt_error *err)
@@ -361,8 +507,8 @@ jt_status env_parse_envelope(jt_envelope *e, const jt_units *u, jt_error *err)
     jt_status st = jt_cfg_check_keys(env, keys, err);
     st = st == JT_OK ? parse_units(&e->units, jt_cfg_get(env, "units"), u, err) : st;
     const jt_cfg_node *list = jt_cfg_get(env, "series");
-    if (st == JT_OK && (list == NULL || jt_cfg_node_kind(list) != JT_CFG_SEQ ||
-                        jt_cfg_size(list) == 0)) {
+    if (st == JT_OK &&
+        (list == NULL || jt_cfg_node_kind(list) != JT_CFG_SEQ || jt_cfg_size(list) == 0)) {
         return jt_cfg_fail(list != NULL ? list : env, err,
                            "expected envelope.series: a non-empty list of series");
     }

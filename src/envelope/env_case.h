@@ -18,6 +18,8 @@ enum { ENV_NAME_MAX = 64, ENV_MAX_INPUTS = 256 };
 typedef struct env_units {
     char name[ENV_AXES][16];
     double si_per_unit[ENV_AXES]; /* V, R, S, A: one unit in SI (T: unused) */
+    char turn_rate[16];           /* the summary's turn_rate column and bare turn rates */
+    double turn_rate_si_per_unit; /* rad/s in one of them (default deg/s) */
 } env_units;
 
 /* Every input file read, with its SHA-256: hashed once, listed in run.json. */
@@ -28,8 +30,8 @@ typedef struct env_inputs {
         char hash[65];
         bool outside; /* resolves out of the case file's folder (run.json and a warning say so) */
     } file[ENV_MAX_INPUTS];
-    char case_dir[4096];  /* the case file's folder, resolved; "" before the case is loaded */
-    const jt_sink *sink;  /* where an input outside it is reported (may be NULL) */
+    char case_dir[4096]; /* the case file's folder, resolved; "" before the case is loaded */
+    const jt_sink *sink; /* where an input outside it is reported (may be NULL) */
 } env_inputs;
 
 typedef struct env_series {
@@ -37,29 +39,29 @@ typedef struct env_series {
     const jt_cfg_node *node, *override; /* in the envelope's document */
     int n_states;
     jt_trim_query *states;
-    jt_cfg *cfg;              /* the case merged with override; NULL: the case itself */
-    jt_drop_case *drop;       /* shared with an earlier series when own_drop is false */
-    jt_clear_case *clear;     /* NULL unless clearance loaded; shared likewise */
+    jt_cfg *cfg;          /* the case merged with override; NULL: the case itself */
+    jt_drop_case *drop;   /* shared with an earlier series when own_drop is false */
+    jt_clear_case *clear; /* NULL unless clearance loaded; shared likewise */
     bool own_drop, own_clear;
-    bool needs_danger;        /* the case has a clearance section: a flight ends once the
-                                 store has left the helicopter's danger volume */
-    bool has_danger;          /* and the meshes are loaded: */
+    bool needs_danger; /* the case has a clearance section: a flight ends once the
+                          store has left the helicopter's danger volume */
+    bool has_danger;   /* and the meshes are loaded: */
     jt_danger_volume danger;
-    char drop_hash[65];       /* what its drop case depends on (its sections) */
-    char sim_hash[65];        /* what its trajectories depend on: that and the danger volume */
-    char clear_hash[65];      /* what its clearance results depend on, besides a trajectory */
-    char own_clear_hash[65];  /* the same for the case's own helicopter (with another's) */
+    char drop_hash[65];      /* what its drop case depends on (its sections) */
+    char sim_hash[65];       /* what its trajectories depend on: that and the danger volume */
+    char clear_hash[65];     /* what its clearance results depend on, besides a trajectory */
+    char own_clear_hash[65]; /* the same for the case's own helicopter (with another's) */
 } env_series;
 
 struct jt_envelope {
-    char path[1024];          /* the case file as given */
-    char real_path[4096];     /* and resolved: the database's identity */
+    char path[1024];      /* the case file as given */
+    char real_path[4096]; /* and resolved: the database's identity */
     jt_cfg *cfg;
     env_units units;
     int n_series;
     env_series *series;
     char result_set[ENV_NAME_MAX];
-    char helicopter[1024];    /* the other helicopter geometry, "" for the case's */
+    char helicopter[1024]; /* the other helicopter geometry, "" for the case's */
     env_inputs inputs;
 };
 

@@ -164,16 +164,19 @@ void env_state_hash(const char sim_hash[65], const jt_trim_query *q, char hex[65
     jt_sha256 h;
     jt_sha256_init(&h);
     jt_sha256_update(&h, sim_hash, 64);
-    const double v[5] = {q->V, q->R, q->S, q->dt, q->altitude};
-    unsigned char bytes[40];
-    for (int i = 0; i < 5; i++) { /* little-endian whatever the host, for portable keys */
+    /* a manoeuvre's turn rate and n - 1 are part of the state; a straight 1 g state hashes as
+       before they existed */
+    const double v[7] = {q->V, q->R, q->S, q->dt, q->altitude, q->turn_rate, q->delta_n};
+    int n = q->turn_rate != 0 || q->delta_n != 0 ? 7 : 5;
+    unsigned char bytes[56];
+    for (int i = 0; i < n; i++) { /* little-endian whatever the host, for portable keys */
         uint64_t b;
         memcpy(&b, &v[i], 8);
         for (int k = 0; k < 8; k++) {
             bytes[8 * i + k] = (unsigned char)(b >> (8 * k));
         }
     }
-    jt_sha256_update(&h, bytes, sizeof bytes);
+    jt_sha256_update(&h, bytes, (size_t)(8 * n));
     uint8_t d[32];
     jt_sha256_final(&h, d);
     for (int i = 0; i < 32; i++) {

@@ -9,12 +9,14 @@
 #include <stddef.h>
 #include <stdint.h>
 
-/* 3: separation, per-part checks, the closest pass; 4: the trim's validity */
-enum { JT_ENV_FORMAT_VERSION = 4 };
+/* 3: separation, per-part checks, the closest pass; 4: the trim's validity; 5: the states'
+ * manoeuvre (turn_rate, n) */
+enum { JT_ENV_FORMAT_VERSION = 5 };
 
 /* The schema, created once in a new database. Hashes are SHA-256 in hex.
  * - meta: format_version, case_path (the case file's real path), program_version.
- * - series / states: the envelope as last run (states in SI; traj is the state's phase A hash).
+ * - series / states: the envelope as last run (states in SI; traj is the state's phase A hash;
+ *   turn_rate rad/s and n the load factor, 0 and 1 in straight 1 g flight).
  * - trajectories: phase A results, keyed by their hash; status 0 ok, 1 failed (reason says
  *   why); the trim; n samples; data: the columns below (jt_env_pack); how far the inflow met
  *   lies from the CFD samples of the store's polar (inflow_*: the largest angle, when, the
@@ -31,31 +33,32 @@ enum { JT_ENV_FORMAT_VERSION = 4 };
  *   minimum after separation, the closest pass, the carriage distance, the first margin
  *   violation, the first contact; history: jt_env_pack of t, the distance held to, then each of
  *   n_history_parts parts' distance (n_history each). */
-#define JT_ENV_SCHEMA                                                                         \
-    "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"                           \
-    "CREATE TABLE series(id INTEGER PRIMARY KEY, name TEXT UNIQUE NOT NULL,"                  \
-    " n_states INTEGER NOT NULL, units TEXT NOT NULL);"                                       \
-    "CREATE TABLE states(series INTEGER NOT NULL, idx INTEGER NOT NULL, V REAL NOT NULL,"     \
-    " R REAL NOT NULL, S REAL NOT NULL, dT REAL NOT NULL, A REAL NOT NULL,"                   \
-    " traj TEXT NOT NULL, PRIMARY KEY(series, idx));"                                         \
-    "CREATE TABLE trajectories(hash TEXT PRIMARY KEY, status INTEGER NOT NULL,"               \
-    " reason TEXT NOT NULL, theta REAL, phi REAL, theta0 REAL, theta1s REAL, theta1c REAL,"   \
-    " theta0t REAL, psi REAL, n INTEGER NOT NULL, data BLOB, inflow_gap REAL, inflow_t REAL," \
-    " inflow_alpha REAL, inflow_beta REAL, mount_gap REAL, mount_alpha REAL,"                \
-    " mount_beta REAL, t_sep REAL, sep_u REAL, sep_v REAL, sep_w REAL, sep_p REAL,"           \
-    "  sep_q REAL, sep_r REAL, left_danger INTEGER, validity TEXT);"                         \
-    "CREATE TABLE result_sets(name TEXT NOT NULL, series TEXT NOT NULL,"                      \
-    " setup TEXT NOT NULL, PRIMARY KEY(name, series));"                                       \
-    "CREATE TABLE clearance(traj TEXT NOT NULL, setup TEXT NOT NULL, status INTEGER NOT NULL," \
-    " reason TEXT NOT NULL, result TEXT NOT NULL, t_separation REAL, t_clear REAL,"          \
-    " min_distance REAL, t_min REAL, min_part_heli TEXT, min_part_store TEXT, min_bound REAL," \
-    " d_pass REAL, t_pass REAL, pass_part_heli TEXT, pass_part_store TEXT,"                   \
-    " carriage_distance REAL, carriage_part TEXT, t_margin REAL, margin_part TEXT,"          \
-    " t_contact REAL, recontact INTEGER, contact_part_heli TEXT, contact_part_store TEXT,"    \
-    " energy_seed REAL, energy_normal REAL, normal_speed REAL, contact_x REAL,"               \
-    " contact_y REAL, contact_z REAL, contact_u REAL, contact_v REAL, contact_w REAL,"        \
-    " contact_p REAL, contact_q REAL, contact_r REAL, checks INTEGER,"                        \
-    " n_history INTEGER NOT NULL, n_history_parts INTEGER NOT NULL, history BLOB,"           \
+#define JT_ENV_SCHEMA                                                                              \
+    "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"                                \
+    "CREATE TABLE series(id INTEGER PRIMARY KEY, name TEXT UNIQUE NOT NULL,"                       \
+    " n_states INTEGER NOT NULL, units TEXT NOT NULL);"                                            \
+    "CREATE TABLE states(series INTEGER NOT NULL, idx INTEGER NOT NULL, V REAL NOT NULL,"          \
+    " R REAL NOT NULL, S REAL NOT NULL, dT REAL NOT NULL, A REAL NOT NULL,"                        \
+    " traj TEXT NOT NULL, turn_rate REAL NOT NULL, n REAL NOT NULL,"                               \
+    " PRIMARY KEY(series, idx));"                                                                  \
+    "CREATE TABLE trajectories(hash TEXT PRIMARY KEY, status INTEGER NOT NULL,"                    \
+    " reason TEXT NOT NULL, theta REAL, phi REAL, theta0 REAL, theta1s REAL, theta1c REAL,"        \
+    " theta0t REAL, psi REAL, n INTEGER NOT NULL, data BLOB, inflow_gap REAL, inflow_t REAL,"      \
+    " inflow_alpha REAL, inflow_beta REAL, mount_gap REAL, mount_alpha REAL,"                      \
+    " mount_beta REAL, t_sep REAL, sep_u REAL, sep_v REAL, sep_w REAL, sep_p REAL,"                \
+    "  sep_q REAL, sep_r REAL, left_danger INTEGER, validity TEXT);"                               \
+    "CREATE TABLE result_sets(name TEXT NOT NULL, series TEXT NOT NULL,"                           \
+    " setup TEXT NOT NULL, PRIMARY KEY(name, series));"                                            \
+    "CREATE TABLE clearance(traj TEXT NOT NULL, setup TEXT NOT NULL, status INTEGER NOT NULL,"     \
+    " reason TEXT NOT NULL, result TEXT NOT NULL, t_separation REAL, t_clear REAL,"                \
+    " min_distance REAL, t_min REAL, min_part_heli TEXT, min_part_store TEXT, min_bound REAL,"     \
+    " d_pass REAL, t_pass REAL, pass_part_heli TEXT, pass_part_store TEXT,"                        \
+    " carriage_distance REAL, carriage_part TEXT, t_margin REAL, margin_part TEXT,"                \
+    " t_contact REAL, recontact INTEGER, contact_part_heli TEXT, contact_part_store TEXT,"         \
+    " energy_seed REAL, energy_normal REAL, normal_speed REAL, contact_x REAL,"                    \
+    " contact_y REAL, contact_z REAL, contact_u REAL, contact_v REAL, contact_w REAL,"             \
+    " contact_p REAL, contact_q REAL, contact_r REAL, checks INTEGER,"                             \
+    " n_history INTEGER NOT NULL, n_history_parts INTEGER NOT NULL, history BLOB,"                 \
     " PRIMARY KEY(traj, setup));"
 
 /* The stored trajectory: ENV_COLUMNS columns of n samples each, column-major, SI. store_*: the
@@ -64,10 +67,10 @@ enum { JT_ENV_FORMAT_VERSION = 4 };
  * the helicopter (jt_drop_relative_motion), what phase B checks. Quaternions w, x, y, z. */
 enum {
     ENV_TIME = 0,
-    ENV_STORE_POS = 1,        /* x, y, z */
+    ENV_STORE_POS = 1, /* x, y, z */
     ENV_STORE_VEL = 4,
     ENV_STORE_ACC = 7,
-    ENV_STORE_Q = 10,         /* w, x, y, z */
+    ENV_STORE_Q = 10, /* w, x, y, z */
     ENV_STORE_OMEGA = 14,
     ENV_STORE_OMEGA_DOT = 17,
     ENV_HELI_POS = 20,

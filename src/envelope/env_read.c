@@ -36,7 +36,10 @@ const char *jt_verdict_name(jt_verdict v)
     return v >= JT_VERDICT_PENDING && v <= JT_VERDICT_UNDETERMINED ? VERDICT_NAMES[v] : "?";
 }
 
-bool jt_verdict_checked(jt_verdict v) { return v >= JT_VERDICT_CLEAR; }
+bool jt_verdict_checked(jt_verdict v)
+{
+    return v >= JT_VERDICT_CLEAR;
+}
 
 double jt_envelope_display_value(const jt_envelope *e, const jt_env_state *s, int k,
                                  const char **unit)
@@ -154,9 +157,15 @@ void jt_run_data_close(jt_run_data *d)
     free(d);
 }
 
-const char *jt_run_data_dir(const jt_run_data *d) { return d->dir; }
+const char *jt_run_data_dir(const jt_run_data *d)
+{
+    return d->dir;
+}
 
-const jt_envelope *jt_run_data_envelope(const jt_run_data *d) { return d->e; }
+const jt_envelope *jt_run_data_envelope(const jt_run_data *d)
+{
+    return d->e;
+}
 
 static void list_series(const jt_envelope *e, char *out, size_t size)
 {
@@ -164,8 +173,8 @@ static void list_series(const jt_envelope *e, char *out, size_t size)
     for (int s = 0; s < e->n_series; s++) {
         size_t used = strlen(out);
         int n = e->series[s].n_states;
-        snprintf(out + used, size - used, "%s%s (%d state%s)", s > 0 ? ", " : "",
-                 e->series[s].name, n, n == 1 ? "" : "s");
+        snprintf(out + used, size - used, "%s%s (%d state%s)", s > 0 ? ", " : "", e->series[s].name,
+                 n, n == 1 ? "" : "s");
     }
 }
 
@@ -187,8 +196,7 @@ jt_status jt_run_data_find_series(const jt_run_data *d, const char *name, int *s
     list_series(d->e, list, sizeof list);
     if (name == NULL) {
         return jt_fail(err, JT_ERR_USAGE, d->dir, 0, "series",
-                       "the run has %d series: give one with --series (%s)", d->e->n_series,
-                       list);
+                       "the run has %d series: give one with --series (%s)", d->e->n_series, list);
     }
     return jt_fail(err, JT_ERR_USAGE, d->dir, 0, "series", "no series '%s' in this run; it has: %s",
                    name, list);
@@ -223,7 +231,7 @@ static const char SQL_STATE[] =
     " t.t_sep, t.sep_u, t.sep_v, t.sep_w, t.sep_p, t.sep_q, t.sep_r,"                 /* 31-37 */
     " c.d_pass, c.t_pass, c.pass_part_heli, c.carriage_distance, c.carriage_part,"    /* 38-42 */
     " c.t_clear, c.margin_part, c.recontact,"                                         /* 43-45 */
-    " t.validity"                                                                     /* 46 */
+    " t.validity, s.turn_rate, s.n"                                                   /* 46-48 */
     " FROM states s LEFT JOIN trajectories t ON t.hash = s.traj"
     " LEFT JOIN clearance c ON c.traj = s.traj AND c.setup = ?1"
     " WHERE s.series = ?2 AND s.idx = ?3";
@@ -268,6 +276,8 @@ static void fill_record(sqlite3_stmt *q, const double limit[2], jt_state_record 
     r->state.q.S = sqlite3_column_double(q, 2);
     r->state.q.dt = sqlite3_column_double(q, 3);
     r->state.q.altitude = sqlite3_column_double(q, 4);
+    r->state.q.turn_rate = sqlite3_column_double(q, 47);
+    r->state.q.delta_n = sqlite3_column_double(q, 48) - 1;
     r->verdict = verdict_of(q);
     for (int k = 0; k < 7; k++) {
         r->trim[k] = real_or_nan(q, 7 + k);
@@ -286,8 +296,8 @@ static void fill_record(sqlite3_stmt *q, const double limit[2], jt_state_record 
     }
     r->inflow_gap_deg = flown ? real_or_nan(q, 29) : NAN;
     r->mount_inflow_gap_deg = flown ? real_or_nan(q, 30) : NAN;
-    r->extrapolated = r->inflow_gap_deg > limit[0] ||
-                      r->mount_inflow_gap_deg > limit[1]; /* NaN compares false */
+    r->extrapolated =
+        r->inflow_gap_deg > limit[0] || r->mount_inflow_gap_deg > limit[1]; /* NaN compares false */
     r->validity[0] = '\0';
     if (flown) {
         text_into(q, 46, r->validity, sizeof r->validity);
@@ -404,8 +414,7 @@ static jt_status alloc_traj(jt_run_traj *t, int n, jt_error *err)
     t->heli_q_ned = malloc(sizeof *t->heli_q_ned * (size_t)n);
     if (t->t == NULL || t->store_pos_ned == NULL || t->store_q_ned == NULL ||
         t->heli_pos_ned == NULL || t->heli_q_ned == NULL) {
-        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for a trajectory of %d samples",
-                       n);
+        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for a trajectory of %d samples", n);
     }
     return JT_OK;
 }
@@ -422,8 +431,7 @@ static jt_quat quat_at(const double *col, int n, int first, int i)
                      col[(size_t)(first + 2) * n + i], col[(size_t)(first + 3) * n + i]};
 }
 
-static jt_status unpack_traj(const jt_run_data *d, sqlite3_stmt *q, jt_run_traj *t,
-                             jt_error *err)
+static jt_status unpack_traj(const jt_run_data *d, sqlite3_stmt *q, jt_run_traj *t, jt_error *err)
 {
     sqlite3_int64 n = sqlite3_column_int64(q, 2);
     const void *blob = sqlite3_column_blob(q, 3);

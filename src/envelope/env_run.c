@@ -23,7 +23,8 @@ double env_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* ---- opening: the envelope as it is now -------------------------------------------------------- */
+/* ---- opening: the envelope as it is now --------------------------------------------------------
+ */
 
 static jt_status alloc_hashes(jt_run *r, jt_error *err)
 {
@@ -48,10 +49,12 @@ static jt_status alloc_hashes(jt_run *r, jt_error *err)
 static jt_status insert_series(jt_run *r, sqlite3_stmt *q, int s, jt_error *err)
 {
     const env_series *ser = &r->e->series[s];
-    char units[128];
+    char units[192];
     const env_units *u = &r->e->units;
-    snprintf(units, sizeof units, "{\"V\":\"%s\",\"R\":\"%s\",\"S\":\"%s\",\"T\":\"%s\",\"A\":\"%s\"}",
-             u->name[0], u->name[1], u->name[2], u->name[3], u->name[4]);
+    snprintf(units, sizeof units,
+             "{\"V\":\"%s\",\"R\":\"%s\",\"S\":\"%s\",\"T\":\"%s\",\"A\":\"%s\","
+             "\"turn_rate\":\"%s\"}",
+             u->name[0], u->name[1], u->name[2], u->name[3], u->name[4], u->turn_rate);
     sqlite3_bind_int(q, 1, s + 1);
     sqlite3_bind_text(q, 2, ser->name, -1, SQLITE_STATIC);
     sqlite3_bind_int(q, 3, ser->n_states);
@@ -73,6 +76,8 @@ static jt_status insert_states(jt_run *r, sqlite3_stmt *q, int s, jt_error *err)
         sqlite3_bind_double(q, 6, x->dt);
         sqlite3_bind_double(q, 7, x->altitude);
         sqlite3_bind_text(q, 8, r->traj_hash[s][i], 64, SQLITE_STATIC);
+        sqlite3_bind_double(q, 9, x->turn_rate);
+        sqlite3_bind_double(q, 10, 1 + x->delta_n);
         st = env_db_step_done(&r->db, q, err);
     }
     return st;
@@ -90,15 +95,15 @@ static jt_status insert_setup(jt_run *r, sqlite3_stmt *q, int s, jt_error *err)
 static jt_status record_envelope(jt_run *r, jt_error *err)
 {
     sqlite3_stmt *qs = NULL, *qx = NULL, *qr = NULL;
-    jt_status st = env_db_exec(&r->db, "BEGIN IMMEDIATE; DELETE FROM series; DELETE FROM states;",
-                               err);
+    jt_status st =
+        env_db_exec(&r->db, "BEGIN IMMEDIATE; DELETE FROM series; DELETE FROM states;", err);
     st = st == JT_OK ? env_db_prepare(&r->db, "INSERT INTO series VALUES(?,?,?,?)", &qs, err) : st;
-    st = st == JT_OK ? env_db_prepare(&r->db, "INSERT INTO states VALUES(?,?,?,?,?,?,?,?)", &qx,
-                                      err)
-                     : st;
-    st = st == JT_OK ? env_db_prepare(&r->db, "INSERT OR REPLACE INTO result_sets VALUES(?,?,?)",
-                                      &qr, err)
-                     : st;
+    st = st == JT_OK
+             ? env_db_prepare(&r->db, "INSERT INTO states VALUES(?,?,?,?,?,?,?,?,?,?)", &qx, err)
+             : st;
+    st = st == JT_OK
+             ? env_db_prepare(&r->db, "INSERT OR REPLACE INTO result_sets VALUES(?,?,?)", &qr, err)
+             : st;
     for (int s = 0; s < r->e->n_series && st == JT_OK; s++) {
         st = insert_series(r, qs, s, err);
         st = st == JT_OK ? insert_states(r, qx, s, err) : st;
@@ -213,8 +218,8 @@ static jt_status push_item(env_work *w, int s, int i, const char *traj, const ch
 jt_status env_list_simulate(jt_run *r, env_work *w, jt_error *err)
 {
     sqlite3_stmt *q = NULL;
-    jt_status st = env_db_prepare(&r->db, "SELECT status FROM trajectories WHERE hash = ?", &q,
-                                  err);
+    jt_status st =
+        env_db_prepare(&r->db, "SELECT status FROM trajectories WHERE hash = ?", &q, err);
     for (int s = 0; s < r->e->n_series && st == JT_OK; s++) {
         for (int i = 0; i < r->e->series[s].n_states && st == JT_OK; i++) {
             bool have = false;
@@ -238,8 +243,10 @@ jt_status env_list_clear(jt_run *r, env_work *w, jt_error *err)
     jt_status st = env_db_prepare(
         &r->db, "SELECT status FROM clearance WHERE traj = ? AND setup = ?", &qc, err);
     sqlite3_stmt *qs = NULL;
-    st = st == JT_OK ? env_db_prepare(&r->db, "SELECT status FROM trajectories WHERE hash = ? "
-                                              "AND status = 0", &qs, err)
+    st = st == JT_OK ? env_db_prepare(&r->db,
+                                      "SELECT status FROM trajectories WHERE hash = ? "
+                                      "AND status = 0",
+                                      &qs, err)
                      : st;
     for (int s = 0; s < r->e->n_series && st == JT_OK; s++) {
         const char *setup = r->e->series[s].clear_hash;

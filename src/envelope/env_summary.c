@@ -27,14 +27,23 @@ static const char SQL_SUMMARY[] =
     " c.energy_seed, c.energy_normal, c.normal_speed,"                                /* 40-42 */
     " c.contact_x, c.contact_y, c.contact_z, c.contact_u, c.contact_v, c.contact_w,"  /* 43-48 */
     " c.contact_p, c.contact_q, c.contact_r,"                                         /* 49-51 */
-    " t.inflow_gap, t.inflow_alpha, t.inflow_beta, t.inflow_t, t.mount_gap,"         /* 52-56 */
-    " t.validity"                                                                     /* 57 */
+    " t.inflow_gap, t.inflow_alpha, t.inflow_beta, t.inflow_t, t.mount_gap,"          /* 52-56 */
+    " t.validity, s.turn_rate, s.n"                                                   /* 57-59 */
     " FROM states s LEFT JOIN trajectories t ON t.hash = s.traj"
     " LEFT JOIN clearance c ON c.traj = s.traj AND c.setup = ?"
     " WHERE s.series = ? ORDER BY s.idx";
 
-enum { COL_SEP = 17, COL_SEP_END = 23, COL_CHECK = 24, COL_RECONTACT = 39, COL_CHECK_END = 51,
-       COL_COVER = 52, COL_VALIDITY = 57 };
+enum {
+    COL_SEP = 17,
+    COL_SEP_END = 23,
+    COL_CHECK = 24,
+    COL_RECONTACT = 39,
+    COL_CHECK_END = 51,
+    COL_COVER = 52,
+    COL_VALIDITY = 57,
+    COL_TURN_RATE = 58,
+    COL_N = 59
+};
 
 static const char *const TAIL_HEADER =
     "pitch_deg,roll_deg,collective_deg,long_cyclic_deg,lat_cyclic_deg,pedal_deg,"
@@ -74,6 +83,9 @@ static void write_header(FILE *fp, const env_units *u)
             fprintf(fp, ",%s_%s", axis[a], cu);
         }
     }
+    char cu[48];
+    column_unit(u->turn_rate, cu, sizeof cu);
+    fprintf(fp, ",turn_rate_%s,n", cu);
     fprintf(fp, ",%s\n", TAIL_HEADER);
 }
 
@@ -123,6 +135,8 @@ static void put_state(FILE *fp, sqlite3_stmt *q, const env_units *u)
     double T = strcmp(u->name[ENV_T], "ISA") == 0 ? dT : dT + jt_atmosphere_std_temperature(A);
     fprintf(fp, ",%.9g", strcmp(u->name[ENV_T], "degC") == 0 ? T - 273.15 : T);
     fprintf(fp, ",%.9g", A / u->si_per_unit[ENV_A]);
+    fprintf(fp, ",%.9g", sqlite3_column_double(q, COL_TURN_RATE) / u->turn_rate_si_per_unit);
+    fprintf(fp, ",%.9g", sqlite3_column_double(q, COL_N));
 }
 
 /* The verdict and reason of one row: a failed or missing trajectory first, then the check. */

@@ -89,15 +89,15 @@ static void make_run(const char *dir)
     assert_int_equal(sqlite3_open(path, &db), SQLITE_OK);
     exec_ok(db, "PRAGMA journal_mode = WAL");
     exec_ok(db, JT_ENV_SCHEMA);
-    exec_ok(db, "INSERT INTO meta VALUES('format_version', '4'), ('case_path', '/x/case.yaml'),"
+    exec_ok(db, "INSERT INTO meta VALUES('format_version', '5'), ('case_path', '/x/case.yaml'),"
                 " ('program_version', 'test')");
     exec_ok(db, "INSERT INTO series VALUES(1, 'low', 4, 'kt'), (2, 'high', 1, 'kt')");
     exec_ok(db, "INSERT INTO states VALUES"
-                " (1, 0, 20.5, 1.0, 0.0, 0.0, 100.0, 'h0'),"
-                " (1, 1, 30.5, 1.0, 0.0, 0.0, 100.0, 'h1'),"
-                " (1, 2, 40.5, 2.5, -0.087, 15.0, 1524.0, 'h2'),"
-                " (1, 3, 50.5, 1.0, 0.0, 0.0, 100.0, 'h3'),"
-                " (2, 0, 60.5, 1.0, 0.0, -10.0, 3000.0, 'h4')");
+                " (1, 0, 20.5, 1.0, 0.0, 0.0, 100.0, 'h0', 0, 1),"
+                " (1, 1, 30.5, 1.0, 0.0, 0.0, 100.0, 'h1', 0, 1),"
+                " (1, 2, 40.5, 2.5, -0.087, 15.0, 1524.0, 'h2', 0, 1),"
+                " (1, 3, 50.5, 1.0, 0.0, 0.0, 100.0, 'h3', 0, 1),"
+                " (2, 0, 60.5, 1.0, 0.0, -10.0, 3000.0, 'h4', 0, 1)");
     insert_traj(db, "h0", 0, N_LOW0, 0);
     insert_traj(db, "h1", 1, 0, 1);
     insert_traj(db, "h2", 0, N_LOW2, 2);
@@ -436,9 +436,9 @@ static void test_bad_database(void **state)
     make_run(dir);
     snprintf(path, sizeof path, "%s/jettison.db", dir);
     assert_int_equal(sqlite3_open(path, &db), SQLITE_OK);
-    exec_ok(db, "UPDATE meta SET value = '5' WHERE key = 'format_version'");
+    exec_ok(db, "UPDATE meta SET value = '6' WHERE key = 'format_version'");
     sqlite3_close(db);
-    e = expect_fail(dir, JT_EXPORT_HDF5, NULL, -1, JT_ERR_FORMAT, "format '5'");
+    e = expect_fail(dir, JT_EXPORT_HDF5, NULL, -1, JT_ERR_FORMAT, "format '6'");
     assert_string_equal(e.field, "format_version");
 
     /* the run folder given as the database file */

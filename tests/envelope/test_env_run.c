@@ -1,7 +1,9 @@
 /* The envelope through the library: series expansion and overrides, bad envelopes, runs on 1, 2
  * and 4 threads (identical bytes), a failing state recorded, and content-hash invalidation of
- * exactly the dependent results (a changed override, mesh, polar). The example case (tank polar,
- * meshes) is built once in the group's folder. */
+ * exactly the dependent results (a changed override, mesh, polar). The manoeuvre dimensions: a
+ * bank becomes the coordinated turn's rate g tan(bank) / V per state, n its n - 1, combined
+ * after A with n fastest; their summary columns hold what was asked. The example case (tank
+ * polar, meshes) is built once in the group's folder. */
 #include "jt_test.h"
 
 #include "jettison/envelope.h"
@@ -53,10 +55,10 @@ static int group_setup(void **state)
     char polar[600], meshes[600];
     jt_test_tmpdir_path(polar, sizeof polar, "tank.h5");
     jt_test_tmpdir_path(meshes, sizeof meshes, "meshes");
-    jt_test_run_ok((const char *const[]){cli, "polar", "build", JT_EXAMPLES_DIR "/tank/polar.yaml", "-o",
-                                 polar, "--quiet", NULL});
-    jt_test_run_ok((const char *const[]){JT_PYTHON, JT_EXAMPLES_DIR "/../tools/make_example_meshes.py",
-                                 meshes, NULL});
+    jt_test_run_ok((const char *const[]){cli, "polar", "build", JT_EXAMPLES_DIR "/tank/polar.yaml",
+                                         "-o", polar, "--quiet", NULL});
+    jt_test_run_ok((const char *const[]){
+        JT_PYTHON, JT_EXAMPLES_DIR "/../tools/make_example_meshes.py", meshes, NULL});
     read_base_case();
     jt_error err = {0};
     assert_int_equal(jt_units_create(&units, &err), JT_OK);
@@ -100,8 +102,7 @@ static void load_fails(const char *envelope, jt_status status, int line, const c
     jt_error err = {0};
     jt_status st = jt_envelope_load(path, units, &o, &e, &err);
     assert_null(e);
-    jt_test_assert_error(st, &err, .status = status, .path = path, .line = line,
-                         .message = {want});
+    jt_test_assert_error(st, &err, .status = status, .path = path, .line = line, .message = {want});
 }
 
 /* The line of the envelope text's first line in the written case file. */
@@ -211,22 +212,23 @@ static void test_bad_envelopes(void **state)
 {
     (void)state;
     int l = envelope_line();
-    load_fails("envelope:\n  series:\n    - name: a\n      V: []\n", JT_ERR_INPUT, l + 3,
-               "empty");
-    load_fails("envelope:\n  series:\n    - name: a\n      V: [80, 60, 80]\n", JT_ERR_INPUT,
-               l + 3, "repeats");
+    load_fails("envelope:\n  series:\n    - name: a\n      V: []\n", JT_ERR_INPUT, l + 3, "empty");
+    load_fails("envelope:\n  series:\n    - name: a\n      V: [80, 60, 80]\n", JT_ERR_INPUT, l + 3,
+               "repeats");
     load_fails("envelope:\n  series:\n    - name: a\n      states:\n        - {V: 80}\n"
-               "        - {V: 80 kt, R: 0}\n", JT_ERR_INPUT, 0, "same flight state");
+               "        - {V: 80 kt, R: 0}\n",
+               JT_ERR_INPUT, 0, "same flight state");
     load_fails("envelope:\n  series:\n    - name: a\n      V: [80]\n      override:\n"
-               "        store: {masss: 1 kg}\n", JT_ERR_INPUT, l + 5, "masss");
+               "        store: {masss: 1 kg}\n",
+               JT_ERR_INPUT, l + 5, "masss");
     load_fails("envelope:\n  series:\n    - name: a\n      V: [80]\n      override:\n"
-               "        envelope: {}\n", JT_ERR_INPUT, l + 5, "cannot override the envelope");
-    load_fails("envelope:\n  series:\n    - name: a\n      V: [80]\n      W: [1]\n",
-               JT_ERR_INPUT, l + 4, "W");
+               "        envelope: {}\n",
+               JT_ERR_INPUT, l + 5, "cannot override the envelope");
+    load_fails("envelope:\n  series:\n    - name: a\n      V: [80]\n      W: [1]\n", JT_ERR_INPUT,
+               l + 4, "W");
     load_fails("envelope:\n  series:\n    - name: a\n      V: [80 kg]\n", JT_ERR_INPUT, l + 3,
                "kg");
-    load_fails("envelope:\n  series:\n    - name: a\n      V: [.nan]\n", JT_ERR_INPUT, l + 3,
-               "");
+    load_fails("envelope:\n  series:\n    - name: a\n      V: [.nan]\n", JT_ERR_INPUT, l + 3, "");
     load_fails("envelope:\n  series:\n    - name: a\n      R: [0]\n", JT_ERR_INPUT, l + 2,
                "missing 'V'");
     load_fails("envelope:\n  series:\n    - name: a/b\n      V: [80]\n", JT_ERR_INPUT, l + 2,
@@ -236,12 +238,57 @@ static void test_bad_envelopes(void **state)
     load_fails("envelope:\n  series: []\n", JT_ERR_INPUT, l + 1, "non-empty list");
     load_fails("envelope:\n  series:\n    - name: a\n      V: {from: 0, to: 100, step: 0}\n",
                JT_ERR_INPUT, l + 3, "step > 0");
-    load_fails("envelope:\n  units: {V: kg}\n  series:\n    - {name: a, V: [80]}\n",
-               JT_ERR_INPUT, l + 1, "not a unit of V");
+    load_fails("envelope:\n  units: {V: kg}\n  series:\n    - {name: a, V: [80]}\n", JT_ERR_INPUT,
+               l + 1, "not a unit of V");
     load_fails("", JT_ERR_INPUT, 0, "no 'envelope' section");
 }
 
-/* ---- runs ------------------------------------------------------------------------------------- */
+static void test_manoeuvre_series(void **state)
+{
+    (void)state;
+    jt_envelope *e = load(write_case("manoeuvre", "envelope:\n"
+                                                  "  series:\n"
+                                                  "    - name: turns\n"
+                                                  "      V: [60, 100]\n"
+                                                  "      A: [0, 1000]\n"
+                                                  "      bank: [-30, 0, 45 deg]\n"
+                                                  "    - name: pitch\n"
+                                                  "      V: 80\n"
+                                                  "      n: [0.5, 1, 2]\n"
+                                                  "    - name: points\n"
+                                                  "      states:\n"
+                                                  "        - {V: 0, turn_rate: 10}\n"
+                                                  "        - {V: 60, turn_rate: 0.1 rad/s}\n"),
+                          false);
+    assert_int_equal(jt_envelope_state_count(e, 0), 2 * 2 * 3);
+    const double banks[3] = {-30, 0, 45};
+    for (int k = 0; k < 12; k++) { /* k = (iV * 2 + iA) * 3 + iBank */
+        jt_env_state s = jt_envelope_state(e, 0, k);
+        double V = (k / 6 == 0 ? 60 : 100) * KT;
+        assert_close(s.q.V, V, 1e-12);
+        assert_close(s.q.altitude, (k / 3) % 2 * 1000 * FT, 1e-9);
+        assert_close(s.q.turn_rate, 9.80665 * tan(banks[k % 3] * JT_DEG) / V, 1e-12);
+        assert_true(s.q.delta_n == 0);
+    }
+    for (int k = 0; k < 3; k++) {
+        jt_env_state s = jt_envelope_state(e, 1, k);
+        assert_close(s.q.delta_n, (k == 0 ? 0.5 : k == 1 ? 1 : 2) - 1, 1e-15);
+        assert_true(s.q.turn_rate == 0);
+    }
+    assert_close(jt_envelope_state(e, 2, 0).q.turn_rate, 10 * JT_DEG, 1e-15);
+    assert_close(jt_envelope_state(e, 2, 1).q.turn_rate, 0.1, 1e-15);
+    jt_envelope_destroy(e);
+    int l = envelope_line();
+    load_fails("envelope:\n  series:\n    - {name: a, V: [80], bank: 10, turn_rate: 2}\n",
+               JT_ERR_INPUT, l + 2, "not both");
+    load_fails("envelope:\n  units: {turn_rate: m}\n  series:\n    - {name: a, V: [80]}\n",
+               JT_ERR_INPUT, l + 1, "not a unit of turn_rate");
+    load_fails("envelope:\n  series:\n    - {name: a, V: [80], n: [1.5, 1.5]}\n", JT_ERR_INPUT,
+               l + 2, "repeats");
+}
+
+/* ---- runs -------------------------------------------------------------------------------------
+ */
 
 static const char ENVELOPE[] = "envelope:\n"
                                "  series:\n"
@@ -325,6 +372,39 @@ static int summary_row(const char *path, int k, char *fields[64])
     return count;
 }
 
+/* A flown pull-up and turn: the summary's turn_rate and n columns, after A, say what was asked,
+ * and the states are flown (their trims hold the manoeuvre). */
+static void test_manoeuvre_summary(void **state)
+{
+    (void)state;
+    jt_envelope *e = load(write_case("man-run", "envelope:\n"
+                                                "  series:\n"
+                                                "    - name: m\n"
+                                                "      V: [60]\n"
+                                                "      turn_rate: [0, 6]\n"
+                                                "    - name: p\n"
+                                                "      V: [60]\n"
+                                                "      n: [0.5]\n"),
+                          true);
+    run_in(e, sub("man"), 2, JT_PHASE_SIMULATE);
+    char *f[64];
+    char *header = jt_test_read_file(summary_path(sub("man"), "m"));
+    assert_non_null(strstr(header, ",A_ft,turn_rate_deg_per_s,n,pitch_deg,"));
+    free(header);
+    for (int k = 0; k < 2; k++) {
+        int n = summary_row(summary_path(sub("man"), "m"), k, f);
+        assert_int_equal(n, 58);
+        assert_close(atof(f[6]), k == 0 ? 0 : 6, 1e-9);
+        assert_close(atof(f[7]), 1, 1e-12);
+        assert_string_equal(f[14], "unchecked");
+    }
+    (void)summary_row(summary_path(sub("man"), "p"), 0, f);
+    assert_close(atof(f[6]), 0, 0);
+    assert_close(atof(f[7]), 0.5, 1e-12);
+    assert_string_equal(f[14], "unchecked");
+    jt_envelope_destroy(e);
+}
+
 static void test_threads_identical_and_failed_state(void **state)
 {
     (void)state;
@@ -351,25 +431,25 @@ static void test_threads_identical_and_failed_state(void **state)
     /* state 12 is 300 kt, R 0, S 0: failed, with the trim's reason; state 0 is flown */
     char *f[64];
     int n = summary_row(summary_path(sub("t1"), "full"), 12, f);
-    assert_int_equal(n, 56);
+    assert_int_equal(n, 58);
     assert_string_equal(f[0], "12");
     assert_string_equal(f[1], "300");
-    assert_string_equal(f[12], "failed");
-    for (int k = 13; k <= 54; k++) { /* no flight: no separation, check, inflow or validity */
+    assert_string_equal(f[14], "failed");
+    for (int k = 15; k <= 56; k++) { /* no flight: no separation, check, inflow or validity */
         assert_string_equal(f[k], "");
     }
-    assert_non_null(strstr(f[55], "no trim"));
+    assert_non_null(strstr(f[57], "no trim"));
     n = summary_row(summary_path(sub("t1"), "full"), 0, f);
-    assert_true(strcmp(f[12], "clear") == 0 || strcmp(f[12], "margin") == 0 ||
-                strcmp(f[12], "collision") == 0);
+    assert_true(strcmp(f[14], "clear") == 0 || strcmp(f[14], "margin") == 0 ||
+                strcmp(f[14], "collision") == 0);
     /* separated after the release delay (0.05 s) and the ejectors' stroke */
-    assert_true(atof(f[13]) > 0.05 && atof(f[13]) < 0.5);
-    assert_true(atof(f[16]) > 1); /* w: down, away from the pylon, m/s */
-    assert_true(atof(f[23]) > 0 && atof(f[23]) < 10); /* the minimum: metres */
-    assert_true(atof(f[29]) > atof(f[13])); /* it left the danger volume after */
+    assert_true(atof(f[15]) > 0.05 && atof(f[15]) < 0.5);
+    assert_true(atof(f[18]) > 1);                     /* w: down, away from the pylon, m/s */
+    assert_true(atof(f[25]) > 0 && atof(f[25]) < 10); /* the minimum: metres */
+    assert_true(atof(f[31]) > atof(f[15]));           /* it left the danger volume after */
     /* the inflow's gap to the polar's samples, an angle, and the verdict on it */
-    assert_true(atof(f[48]) >= 0 && atof(f[48]) <= 180);
-    assert_true(strcmp(f[53], atof(f[48]) > 30 ? "extrapolated" : "covered") == 0);
+    assert_true(atof(f[50]) >= 0 && atof(f[50]) <= 180);
+    assert_true(strcmp(f[55], atof(f[50]) > 30 ? "extrapolated" : "covered") == 0);
     jt_envelope_destroy(e);
 }
 
@@ -459,7 +539,8 @@ static void test_database_errors(void **state)
     assert_non_null(strstr(err.message, "not a jettison run database"));
     assert_string_equal(err.path, file);
     /* another case's database */
-    const char *other = write_case("dbcase-copy", "envelope:\n  series:\n    - {name: a, V: [60]}\n");
+    const char *other =
+        write_case("dbcase-copy", "envelope:\n  series:\n    - {name: a, V: [60]}\n");
     jt_envelope *f = load(other, true);
     assert_int_equal(jt_run_open(e, sub("owned"), &r, &err), JT_OK);
     jt_run_close(r);
@@ -487,6 +568,8 @@ int main(void)
         cmocka_unit_test(test_explicit_states_and_defaults),
         cmocka_unit_test(test_overrides),
         cmocka_unit_test(test_bad_envelopes),
+        cmocka_unit_test(test_manoeuvre_series),
+        cmocka_unit_test(test_manoeuvre_summary),
         cmocka_unit_test(test_threads_identical_and_failed_state),
         cmocka_unit_test(test_invalidation),
         cmocka_unit_test(test_database_errors),
