@@ -152,7 +152,12 @@ JT_API const char *jt_inflow_state_name(jt_inflow_state s);
  *                               are held at their end
  *   fuselage-fit-clamped:beta   |sideslip at the fuselage| > alpha_max: the Y and N fits held
  *   tailplane-lift-clamped      |tailplane incidence| > its alpha_max: its lift curve held
- *   fin-lift-clamped            |fin incidence| > its alpha_max */
+ *   fin-lift-clamped            |fin incidence| > its alpha_max
+ *   pull-up-arc                 (the drop's) a pull-up or push-over is trimmed at one instant;
+ *                               the steady helicopter flies its arc with that trim, and over
+ *                               the store's flight the path turned by more than
+ *                               JT_PULL_UP_ARC_LIMIT: the weight's direction in body axes has
+ *                               moved by as much, which the trim does not balance */
 #define JT_TRIM_VALIDITY_LIST(X)                                                                   \
     X(JT_VALIDITY_NEGATIVE_POWER, "negative-power")                                                \
     X(JT_VALIDITY_VORTEX_RING, "vortex-ring")                                                      \
@@ -160,8 +165,11 @@ JT_API const char *jt_inflow_state_name(jt_inflow_state s);
     X(JT_VALIDITY_FUSELAGE_ALPHA, "fuselage-fit-clamped:alpha")                                    \
     X(JT_VALIDITY_FUSELAGE_BETA, "fuselage-fit-clamped:beta")                                      \
     X(JT_VALIDITY_TAILPLANE, "tailplane-lift-clamped")                                             \
-    X(JT_VALIDITY_FIN, "fin-lift-clamped")
+    X(JT_VALIDITY_FIN, "fin-lift-clamped")                                                       \
+    X(JT_VALIDITY_PULL_UP_ARC, "pull-up-arc")
 typedef enum jt_validity_id { JT_TRIM_VALIDITY_LIST(JT_HELI_LIST_ID) } jt_validity_id;
+/* rad: how far a pull-up's or push-over's path may turn over a flight before pull-up-arc */
+#define JT_PULL_UP_ARC_LIMIT (5.0 * JT_DEG)
 enum { JT_VALIDITY_COUNT = 0 JT_TRIM_VALIDITY_LIST(JT_HELI_LIST_ONE) };
 /* The name of reason id (e.g. "negative-power"); NULL outside [0, JT_VALIDITY_COUNT). */
 JT_API const char *jt_validity_name(int id);

@@ -239,6 +239,14 @@ static jt_status fly_with_helicopter(const jt_drop_case *c, const jt_trim_query 
     }
 }
 
+/* pull-up-arc when the path of a pull-up or push-over turns by more than the limit over the
+ * flight (its rate about the horizontal normal to the path, the ground frame's y). */
+static unsigned arc_validity(const jt_drop_result *r, double t_end)
+{
+    bool beyond = fabs(r->heli_omega_ned.y) * t_end > JT_PULL_UP_ARC_LIMIT;
+    return beyond ? 1u << (unsigned)JT_VALIDITY_PULL_UP_ARC : 0u;
+}
+
 jt_status jt_drop_run_until(const jt_drop_case *c, const jt_trim_query *state,
                             const jt_danger_volume *horizon, jt_drop_result *out, jt_error *err)
 {
@@ -260,6 +268,9 @@ jt_status jt_drop_run_until(const jt_drop_case *c, const jt_trim_query *state,
     x.origin_z = jt_geometric_altitude(state->altitude);
     st = fly_heli ? fly_with_helicopter(c, state, &x, horizon, out, err)
                   : fly_store(c, &x, horizon, c->opts.duration, out, err);
+    if (st == JT_OK && out->store.n > 0) {
+        out->trim.validity |= arc_validity(out, out->store.samples[out->store.n - 1].t);
+    }
     if (st != JT_OK) {
         jt_drop_result_free(out);
     }

@@ -90,7 +90,9 @@ static void test_flags_by_definition(void **state)
         seen[JT_VALIDITY_TAIL_VORTEX_RING]++;
     }
     for (int id = 0; id < JT_VALIDITY_COUNT; id++) {
-        if (seen[id] == 0) {
+        /* pull-up-arc is the drop's, over a flight (test_drop_manoeuvre), never a trim's */
+        assert_true(id != JT_VALIDITY_PULL_UP_ARC || seen[id] == 0);
+        if (seen[id] == 0 && id != JT_VALIDITY_PULL_UP_ARC) {
             fail_msg("no state on the grid raised %s", jt_validity_name(id));
         }
     }

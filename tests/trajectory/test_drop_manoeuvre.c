@@ -11,7 +11,9 @@
  * p = (V / Omega)(sin Omega t, 1 - cos Omega t, 0) with axes turned by Rz(Omega t); on the
  * mount (the release delay) the store stays at its carriage position in helicopter axes and
  * turns at the helicopter's rates; (3) straight flight (no manoeuvre) is unchanged: the
- * helicopter's angular velocity is zero and its motion uniform. */
+ * helicopter's angular velocity is zero and its motion uniform; (4) validity: pull-up-arc is set
+ * exactly when the arc's path turns by more than 5 deg over the flight, |q| t_end, never in a
+ * turn. */
 #define _POSIX_C_SOURCE 200809L
 #include "jt_test.h"
 
@@ -93,7 +95,7 @@ static jt_vec3 parabola(jt_vec3 p0, jt_vec3 v0, double t)
     return jt_vec3_add(jt_vec3_add(p0, jt_vec3_scale(v0, t)), jt_vec3_make(0, 0, 0.5 * g0 * t * t));
 }
 
-static void check_pitch_manoeuvre(double n)
+static double check_pitch_manoeuvre(double n)
 {
     const double V = 40;
     jt_trim_query q = {.V = V, .altitude = 0, .delta_n = n - 1};
@@ -128,15 +130,21 @@ static void check_pitch_manoeuvre(double n)
         double bound = 2 * (g0 * fabs(qr) + V * qr * qr + g0 * qr * qr) * t * t * t;
         assert_close(rel.z, 0.5 * n * g0 * t * t, bound + 1e-6);
     }
+    /* the arc turns by |q| t_end: beyond 5 deg the trim of its first instant is flagged */
+    double arc = fabs(qr) * r.store.samples[r.store.n - 1].t;
+    bool flagged = (r.trim.validity & (1u << (unsigned)JT_VALIDITY_PULL_UP_ARC)) != 0;
+    assert_true(flagged == (arc > 5 * JT_DEG));
     jt_drop_result_free(&r);
+    return arc;
 }
 
 static void test_push_over_and_pull_up(void **state)
 {
     (void)state;
-    check_pitch_manoeuvre(0.5);
+    assert_true(check_pitch_manoeuvre(0.5) > 5 * JT_DEG); /* 8.4 deg over 1.2 s: flagged */
     check_pitch_manoeuvre(0.2);
     check_pitch_manoeuvre(1.8);
+    assert_true(check_pitch_manoeuvre(0.95) < 5 * JT_DEG); /* 0.84 deg: not */
 }
 
 static void test_level_turn(void **state)
@@ -175,6 +183,7 @@ static void test_level_turn(void **state)
             assert_close(s->omega_body.z, r.trim.omega_heli.z, 1e-9);
         }
     }
+    assert_int_equal(r.trim.validity & (1u << (unsigned)JT_VALIDITY_PULL_UP_ARC), 0);
     jt_drop_result_free(&r);
 }
 
