@@ -30,6 +30,23 @@ int cli_flight_option(cli_args *a, const char *arg, cli_flight *f)
     return 0;
 }
 
+/* What no steady pull-up or push-over has: n <= 0, no forward speed, a turn as well. */
+static jt_status check_load(const jt_trim_query *q, const char **field, jt_error *err)
+{
+    double n = 1 + q->delta_n;
+    const char *why = !(n > 0)            ? "expected a load factor n > 0"
+                      : q->delta_n == 0   ? NULL
+                      : !(q->V > 0)       ? "a pull-up or push-over needs forward speed (--V > 0)"
+                      : q->turn_rate != 0 ? "a pull-up or push-over in a turn is no steady "
+                                            "manoeuvre: give --n 1 with a turn"
+                                          : NULL;
+    if (why == NULL) {
+        return JT_OK;
+    }
+    *field = "--n";
+    return jt_fail(err, JT_ERR_USAGE, "", 0, "", "n %g: %s", n, why);
+}
+
 /* --turn-rate or --bank (one of them) and --n into q (SI); *field names a bad one. */
 static jt_status manoeuvre(const jt_units *u, const cli_flight *f, jt_trim_query *q,
                            const char **field, jt_error *err)
@@ -54,7 +71,7 @@ static jt_status manoeuvre(const jt_units *u, const cli_flight *f, jt_trim_query
         st = jt_units_parse(u, f->n, "1", "1", &n, err);
         q->delta_n = n - 1;
     }
-    return st;
+    return st == JT_OK ? check_load(q, field, err) : st;
 }
 
 jt_status cli_flight_state(const jt_units *u, const cli_flight *f, jt_trim_query *q, jt_error *err)
