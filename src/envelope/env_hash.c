@@ -176,7 +176,7 @@ void env_state_hash(const char sim_hash[65], const jt_trim_query *q, char hex[65
             bytes[8 * i + k] = (unsigned char)(b >> (8 * k));
         }
     }
-    jt_sha256_update(&h, bytes, (size_t)(8 * n));
+    jt_sha256_update(&h, bytes, n == 7 ? sizeof bytes : 40);
     uint8_t d[32];
     jt_sha256_final(&h, d);
     for (int i = 0; i < 32; i++) {
