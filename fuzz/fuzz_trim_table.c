@@ -15,7 +15,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     jt_status st = jt_trim_table_load(path, fz_units(), &t, &err);
     fz_check(st, &err);
     if (st == JT_OK) {
-        const jt_trim_query q[] = {{.V = 0, .R = 0, .S = 0, .dt = 0, .altitude = 0},
+        const jt_trim_query q[] = {{.V = 0},
                                    {.V = 41.2, .R = 2.5, .S = 0.1, .dt = 10, .altitude = 1000},
                                    {.V = 1, .R = 1, .S = 1, .dt = 1, .altitude = 1}};
         for (int i = 0; i < (int)(sizeof q / sizeof q[0]); i++) {

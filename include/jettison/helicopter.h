@@ -88,17 +88,31 @@ JT_API jt_status jt_heli_read(const jt_cfg_node *map, const jt_units *u, jt_heli
 
 /* A steady flight state. V is the horizontal airspeed (m/s), R the rate of descent (m/s,
  * positive down: climb is negative), S the sideslip angle (rad, docs/frames.md: positive with
- * the wind from the right; ignored when V = 0), density the air's (kg/m3). Flight is straight,
- * without wind (air-relative = ground-relative) and with zero body rates. With ground true the
- * main rotor is in ground effect (docs/helicopter.md, "Ground effect"): height is the reference
- * point's (the c.g.'s) height above a flat, horizontal ground (m, > 0); ground false (the zero
- * value): out of ground effect, height unused. */
+ * the wind from the right; ignored when V = 0), density the air's (kg/m3). Without wind
+ * (air-relative = ground-relative). The trailing members, zero for straight flight with zero
+ * body rates out of ground effect, make it one of Padfield's steady manoeuvres
+ * (docs/helicopter.md, "Manoeuvres"): turn_rate the heading rate about the vertical (rad/s,
+ * + right turn; in hover a pirouette), delta_n the load factor less one of a pull-up (> 0) or
+ * push-over (< 0, n = 1 + delta_n > 0): the flight path turns about the horizontal normal to it
+ * at delta_n g / |(V, R)|, which needs V > 0. One or the other, not both: a pull-up in a turn is
+ * no steady manoeuvre. With ground true the main rotor is in ground effect (docs/helicopter.md,
+ * "Ground effect"): height is the reference point's (the c.g.'s) height above a flat,
+ * horizontal ground (m, > 0); ground false: out of ground effect, height unused. */
 typedef struct jt_flight {
     double V, R, S;
     double density;
+    double turn_rate; /* rad/s */
+    double delta_n;   /* n - 1 */
     bool ground;
     double height;
 } jt_flight;
+
+/* The turn rate of a coordinated level turn at bank angle bank (rad) and airspeed V (m/s):
+ * tan(bank) = turn_rate V / g with standard gravity g = 9.80665 m/s2 (the envelope's and the
+ * CLI's conversion; the trim then solves its own bank at that rate). JT_ERR_INPUT (field
+ * "bank") for |bank| >= 90 deg or a non-finite bank, and for a bank in hover (V = 0), where no
+ * turn rate gives a bank: a pirouette is given as a turn rate. */
+JT_API jt_status jt_bank_turn_rate(double bank, double V, double *turn_rate, jt_error *err);
 
 /* The controls and attitudes the trim solves for (rad). Blade pitch at azimuth psi (from the
  * tail, in the direction of rotation) and radius r/R: theta0 + twist r/R + theta1s sin psi +
@@ -146,7 +160,12 @@ JT_API const char *jt_inflow_state_name(jt_inflow_state s);
  *   fin-lift-clamped            |fin incidence| > its alpha_max
  *   ground-effect-fit:height    the main rotor's hub is less than half a radius above the
  *                               ground: below the range of Cheeseman-Bennett's formula
- *                               (jt_ground_effect_factor; its floor of 0.5 is near) */
+ *                               (jt_ground_effect_factor; its floor of 0.5 is near)
+ *   pull-up-arc                 (the drop's) a pull-up or push-over is trimmed at one instant;
+ *                               the steady helicopter flies its arc with that trim, and over
+ *                               the store's flight the path turned by more than
+ *                               JT_PULL_UP_ARC_LIMIT: the weight's direction in body axes has
+ *                               moved by as much, which the trim does not balance */
 #define JT_TRIM_VALIDITY_LIST(X)                                                                   \
     X(JT_VALIDITY_NEGATIVE_POWER, "negative-power")                                                \
     X(JT_VALIDITY_VORTEX_RING, "vortex-ring")                                                      \
@@ -155,8 +174,11 @@ JT_API const char *jt_inflow_state_name(jt_inflow_state s);
     X(JT_VALIDITY_FUSELAGE_BETA, "fuselage-fit-clamped:beta")                                      \
     X(JT_VALIDITY_TAILPLANE, "tailplane-lift-clamped")                                             \
     X(JT_VALIDITY_FIN, "fin-lift-clamped")                                                         \
-    X(JT_VALIDITY_GROUND_EFFECT, "ground-effect-fit:height")
+    X(JT_VALIDITY_GROUND_EFFECT, "ground-effect-fit:height")                                       \
+    X(JT_VALIDITY_PULL_UP_ARC, "pull-up-arc")
 typedef enum jt_validity_id { JT_TRIM_VALIDITY_LIST(JT_HELI_LIST_ID) } jt_validity_id;
+/* rad: how far a pull-up's or push-over's path may turn over a flight before pull-up-arc */
+#define JT_PULL_UP_ARC_LIMIT (5.0 * JT_DEG)
 enum { JT_VALIDITY_COUNT = 0 JT_TRIM_VALIDITY_LIST(JT_HELI_LIST_ONE) };
 /* The name of reason id (e.g. "negative-power"); NULL outside [0, JT_VALIDITY_COUNT). */
 JT_API const char *jt_validity_name(int id);
@@ -168,6 +190,8 @@ typedef struct jt_trim {
     jt_trim_x x;
     double psi;             /* heading relative to the horizontal air velocity (rad) */
     jt_vec3 v_heli;         /* velocity of the c.g. relative to the air, body axes, m/s */
+    jt_vec3 omega_heli;     /* body rates of the manoeuvre (jt_flight.turn_rate, delta_n), rad/s,
+                               body axes: 0 in straight flight */
     double alpha_fus;       /* fuselage angle of attack, rad */
     double lambda0;         /* main rotor uniform induced inflow ratio, v_i / (Omega R) */
     double v_i;             /* main rotor induced velocity at the disc, m/s (down the shaft) */
@@ -247,8 +271,10 @@ typedef struct jt_trim_table jt_trim_table; /* opaque, immutable */
  * out of ground effect; a trim table has no such input and ignores them. */
 typedef struct jt_trim_query {
     double V, R, S, dt, altitude;
-    bool ground;   /* false: no ground */
-    double height; /* m, the reference point's (c.g.'s) height above the ground, with ground */
+    double turn_rate; /* rad/s, the ground-frame heading rate, + = right turn, 0 = straight */
+    double delta_n;   /* load factor less one, n - 1, from a pull-up/push-over; 0 = 1 g */
+    bool ground;      /* false: no ground */
+    double height;    /* m, the reference point's (c.g.'s) height above the ground, with ground */
 } jt_trim_query;
 
 /* Reads a CSV table with a header row. Input columns V, R, S, dT, A; output columns theta, phi,

@@ -75,6 +75,13 @@ void heli_loads_eval_ground(const jt_heli *h, const jt_trim_x *x, jt_vec3 v_heli
  * the attitude ned_from_heli. */
 double heli_hub_height(const jt_heli *h, double height, jt_mat3 ned_from_heli);
 
+/* The manoeuvre's angular velocity in the trim's ground axes (x along the horizontal flight
+ * path): (0, delta_n g / |(V, R)|, turn_rate), rad/s (docs/helicopter.md, "Manoeuvres"). */
+jt_vec3 heli_manoeuvre_rates_ned(const jt_flight *f, double gravity);
+/* JT_ERR_INPUT (field "n") for a manoeuvre the trim cannot hold: n <= 0, a non-finite rate, a
+ * pull-up or push-over without forward speed, or one in a turn. */
+jt_status heli_check_manoeuvre(double V, double turn_rate, double delta_n, jt_error *err);
+
 /* The data set's mass plus every carried store's (kg). */
 double heli_total_mass(const jt_heli *h);
 

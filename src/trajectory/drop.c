@@ -33,11 +33,30 @@ void jt_drop_result_free(jt_drop_result *r)
 
 /* ---- flying ---- */
 
-/* The helicopter's steady motion: heading psi from the trim, flight path along x_ned. */
+/* The helicopter's steady motion: heading psi from the trim, flight path along x_ned, turning
+ * at the trim's rates in a manoeuvre. */
 static void heli_motion(const jt_trim *tr, const jt_trim_query *q, drop_ctx *x)
 {
     x->ned_from_heli = jt_quat_to_mat3(jt_quat_from_euler321(tr->psi, tr->x.theta, tr->x.phi));
     x->heli_vel_ned = (jt_vec3){q->V, 0, q->R};
+    x->heli_omega_ned = jt_mat3_apply(x->ned_from_heli, tr->omega_heli);
+}
+
+/* The store on its mount at the release command: its c.g. moves with the helicopter's point
+ * there (v + omega x r) and turns at the helicopter's rates (in its own axes). */
+static jt_rb_state store_on_mount(const jt_drop_case *c, const drop_ctx *x, const jt_trim *tr)
+{
+    jt_mat3 ned_from_store = jt_mat3_mul(x->ned_from_heli, c->heli_from_mount);
+    jt_vec3 r_ned = jt_mat3_apply(x->ned_from_heli, c->mount_heli);
+    jt_rb_state s0 = {.pos_ned = r_ned,
+                      .vel_ned = x->heli_vel_ned,
+                      .q_ned_from_body = jt_quat_from_mat3(ned_from_store),
+                      .omega_body = {0, 0, 0}};
+    if (jt_vec3_norm(x->heli_omega_ned) > 0) {
+        s0.vel_ned = jt_vec3_add(s0.vel_ned, jt_vec3_cross(x->heli_omega_ned, r_ned));
+        s0.omega_body = jt_mat3_apply(jt_mat3_transpose(c->heli_from_mount), tr->omega_heli);
+    }
+    return s0;
 }
 
 /* The store leaves the helicopter at the end of the delay: fly the lighter helicopter from
@@ -63,7 +82,7 @@ static jt_status fly_helicopter(const jt_drop_case *c, const jt_trim_query *stat
         }
     }
     o.breaks = ends;
-    jt_drop_reaction reaction = {c, store, out->heli_vel_ned, x->stroke_end};
+    jt_drop_reaction reaction = {c, store, out, x->stroke_end};
     jt_heli_push push = {jt_drop_reaction_push, &reaction};
     jt_heli_motion m;
     jt_status st = jt_heli_fly(&c->heli.heli, &out->trim, state, c->released_store,
@@ -145,13 +164,12 @@ static bool left_danger(void *ctx, const jt_traj *so_far)
 static jt_status fly_store(const jt_drop_case *c, drop_ctx *x, const jt_danger_volume *horizon,
                            double duration, jt_drop_result *out, jt_error *err)
 {
-    jt_rigid_body body = {.mass = c->mass, .gravity = c->gravity, .origin_altitude = x->origin_z,
-                          .force = jt_drop_loads, .force_ctx = x};
-    jt_mat3 ned_from_store = jt_mat3_mul(x->ned_from_heli, c->heli_from_mount);
-    jt_rb_state s0 = {.pos_ned = jt_mat3_apply(x->ned_from_heli, c->mount_heli),
-                      .vel_ned = x->heli_vel_ned,
-                      .q_ned_from_body = jt_quat_from_mat3(ned_from_store),
-                      .omega_body = {0, 0, 0}};
+    jt_rigid_body body = {.mass = c->mass,
+                          .gravity = c->gravity,
+                          .origin_altitude = x->origin_z,
+                          .force = jt_drop_loads,
+                          .force_ctx = x};
+    jt_rb_state s0 = store_on_mount(c, x, &out->trim);
     jt_traj_opts o = c->opts;
     o.duration = duration;
     o.breaks = &c->delay; /* the hooks open: the rack's hold ends, the ejectors push */
@@ -174,8 +192,7 @@ static jt_status fly_store(const jt_drop_case *c, drop_ctx *x, const jt_danger_v
         jt_drop_stroke_ends(c, &rel, x->stroke_end);
     }
     jt_rel_motion_free(&rel);
-    return st == JT_OK && out->separation.reached ? jt_drop_refine_separation(c, x, out, err)
-                                                  : st;
+    return st == JT_OK && out->separation.reached ? jt_drop_refine_separation(c, x, out, err) : st;
 }
 
 /* The largest change of the store's position (m) or attitude (rad) between two flights of it,
@@ -307,6 +324,14 @@ static jt_vec3 *points_from_cg(const jt_drop_case *c, const jt_vec3 *points, int
     return out;
 }
 
+/* pull-up-arc when the path of a pull-up or push-over turns by more than the limit over the
+ * flight (its rate about the horizontal normal to the path, the ground frame's y). */
+static unsigned arc_validity(const jt_drop_result *r, double t_end)
+{
+    bool beyond = fabs(r->heli_omega_ned.y) * t_end > JT_PULL_UP_ARC_LIMIT;
+    return beyond ? 1u << (unsigned)JT_VALIDITY_PULL_UP_ARC : 0u;
+}
+
 jt_status jt_drop_run_until(const jt_drop_case *c, const jt_trim_query *state,
                             const jt_danger_volume *horizon, jt_drop_result *out, jt_error *err)
 {
@@ -353,6 +378,7 @@ static jt_status run_flight(const jt_drop_case *c, const jt_trim_query *state,
     heli_motion(&out->trim, state, &x);
     out->heli_q_ned_from_heli = jt_quat_from_mat3(x.ned_from_heli);
     out->heli_vel_ned = x.heli_vel_ned;
+    out->heli_omega_ned = x.heli_omega_ned;
     /* a delay at or beyond the duration: the hooks never open, the store stays on the trimmed
        helicopter, a hang-up, as with the trimmed helicopter */
     bool fly_heli = c->heli_6dof && c->opts.duration - c->delay > 0;
@@ -360,6 +386,9 @@ static jt_status run_flight(const jt_drop_case *c, const jt_trim_query *state,
     x.origin_z = jt_geometric_altitude(state->altitude);
     st = fly_heli ? fly_with_helicopter(c, state, &x, horizon, out, err)
                   : fly_store(c, &x, horizon, c->opts.duration, out, err);
+    if (st == JT_OK && out->store.n > 0) {
+        out->trim.validity |= arc_validity(out, out->store.samples[out->store.n - 1].t);
+    }
     if (st != JT_OK) {
         jt_drop_result_free(out);
     }

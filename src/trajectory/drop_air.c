@@ -73,14 +73,15 @@ void jt_drop_strip_winds(const drop_ctx *x, double t, jt_vec3 p_heli, jt_mat3 he
 
 /* The store's velocity relative to the local air (store axes) at time t, and where it is in
  * helicopter axes (p_heli): what its polar is looked up at. */
-jt_vec3 jt_drop_store_air_velocity(const drop_ctx *x, double t, jt_vec3 pos_ned,
-                                   jt_vec3 vel_ned, jt_quat q_ned_from_store, jt_vec3 *p_heli,
+jt_vec3 jt_drop_store_air_velocity(const drop_ctx *x, double t, jt_vec3 pos_ned, jt_vec3 vel_ned,
+                                   jt_quat q_ned_from_store, jt_vec3 *p_heli,
                                    jt_mat3 *heli_from_store)
 {
     jt_vec3 heli_pos_ned;
     jt_quat heli_q;
     jt_drop_heli_pose(x->c, x->r, t, &heli_pos_ned, &heli_q);
-    jt_mat3 ned_from_heli = jt_quat_to_mat3(heli_q), heli_from_ned = jt_mat3_transpose(ned_from_heli);
+    jt_mat3 ned_from_heli = jt_quat_to_mat3(heli_q),
+            heli_from_ned = jt_mat3_transpose(ned_from_heli);
     *p_heli = jt_mat3_apply(heli_from_ned, jt_vec3_sub(pos_ned, heli_pos_ned));
     jt_mat3 ned_from_store = jt_quat_to_mat3(q_ned_from_store);
     *heli_from_store = jt_mat3_mul(heli_from_ned, ned_from_store);
@@ -94,7 +95,9 @@ jt_vec3 jt_drop_store_air_velocity(const drop_ctx *x, double t, jt_vec3 pos_ned,
  * the downwash, what the difference-vector polar is looked up at. */
 jt_vec3 jt_drop_air_at_mount_heli(const jt_drop_case *c, const jt_trim *tr, const drop_ctx *x)
 {
-    jt_vec3 u = jt_vec3_scale(tr->v_heli, -1.0);
+    /* the mount's own motion in a manoeuvre: v + omega x r */
+    jt_vec3 v_mount = jt_vec3_add(tr->v_heli, jt_vec3_cross(tr->omega_heli, c->mount_heli));
+    jt_vec3 u = jt_vec3_scale(v_mount, -1.0);
     if (!x->has_wake) {
         return u;
     }
@@ -133,7 +136,7 @@ jt_drop_inflow jt_drop_inflow_of(const drop_ctx *x, const jt_traj_sample *s)
     jt_drop_inflow in = {.t = s->t};
     jt_mat3 heli_from_store;
     in.v_air_store = jt_drop_store_air_velocity(x, s->t, s->pos_ned, s->vel_ned, s->q_ned_from_body,
-                                        &p_heli, &heli_from_store);
+                                                &p_heli, &heli_from_store);
     in.airspeed = jt_vec3_norm(in.v_air_store);
     jt_dir_to_angles_deg(in.v_air_store, &in.alpha_deg, &in.beta_deg);
     return in;

@@ -170,9 +170,7 @@ static void test_zero_release_holds_path(void **state)
     (void)state;
     const char *names[2] = {"puma", "bo105"};
     const jt_trim_query qs[3] = {
-        {.V = 80 * kt, .R = 0, .S = 0, .dt = 0, .altitude = 0},
-        {.V = 0, .R = 0, .S = 0, .dt = 0, .altitude = 0},
-        {.V = 60 * kt, .R = 0, .S = 5 * JT_DEG, .dt = 10, .altitude = 500}};
+        {.V = 80 * kt}, {.V = 0}, {.V = 60 * kt, .S = 5 * JT_DEG, .dt = 10, .altitude = 500}};
     for (int n = 0; n < 2; n++) {
         jt_heli h = jt_test_load_heli(names[n]);
         for (int k = 0; k < 3; k++) {
