@@ -226,6 +226,69 @@ JT_API jt_status jt_clear_trajectory(const jt_mesh *a, const jt_mesh *b,
                                      jt_clear_traj_result *out, jt_error *err);
 JT_API void jt_clear_traj_result_free(jt_clear_traj_result *r);
 
+/* ---- the main rotor's real disc (docs/clearance.md, "The main rotor's disc") ------------ */
+
+/* The main rotor's geometry: hub, shaft and blades. Shaft axes (docs/frames.md): x forward, y
+ * right, z down the shaft, the top of the shaft leaning forward by shaft_tilt; a blade at
+ * azimuth psi (from the tail, in the direction of rotation) points along (-cos psi,
+ * direction sin psi, 0) and flaps up (towards -z) by beta(psi) about its hinge. */
+typedef struct jt_rotor_geom {
+    jt_vec3 hub_heli;    /* m, helicopter axes */
+    double shaft_tilt;   /* rad, forward */
+    int direction;       /* +1 anticlockwise seen from above, -1 clockwise */
+    double radius;       /* m: the tips */
+    double hinge_offset; /* m: inboard of it nothing flaps (0: the centre-spring model's) */
+    double thickness;    /* m: the blade's, across the disc */
+} jt_rotor_geom;
+
+/* The azimuths the flapping's range is kept at, and the generated disc is built on. */
+enum { JT_ROTOR_AZIMUTHS = 72 };
+
+/* The range of the flapping over a flight: beta's least and largest value at each azimuth
+ * psi_j = 2 pi j / JT_ROTOR_AZIMUTHS, and the largest first-harmonic amplitude met (how far
+ * beta may bend away from a straight line between two azimuths). */
+typedef struct jt_flap_range {
+    double lo[JT_ROTOR_AZIMUTHS], hi[JT_ROTOR_AZIMUTHS]; /* rad */
+    double amplitude; /* rad: max sqrt(beta1c^2 + beta1s^2) */
+    int n;            /* flapping states added */
+} jt_flap_range;
+
+/* beta(psi) = beta0 + beta1c cos psi + beta1s sin psi (rad), beta = {beta0, beta1c, beta1s}. */
+JT_API double jt_flap_at(const double beta[3], double psi);
+/* An empty range (n = 0), then each state's flapping added to it. A state with a flapping that
+ * is not finite is refused: JT_ERR_INPUT. */
+JT_API void jt_flap_range_init(jt_flap_range *r);
+JT_API jt_status jt_flap_range_add(jt_flap_range *r, const double beta[3], jt_error *err);
+/* Is the range one flapping state (steady flight: lo == hi everywhere)? */
+JT_API bool jt_flap_range_steady(const jt_flap_range *r);
+
+/* A point of the rotor in helicopter axes: at radius r from the shaft, azimuth psi and height
+ * h above the hub plane (up the shaft) of the unflapped blade, turned about the hinge (at
+ * radius hinge_offset) by beta: radius e + (r - e) cos beta - h sin beta, height (r - e) sin
+ * beta + h cos beta; inboard of the hinge unmoved. */
+JT_API jt_vec3 jt_rotor_point(const jt_rotor_geom *g, double r, double psi, double h,
+                              double beta);
+
+/* The closed thick disc that holds every blade position of the range: over each azimuth the
+ * blade's section (its thickness across) swept from lo to hi, plus the bounds of docs/
+ * clearance.md for the facets between the azimuths, the radial stations and the tip's arc. One
+ * part named name, closed and outward. JT_ERR_INPUT for a geometry that is no rotor (radius <=
+ * 0 or not finite, hinge_offset outside [0, radius), thickness <= 0) or an empty range. */
+JT_API jt_status jt_rotor_disc_mesh(const jt_rotor_geom *g, const jt_flap_range *range,
+                                    const char *name, jt_mesh **out, jt_error *err);
+
+/* The helicopter's mesh with its main-rotor part flapped: each vertex of part turned about
+ * the hinge by beta at its azimuth (steady flight, generate false), or the part replaced by
+ * jt_rotor_disc_mesh's disc over range (generate true, or a range that is not steady; the
+ * radius and thickness then from g). The other parts, their names and order are kept. */
+JT_API jt_status jt_rotor_flap_mesh(const jt_mesh *heli, int part, const jt_rotor_geom *g,
+                                    const jt_flap_range *range, const double beta[3],
+                                    bool generate, jt_mesh **out, jt_error *err);
+/* The part's own radius (its farthest vertex from the shaft) and thickness (its extent along
+ * the shaft) in g's shaft axes: what a disc spanning a range takes from a meshed rotor. */
+JT_API void jt_rotor_part_extent(const jt_mesh *heli, int part, const jt_rotor_geom *g,
+                                 double *radius, double *thickness);
+
 /* ---- the case file's `clearance:` section ----------------------------------------------- */
 
 typedef struct jt_units jt_units;
@@ -254,6 +317,15 @@ JT_API bool jt_clear_case_history(const jt_clear_case *c);
  * hang-up). The options borrow the case's arrays. */
 JT_API jt_clear_traj_opts jt_clear_case_opts(const jt_clear_case *c, const jt_mass_props *store,
                                              double series_dt, double t_separation);
+/* clearance.main_rotor: the part the trim's flapping cones and tilts per flight state. */
+typedef struct jt_clear_rotor {
+    int part;            /* the helicopter's part */
+    bool generate;       /* replace it by a disc of the data set's radius (jt_rotor_disc_mesh) */
+    double thickness;    /* m: that disc's (generate) */
+    double hinge_offset; /* m: the blades' hinge from the shaft (default 0) */
+} jt_clear_rotor;
+/* NULL without clearance.main_rotor (or when another helicopter's mesh has no such part). */
+JT_API const jt_clear_rotor *jt_clear_case_rotor(const jt_clear_case *c);
 /* clearance.mount.gap (m, default 0.1). */
 JT_API double jt_clear_case_mount_gap(const jt_clear_case *c);
 /* The store's mesh on its carriage (store_in_heli) must lie within clearance.mount.gap of the

@@ -63,6 +63,7 @@ typedef struct jt_drop_result {
     jt_drop_separation separation;
     bool left;                    /* the flight ended when the store had left the danger volume
                                      it was flown with (jt_drop_run_until), not at the duration */
+    jt_trim_query state;          /* the flight state it was run at */
 } jt_drop_result;
 
 /* The helicopter's reference point (NED, m) and attitude at time t (from the release command):
@@ -70,6 +71,12 @@ typedef struct jt_drop_result {
  * helicopter's mesh hangs on. */
 JT_API void jt_drop_heli_pose(const jt_drop_case *c, const jt_drop_result *r, double t,
                               jt_vec3 *pos_ned, jt_quat *q_ned_from_heli);
+
+/* The main rotor's flapping at time t (beta0, beta1c, beta1s: rad, shaft axes): the trim's,
+ * or with 6DoF after the delay the flight's own, quasi-steady (jt_heli_flapping at the
+ * helicopter's state, in the air at its altitude). NaN from a trim table, which has none. */
+JT_API void jt_drop_flapping(const jt_drop_case *c, const jt_drop_result *r, double t,
+                             double beta[3]);
 
 /* The store's motion relative to the helicopter, what the clearance check flies the meshes
  * through (jt_rel_motion), at the store's sample times. out is owned by the caller

@@ -283,6 +283,12 @@ JT_API void jt_heli_loads(const jt_heli *h, const jt_trim_x *controls, jt_vec3 v
                           jt_vec3 omega_heli, double density, jt_vec3 *force_heli,
                           jt_vec3 *moment_heli);
 
+/* The main rotor's flapping (beta0, beta1c, beta1s: rad, shaft axes, jt_trim's convention) in
+ * the state of jt_heli_loads: the quasi-steady flapping its loads are solved with. At a trim's
+ * state with zero rates, the trim's flapping. Pure. */
+JT_API void jt_heli_flapping(const jt_heli *h, const jt_trim_x *controls, jt_vec3 v_air_heli,
+                             jt_vec3 omega_heli, double density, double beta[3]);
+
 /* Adds a carried store to h (docs/helicopter.md, "The loaded helicopter"). JT_ERR_INPUT naming
  * the field ("mass", "position", "inertia", "stores") for a mass that is not > 0 and finite, a
  * non-finite c.g. or inertia, or more than JT_HELI_MAX_STORES stores; h is then unchanged. */

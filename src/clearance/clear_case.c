@@ -22,6 +22,7 @@ struct jt_clear_case {
     double *margins; /* per helicopter part: clearance.margins, or -1 for the default */
     double mount_gap; /* m: the carriage pose within this of the mount part */
     bool history;
+    jt_clear_rotor rotor; /* clearance.main_rotor */
     bool override; /* the helicopter's meshes are not the case's own */
     jt_sink sink;  /* warnings while loading */
 };
@@ -178,6 +179,34 @@ static jt_status read_margins(jt_clear_case *c, const jt_cfg_node *n, const jt_u
     return st;
 }
 
+/* main_rotor: {part: NAME, generate: false, thickness: L, hinge_offset: L}: the part the trim's
+ * flapping cones and tilts per state (docs/clearance.md, "The main rotor's disc"). */
+static jt_status read_rotor(jt_clear_case *c, const jt_cfg_node *n, const jt_units *u,
+                            jt_error *err)
+{
+    static const char *const keys[] = {"part", "generate", "thickness", "hinge_offset", NULL};
+    const char *name = NULL;
+    jt_clear_rotor *r = &c->rotor;
+    jt_status st = jt_cfg_check_keys(n, keys, err);
+    st = st == JT_OK ? jt_cfg_string(n, "part", true, &name, err) : st;
+    st = st == JT_OK ? part_index(c, jt_cfg_get(n, "part"), name, &r->part, err) : st;
+    st = st == JT_OK ? jt_cfg_bool(n, "generate", false, &r->generate, err) : st;
+    st = st == JT_OK ? jt_cfg_quantity(n, "thickness", r->generate, u, "m", "m", &r->thickness,
+                                       err)
+                     : st;
+    if (st == JT_OK && r->generate && (!(r->thickness > 0) || !isfinite(r->thickness))) {
+        st = jt_cfg_fail(jt_cfg_get(n, "thickness"), err, "expected a blade thickness > 0 m");
+    }
+    st = st == JT_OK ? jt_cfg_quantity(n, "hinge_offset", false, u, "m", "m", &r->hinge_offset,
+                                       err)
+                     : st;
+    if (st == JT_OK && (!(r->hinge_offset >= 0) || !isfinite(r->hinge_offset))) {
+        st = jt_cfg_fail(jt_cfg_get(n, "hinge_offset"), err,
+                         "expected a hinge offset >= 0 m (0: the centre-spring model's)");
+    }
+    return st;
+}
+
 static jt_status read_exempt(jt_clear_case *c, const jt_cfg_node *n, jt_error *err)
 {
     if (jt_cfg_node_kind(n) != JT_CFG_SEQ) {
@@ -233,8 +262,9 @@ static jt_status read_settings(jt_clear_case *c, const jt_cfg_node *n, const jt_
                          o->history_rel_tol);
     }
     const jt_cfg_node *m = jt_cfg_get(n, "mount"), *e = jt_cfg_get(n, "exempt");
-    const jt_cfg_node *ms = jt_cfg_get(n, "margins");
+    const jt_cfg_node *ms = jt_cfg_get(n, "margins"), *mr = jt_cfg_get(n, "main_rotor");
     st = st == JT_OK && m != NULL ? read_mount(c, m, u, err) : st;
+    st = st == JT_OK && mr != NULL ? read_rotor(c, mr, u, err) : st;
     st = st == JT_OK && ms != NULL ? read_margins(c, ms, u, err) : st;
     return st == JT_OK && e != NULL ? read_exempt(c, e, err) : st;
 }
@@ -288,7 +318,8 @@ static jt_status read_case(jt_clear_case *c, const jt_cfg *cfg, const char *over
 {
     static const char *const keys[] = {"helicopter", "store", "margin", "margins", "mount",
                                        "exempt", "time_tolerance", "distance_tolerance",
-                                       "history", "history_relative_tolerance", NULL};
+                                       "history", "history_relative_tolerance", "main_rotor",
+                                       NULL};
     const jt_cfg_node *sec = jt_cfg_get(jt_cfg_root(cfg), "clearance");
     if (sec == NULL) {
         return jt_fail(err, JT_ERR_INPUT, c->path, 0, "clearance", "missing section "
@@ -328,6 +359,7 @@ jt_status jt_clear_case_load_cfg(const jt_cfg *cfg, const char *helicopter, cons
     snprintf(c->path, sizeof c->path, "%s", jt_cfg_path(cfg));
     c->opts = jt_clear_traj_opts_default();
     c->mount_gap = 0.1;
+    c->rotor = (jt_clear_rotor){.part = -1};
     c->override = helicopter != NULL;
     if (sink != NULL) {
         c->sink = *sink;
@@ -381,6 +413,11 @@ jt_clear_traj_opts jt_clear_case_opts(const jt_clear_case *c, const jt_mass_prop
 }
 
 double jt_clear_case_mount_gap(const jt_clear_case *c) { return c->mount_gap; }
+
+const jt_clear_rotor *jt_clear_case_rotor(const jt_clear_case *c)
+{
+    return c->rotor.part >= 0 ? &c->rotor : NULL;
+}
 
 /* A CSV field: quoted when it holds a comma, a quote or a line break, quotes doubled. */
 static void csv_quote(const char *in, char *out, size_t size)

@@ -74,6 +74,11 @@ static jt_status pack_columns(const jt_drop_case *c, const jt_drop_result *r,
         put_sample(col, n, k, ENV_STORE_POS, s);
         put3(col, n, k, ENV_HELI_POS, heli_pos);
         put4(col, n, k, ENV_HELI_Q, heli_q);
+        double beta[3];
+        jt_drop_flapping(c, r, s->t, beta);
+        for (int i = 0; i < 3; i++) {
+            col[(size_t)(ENV_HELI_FLAP + i) * n + k] = beta[i];
+        }
         put_rel_sample(col, n, k, &rel->samples[k]);
     }
     jt_status st = jt_env_pack(col, (size_t)n * ENV_COLUMNS, &rec->data, &rec->size, err);
@@ -281,20 +286,60 @@ static double sample_interval(const jt_rel_motion *m)
 }
 
 static jt_status check_motion(const jt_drop_case *dc, const jt_clear_case *cc,
-                              const jt_rel_motion *motion, double t_separation, env_clear_rec *rec,
-                              jt_error *e)
+                              const jt_mesh *heli, const jt_rel_motion *motion,
+                              double t_separation, env_clear_rec *rec, jt_error *e)
 {
     jt_mass_props store = jt_drop_store_mass(dc);
     jt_clear_traj_opts o = jt_clear_case_opts(cc, &store, sample_interval(motion), t_separation);
     jt_clear_traj_result r = {0};
-    jt_status st = jt_clear_trajectory(jt_clear_case_helicopter(cc), jt_clear_case_store(cc),
-                                       motion, &o, &r, e);
+    jt_status st = jt_clear_trajectory(heli, jt_clear_case_store(cc), motion, &o, &r, e);
     if (st == JT_OK) {
         fill_clear(cc, &r, motion, rec);
         st = pack_history(&r, rec, e);
     }
     jt_clear_traj_result_free(&r);
     return st;
+}
+
+/* The helicopter's mesh for one state: its main rotor (clearance.main_rotor) flapped as the
+ * stored flight's flapping says, over all its samples; *own NULL without a main-rotor part. */
+static jt_status state_mesh(const jt_drop_case *dc, const jt_clear_case *cc, const double *col,
+                            int n, jt_mesh **own, jt_error *e)
+{
+    *own = NULL;
+    const jt_clear_rotor *cr = jt_clear_case_rotor(cc);
+    if (cr == NULL) {
+        return JT_OK;
+    }
+    const jt_heli_case *hc = jt_drop_helicopter(dc);
+    if (hc->is_table) {
+        return jt_fail(e, JT_ERR_INPUT, "", 0, "clearance.main_rotor",
+                       "a trim table gives no flapping, which the main rotor's disc needs");
+    }
+    jt_rotor_geom g;
+    env_rotor_geom(&hc->heli, cr, &g);
+    jt_flap_range range;
+    jt_flap_range_init(&range);
+    double beta0[3] = {NAN, NAN, NAN};
+    jt_status st = JT_OK;
+    for (int k = 0; k < n && st == JT_OK; k++) {
+        double beta[3];
+        for (int i = 0; i < 3; i++) {
+            beta[i] = col[(size_t)(ENV_HELI_FLAP + i) * n + k];
+            beta0[i] = k == 0 ? beta[i] : beta0[i];
+        }
+        st = jt_flap_range_add(&range, beta, e);
+    }
+    return st == JT_OK ? jt_rotor_flap_mesh(jt_clear_case_helicopter(cc), cr->part, &g, &range,
+                                            beta0, cr->generate, own, e)
+                       : st;
+}
+
+void env_rotor_geom(const jt_heli *h, const jt_clear_rotor *cr, jt_rotor_geom *g)
+{
+    *g = (jt_rotor_geom){.hub_heli = h->main.hub_heli, .shaft_tilt = h->main.shaft_tilt,
+                         .direction = h->main.direction, .radius = h->main.radius,
+                         .hinge_offset = cr->hinge_offset, .thickness = cr->thickness};
 }
 
 jt_status env_compute_clear(const jt_drop_case *dc, const jt_clear_case *cc,
@@ -305,10 +350,15 @@ jt_status env_compute_clear(const jt_drop_case *dc, const jt_clear_case *cc,
     size_t count = 0;
     jt_rel_motion motion = {0};
     jt_error e = {0};
+    jt_mesh *heli = NULL;
     jt_status st = jt_env_unpack(blob, size, (size_t)n * ENV_COLUMNS, &col, &count, &e);
     st = st == JT_OK ? env_columns_to_rel(col, n, &motion, &e) : st;
+    st = st == JT_OK ? state_mesh(dc, cc, col, n, &heli, &e) : st;
     free(col);
-    st = st == JT_OK ? check_motion(dc, cc, &motion, t_separation, rec, &e) : st;
+    st = st == JT_OK ? check_motion(dc, cc, heli != NULL ? heli : jt_clear_case_helicopter(cc),
+                                    &motion, t_separation, rec, &e)
+                     : st;
+    jt_mesh_destroy(heli);
     jt_rel_motion_free(&motion);
     if (st != JT_OK && fatal(st)) {
         *err = e;

@@ -64,6 +64,8 @@ jt_status env_compute_clear(const jt_drop_case *dc, const jt_clear_case *cc,
                             const unsigned char *blob, size_t size, int n, double t_separation,
                             env_clear_rec *rec, jt_error *err);
 void env_clear_rec_free(env_clear_rec *rec);
+/* The main rotor's geometry of a clearance.main_rotor on helicopter h (its data set). */
+void env_rotor_geom(const jt_heli *h, const jt_clear_rotor *cr, jt_rotor_geom *g);
 /* The relative motion of the columns ENV_REL_*. */
 jt_status env_columns_to_rel(const double *col, int n, jt_rel_motion *out, jt_error *err);
 

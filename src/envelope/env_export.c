@@ -104,11 +104,15 @@ static const column_group column_groups[] = {
      "relative",
      &jt_traj_rel_columns[6],
      {"rel_p_dot_rad_s2", "rel_q_dot_rad_s2", "rel_r_dot_rad_s2"}},
+    {ENV_HELI_FLAP,
+     "helicopter",
+     &jt_traj_heli_columns[2],
+     {"heli_beta0_rad", "heli_beta1c_rad", "heli_beta1s_rad"}},
 };
 enum { N_GROUPS = sizeof column_groups / sizeof column_groups[0] };
 /* the table walks the layout in order; its last group must end where the layout does */
-_Static_assert(ENV_REL_OMEGA_DOT + 3 == ENV_COLUMNS, "every stored column has a name");
-_Static_assert(N_GROUPS == 15, "one group per block of env_impl.h's layout");
+_Static_assert(ENV_HELI_FLAP + 3 == ENV_COLUMNS, "every stored column has a name");
+_Static_assert(N_GROUPS == 16, "one group per block of env_impl.h's layout");
 
 static const char *const TRIM_NAMES[] = {"theta",   "phi",     "theta0", "theta1s",
                                          "theta1c", "theta0t", "psi"};

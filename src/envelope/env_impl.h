@@ -9,8 +9,9 @@
 #include <stddef.h>
 #include <stdint.h>
 
-/* 3: separation, per-part checks, the closest pass; 4: the trim's validity */
-enum { JT_ENV_FORMAT_VERSION = 4 };
+/* 3: separation, per-part checks, the closest pass; 4: the trim's validity; 5: the main
+ * rotor's flapping per sample (ENV_HELI_FLAP) */
+enum { JT_ENV_FORMAT_VERSION = 5 };
 
 /* The schema, created once in a new database. Hashes are SHA-256 in hex.
  * - meta: format_version, case_path (the case file's real path), program_version.
@@ -61,7 +62,8 @@ enum { JT_ENV_FORMAT_VERSION = 4 };
 /* The stored trajectory: ENV_COLUMNS columns of n samples each, column-major, SI. store_*: the
  * store's c.g. in the ground frame (NED) and its attitude and rates (store axes); heli_*: the
  * helicopter's reference point and attitude (jt_drop_heli_pose); rel_*: the store relative to
- * the helicopter (jt_drop_relative_motion), what phase B checks. Quaternions w, x, y, z. */
+ * the helicopter (jt_drop_relative_motion), what phase B checks; heli_flap: the main rotor's
+ * flapping, what phase B cones and tilts its disc by. Quaternions w, x, y, z. */
 enum {
     ENV_TIME = 0,
     ENV_STORE_POS = 1,        /* x, y, z */
@@ -78,7 +80,8 @@ enum {
     ENV_REL_Q = 36,
     ENV_REL_OMEGA = 40,
     ENV_REL_OMEGA_DOT = 43,
-    ENV_COLUMNS = 46
+    ENV_HELI_FLAP = 46,       /* beta0, beta1c, beta1s (rad, jt_drop_flapping) */
+    ENV_COLUMNS = 49
 };
 
 /* Packs count doubles (little-endian IEEE 754) as "JTZ1", the count (uint64 LE), then the

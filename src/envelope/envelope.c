@@ -3,6 +3,7 @@
  * share one loaded case, so a 200k-triangle helicopter is read and its trees built once. */
 #define _XOPEN_SOURCE 700 /* realpath */
 #include "envelope/env_case.h"
+#include "envelope/env_compute.h"
 
 #include "jettison/config.h"
 
@@ -93,11 +94,50 @@ static jt_status load_clear(jt_envelope *e, int i, const jt_envelope_opts *o, co
                                   err);
 }
 
-static void danger_of(const env_series *s, const jt_clear_case *c, jt_danger_volume *v)
+/* rad: the flapping the flights' danger volume allows for, at every azimuth, beyond any trim's
+ * (docs/clearance.md, "The main rotor's disc"): a flight flapping more is still checked
+ * against its own disc, and found undetermined if the flight ended too early. */
+#define ENV_FLAP_BOUND (15.0 * JT_DEG)
+
+/* The helicopter's mesh with its main rotor (if any) swept over +-ENV_FLAP_BOUND. */
+static jt_status rotor_bound(const env_series *s, const jt_clear_case *c, jt_mesh **out,
+                             jt_error *err)
+{
+    *out = NULL;
+    const jt_clear_rotor *cr = jt_clear_case_rotor(c);
+    const jt_heli_case *hc = jt_drop_helicopter(s->drop);
+    if (cr == NULL || hc->is_table) {
+        return JT_OK;
+    }
+    const jt_mesh *h = jt_clear_case_helicopter(c);
+    jt_rotor_geom g;
+    env_rotor_geom(&hc->heli, cr, &g);
+    if (!cr->generate) {
+        double thickness;
+        jt_rotor_part_extent(h, cr->part, &g, &g.radius, &thickness);
+        g.thickness = fmax(g.thickness, thickness);
+    }
+    jt_flap_range r;
+    jt_flap_range_init(&r);
+    const double up[3] = {ENV_FLAP_BOUND, 0, 0}, down[3] = {-ENV_FLAP_BOUND, 0, 0};
+    jt_status st = jt_flap_range_add(&r, up, err);
+    st = st == JT_OK ? jt_flap_range_add(&r, down, err) : st;
+    return st == JT_OK ? jt_rotor_flap_mesh(h, cr->part, &g, &r, up, true, out, err) : st;
+}
+
+static jt_status danger_of(const env_series *s, const jt_clear_case *c, jt_danger_volume *v,
+                           jt_error *err)
 {
     jt_mass_props m = jt_drop_store_mass(s->drop);
     jt_clear_traj_opts o = jt_clear_case_opts(c, &m, 0, INFINITY);
-    jt_clear_danger_volume(jt_clear_case_helicopter(c), jt_clear_case_store(c), &o, v);
+    jt_mesh *bound = NULL;
+    jt_status st = rotor_bound(s, c, &bound, err);
+    if (st == JT_OK) {
+        jt_clear_danger_volume(bound != NULL ? bound : jt_clear_case_helicopter(c),
+                               jt_clear_case_store(c), &o, v);
+    }
+    jt_mesh_destroy(bound);
+    return st;
 }
 
 /* With another helicopter the trajectories are still the case's own (so that they are reused):
@@ -116,9 +156,7 @@ static jt_status own_danger(jt_envelope *e, int i, const jt_units *u, jt_error *
     }
     jt_clear_case *own = NULL;
     st = st == JT_OK ? jt_clear_case_load_cfg(env_series_cfg(e, i), NULL, u, NULL, &own, err) : st;
-    if (st == JT_OK) {
-        danger_of(s, own, &s->danger);
-    }
+    st = st == JT_OK ? danger_of(s, own, &s->danger, err) : st;
     jt_clear_case_destroy(own);
     return st;
 }
@@ -131,7 +169,7 @@ static jt_status set_danger(jt_envelope *e, int i, const jt_units *u, jt_error *
     env_series *s = &e->series[i];
     jt_status st = JT_OK;
     if (s->clear != NULL && e->helicopter[0] == '\0') {
-        danger_of(s, s->clear, &s->danger);
+        st = danger_of(s, s->clear, &s->danger, err);
     } else if (s->clear != NULL) {
         st = own_danger(e, i, u, err);
     }

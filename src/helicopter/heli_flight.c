@@ -21,6 +21,14 @@ void jt_heli_loads(const jt_heli *h, const jt_trim_x *controls, jt_vec3 v_air_he
     *moment_heli = lo.moment_heli;
 }
 
+void jt_heli_flapping(const jt_heli *h, const jt_trim_x *controls, jt_vec3 v_air_heli,
+                      jt_vec3 omega_heli, double density, double beta[3])
+{
+    heli_loads_out lo;
+    heli_loads_eval(h, controls, v_air_heli, omega_heli, density, &lo);
+    memcpy(beta, lo.main.beta, sizeof lo.main.beta);
+}
+
 /* ---- mass properties after the release ------------------------------------------------- */
 
 /* m (|d|^2 E - d d^T): what a point mass m at d adds to an inertia tensor about the origin. */

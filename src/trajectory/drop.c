@@ -226,6 +226,7 @@ jt_status jt_drop_run_until(const jt_drop_case *c, const jt_trim_query *state,
                             const jt_danger_volume *horizon, jt_drop_result *out, jt_error *err)
 {
     memset(out, 0, sizeof *out);
+    out->state = *state;
     jt_trim_opts to = jt_trim_opts_default();
     jt_status st = jt_heli_case_trim(&c->heli, state, &to, &out->trim, err);
     if (st != JT_OK) {

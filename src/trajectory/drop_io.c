@@ -103,6 +103,7 @@ static jt_status put_heli_poses(const jt_h5f *f, const jt_drop_case *c, const jt
                              : jt_fail(f->err, JT_ERR_NOMEM, f->path, 0, "", "out of memory");
     for (int i = 0; st == JT_OK && i < n; i++) {
         jt_drop_heli_pose(c, r, r->store.samples[i].t, &h[i].pos_ned, &h[i].q_ned_from_heli);
+        jt_drop_flapping(c, r, r->store.samples[i].t, h[i].flapping);
     }
     for (int i = 0; st == JT_OK && i < JT_TRAJ_HELI_COLUMNS; i++) {
         st = put_column(f, "/helicopter", &jt_traj_heli_columns[i], h, sizeof *h, n);

@@ -13,7 +13,8 @@ const jt_traj_column jt_traj_store_columns[JT_TRAJ_STORE_COLUMNS] = {
 
 const jt_traj_column jt_traj_heli_columns[JT_TRAJ_HELI_COLUMNS] = {
     {"pos_ned", "m", 3, offsetof(jt_heli_sample, pos_ned)},
-    {"q_ned_from_heli", "1", 4, offsetof(jt_heli_sample, q_ned_from_heli)}};
+    {"q_ned_from_heli", "1", 4, offsetof(jt_heli_sample, q_ned_from_heli)},
+    {"flapping", "rad", 3, offsetof(jt_heli_sample, flapping)}};
 
 const jt_traj_column jt_traj_rel_columns[JT_TRAJ_REL_COLUMNS] = {
     {"time", "s", 1, offsetof(jt_rel_sample, t)},

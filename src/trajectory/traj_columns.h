@@ -20,9 +20,10 @@ typedef struct jt_traj_column {
 typedef struct jt_heli_sample {
     jt_vec3 pos_ned;
     jt_quat q_ned_from_heli;
+    double flapping[3]; /* the main rotor's beta0, beta1c, beta1s (rad, jt_drop_flapping) */
 } jt_heli_sample;
 
-enum { JT_TRAJ_STORE_COLUMNS = 7, JT_TRAJ_HELI_COLUMNS = 2, JT_TRAJ_REL_COLUMNS = 7 };
+enum { JT_TRAJ_STORE_COLUMNS = 7, JT_TRAJ_HELI_COLUMNS = 3, JT_TRAJ_REL_COLUMNS = 7 };
 
 /* /store: the store in the ground frame, of jt_traj_sample; [0] is the time */
 extern const jt_traj_column jt_traj_store_columns[JT_TRAJ_STORE_COLUMNS];
