@@ -225,6 +225,15 @@ JT_API jt_status jt_clear_trajectory(const jt_mesh *a, const jt_mesh *b,
                                      const jt_rel_motion *motion, const jt_clear_traj_opts *opts,
                                      jt_clear_traj_result *out, jt_error *err);
 JT_API void jt_clear_traj_result_free(jt_clear_traj_result *r);
+/* Folds into r, a check of A with part p left out (skip_a), the check q of part p alone on its
+ * own mesh of one part (the same motion, store and t_s; its margin p's): the result one check
+ * of A with that part would give (docs/clearance.md, "The main rotor's disc"). The first
+ * contact and margin violation are the earlier, the minimum, closest pass and carriage distance
+ * the nearer, the store has left when it has left both danger volumes (r->danger: their
+ * union), the histories are merged; q is not changed. JT_ERR_USAGE for a part out of range or
+ * a q of several parts. */
+JT_API jt_status jt_clear_traj_result_fold_part(jt_clear_traj_result *r, int p,
+                                                const jt_clear_traj_result *q, jt_error *err);
 
 /* ---- the main rotor's real disc (docs/clearance.md, "The main rotor's disc") ------------ */
 
@@ -249,8 +258,8 @@ enum { JT_ROTOR_AZIMUTHS = 72 };
  * beta may bend away from a straight line between two azimuths). */
 typedef struct jt_flap_range {
     double lo[JT_ROTOR_AZIMUTHS], hi[JT_ROTOR_AZIMUTHS]; /* rad */
-    double amplitude; /* rad: max sqrt(beta1c^2 + beta1s^2) */
-    int n;            /* flapping states added */
+    double amplitude;                                    /* rad: max sqrt(beta1c^2 + beta1s^2) */
+    int n;                                               /* flapping states added */
 } jt_flap_range;
 
 /* beta(psi) = beta0 + beta1c cos psi + beta1s sin psi (rad), beta = {beta0, beta1c, beta1s}. */
@@ -266,8 +275,7 @@ JT_API bool jt_flap_range_steady(const jt_flap_range *r);
  * h above the hub plane (up the shaft) of the unflapped blade, turned about the hinge (at
  * radius hinge_offset) by beta: radius e + (r - e) cos beta - h sin beta, height (r - e) sin
  * beta + h cos beta; inboard of the hinge unmoved. */
-JT_API jt_vec3 jt_rotor_point(const jt_rotor_geom *g, double r, double psi, double h,
-                              double beta);
+JT_API jt_vec3 jt_rotor_point(const jt_rotor_geom *g, double r, double psi, double h, double beta);
 
 /* The closed thick disc that holds every blade position of the range: over each azimuth the
  * blade's section (its thickness across) swept from lo to hi, plus the bounds of docs/
@@ -282,8 +290,14 @@ JT_API jt_status jt_rotor_disc_mesh(const jt_rotor_geom *g, const jt_flap_range 
  * jt_rotor_disc_mesh's disc over range (generate true, or a range that is not steady; the
  * radius and thickness then from g). The other parts, their names and order are kept. */
 JT_API jt_status jt_rotor_flap_mesh(const jt_mesh *heli, int part, const jt_rotor_geom *g,
-                                    const jt_flap_range *range, const double beta[3],
-                                    bool generate, jt_mesh **out, jt_error *err);
+                                    const jt_flap_range *range, const double beta[3], bool generate,
+                                    jt_mesh **out, jt_error *err);
+/* The flapped part alone, as a mesh of one part of the same name: what jt_rotor_flap_mesh puts
+ * in the helicopter's mesh (cheap: a check of it on its own folds into the helicopter's, with
+ * jt_clear_traj_result_fold_part, without copying the helicopter's bounding volumes). */
+JT_API jt_status jt_rotor_part_mesh(const jt_mesh *heli, int part, const jt_rotor_geom *g,
+                                    const jt_flap_range *range, const double beta[3], bool generate,
+                                    jt_mesh **out, jt_error *err);
 /* The part's own radius (its farthest vertex from the shaft) and thickness (its extent along
  * the shaft) in g's shaft axes: what a disc spanning a range takes from a meshed rotor. */
 JT_API void jt_rotor_part_extent(const jt_mesh *heli, int part, const jt_rotor_geom *g,

@@ -71,6 +71,13 @@ JT_API jt_status jt_mesh_from_arrays(const double *xyz, int n_vertices, const in
                                      const char *const *part_names, int n_parts,
                                      const jt_mesh_opts *opts, jt_mesh **out, jt_error *err);
 JT_API void jt_mesh_destroy(jt_mesh *m);
+/* base with its part `part` replaced by piece's only part (its triangles, their facets, its
+ * checks; the part keeps base's name): a part that changes shape per case without the cost
+ * of rebuilding the other parts' bounding volumes (copies of base's arrays, and piece's own
+ * tree). The other parts' triangles keep their order and come first, piece's follow. JT_ERR_USAGE
+ * for a part out of range or a piece of several parts. */
+JT_API jt_status jt_mesh_replace_part(const jt_mesh *base, int part, const jt_mesh *piece,
+                                      jt_mesh **out, jt_error *err);
 
 JT_API const jt_mesh_report *jt_mesh_get_report(const jt_mesh *m);
 JT_API int jt_mesh_part_count(const jt_mesh *m);

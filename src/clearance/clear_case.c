@@ -191,14 +191,12 @@ static jt_status read_rotor(jt_clear_case *c, const jt_cfg_node *n, const jt_uni
     st = st == JT_OK ? jt_cfg_string(n, "part", true, &name, err) : st;
     st = st == JT_OK ? part_index(c, jt_cfg_get(n, "part"), name, &r->part, err) : st;
     st = st == JT_OK ? jt_cfg_bool(n, "generate", false, &r->generate, err) : st;
-    st = st == JT_OK ? jt_cfg_quantity(n, "thickness", r->generate, u, "m", "m", &r->thickness,
-                                       err)
+    st = st == JT_OK ? jt_cfg_quantity(n, "thickness", r->generate, u, "m", "m", &r->thickness, err)
                      : st;
     if (st == JT_OK && r->generate && (!(r->thickness > 0) || !isfinite(r->thickness))) {
         st = jt_cfg_fail(jt_cfg_get(n, "thickness"), err, "expected a blade thickness > 0 m");
     }
-    st = st == JT_OK ? jt_cfg_quantity(n, "hinge_offset", false, u, "m", "m", &r->hinge_offset,
-                                       err)
+    st = st == JT_OK ? jt_cfg_quantity(n, "hinge_offset", false, u, "m", "m", &r->hinge_offset, err)
                      : st;
     if (st == JT_OK && (!(r->hinge_offset >= 0) || !isfinite(r->hinge_offset))) {
         st = jt_cfg_fail(jt_cfg_get(n, "hinge_offset"), err,
@@ -316,10 +314,12 @@ static jt_status load_helicopter(jt_clear_case *c, const jt_cfg_node *sec, const
 static jt_status read_case(jt_clear_case *c, const jt_cfg *cfg, const char *override,
                            const jt_units *u, const jt_sink *sink, jt_error *err)
 {
-    static const char *const keys[] = {"helicopter", "store", "margin", "margins", "mount",
-                                       "exempt", "time_tolerance", "distance_tolerance",
-                                       "history", "history_relative_tolerance", "main_rotor",
-                                       NULL};
+    static const char *const keys[] = {"helicopter",     "store",
+                                       "margin",         "margins",
+                                       "mount",          "exempt",
+                                       "time_tolerance", "distance_tolerance",
+                                       "history",        "history_relative_tolerance",
+                                       "main_rotor",     NULL};
     const jt_cfg_node *sec = jt_cfg_get(jt_cfg_root(cfg), "clearance");
     if (sec == NULL) {
         return jt_fail(err, JT_ERR_INPUT, c->path, 0, "clearance", "missing section "

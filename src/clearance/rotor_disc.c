@@ -269,116 +269,43 @@ void jt_rotor_part_extent(const jt_mesh *heli, int part, const jt_rotor_geom *g,
     *thickness = hi > lo ? hi - lo : 0.0;
 }
 
-typedef struct mesh_arrays {
-    double *xyz;
-    int *tri, *part, nv, nt;
-    const char **names;
-} mesh_arrays;
-
-static void mesh_arrays_free(mesh_arrays *m)
+/* The part's triangles alone, each vertex turned about the hinge by beta at its azimuth. */
+static jt_status turned_part(const jt_mesh *h, int part, const jt_rotor_geom *g,
+                             const double beta[3], jt_mesh **out, jt_error *err)
 {
-    free(m->xyz);
-    free(m->tri);
-    free(m->part);
-    free(m->names);
-}
-
-/* The helicopter's arrays with room for extra vertices and triangles. */
-static jt_status copy_mesh(const jt_mesh *h, int extra_v, int extra_t, mesh_arrays *m,
-                           jt_error *err)
-{
-    int nv = jt_mesh_vertex_count(h), nt = jt_mesh_triangle_count(h), np = jt_mesh_part_count(h);
-    *m = (mesh_arrays){.nv = nv, .nt = 0};
-    m->xyz = malloc(sizeof *m->xyz * 3 * (size_t)(nv + extra_v));
-    m->tri = malloc(sizeof *m->tri * 3 * (size_t)(nt + extra_t));
-    m->part = malloc(sizeof *m->part * (size_t)(nt + extra_t));
-    m->names = malloc(sizeof *m->names * (size_t)np);
-    if (m->xyz == NULL || m->tri == NULL || m->part == NULL || m->names == NULL) {
-        mesh_arrays_free(m);
-        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for the flapped rotor");
-    }
-    memcpy(m->xyz, jt_mesh_vertices(h), sizeof *m->xyz * 3 * (size_t)nv);
-    for (int p = 0; p < np; p++) {
-        m->names[p] = jt_mesh_get_part(h, p)->name;
-    }
-    return JT_OK;
-}
-
-static void add_triangle(mesh_arrays *m, const int v[3], int part)
-{
-    memcpy(&m->tri[3 * m->nt], v, sizeof *v * 3);
-    m->part[m->nt++] = part;
-}
-
-/* Each vertex of the rotor's triangles turned about the hinge by beta at its azimuth, as a
- * copy (a vertex could be shared with another part). */
-static jt_status turn_part(const jt_mesh *h, int part, const jt_rotor_geom *g, const double beta[3],
-                           mesh_arrays *m)
-{
-    int nv0 = m->nv, *copy = malloc(sizeof *copy * (size_t)(nv0 > 0 ? nv0 : 1));
-    if (copy == NULL) {
-        return JT_ERR_NOMEM;
-    }
-    for (int v = 0; v < nv0; v++) {
+    int nv = jt_mesh_vertex_count(h), nt = jt_mesh_triangle_count(h), kv = 0, kt = 0;
+    int *copy = malloc(sizeof *copy * (size_t)nv), *tri = malloc(sizeof *tri * 3 * (size_t)nt);
+    double *xyz = malloc(sizeof *xyz * 3 * (size_t)nv);
+    jt_status st = copy != NULL && tri != NULL && xyz != NULL
+                       ? JT_OK
+                       : jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for the rotor");
+    for (int v = 0; st == JT_OK && v < nv; v++) {
         copy[v] = -1;
     }
-    const int *tri = jt_mesh_triangles(h);
-    for (int t = 0; t < jt_mesh_triangle_count(h); t++) {
-        int v[3];
-        for (int c = 0; c < 3; c++) {
-            int old = tri[3 * t + c];
-            if (jt_mesh_triangle_part(h, t) == part && copy[old] < 0) {
+    const int *t = jt_mesh_triangles(h);
+    for (int i = 0; st == JT_OK && i < nt; i++) {
+        for (int c = 0; c < 3 && jt_mesh_triangle_part(h, i) == part; c++) {
+            int old = t[3 * i + c];
+            if (copy[old] < 0) {
                 double rho, psi, up;
                 shaft_coords(g, jt_mesh_vertex(h, old), &rho, &psi, &up);
                 jt_vec3 p = jt_rotor_point(g, rho, psi, up, jt_flap_at(beta, psi));
-                memcpy(&m->xyz[3 * m->nv], (double[3]){p.x, p.y, p.z}, sizeof(double[3]));
-                copy[old] = m->nv++;
+                memcpy(&xyz[3 * kv], (double[3]){p.x, p.y, p.z}, sizeof(double[3]));
+                copy[old] = kv++;
             }
-            v[c] = jt_mesh_triangle_part(h, t) == part ? copy[old] : old;
+            tri[3 * kt + c] = copy[old];
         }
-        add_triangle(m, v, jt_mesh_triangle_part(h, t));
+        kt += jt_mesh_triangle_part(h, i) == part;
     }
+    jt_mesh_opts o = jt_mesh_opts_default();
+    st = st == JT_OK ? jt_mesh_from_arrays(xyz, kv, tri, kt, NULL, NULL, 1, &o, out, err) : st;
     free(copy);
-    return JT_OK;
-}
-
-/* The other parts' triangles as they are, the disc's in place of the rotor's. */
-static void swap_part(const jt_mesh *h, int part, const disc_arrays *d, mesh_arrays *m)
-{
-    const int *tri = jt_mesh_triangles(h);
-    for (int t = 0; t < jt_mesh_triangle_count(h); t++) {
-        if (jt_mesh_triangle_part(h, t) != part) {
-            add_triangle(m, &tri[3 * t], jt_mesh_triangle_part(h, t));
-        }
-    }
-    int base = m->nv;
-    memcpy(&m->xyz[3 * base], d->xyz, sizeof *d->xyz * 3 * (size_t)d->nv);
-    m->nv += d->nv;
-    for (int t = 0; t < d->nt; t++) {
-        int v[3] = {base + d->tri[3 * t], base + d->tri[3 * t + 1], base + d->tri[3 * t + 2]};
-        add_triangle(m, v, part);
-    }
-}
-
-static jt_status generated(const jt_mesh *h, int part, const jt_rotor_geom *g,
-                           const jt_flap_range *range, mesh_arrays *m, jt_error *err)
-{
-    disc_arrays d;
-    jt_status st = check_geom(g, range, err);
-    st = st == JT_OK ? disc_build(g, range, &d, err) : st;
-    if (st != JT_OK) {
-        return st;
-    }
-    st = copy_mesh(h, d.nv, d.nt, m, err);
-    if (st == JT_OK) {
-        swap_part(h, part, &d, m);
-    }
-    free(d.xyz);
-    free(d.tri);
+    free(tri);
+    free(xyz);
     return st;
 }
 
-jt_status jt_rotor_flap_mesh(const jt_mesh *heli, int part, const jt_rotor_geom *g,
+jt_status jt_rotor_part_mesh(const jt_mesh *heli, int part, const jt_rotor_geom *g,
                              const jt_flap_range *range, const double beta[3], bool generate,
                              jt_mesh **out, jt_error *err)
 {
@@ -386,7 +313,7 @@ jt_status jt_rotor_flap_mesh(const jt_mesh *heli, int part, const jt_rotor_geom 
     if (part < 0 || part >= jt_mesh_part_count(heli)) {
         return jt_fail(err, JT_ERR_USAGE, "", 0, "main_rotor", "no part %d in the mesh", part);
     }
-    mesh_arrays m = {0};
+    jt_mesh *piece = NULL;
     jt_status st;
     if (generate || !jt_flap_range_steady(range)) {
         jt_rotor_geom gp = *g;
@@ -395,16 +322,23 @@ jt_status jt_rotor_flap_mesh(const jt_mesh *heli, int part, const jt_rotor_geom 
             jt_rotor_part_extent(heli, part, g, &gp.radius, &thickness);
             gp.thickness = fmax(g->thickness, thickness);
         }
-        st = generated(heli, part, &gp, range, &m, err);
+        st = jt_rotor_disc_mesh(&gp, range, jt_mesh_get_part(heli, part)->name, &piece, err);
     } else {
-        st = copy_mesh(heli, jt_mesh_vertex_count(heli), 0, &m, err);
-        st = st == JT_OK ? turn_part(heli, part, g, beta, &m) : st;
-        st = st == JT_ERR_NOMEM ? jt_fail(err, st, "", 0, "", "no memory") : st;
+        st = turned_part(heli, part, g, beta, &piece, err);
     }
-    jt_mesh_opts o = jt_mesh_opts_default();
-    st = st == JT_OK ? jt_mesh_from_arrays(m.xyz, m.nv, m.tri, m.nt, m.part, m.names,
-                                           jt_mesh_part_count(heli), &o, out, err)
-                     : st;
-    mesh_arrays_free(&m);
+    if (st == JT_OK) {
+        *out = piece;
+    }
+    return st;
+}
+
+jt_status jt_rotor_flap_mesh(const jt_mesh *heli, int part, const jt_rotor_geom *g,
+                             const jt_flap_range *range, const double beta[3], bool generate,
+                             jt_mesh **out, jt_error *err)
+{
+    jt_mesh *piece = NULL;
+    jt_status st = jt_rotor_part_mesh(heli, part, g, range, beta, generate, &piece, err);
+    st = st == JT_OK ? jt_mesh_replace_part(heli, part, piece, out, err) : st;
+    jt_mesh_destroy(piece);
     return st;
 }

@@ -285,14 +285,54 @@ static double sample_interval(const jt_rel_motion *m)
     return m->n > 1 ? (m->samples[m->n - 1].t - m->samples[0].t) / (m->n - 1) : 0.0;
 }
 
-static jt_status check_motion(const jt_drop_case *dc, const jt_clear_case *cc,
-                              const jt_mesh *heli, const jt_rel_motion *motion,
-                              double t_separation, env_clear_rec *rec, jt_error *e)
+/* The flapped rotor's own check (its part p left out of the helicopter's), folded into r. */
+static jt_status check_rotor(const jt_mesh *rotor, int p, const jt_clear_traj_opts *o,
+                             const jt_clear_case *cc, const jt_rel_motion *motion,
+                             jt_clear_traj_result *r, jt_error *e)
+{
+    jt_clear_traj_opts ro = *o;
+    double margin =
+        o->part_margin != NULL && o->part_margin[p] >= 0 ? o->part_margin[p] : o->margin;
+    ro.part_margin = &margin;
+    ro.skip_a = NULL;
+    ro.mount_part = -1;
+    jt_clear_traj_result q = {0};
+    jt_status st = jt_clear_trajectory(rotor, jt_clear_case_store(cc), motion, &ro, &q, e);
+    st = st == JT_OK ? jt_clear_traj_result_fold_part(r, p, &q, e) : st;
+    jt_clear_traj_result_free(&q);
+    return st;
+}
+
+/* The check of one state: the helicopter's mesh, and with a flapped rotor (rotor not NULL) its
+ * rotor part on its own. */
+static jt_status check_state(const jt_clear_case *cc, const jt_mesh *rotor, jt_clear_traj_opts *o,
+                             const jt_rel_motion *motion, jt_clear_traj_result *r, jt_error *e)
+{
+    const jt_mesh *heli = jt_clear_case_helicopter(cc);
+    int np = jt_mesh_part_count(heli), p = rotor != NULL ? jt_clear_case_rotor(cc)->part : -1;
+    bool *skip = rotor != NULL ? calloc((size_t)np, sizeof *skip) : NULL;
+    if (rotor != NULL && skip == NULL) {
+        return jt_fail(e, JT_ERR_NOMEM, "", 0, "", "no memory");
+    }
+    bool exempt = p >= 0 && o->skip_a != NULL && o->skip_a[p];
+    for (int k = 0; skip != NULL && k < np; k++) {
+        skip[k] = (o->skip_a != NULL && o->skip_a[k]) || k == p;
+    }
+    o->skip_a = skip != NULL ? skip : o->skip_a;
+    jt_status st = jt_clear_trajectory(heli, jt_clear_case_store(cc), motion, o, r, e);
+    st = st == JT_OK && rotor != NULL && !exempt ? check_rotor(rotor, p, o, cc, motion, r, e) : st;
+    free(skip);
+    return st;
+}
+
+static jt_status check_motion(const jt_drop_case *dc, const jt_clear_case *cc, const jt_mesh *rotor,
+                              const jt_rel_motion *motion, double t_separation, env_clear_rec *rec,
+                              jt_error *e)
 {
     jt_mass_props store = jt_drop_store_mass(dc);
     jt_clear_traj_opts o = jt_clear_case_opts(cc, &store, sample_interval(motion), t_separation);
     jt_clear_traj_result r = {0};
-    jt_status st = jt_clear_trajectory(heli, jt_clear_case_store(cc), motion, &o, &r, e);
+    jt_status st = check_state(cc, rotor, &o, motion, &r, e);
     if (st == JT_OK) {
         fill_clear(cc, &r, motion, rec);
         st = pack_history(&r, rec, e);
@@ -301,8 +341,8 @@ static jt_status check_motion(const jt_drop_case *dc, const jt_clear_case *cc,
     return st;
 }
 
-/* The helicopter's mesh for one state: its main rotor (clearance.main_rotor) flapped as the
- * stored flight's flapping says, over all its samples; *own NULL without a main-rotor part. */
+/* The main rotor part (clearance.main_rotor) of one state, flapped as the stored flight's
+ * flapping says over all its samples, as a mesh of its own; *own NULL without one. */
 static jt_status state_mesh(const jt_drop_case *dc, const jt_clear_case *cc, const double *col,
                             int n, jt_mesh **own, jt_error *e)
 {
@@ -330,16 +370,19 @@ static jt_status state_mesh(const jt_drop_case *dc, const jt_clear_case *cc, con
         }
         st = jt_flap_range_add(&range, beta, e);
     }
-    return st == JT_OK ? jt_rotor_flap_mesh(jt_clear_case_helicopter(cc), cr->part, &g, &range,
+    return st == JT_OK ? jt_rotor_part_mesh(jt_clear_case_helicopter(cc), cr->part, &g, &range,
                                             beta0, cr->generate, own, e)
                        : st;
 }
 
 void env_rotor_geom(const jt_heli *h, const jt_clear_rotor *cr, jt_rotor_geom *g)
 {
-    *g = (jt_rotor_geom){.hub_heli = h->main.hub_heli, .shaft_tilt = h->main.shaft_tilt,
-                         .direction = h->main.direction, .radius = h->main.radius,
-                         .hinge_offset = cr->hinge_offset, .thickness = cr->thickness};
+    *g = (jt_rotor_geom){.hub_heli = h->main.hub_heli,
+                         .shaft_tilt = h->main.shaft_tilt,
+                         .direction = h->main.direction,
+                         .radius = h->main.radius,
+                         .hinge_offset = cr->hinge_offset,
+                         .thickness = cr->thickness};
 }
 
 jt_status env_compute_clear(const jt_drop_case *dc, const jt_clear_case *cc,
@@ -355,9 +398,7 @@ jt_status env_compute_clear(const jt_drop_case *dc, const jt_clear_case *cc,
     st = st == JT_OK ? env_columns_to_rel(col, n, &motion, &e) : st;
     st = st == JT_OK ? state_mesh(dc, cc, col, n, &heli, &e) : st;
     free(col);
-    st = st == JT_OK ? check_motion(dc, cc, heli != NULL ? heli : jt_clear_case_helicopter(cc),
-                                    &motion, t_separation, rec, &e)
-                     : st;
+    st = st == JT_OK ? check_motion(dc, cc, heli, &motion, t_separation, rec, &e) : st;
     jt_mesh_destroy(heli);
     jt_rel_motion_free(&motion);
     if (st != JT_OK && fatal(st)) {

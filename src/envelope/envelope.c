@@ -97,7 +97,7 @@ static jt_status load_clear(jt_envelope *e, int i, const jt_envelope_opts *o, co
 /* rad: the flapping the flights' danger volume allows for, at every azimuth, beyond any trim's
  * (docs/clearance.md, "The main rotor's disc"): a flight flapping more is still checked
  * against its own disc, and found undetermined if the flight ended too early. */
-#define ENV_FLAP_BOUND (15.0 * JT_DEG)
+#define ENV_FLAP_BOUND (30.0 * JT_DEG)
 
 /* The helicopter's mesh with its main rotor (if any) swept over +-ENV_FLAP_BOUND. */
 static jt_status rotor_bound(const env_series *s, const jt_clear_case *c, jt_mesh **out,

@@ -404,6 +404,8 @@ static void put_clearance(FILE *fp, const jt_example_tank_props *tp)
             "  store: {file: meshes/tank.stl, origin: [%.5f m, %.5f m, %.5f m]}\n"
             "  margin: 0.15 m                  # closer than this is a margin violation\n"
             "  margins: {main_rotor: 0.5 m, tail_rotor: 0.5 m}   # the blades flap\n"
+            "  # the main rotor coned and tilted by each state's flapping (docs/clearance.md)\n"
+            "  main_rotor: {part: main_rotor}\n"
             "  # The tank hangs 10 mm under its pylon, the interface: it is left out until the\n"
             "  # separation (the hooks open, the lugs free), then checked; inside its margin\n"
             "  # then, the tank must move away until it is 0.15 m clear (docs/clearance.md).\n"

@@ -198,6 +198,49 @@ void bvh_free(bvh *b)
     memset(b, 0, sizeof *b);
 }
 
+jt_status bvh_splice(const bvh *a, const bvh *b, int part, const int *keep, int n_keep, int n_a,
+                     int n_b, bvh *out, jt_error *err)
+{
+    int nn = a->n_nodes + b->n_nodes, ns = n_a + n_b;
+    *out = (bvh){
+        .n_nodes = nn, .n_parts = a->n_parts, .depth = a->depth > b->depth ? a->depth : b->depth};
+    out->nodes = malloc(sizeof *out->nodes * (size_t)nn);
+    out->tri = malloc(sizeof *out->tri * (size_t)ns);
+    out->tri_index = malloc(sizeof *out->tri_index * (size_t)ns);
+    out->tri_slot = malloc(sizeof *out->tri_slot * (size_t)(n_keep + n_b));
+    out->root = malloc(sizeof *out->root * (size_t)a->n_parts);
+    if (!out->nodes || !out->tri || !out->tri_index || !out->tri_slot || !out->root) {
+        bvh_free(out);
+        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for the bounding volumes");
+    }
+    memcpy(out->nodes, a->nodes, sizeof *a->nodes * (size_t)a->n_nodes);
+    for (int k = 0; k < b->n_nodes; k++) { /* b's nodes after a's, its triangles after a's */
+        bvh_node n = b->nodes[k];
+        n.child = n.child >= 0 ? n.child + a->n_nodes : -1;
+        n.first += n_a;
+        out->nodes[a->n_nodes + k] = n;
+    }
+    memcpy(out->tri, a->tri, sizeof *a->tri * (size_t)n_a);
+    memcpy(out->tri + n_a, b->tri, sizeof *b->tri * (size_t)n_b);
+    for (int k = 0; k < n_a; k++) {
+        out->tri_index[k] = keep[a->tri_index[k]];
+    }
+    for (int k = 0; k < n_b; k++) {
+        out->tri_index[n_a + k] = n_keep + b->tri_index[k];
+    }
+    for (int i = 0; i < n_a; i++) {
+        if (keep[i] >= 0) {
+            out->tri_slot[keep[i]] = a->tri_slot[i];
+        }
+    }
+    for (int j = 0; j < n_b; j++) {
+        out->tri_slot[n_keep + j] = n_a + b->tri_slot[j];
+    }
+    memcpy(out->root, a->root, sizeof *a->root * (size_t)a->n_parts);
+    out->root[part] = b->root[0] >= 0 ? b->root[0] + a->n_nodes : -1;
+    return JT_OK;
+}
+
 /* Items grouped by part (a counting sort: stable, so each part keeps the file's order). */
 static void group_by_part(const builder *b, const int *tri_part, int n, int n_parts, int *start)
 {

@@ -40,5 +40,10 @@ typedef struct bvh {
 jt_status bvh_build(const double *xyz, const int *tris, const int *tri_part, int n_triangles,
                     int n_parts, bvh *out, jt_error *err);
 void bvh_free(bvh *b);
+/* The trees of a, with part's replaced by b's only tree: the mesh's triangle i of a becomes
+ * keep[i] (-1: a triangle of part, gone), triangle j of b becomes n_keep + j. O(size) copies,
+ * no rebuild; a's old tree of part stays in the arrays, unreachable. */
+jt_status bvh_splice(const bvh *a, const bvh *b, int part, const int *keep, int n_keep, int n_a,
+                     int n_b, bvh *out, jt_error *err);
 
 #endif

@@ -154,7 +154,7 @@ static void grow_box(jt_vec3 *lo, jt_vec3 *hi, const double *p)
     *hi = (jt_vec3){fmax(hi->x, p[0]), fmax(hi->y, p[1]), fmax(hi->z, p[2])};
 }
 
-static void fill_report(jt_mesh *m, const jt_mesh_opts *opts)
+void mesh_fill_report(jt_mesh *m, const jt_mesh_opts *opts)
 {
     jt_mesh_report *r = &m->report;
     const jt_vec3 empty_lo = {INFINITY, INFINITY, INFINITY}, empty_hi = {-INFINITY, -INFINITY, -INFINITY};
@@ -253,7 +253,7 @@ jt_status mesh_from_soup(mesh_soup *s, const jt_mesh_opts *opts, jt_mesh **out, 
         jt_mesh_destroy(m);
         return st;
     }
-    fill_report(m, opts);
+    mesh_fill_report(m, opts);
     *out = m;
     return JT_OK;
 }
@@ -348,6 +348,83 @@ jt_status jt_mesh_load(const char *path, const jt_mesh_opts *opts, jt_mesh **out
 {
     jt_mesh_source src = {.path = path};
     return jt_mesh_load_sources(&src, 1, opts, out, err);
+}
+
+/* ---- a part replaced ---- */
+
+/* The new mesh's arrays: base's vertices, then piece's; base's triangles but part's (keep[i]
+ * their new index, -1 gone), then piece's. */
+static jt_status replace_arrays(const jt_mesh *a, int part, const jt_mesh *b, int *keep, jt_mesh *m,
+                                jt_error *err)
+{
+    int n_keep = 0;
+    for (int i = 0; i < a->n_triangles; i++) {
+        keep[i] = a->tri_part[i] == part ? -1 : n_keep++;
+    }
+    m->n_vertices = a->n_vertices + b->n_vertices;
+    m->n_triangles = n_keep + b->n_triangles;
+    m->n_parts = a->n_parts;
+    m->vertices = malloc(sizeof *m->vertices * 3 * (size_t)m->n_vertices);
+    m->triangles = malloc(sizeof *m->triangles * 3 * (size_t)m->n_triangles);
+    m->tri_part = malloc(sizeof *m->tri_part * (size_t)m->n_triangles);
+    m->tri_facet = malloc(sizeof *m->tri_facet * (size_t)m->n_triangles);
+    m->parts = malloc(sizeof *m->parts * (size_t)m->n_parts);
+    if (!m->vertices || !m->triangles || !m->tri_part || !m->tri_facet || !m->parts) {
+        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for a mesh");
+    }
+    memcpy(m->vertices, a->vertices, sizeof *a->vertices * 3 * (size_t)a->n_vertices);
+    memcpy(m->vertices + 3 * (size_t)a->n_vertices, b->vertices,
+           sizeof *b->vertices * 3 * (size_t)b->n_vertices);
+    for (int i = 0; i < a->n_triangles; i++) {
+        if (keep[i] >= 0) {
+            memcpy(m->triangles + 3 * (size_t)keep[i], a->triangles + 3 * (size_t)i,
+                   3 * sizeof(int));
+            m->tri_part[keep[i]] = a->tri_part[i];
+            m->tri_facet[keep[i]] = a->tri_facet[i];
+        }
+    }
+    for (int j = 0; j < b->n_triangles; j++) {
+        for (int c = 0; c < 3; c++) {
+            m->triangles[3 * (size_t)(n_keep + j) + c] = a->n_vertices + b->triangles[3 * j + c];
+        }
+        m->tri_part[n_keep + j] = part;
+        m->tri_facet[n_keep + j] = b->tri_facet[j];
+    }
+    memcpy(m->parts, a->parts, sizeof *a->parts * (size_t)a->n_parts);
+    jt_mesh_part p = b->parts[0];
+    memcpy(p.name, a->parts[part].name, sizeof p.name);
+    m->parts[part] = p;
+    return JT_OK;
+}
+
+jt_status jt_mesh_replace_part(const jt_mesh *base, int part, const jt_mesh *piece, jt_mesh **out,
+                               jt_error *err)
+{
+    *out = NULL;
+    if (part < 0 || part >= base->n_parts || piece->n_parts != 1) {
+        return jt_fail(err, JT_ERR_USAGE, "", 0, "",
+                       "expected a part of the mesh (0 to %d) and a "
+                       "piece of one part, got part %d and %d parts",
+                       base->n_parts - 1, part, piece->n_parts);
+    }
+    jt_mesh *m = calloc(1, sizeof *m);
+    int *keep = malloc(sizeof *keep * (size_t)(base->n_triangles > 0 ? base->n_triangles : 1));
+    jt_status st = m != NULL && keep != NULL
+                       ? replace_arrays(base, part, piece, keep, m, err)
+                       : jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for a mesh");
+    st = st == JT_OK ? bvh_splice(&base->tree, &piece->tree, part, keep,
+                                  m->n_triangles - piece->n_triangles, base->n_triangles,
+                                  piece->n_triangles, &m->tree, err)
+                     : st;
+    free(keep);
+    if (st != JT_OK) {
+        jt_mesh_destroy(m);
+        return st;
+    }
+    jt_mesh_opts quiet = jt_mesh_opts_default(); /* base's and piece's warnings were given */
+    mesh_fill_report(m, &quiet);
+    *out = m;
+    return JT_OK;
 }
 
 void jt_mesh_destroy(jt_mesh *m)

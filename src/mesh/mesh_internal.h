@@ -35,6 +35,10 @@ void mesh_soup_free(mesh_soup *s);
  * either way). */
 jt_status mesh_from_soup(mesh_soup *s, const jt_mesh_opts *opts, jt_mesh **out, jt_error *err);
 
+/* The parts' boxes and the report from the triangles and the parts' counts; warns to
+ * opts->sink. */
+void mesh_fill_report(jt_mesh *m, const jt_mesh_opts *opts);
+
 /* Cyclic Jacobi on a symmetric 3x3 matrix (a is overwritten): eigenvalues ascending, column k
  * of evec the unit eigenvector of eval[k], right-handed. Small, exact to rounding,
  * deterministic. */

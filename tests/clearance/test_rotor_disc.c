@@ -72,9 +72,9 @@ static jt_mesh *flat_helicopter(int d)
                                    {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
     for (int k = 0; k < 8; k++) {
         double *v = &xyz[3 * (N_FLAT + 1 + k)];
-        v[0] = k & 1 ? 4 : -4;
+        v[0] = k & 1 ? 2 : -3;
         v[1] = k & 2 ? 1 : -1;
-        v[2] = k & 4 ? 1 : -1;
+        v[2] = k & 4 ? 1 : -0.5;
     }
     for (int k = 0; k < 12; k++) {
         int t[3] = {N_FLAT + 1 + box[k][0], N_FLAT + 1 + box[k][1], N_FLAT + 1 + box[k][2]};
@@ -304,6 +304,77 @@ static void test_range_holds_every_state(void **state)
     jt_mesh_destroy(h);
 }
 
+/* A straight motion at velocity v (helicopter axes) from p0, n samples over duration. */
+static jt_rel_motion straight(jt_vec3 p0, jt_vec3 v, double duration, int n)
+{
+    jt_rel_motion m = {.n = n, .samples = calloc((size_t)n, sizeof(jt_rel_sample))};
+    assert_non_null(m.samples);
+    for (int k = 0; k < n; k++) {
+        double t = duration * k / (n - 1);
+        m.samples[k] = (jt_rel_sample){.t = t,
+                                       .pos_heli = jt_vec3_add(p0, jt_vec3_scale(v, t)),
+                                       .vel_heli = v,
+                                       .q_heli_from_store = {1, 0, 0, 0}};
+    }
+    return m;
+}
+
+/* The rotor checked on its own mesh and folded into the helicopter's check with it left out is
+ * the single check of the helicopter with the flapped rotor in it (jt_rotor_flap_mesh): the
+ * same verdict, first contact (to the time tolerance), carriage distance and part. And the
+ * contact's time is the closed form's: a 0.2 m cube rising at 2 m/s up the shaft, its centre
+ * 1 m below the hub plane 4 m ahead of the hub, meets the disc flapped to beta(180 deg) = 6.5
+ * deg where the disc is lowest over it, at its inboard edge (3.9 m): the user's mesh is a fan
+ * from the hub, so there it is the plane through the hub and the turned tip, at the height
+ * 3.9 m x (R - e) sin beta / (e + (R - e) cos beta). The check reports the contact within
+ * time_tol after it. */
+static void test_fold_is_one_check(void **state)
+{
+    (void)state;
+    const double b[3] = {3.5 * JT_DEG, -3 * JT_DEG, 0}, v = 2.0;
+    jt_mesh *h = flat_helicopter(1), *whole = NULL, *piece = NULL, *s = cube(0.2);
+    jt_rotor_geom g = geom(1, 0.0);
+    jt_flap_range r = steady(b);
+    jt_error err = {0};
+    assert_int_equal(jt_rotor_flap_mesh(h, 1, &g, &r, b, false, &whole, &err), JT_OK);
+    assert_int_equal(jt_rotor_part_mesh(h, 1, &g, &r, b, false, &piece, &err), JT_OK);
+    jt_rel_motion m = straight(shaft_pt(1, 4.0, JT_PI, -1.0), jt_vec3_scale(n_up(), v), 1.0, 101);
+    jt_clear_traj_opts o = jt_clear_traj_opts_default();
+    o.store = (jt_mass_props){.mass = 1, .inertia_body = jt_mat3_identity()};
+    o.t_separation = 0;
+    o.margin = 0.1;
+    o.keep_history = true;
+    jt_clear_traj_result one, rest, rotor;
+    assert_int_equal(jt_clear_trajectory(whole, s, &m, &o, &one, &err), JT_OK);
+    bool skip[2] = {false, true};
+    o.skip_a = skip;
+    assert_int_equal(jt_clear_trajectory(h, s, &m, &o, &rest, &err), JT_OK);
+    o.skip_a = NULL;
+    assert_int_equal(jt_clear_trajectory(piece, s, &m, &o, &rotor, &err), JT_OK);
+    assert_int_equal(jt_clear_traj_result_fold_part(&rest, 1, &rotor, &err), JT_OK);
+    assert_int_equal(one.verdict, JT_CLEAR_COLLISION);
+    assert_int_equal(rest.verdict, one.verdict);
+    assert_int_equal(rest.contact.part_a, 1);
+    assert_close(rest.contact.t, one.contact.t, o.time_tol);
+    double beta = 6.5 * JT_DEG, tip_up = (R - E) * sin(beta), tip_rho = E + (R - E) * cos(beta);
+    double t_closed = (3.9 * tip_up / tip_rho + 1.0 - 0.1) / v;
+    assert_true(rest.contact.t >= t_closed - 1e-9);
+    assert_true(rest.contact.t <= t_closed + o.time_tol + 1e-9);
+    assert_close(rest.carriage.distance, one.carriage.distance, o.distance_tol);
+    assert_int_equal(rest.carriage.part_a, one.carriage.part_a);
+    assert_true(rest.margin_violated && one.margin_violated);
+    assert_close(rest.margin.t, one.margin.t, o.time_tol);
+    assert_int_equal(rest.n_history, one.n_history);
+    jt_clear_traj_result_free(&one);
+    jt_clear_traj_result_free(&rest);
+    jt_clear_traj_result_free(&rotor);
+    jt_rel_motion_free(&m);
+    jt_mesh_destroy(whole);
+    jt_mesh_destroy(piece);
+    jt_mesh_destroy(h);
+    jt_mesh_destroy(s);
+}
+
 /* A flapping that is not known (a trim table's NaN) is refused, naming the key that needs it;
  * so is a rotor that is none. */
 static void test_refusals(void **state)
@@ -329,9 +400,13 @@ static void test_refusals(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_turned_tip_heights),         cmocka_unit_test(test_generated_tips),
-        cmocka_unit_test(test_strike_missed_by_flat_disc), cmocka_unit_test(test_follows_the_trim),
-        cmocka_unit_test(test_range_holds_every_state),    cmocka_unit_test(test_refusals),
+        cmocka_unit_test(test_turned_tip_heights),
+        cmocka_unit_test(test_generated_tips),
+        cmocka_unit_test(test_strike_missed_by_flat_disc),
+        cmocka_unit_test(test_follows_the_trim),
+        cmocka_unit_test(test_range_holds_every_state),
+        cmocka_unit_test(test_fold_is_one_check),
+        cmocka_unit_test(test_refusals),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

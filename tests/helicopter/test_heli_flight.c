@@ -1,9 +1,10 @@
 /* The helicopter after a release: jt_heli_loads, jt_heli_mass_props and jt_heli_fly.
  *
  * Oracles: (1) the trim itself: at a trimmed state the loads plus the weight are the trim's
- * residuals, so they balance; (2) the closed-form hover flapping response to body rates of a
- * rigid blade with a centre spring (the flap equation's first harmonics with u_T = r, solved by
- * hand: docs/helicopter.md); (3) damping signs: roll, pitch and yaw rates are opposed;
+ * residuals, so they balance, and jt_heli_flapping there is the trim's flapping; (2) the
+ * closed-form hover flapping response to body rates of a rigid blade with a centre spring
+ * (the flap equation's first harmonics with u_T = r, solved by hand: docs/helicopter.md);
+ * (3) damping signs: roll, pitch and yaw rates are opposed;
  * (4) equilibrium: with nothing released the 6DoF helicopter holds its steady path;
  * (5) the loaded mass properties against their closed forms (sums and parallel axes);
  * (6) Newton at the release of a carried store: the c.g. left accelerates up by m_s g / m' and
@@ -55,6 +56,13 @@ static void check_balance(const char *name, const jt_trim_query *q)
         assert_close(sum[i] / scale, res[i] / scale, 1e-9);
         assert_true(fabs(sum[i]) <= 1e-6 * scale); /* and they balance */
     }
+    /* the flapping those loads are solved with is the trim's (what the rotor's disc is coned
+     * and tilted by, docs/clearance.md) */
+    double beta[3];
+    jt_heli_flapping(&h, &t.x, t.v_heli, jt_vec3_make(0, 0, 0), f.density, beta);
+    assert_close(beta[0], t.beta0, 1e-12);
+    assert_close(beta[1], t.beta1c, 1e-12);
+    assert_close(beta[2], t.beta1s, 1e-12);
     printf("# %s V %.0f kt R %.2f m/s S %.0f deg: |loads + weight - residual| <= %.1e W\n", name,
            q->V / kt, q->R, q->S / JT_DEG, worst);
 }
