@@ -95,11 +95,13 @@ static jt_status load_clear(jt_envelope *e, int i, const jt_envelope_opts *o, co
 }
 
 /* rad: the flapping the flights' danger volume allows for, at every azimuth, beyond any trim's
- * (docs/clearance.md, "The main rotor's disc"): a flight flapping more is still checked
- * against its own disc, and found undetermined if the flight ended too early. */
-#define ENV_FLAP_BOUND (30.0 * JT_DEG)
+ * (docs/clearance.md, "The main rotor's disc"): up to 30 deg, down to 15 (the coning keeps the
+ * blades up; the example's trims reach -9.9 and 23 deg). A flight flapping more is still
+ * checked against its own disc, and found undetermined if its flight ended too early. */
+#define ENV_FLAP_UP (30.0 * JT_DEG)
+#define ENV_FLAP_DOWN (15.0 * JT_DEG)
 
-/* The helicopter's mesh with its main rotor (if any) swept over +-ENV_FLAP_BOUND. */
+/* The helicopter's mesh with its main rotor (if any) swept over that range. */
 static jt_status rotor_bound(const env_series *s, const jt_clear_case *c, jt_mesh **out,
                              jt_error *err)
 {
@@ -119,7 +121,7 @@ static jt_status rotor_bound(const env_series *s, const jt_clear_case *c, jt_mes
     }
     jt_flap_range r;
     jt_flap_range_init(&r);
-    const double up[3] = {ENV_FLAP_BOUND, 0, 0}, down[3] = {-ENV_FLAP_BOUND, 0, 0};
+    const double up[3] = {ENV_FLAP_UP, 0, 0}, down[3] = {-ENV_FLAP_DOWN, 0, 0};
     jt_status st = jt_flap_range_add(&r, up, err);
     st = st == JT_OK ? jt_flap_range_add(&r, down, err) : st;
     return st == JT_OK ? jt_rotor_flap_mesh(h, cr->part, &g, &r, up, true, out, err) : st;

@@ -16,7 +16,7 @@ DATASETS = {
     "helicopter/q_ned_from_heli": (23, 4), "relative/pos_heli": (27, 3),
     "relative/vel_heli": (30, 3), "relative/acc_heli": (33, 3),
     "relative/q_heli_from_store": (36, 4), "relative/omega_store": (40, 3),
-    "relative/omega_dot_store": (43, 3),
+    "relative/omega_dot_store": (43, 3), "helicopter/flapping": (46, 3),
 }
 # the test's trajectories: (series, state) -> (key, samples)
 EXPECTED = {("low", 0): (0, 11), ("low", 2): (2, 7), ("high", 0): (4, 5)}

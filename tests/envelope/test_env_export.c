@@ -89,7 +89,7 @@ static void make_run(const char *dir)
     assert_int_equal(sqlite3_open(path, &db), SQLITE_OK);
     exec_ok(db, "PRAGMA journal_mode = WAL");
     exec_ok(db, JT_ENV_SCHEMA);
-    exec_ok(db, "INSERT INTO meta VALUES('format_version', '4'), ('case_path', '/x/case.yaml'),"
+    exec_ok(db, "INSERT INTO meta VALUES('format_version', '5'), ('case_path', '/x/case.yaml'),"
                 " ('program_version', 'test')");
     exec_ok(db, "INSERT INTO series VALUES(1, 'low', 4, 'kt'), (2, 'high', 1, 'kt')");
     exec_ok(db, "INSERT INTO states VALUES"
@@ -151,7 +151,9 @@ static void check_csv(const char *path, const csv_expect *want, int n_want)
     assert_string_equal(f[2], "t_s");
     assert_string_equal(f[2 + ENV_STORE_POS + 2], "store_z_ned_m");
     assert_string_equal(f[2 + ENV_REL_Q], "rel_q_w");
-    assert_string_equal(f[2 + ENV_COLUMNS - 1], "rel_r_dot_rad_s2");
+    assert_string_equal(f[2 + ENV_REL_OMEGA_DOT + 2], "rel_r_dot_rad_s2");
+    assert_string_equal(f[2 + ENV_HELI_FLAP], "heli_beta0_rad");
+    assert_string_equal(f[2 + ENV_COLUMNS - 1], "heli_beta1s_rad");
     line = next + 1;
     for (int w = 0; w < n_want; w++) {
         for (int i = 0; i < want[w].n; i++) {
@@ -257,6 +259,7 @@ static const struct {
     {"relative/q_heli_from_store", ENV_REL_Q, 4},
     {"relative/omega_store", ENV_REL_OMEGA, 3},
     {"relative/omega_dot_store", ENV_REL_OMEGA_DOT, 3},
+    {"helicopter/flapping", ENV_HELI_FLAP, 3},
 };
 
 static void check_h5_state(hid_t file, const char *series, int state, int key, int n,
@@ -436,9 +439,9 @@ static void test_bad_database(void **state)
     make_run(dir);
     snprintf(path, sizeof path, "%s/jettison.db", dir);
     assert_int_equal(sqlite3_open(path, &db), SQLITE_OK);
-    exec_ok(db, "UPDATE meta SET value = '5' WHERE key = 'format_version'");
+    exec_ok(db, "UPDATE meta SET value = '6' WHERE key = 'format_version'");
     sqlite3_close(db);
-    e = expect_fail(dir, JT_EXPORT_HDF5, NULL, -1, JT_ERR_FORMAT, "format '5'");
+    e = expect_fail(dir, JT_EXPORT_HDF5, NULL, -1, JT_ERR_FORMAT, "format '6'");
     assert_string_equal(e.field, "format_version");
 
     /* the run folder given as the database file */
@@ -466,7 +469,9 @@ static void test_damaged_blob(void **state)
     assert_int_equal(sqlite3_open(path, &db), SQLITE_OK);
     exec_ok(db, "UPDATE trajectories SET n = 12 WHERE hash = 'h0'");
     sqlite3_close(db);
-    expect_fail(dir, JT_EXPORT_CSV, "low", 0, JT_ERR_FORMAT, "expected 552");
+    char want[32];
+    snprintf(want, sizeof want, "expected %d", 12 * ENV_COLUMNS); /* 12 samples of every column */
+    expect_fail(dir, JT_EXPORT_CSV, "low", 0, JT_ERR_FORMAT, want);
 }
 
 /* A run still writing: the export reads committed states only, beside an open writer. */
