@@ -271,6 +271,11 @@ static jt_status run(const clear_args *c, jt_units *u, jt_clear_traj_result *res
     if (st == JT_OK) {
         cli_warn_outside(c->case_path);
     }
+    if (st == JT_OK && jt_clear_case_rotor(cc) != NULL) { /* docs/clearance.md */
+        jt_warn(&sink, c->case_path, 0, "clearance.main_rotor",
+                "the main rotor is checked as meshed here: `jettison clear` on drop files does "
+                "not cone and tilt it by the flapping yet; `jettison run` does");
+    }
     st = st == JT_OK ? cli_check_carriage(dc, cc, err) : st;
     for (int k = 0; st == JT_OK && k < c->n; k++) {
         st = check_one(c, dc, cc, k, &results[k], err);

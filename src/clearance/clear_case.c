@@ -191,10 +191,15 @@ static jt_status read_rotor(jt_clear_case *c, const jt_cfg_node *n, const jt_uni
     st = st == JT_OK ? jt_cfg_string(n, "part", true, &name, err) : st;
     st = st == JT_OK ? part_index(c, jt_cfg_get(n, "part"), name, &r->part, err) : st;
     st = st == JT_OK ? jt_cfg_bool(n, "generate", false, &r->generate, err) : st;
-    st = st == JT_OK ? jt_cfg_quantity(n, "thickness", r->generate, u, "m", "m", &r->thickness, err)
-                     : st;
-    if (st == JT_OK && r->generate && (!(r->thickness > 0) || !isfinite(r->thickness))) {
-        st = jt_cfg_fail(jt_cfg_get(n, "thickness"), err, "expected a blade thickness > 0 m");
+    st = st == JT_OK ? jt_cfg_quantity(n, "thickness", false, u, "m", "m", &r->thickness, err) : st;
+    const jt_cfg_node *t = jt_cfg_get(n, "thickness");
+    if (st == JT_OK && r->generate && t == NULL) {
+        st = jt_cfg_fail(n, err,
+                         "generate: true builds the disc from the data set's radius and "
+                         "the blades' thickness: add thickness (e.g. 0.12 m)");
+    }
+    if (st == JT_OK && t != NULL && (!(r->thickness > 0) || !isfinite(r->thickness))) {
+        st = jt_cfg_fail(t, err, "expected a blade thickness > 0 m");
     }
     st = st == JT_OK ? jt_cfg_quantity(n, "hinge_offset", false, u, "m", "m", &r->hinge_offset, err)
                      : st;
