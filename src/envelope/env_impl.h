@@ -66,10 +66,10 @@ enum { JT_ENV_FORMAT_VERSION = 5 };
  * flapping, what phase B cones and tilts its disc by. Quaternions w, x, y, z. */
 enum {
     ENV_TIME = 0,
-    ENV_STORE_POS = 1, /* x, y, z */
+    ENV_STORE_POS = 1,        /* x, y, z */
     ENV_STORE_VEL = 4,
     ENV_STORE_ACC = 7,
-    ENV_STORE_Q = 10, /* w, x, y, z */
+    ENV_STORE_Q = 10,         /* w, x, y, z */
     ENV_STORE_OMEGA = 14,
     ENV_STORE_OMEGA_DOT = 17,
     ENV_HELI_POS = 20,
@@ -80,7 +80,7 @@ enum {
     ENV_REL_Q = 36,
     ENV_REL_OMEGA = 40,
     ENV_REL_OMEGA_DOT = 43,
-    ENV_HELI_FLAP = 46, /* beta0, beta1c, beta1s (rad, jt_drop_flapping) */
+    ENV_HELI_FLAP = 46,       /* beta0, beta1c, beta1s (rad, jt_drop_flapping) */
     ENV_COLUMNS = 49
 };
 

@@ -207,9 +207,9 @@ static jt_status fly_6dof(const jt_drop_case *c, const jt_trim_query *state, dro
  * not for the whole duration (10 s by default), so both are flown over JT_DROP_HELI_SPAN first,
  * and again over twice that while the store has not left, up to the duration. The store's
  * flight over the span it needs is the same whatever span was flown beyond it. */
-static jt_status fly_with_helicopter(const jt_drop_case *c, const jt_trim_query *state, drop_ctx *x,
-                                     const jt_danger_volume *horizon, jt_drop_result *out,
-                                     jt_error *err)
+static jt_status fly_with_helicopter(const jt_drop_case *c, const jt_trim_query *state,
+                                     drop_ctx *x, const jt_danger_volume *horizon,
+                                     jt_drop_result *out, jt_error *err)
 {
     double full = c->opts.duration - c->delay;
     double span = horizon != NULL ? fmin(full, JT_DROP_HELI_SPAN) : full;

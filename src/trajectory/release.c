@@ -9,7 +9,8 @@
 
 #include <math.h>
 
-jt_status jt_drop_loads(void *ctx, double t_run, const jt_rb_state *s, jt_loads *out, jt_error *err)
+jt_status jt_drop_loads(void *ctx, double t_run, const jt_rb_state *s, jt_loads *out,
+                        jt_error *err)
 {
     const drop_ctx *x = ctx;
     const jt_drop_case *c = x->c;
@@ -22,7 +23,8 @@ jt_status jt_drop_loads(void *ctx, double t_run, const jt_rb_state *s, jt_loads 
     jt_vec3 p_heli;
     jt_mat3 heli_from_store;
     jt_vec3 v_air_store = jt_drop_store_air_velocity(x, t, s->pos_ned, s->vel_ned,
-                                                     s->q_ned_from_body, &p_heli, &heli_from_store);
+                                                     s->q_ned_from_body, &p_heli,
+                                                     &heli_from_store);
     jt_air air;
     jt_status st = jt_atmosphere(x->altitude - s->pos_ned.z, x->dt, &air, err);
     if (st != JT_OK) {
@@ -52,10 +54,8 @@ jt_status jt_drop_refine_separation(const jt_drop_case *c, drop_ctx *x, jt_drop_
     const jt_traj_sample *a = &tr->samples[k];
     jt_traj_sample at_s = *a;
     if (t_s > a->t) {
-        jt_rigid_body body = {.mass = c->mass,
-                              .gravity = c->gravity,
-                              .origin_altitude = x->origin_z,
-                              .force = jt_drop_loads,
+        jt_rigid_body body = {.mass = c->mass, .gravity = c->gravity,
+                              .origin_altitude = x->origin_z, .force = jt_drop_loads,
                               .force_ctx = x};
         jt_rb_state s0 = {a->pos_ned, a->vel_ned, a->q_ned_from_body, a->omega_body};
         jt_traj_opts o = c->opts;
