@@ -360,6 +360,7 @@ static jt_status run_flight(const jt_drop_case *c, const jt_trim_query *state,
                             const jt_danger_volume *horizon, const jt_vec3 *points, int n,
                             jt_drop_result *out, jt_error *err)
 {
+    out->state = *state;
     out->ground = state->ground;
     out->ground_z_ned = state->ground ? state->height : NAN;
     out->t_ground = NAN;

@@ -10,6 +10,8 @@
  * manoeuvre"). */
 #include "trajectory/drop_impl.h"
 
+#include "jettison/atmosphere.h"
+
 #include <math.h>
 
 /* Rot(omega t) as a quaternion. */
@@ -71,4 +73,26 @@ void jt_drop_heli_pose(const jt_drop_case *c, const jt_drop_result *r, double t,
     }
     *pos_ned = jt_vec3_add(o, jt_quat_rotate(f, p.pos_ned));
     *q_ned_from_heli = jt_quat_normalize(jt_quat_mul(f, p.q_ned_from_body));
+}
+
+void jt_drop_flapping(const jt_drop_case *c, const jt_drop_result *r, double t, double beta[3])
+{
+    beta[0] = r->trim.beta0;
+    beta[1] = r->trim.beta1c;
+    beta[2] = r->trim.beta1s;
+    if (!r->heli_6dof || t <= c->delay || c->heli.is_table) {
+        return;
+    }
+    jt_traj_pose p = jt_heli_motion_pose(&r->heli, t - c->delay);
+    jt_vec3 v_heli = jt_quat_rotate(jt_quat_conj(p.q_ned_from_body), p.vel_ned); /* no wind */
+    jt_vec3 ref_ned;
+    jt_quat q;
+    jt_drop_heli_pose(c, r, t, &ref_ned, &q);
+    double z = ref_ned.z;
+    jt_air air;
+    jt_error e = {0};
+    double h = jt_geopotential_altitude(jt_geometric_altitude(r->state.altitude) - z);
+    if (jt_atmosphere(h, r->state.dt, &air, &e) == JT_OK) { /* the flight was flown in it */
+        jt_heli_flapping(&c->heli.heli, &r->trim.x, v_heli, p.omega_body, air.density, beta);
+    }
 }
