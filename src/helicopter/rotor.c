@@ -28,6 +28,19 @@ static const double gl_r[NR] = {0.069431844202973713, 0.33000947820757187, 0.669
 static const double gl_w[NR] = {0.17392742256872693, 0.32607257743127307, 0.32607257743127307,
                                 0.17392742256872693};
 
+/* The azimuth rule's points, psi_k = 2 pi k / 16, from cos 22.5, 45 and 67.5 deg: symmetric,
+ * with exact zeros and ones */
+static const double cos_psi[NPSI] = {
+    1,  0.92387953251128674,  0.70710678118654752,  0.38268343236508977,
+    0,  -0.38268343236508977, -0.70710678118654752, -0.92387953251128674,
+    -1, -0.92387953251128674, -0.70710678118654752, -0.38268343236508977,
+    0,  0.38268343236508977,  0.70710678118654752,  0.92387953251128674};
+static const double sin_psi[NPSI] = {
+    0,  0.38268343236508977,  0.70710678118654752,  0.92387953251128674,
+    1,  0.92387953251128674,  0.70710678118654752,  0.38268343236508977,
+    0,  -0.38268343236508977, -0.70710678118654752, -0.92387953251128674,
+    -1, -0.92387953251128674, -0.70710678118654752, -0.38268343236508977};
+
 typedef struct rotor_in {
     const jt_rotor *r;
     jt_vec3 mu;     /* hub velocity / (Omega R), shaft axes */
@@ -36,10 +49,9 @@ typedef struct rotor_in {
     jt_vec3 wind;   /* unit in-plane hub velocity (0 in hover) */
     jt_vec3 rate;   /* body rates / Omega, shaft axes (0 in the trim) */
     double th0, th1s, th1c;
-    double beta[3];                      /* beta0, beta1c, beta1s */
-    double hub_height;                   /* m above the ground; <= 0: out of ground effect */
-    double lb2, gamma;                   /* flap frequency squared, Lock number */
-    double cos_psi[NPSI], sin_psi[NPSI]; /* the azimuth rule's points, computed once */
+    double beta[3];    /* beta0, beta1c, beta1s */
+    double hub_height; /* m above the ground; <= 0: out of ground effect */
+    double lb2, gamma; /* flap frequency squared, Lock number */
 } rotor_in;
 
 /* Blade direction and direction of motion at azimuth psi (cos c, sin s; from the tail, along the
@@ -59,7 +71,7 @@ static void section(const rotor_in *in, int k, double r, double *u_t, double *u_
                     double *beta)
 {
     int d = in->r->direction;
-    double c = in->cos_psi[k], s = in->sin_psi[k];
+    double c = cos_psi[k], s = sin_psi[k];
     double b = in->beta[0] + in->beta[1] * c + in->beta[2] * s;
     double db = -in->beta[1] * s + in->beta[2] * c; /* d beta / d psi */
     jt_vec3 rd = blade_dir(c, s, d), t = blade_motion(c, s, d);
@@ -118,7 +130,7 @@ typedef struct rotor_affine {
 static void section_affine(const rotor_in *in, int k, double r, double out[6])
 {
     int d = in->r->direction;
-    double c = in->cos_psi[k], s = in->sin_psi[k];
+    double c = cos_psi[k], s = sin_psi[k];
     jt_vec3 rd = blade_dir(c, s, d), t = blade_motion(c, s, d);
     jt_vec3 vr = jt_vec3_scale(jt_vec3_cross(in->rate, rd), r);
     double ut = r + jt_vec3_dot(in->mu, t) + jt_vec3_dot(vr, t);
@@ -136,7 +148,7 @@ static void section_affine(const rotor_in *in, int k, double r, double out[6])
 static void affine_add_azimuth(const rotor_in *in, int k, rotor_affine *m)
 {
     int d = in->r->direction;
-    double c = in->cos_psi[k], s = in->sin_psi[k];
+    double c = cos_psi[k], s = sin_psi[k];
     double aero[6] = {0}, lift[6] = {0};
     for (int j = 0; j < NR; j++) {
         double f[6];
@@ -221,7 +233,7 @@ static void loads(const rotor_in *in, double delta, jt_vec3 *f, double *rft, jt_
     *spring = jt_vec3_make(0, 0, 0);
     *rft = 0;
     for (int k = 0; k < NPSI; k++) {
-        double c = in->cos_psi[k], s = in->sin_psi[k];
+        double c = cos_psi[k], s = sin_psi[k];
         jt_vec3 rd = blade_dir(c, s, d), t = blade_motion(c, s, d);
         double b = 0;
         for (int j = 0; j < NR; j++) {
@@ -249,8 +261,8 @@ static void loads(const rotor_in *in, double delta, jt_vec3 *f, double *rft, jt_
  * lambda1c = lambda0 (15 pi / 32) tan(chi / 2) (README, Padfield §3.2.1 form), chi depends on
  * lambda0, so the gradient is iterated to a fixed point (a few passes: it changes lambda0 only
  * through the flapping). */
-static double solve_inflow_oge(const rotor_in *in, const rotor_affine *m, bool flapping,
-                               double mu2, double k, double *k1c, double beta[3], double *ct)
+static double solve_inflow_oge(const rotor_in *in, const rotor_affine *m, bool flapping, double mu2,
+                               double k, double *k1c, double beta[3], double *ct)
 {
     double lam = 0;
     *k1c = 0;
@@ -328,11 +340,6 @@ void rotor_eval_ground(const jt_rotor *r, double rho, jt_vec3 v_shaft, jt_vec3 o
                    .th1c = theta1c};
     in.lb2 = 1 + r->hub_stiffness / (r->flap_inertia * r->omega * r->omega);
     in.gamma = rho * r->lift_slope * r->chord * pow(r->radius, 4) / r->flap_inertia;
-    for (int k = 0; k < NPSI; k++) {
-        double psi = 2 * JT_PI * k / NPSI;
-        in.cos_psi[k] = cos(psi);
-        in.sin_psi[k] = sin(psi);
-    }
     double mu2 = in.mu.x * in.mu.x + in.mu.y * in.mu.y;
     if (mu2 > 0) {
         in.wind = jt_vec3_normalize(jt_vec3_make(in.mu.x, in.mu.y, 0));
