@@ -504,6 +504,22 @@ static void test_horizon_6dof_span(void **state)
     jt_drop_result_free(&cut);
     jt_drop_result_free(&full);
     jt_drop_case_destroy(c);
+    /* the same with ejectors, whose flights are coupled to the helicopter's: each span's passes
+       start from the trimmed helicopter again, so the doublings end where one whole flight does */
+    write_case("  release:\n    delay: 0.05 s\n    ejectors:\n"
+               "      - {point: [0.4, 0, -0.25], axis: [0, 0, 1], force: 10 kN, stroke: 0.1}\n"
+               "      - {point: [-0.4, 0, -0.25], axis: [0, 0, 1], force: 10 kN, stroke: 0.1}\n",
+               "simulation: {duration: 10 s, rate: 100 Hz, helicopter: 6dof}\n");
+    assert_int_equal(load(&c, &err), JT_OK);
+    assert_int_equal(jt_drop_run(c, &q, &full, &err), JT_OK);
+    assert_int_equal(jt_drop_run_until(c, &q, &never, &cut, &err), JT_OK);
+    assert_false(cut.left);
+    assert_int_equal(cut.store.n, full.store.n);
+    assert_memory_equal(cut.store.samples, full.store.samples,
+                        sizeof *cut.store.samples * (size_t)cut.store.n);
+    jt_drop_result_free(&cut);
+    jt_drop_result_free(&full);
+    jt_drop_case_destroy(c);
 }
 
 static void test_danger_volume_left(void **state)
