@@ -310,7 +310,7 @@ static void verdict_legend(cairo_t *cr, double x, double y, double font)
     fill_rect(cr, x, y - 0.5 * s, s, s, jt_plot_no_distance_colour());
     validity_mark(cr, x + s, y - 0.5 * s, 2.0 * s);
     jt_plot_set_rgb(cr, (jt_plot_rgb){0.0, 0.0, 0.0});
-    jt_plot_text_at(cr, x + s + 8.0, y, 0.0, 0.5, "outside a model (validity)");
+    jt_plot_text_at(cr, x + s + 8.0, y, 0.0, 0.5, "outside a model");
 }
 
 /* The distance colour bar, the margin marked on it, and the verdict legend below it. */
