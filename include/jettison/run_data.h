@@ -81,6 +81,9 @@ typedef struct jt_state_record {
     char validity[256];         /* the trim's reasons to doubt a model, jt_validity_format's
                                    "a, b" ("" none or not flown); the summary's validity is this
                                    and polar-extrapolated */
+    double t_ground;            /* s: when the store's lowest point reached the ground (NaN: it
+                                   did not, or no ground) */
+    double ground_pos_ned[2];   /* m: there, x and y from the release point (ground frame) */
 } jt_state_record;
 
 /* The summary's row of state `index` of a series. JT_ERR_USAGE for an index out of range. */

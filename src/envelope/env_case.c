@@ -162,9 +162,11 @@ typedef struct man_value {
 } man_value;
 
 typedef struct man_lists {
-    bool bank; /* the turn list holds banks, not turn rates */
-    int n_turn, n_load;
+    bool bank;   /* the turn list holds banks, not turn rates */
+    bool ground; /* H was given: the heights above ground */
+    int n_turn, n_load, n_height;
     man_value *turn, *load; /* one 0 each (straight, 1 g) when the key is not given */
+    man_value *height;      /* one 0 (no ground) without H */
 } man_lists;
 
 /* The values under key (one scalar or a list of them) through jt_units_parse, less offset. */
@@ -219,13 +221,32 @@ static jt_status parse_manoeuvre(const jt_cfg_node *n, const env_units *units, c
                        ? parse_man_list(n, "bank", "rad", "deg", 0, u, &m->turn, &m->n_turn, err)
                        : parse_man_list(n, "turn_rate", "rad/s", units->turn_rate, 0, u, &m->turn,
                                         &m->n_turn, err);
-    return st == JT_OK ? parse_man_list(n, "n", "1", "1", 1, u, &m->load, &m->n_load, err) : st;
+    st = st == JT_OK ? parse_man_list(n, "n", "1", "1", 1, u, &m->load, &m->n_load, err) : st;
+    m->ground = jt_cfg_get(n, "H") != NULL;
+    st = st == JT_OK ? parse_man_list(n, "H", "m", units->H, 0, u, &m->height, &m->n_height, err)
+                     : st;
+    for (int i = 0; i < m->n_height && m->ground && st == JT_OK; i++) {
+        if (!(m->height[i].si > 0)) { /* the c.g. above the ground: 0 or below is no flight */
+            st = jt_cfg_fail(m->height[i].node, err,
+                             "H %g m: expected a height above ground > 0 (the c.g.'s)",
+                             m->height[i].si);
+        }
+    }
+    return st;
 }
 
 static void man_free(man_lists *m)
 {
     free(m->turn);
     free(m->load);
+    free(m->height);
+}
+
+/* The ground of state q: none without H. */
+static void set_ground(jt_trim_query *q, const man_lists *m, const man_value *height)
+{
+    q->ground = m->ground;
+    q->height = m->ground ? height->si : 0;
 }
 
 /* The manoeuvre of state q (its V known), failing at the value's line for what cannot be
@@ -269,7 +290,7 @@ static jt_trim_query make_state(const axis_value *v[ENV_AXES])
 static jt_status expand_lists(env_series *s, const axis_list lists[ENV_AXES], const man_lists *m,
                               const jt_cfg_node *at, jt_error *err)
 {
-    long total = (long)m->n_turn * m->n_load;
+    long total = (long)m->n_turn * m->n_load * m->n_height;
     for (int a = 0; a < ENV_AXES; a++) {
         total *= lists[a].n;
         if (total > MAX_STATES) {
@@ -282,9 +303,11 @@ static jt_status expand_lists(env_series *s, const axis_list lists[ENV_AXES], co
     }
     s->n_states = (int)total;
     jt_status st = JT_OK;
-    for (long k = 0; k < total && st == JT_OK; k++) { /* V slowest, then A, turn, n fastest */
+    for (long k = 0; k < total && st == JT_OK; k++) { /* V slowest, then A, turn, n, H fastest */
         const axis_value *v[ENV_AXES];
         long rest = k;
+        const man_value *height = &m->height[rest % m->n_height];
+        rest /= m->n_height;
         const man_value *load = &m->load[rest % m->n_load];
         rest /= m->n_load;
         const man_value *turn = &m->turn[rest % m->n_turn];
@@ -294,6 +317,7 @@ static jt_status expand_lists(env_series *s, const axis_list lists[ENV_AXES], co
             rest /= lists[a].n;
         }
         s->states[k] = make_state(v);
+        set_ground(&s->states[k], m, height);
         st = set_manoeuvre(&s->states[k], m, turn, load, err);
     }
     return st;
@@ -320,7 +344,8 @@ static jt_status parse_lists(env_series *s, const jt_cfg_node *n, const env_unit
 static jt_status parse_explicit(env_series *s, const jt_cfg_node *list, const env_units *units,
                                 const jt_units *u, jt_error *err)
 {
-    static const char *const keys[] = {"V", "R", "S", "T", "A", "bank", "turn_rate", "n", NULL};
+    static const char *const keys[] = {"V",         "R", "S", "T", "A", "bank",
+                                       "turn_rate", "n", "H", NULL};
     int n = jt_cfg_size(list);
     if (jt_cfg_node_kind(list) != JT_CFG_SEQ || n == 0) {
         return jt_cfg_fail(list, err, "expected a non-empty list of states {V, R, S, T, A}");
@@ -344,12 +369,14 @@ static jt_status parse_explicit(env_series *s, const jt_cfg_node *list, const en
         }
         man_lists m = {0};
         st = st == JT_OK ? parse_manoeuvre(item, units, u, &m, err) : st;
-        if (st == JT_OK && (m.n_turn > 1 || m.n_load > 1)) {
-            st = jt_cfg_fail(item, err, "expected one bank, turn_rate and n in an explicit state");
+        if (st == JT_OK && (m.n_turn > 1 || m.n_load > 1 || m.n_height > 1)) {
+            st = jt_cfg_fail(item, err,
+                             "expected one bank, turn_rate, n and H in an explicit state");
         }
         if (st == JT_OK) {
             const axis_value *v[ENV_AXES] = {one[0].v, one[1].v, one[2].v, one[3].v, one[4].v};
             s->states[s->n_states] = make_state(v);
+            set_ground(&s->states[s->n_states], &m, m.height);
             st = set_manoeuvre(&s->states[s->n_states++], &m, m.turn, m.load, err);
         }
         man_free(&m);
@@ -364,7 +391,8 @@ static jt_status parse_explicit(env_series *s, const jt_cfg_node *list, const en
 static bool same_state(const jt_trim_query *a, const jt_trim_query *b)
 {
     return a->V == b->V && a->R == b->R && a->S == b->S && a->dt == b->dt &&
-           a->altitude == b->altitude && a->turn_rate == b->turn_rate && a->delta_n == b->delta_n;
+           a->altitude == b->altitude && a->turn_rate == b->turn_rate && a->delta_n == b->delta_n &&
+           a->ground == b->ground && (!a->ground || a->height == b->height);
 }
 
 static jt_status check_unique_states(const env_series *s, const jt_cfg_node *at, jt_error *err)
@@ -400,8 +428,9 @@ static bool valid_name(const char *name)
 static jt_status parse_series(env_series *s, const jt_cfg_node *n, const env_units *units,
                               const jt_units *u, jt_error *err)
 {
-    static const char *const keys[] = {"name", "V",         "R", "S",      "T",        "A",
-                                       "bank", "turn_rate", "n", "states", "override", NULL};
+    static const char *const keys[] = {"name", "V",         "R", "S", "T",      "A",
+                                       "bank", "turn_rate", "n", "H", "states", "override",
+                                       NULL};
     const char *name = NULL;
     jt_status st = jt_cfg_check_keys(n, keys, err);
     st = st == JT_OK ? jt_cfg_string(n, "name", true, &name, err) : st;
@@ -419,11 +448,12 @@ static jt_status parse_series(env_series *s, const jt_cfg_node *n, const env_uni
     s->override = jt_cfg_get(n, "override");
     const jt_cfg_node *states = jt_cfg_get(n, "states");
     if (states != NULL) {
-        static const char *const lists[] = {"V", "R", "S", "T", "A", "bank", "turn_rate", "n"};
-        for (int a = 0; a < 8; a++) {
+        static const char *const lists[] = {"V",         "R", "S", "T", "A", "bank",
+                                            "turn_rate", "n", "H"};
+        for (int a = 0; a < 9; a++) {
             if (jt_cfg_get(n, lists[a]) != NULL) {
                 return jt_cfg_fail(jt_cfg_get(n, lists[a]), err,
-                                   "give either lists (V, R, S, T, A, bank or turn_rate, n) or "
+                                   "give either lists (V, R, S, T, A, bank or turn_rate, n, H) or "
                                    "'states', not both");
             }
         }
@@ -437,33 +467,43 @@ static jt_status parse_series(env_series *s, const jt_cfg_node *n, const env_uni
 /* ---- the summary's units ----------------------------------------------------------------------
  */
 
-/* envelope.units.turn_rate: a unit of angular velocity (default deg/s). */
+/* envelope.units.turn_rate (an angular velocity, default deg/s) or .H (a length, default ft):
+ * unit (16 chars, holding the default) and its SI value. */
+static jt_status parse_extra_unit(const jt_cfg_node *n, const char *key, const char *si,
+                                  const char *what, char unit[16], double *si_per_unit,
+                                  const jt_units *u, jt_error *err)
+{
+    const char *name = NULL;
+    jt_status st = jt_cfg_string(n, key, false, &name, err);
+    jt_error e = {0};
+    if (st == JT_OK && name != NULL) {
+        if (strlen(name) >= 16 || jt_units_convert(u, 1.0, name, si, si_per_unit, &e) != JT_OK) {
+            return jt_cfg_fail(jt_cfg_get(n, key), err, "'%s' is not a unit of %s (%s)", name, key,
+                               what);
+        }
+        snprintf(unit, 16, "%s", name);
+    }
+    return st == JT_OK ? jt_units_convert(u, 1.0, unit, si, si_per_unit, err) : st;
+}
+
 static jt_status parse_turn_unit(env_units *out, const jt_cfg_node *n, const jt_units *u,
                                  jt_error *err)
 {
-    const char *name = NULL;
-    jt_status st = jt_cfg_string(n, "turn_rate", false, &name, err);
-    jt_error e = {0};
-    if (st == JT_OK && name != NULL) {
-        if (strlen(name) >= sizeof out->turn_rate ||
-            jt_units_convert(u, 1.0, name, "rad/s", &out->turn_rate_si_per_unit, &e) != JT_OK) {
-            return jt_cfg_fail(jt_cfg_get(n, "turn_rate"), err,
-                               "'%s' is not a unit of turn_rate (an angular velocity)", name);
-        }
-        snprintf(out->turn_rate, sizeof out->turn_rate, "%s", name);
-    }
-    return st == JT_OK
-               ? jt_units_convert(u, 1.0, out->turn_rate, "rad/s", &out->turn_rate_si_per_unit, err)
-               : st;
+    jt_status st = parse_extra_unit(n, "turn_rate", "rad/s", "an angular velocity",
+                                    out->turn_rate, &out->turn_rate_si_per_unit, u, err);
+    return st == JT_OK ? parse_extra_unit(n, "H", "m", "a length", out->H, &out->H_si_per_unit, u,
+                                          err)
+                       : st;
 }
 
 static jt_status parse_units(env_units *out, const jt_cfg_node *n, const jt_units *u, jt_error *err)
 {
-    static const char *const keys[] = {"V", "R", "S", "T", "A", "turn_rate", NULL};
+    static const char *const keys[] = {"V", "R", "S", "T", "A", "turn_rate", "H", NULL};
     for (int a = 0; a < ENV_AXES; a++) {
         snprintf(out->name[a], sizeof out->name[a], "%s", AXIS_DEFAULT[a]);
     }
     snprintf(out->turn_rate, sizeof out->turn_rate, "deg/s");
+    snprintf(out->H, sizeof out->H, "ft");
     snprintf(out->name[ENV_T], sizeof out->name[ENV_T], "ISA");
     jt_status st = n != NULL ? jt_cfg_check_keys(n, keys, err) : JT_OK;
     for (int a = 0; a < ENV_AXES && st == JT_OK; a++) {

@@ -20,6 +20,8 @@ typedef struct env_units {
     double si_per_unit[ENV_AXES]; /* V, R, S, A: one unit in SI (T: unused) */
     char turn_rate[16];           /* the summary's turn_rate column and bare turn rates */
     double turn_rate_si_per_unit; /* rad/s in one of them (default deg/s) */
+    char H[16];                   /* the summary's H column and bare heights above ground */
+    double H_si_per_unit;         /* m in one of them (default ft) */
 } env_units;
 
 /* Every input file read, with its SHA-256: hashed once, listed in run.json. */
@@ -49,6 +51,8 @@ typedef struct env_series {
     jt_danger_volume danger;
     char drop_hash[65];      /* what its drop case depends on (its sections) */
     char sim_hash[65];       /* what its trajectories depend on: that and the danger volume */
+    char ground_hash[65];    /* and, with a ground, the meshes (their vertices' exact bits: the
+                                store's lowest point, the helicopter's above the ground) */
     char clear_hash[65];     /* what its clearance results depend on, besides a trajectory */
     char own_clear_hash[65]; /* the same for the case's own helicopter (with another's) */
 } env_series;
@@ -80,7 +84,10 @@ jt_status env_sim_hash(env_inputs *in, const jt_cfg *cfg, char hex[65], jt_error
 void env_traj_setup_hash(const char drop_hash[65], const jt_danger_volume *v, char hex[65]);
 /* A file's hash with the files it names, when it is YAML (another helicopter geometry). */
 jt_status env_path_hash(env_inputs *in, const char *path, char hex[65], jt_error *err);
-void env_state_hash(const char sim_hash[65], const jt_trim_query *q, char hex[65]);
+/* The vertices of the clearance case's helicopter and store meshes (cc NULL: none). */
+void env_ground_hash(const jt_clear_case *cc, char hex[65]);
+void env_state_hash(const char sim_hash[65], const char ground_hash[65], const jt_trim_query *q,
+                    char hex[65]);
 
 /* The series' document: its own merged one, or the case's. */
 const jt_cfg *env_series_cfg(const jt_envelope *e, int s);

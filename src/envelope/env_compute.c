@@ -128,15 +128,64 @@ static void put_strip_validity(env_traj_rec *rec, const jt_drop_case *c, const j
     }
 }
 
+/* The store mesh's vertices as points (store axes, from its reference point); NULL and 0
+ * without a clearance case (the c.g. stands for the lowest point). */
+static jt_status store_points(const jt_clear_case *cc, jt_vec3 **out, int *n, jt_error *err)
+{
+    const jt_mesh *m = cc != NULL ? jt_clear_case_store(cc) : NULL;
+    *out = NULL;
+    *n = m != NULL ? jt_mesh_vertex_count(m) : 0;
+    if (*n == 0) {
+        return JT_OK;
+    }
+    const double *xyz = jt_mesh_vertices(m);
+    *out = malloc(sizeof **out * (size_t)*n);
+    if (*out == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for %d store vertices", *n);
+    }
+    for (int i = 0; i < *n; i++) {
+        (*out)[i] = (jt_vec3){xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]};
+    }
+    return JT_OK;
+}
+
+/* The landing (NaN when it did not) and, with the helicopter's mesh, the ground below it at
+ * the trimmed attitude: a ground above its lowest point is the state's input error. */
+static jt_status put_ground(env_traj_rec *rec, const jt_drop_case *c, const jt_clear_case *cc,
+                            const jt_trim_query *q, const jt_drop_result *r, jt_error *e)
+{
+    bool landed = q->ground && r->landed;
+    rec->ground[0] = landed ? r->t_ground : NAN;
+    rec->ground[1] = landed ? r->ground_pos_ned.x : NAN;
+    rec->ground[2] = landed ? r->ground_pos_ned.y : NAN;
+    if (!q->ground || cc == NULL || jt_clear_case_helicopter(cc) == NULL) {
+        return JT_OK;
+    }
+    jt_vec3 pos;
+    jt_quat att;
+    jt_drop_heli_pose(c, r, 0.0, &pos, &att);
+    return jt_clear_ground_check(jt_clear_case_helicopter(cc), att, q->height, e);
+}
+
 jt_status env_compute_traj(const jt_drop_case *c, const jt_danger_volume *horizon,
-                           const jt_trim_query *q, env_traj_rec *rec, jt_error *err)
+                           const jt_clear_case *cc, const jt_trim_query *q, env_traj_rec *rec,
+                           jt_error *err)
 {
     jt_drop_result r;
     jt_rel_motion rel = {0};
     jt_error e = {0};
-    jt_status st = jt_drop_run_until(c, q, horizon, &r, &e);
+    jt_vec3 *points = NULL;
+    int n_points = 0;
+    jt_status st = q->ground ? store_points(cc, &points, &n_points, &e) : JT_OK;
+    st = st == JT_OK ? jt_drop_run_ground(c, q, horizon, points, n_points, &r, &e) : st;
+    free(points);
     rec->validity[0] = '\0';
-    if (st == JT_OK) {
+    for (int k = 0; k < 3; k++) {
+        rec->ground[k] = NAN;
+    }
+    if (st == JT_OK && (st = put_ground(rec, c, cc, q, &r, &e)) != JT_OK) {
+        jt_drop_result_free(&r);
+    } else if (st == JT_OK) {
         put_trim(rec, &r.trim);
         (void)jt_validity_format(r.trim.validity, rec->validity, sizeof rec->validity);
         put_strip_validity(rec, c, &r);

@@ -22,6 +22,8 @@ typedef struct env_traj_rec {
                                      volume */
     char validity[ENV_VALIDITY_MAX]; /* the trim's reasons to doubt its models
                                         (jt_validity_format: "a, b"; "" none) */
+    double ground[3];             /* the landing: t_ground (s), x, y (m, ground frame from the
+                                     release point); NaN when it did not land */
     int n;                        /* samples */
     unsigned char *data;          /* jt_env_pack of ENV_COLUMNS x n */
     size_t size;
@@ -52,11 +54,14 @@ typedef struct env_clear_rec {
     size_t history_size;
 } env_clear_rec;
 
-/* Phase A for one state: horizon (may be NULL) ends its flight once the store has left it. A
- * failing state fills rec (status 1, reason) and returns JT_OK; only out of memory is returned
- * as an error. */
+/* Phase A for one state: horizon (may be NULL) ends its flight once the store has left it. With
+ * q->ground the flight also ends when the store lands, cc (NULL without a clearance section)
+ * giving the store mesh's vertices for its lowest point and the helicopter mesh that must be
+ * above the ground at the trimmed attitude. A failing state fills rec (status 1, reason) and
+ * returns JT_OK; only out of memory is returned as an error. */
 jt_status env_compute_traj(const jt_drop_case *c, const jt_danger_volume *horizon,
-                           const jt_trim_query *q, env_traj_rec *rec, jt_error *err);
+                           const jt_clear_case *cc, const jt_trim_query *q, env_traj_rec *rec,
+                           jt_error *err);
 void env_traj_rec_free(env_traj_rec *rec);
 /* Phase B for one stored trajectory (blob of n samples, t_s from phase A, INFINITY for a
  * hang-up), likewise. */

@@ -5,7 +5,9 @@
 #define _XOPEN_SOURCE 700
 #include "envelope/env_case.h"
 
+#include "jettison/clearance.h"
 #include "jettison/config.h"
+#include "jettison/mesh.h"
 
 #include "core/util.h"
 
@@ -158,17 +160,49 @@ void env_traj_setup_hash(const char drop_hash[65], const jt_danger_volume *v, ch
     }
 }
 
-/* A state's phase A key: its series' simulation hash and the state's exact bits. */
-void env_state_hash(const char sim_hash[65], const jt_trim_query *q, char hex[65])
+static void mesh_vertices_update(jt_sha256 *h, const jt_mesh *m)
+{
+    int n = m != NULL ? jt_mesh_vertex_count(m) : 0;
+    const double *xyz = n > 0 ? jt_mesh_vertices(m) : NULL;
+    char text[128];
+    snprintf(text, sizeof text, "%d vertices", n);
+    jt_sha256_update(h, text, strlen(text) + 1);
+    for (int i = 0; xyz != NULL && i < 3 * n; i++) { /* exact bits: %a round-trips */
+        int k = snprintf(text, sizeof text, "%a", xyz[i]);
+        jt_sha256_update(h, text, (size_t)k + 1);
+    }
+}
+
+void env_ground_hash(const jt_clear_case *cc, char hex[65])
+{
+    jt_sha256 h;
+    jt_sha256_init(&h);
+    mesh_vertices_update(&h, cc != NULL ? jt_clear_case_helicopter(cc) : NULL);
+    mesh_vertices_update(&h, cc != NULL ? jt_clear_case_store(cc) : NULL);
+    uint8_t d[32];
+    jt_sha256_final(&h, d);
+    for (int i = 0; i < 32; i++) {
+        snprintf(hex + 2 * i, 3, "%02x", d[i]);
+    }
+}
+
+/* A state's phase A key: its series' simulation hash and the state's exact bits; with a ground
+ * also the meshes the landing and the ground check read. */
+void env_state_hash(const char sim_hash[65], const char ground_hash[65], const jt_trim_query *q,
+                    char hex[65])
 {
     jt_sha256 h;
     jt_sha256_init(&h);
     jt_sha256_update(&h, sim_hash, 64);
-    /* a manoeuvre's turn rate and n - 1 are part of the state; a straight 1 g state hashes as
-       before they existed */
-    const double v[7] = {q->V, q->R, q->S, q->dt, q->altitude, q->turn_rate, q->delta_n};
-    int n = q->turn_rate != 0 || q->delta_n != 0 ? 7 : 5;
-    unsigned char bytes[56];
+    if (q->ground) {
+        jt_sha256_update(&h, ground_hash, 64);
+    }
+    /* a manoeuvre's turn rate and n - 1, and the height above ground, are part of the state; a
+       straight 1 g state without ground hashes as before they existed */
+    const double v[8] = {q->V,        q->R,         q->S,      q->dt,
+                         q->altitude, q->turn_rate, q->delta_n, q->height};
+    int n = q->ground ? 8 : q->turn_rate != 0 || q->delta_n != 0 ? 7 : 5;
+    unsigned char bytes[64];
     for (int i = 0; i < n; i++) { /* little-endian whatever the host, for portable keys */
         uint64_t b;
         memcpy(&b, &v[i], 8);
@@ -176,7 +210,7 @@ void env_state_hash(const char sim_hash[65], const jt_trim_query *q, char hex[65
             bytes[8 * i + k] = (unsigned char)(b >> (8 * k));
         }
     }
-    jt_sha256_update(&h, bytes, n == 7 ? sizeof bytes : 40);
+    jt_sha256_update(&h, bytes, 8 * (size_t)n);
     uint8_t d[32];
     jt_sha256_final(&h, d);
     for (int i = 0; i < 32; i++) {

@@ -10,13 +10,15 @@
 #include <stdint.h>
 
 /* 3: separation, per-part checks, the closest pass; 4: the trim's validity; 5: the states'
- * manoeuvre (turn_rate, n) and the main rotor's flapping per sample (ENV_HELI_FLAP) */
+ * manoeuvre (turn_rate, n) and height above ground (H), the main rotor's flapping per sample
+ * (ENV_HELI_FLAP) and the store's landing (t_ground, ground_x, ground_y) */
 enum { JT_ENV_FORMAT_VERSION = 5 };
 
 /* The schema, created once in a new database. Hashes are SHA-256 in hex.
  * - meta: format_version, case_path (the case file's real path), program_version.
  * - series / states: the envelope as last run (states in SI; traj is the state's phase A hash;
- *   turn_rate rad/s and n the load factor, 0 and 1 in straight 1 g flight).
+ *   turn_rate rad/s and n the load factor, 0 and 1 in straight 1 g flight; H m, the c.g.'s
+ *   height above ground, NULL without ground).
  * - trajectories: phase A results, keyed by their hash; status 0 ok, 1 failed (reason says
  *   why); the trim; n samples; data: the columns below (jt_env_pack); how far the inflow met
  *   lies from the CFD samples of the store's polar (inflow_*: the largest angle, when, the
@@ -26,7 +28,9 @@ enum { JT_ENV_FORMAT_VERSION = 5 };
  *   store's velocity relative to the helicopter then (sep_u, sep_v, sep_w: m/s, helicopter
  *   axes) and rates (sep_p, sep_q, sep_r: rad/s, store axes); left_danger: 1 when the flight ended
  *   once the store had left the danger volume; validity: the trim's reasons to doubt a model
- *   (jt_validity_format's names, "" for none).
+ *   (jt_validity_format's names, "" for none); t_ground (s), ground_x, ground_y (m, ground frame
+ *   from the release point): where the store's lowest point reached the ground, NULL when it
+ *   did not (no ground, or the flight ended first).
  * - result_sets: the clearance setup hash of each (result set, series).
  * - clearance: phase B results (jt_clear_traj_result), keyed by (trajectory hash, setup hash):
  *   the verdict (result), the times of separation and of leaving the danger volume, the
@@ -39,14 +43,15 @@ enum { JT_ENV_FORMAT_VERSION = 5 };
     " n_states INTEGER NOT NULL, units TEXT NOT NULL);"                                            \
     "CREATE TABLE states(series INTEGER NOT NULL, idx INTEGER NOT NULL, V REAL NOT NULL,"          \
     " R REAL NOT NULL, S REAL NOT NULL, dT REAL NOT NULL, A REAL NOT NULL,"                        \
-    " traj TEXT NOT NULL, turn_rate REAL NOT NULL, n REAL NOT NULL,"                               \
+    " traj TEXT NOT NULL, turn_rate REAL NOT NULL, n REAL NOT NULL, H REAL,"                       \
     " PRIMARY KEY(series, idx));"                                                                  \
     "CREATE TABLE trajectories(hash TEXT PRIMARY KEY, status INTEGER NOT NULL,"                    \
     " reason TEXT NOT NULL, theta REAL, phi REAL, theta0 REAL, theta1s REAL, theta1c REAL,"        \
     " theta0t REAL, psi REAL, n INTEGER NOT NULL, data BLOB, inflow_gap REAL, inflow_t REAL,"      \
     " inflow_alpha REAL, inflow_beta REAL, mount_gap REAL, mount_alpha REAL,"                      \
     " mount_beta REAL, t_sep REAL, sep_u REAL, sep_v REAL, sep_w REAL, sep_p REAL,"                \
-    "  sep_q REAL, sep_r REAL, left_danger INTEGER, validity TEXT);"                               \
+    "  sep_q REAL, sep_r REAL, left_danger INTEGER, validity TEXT, t_ground REAL,"                 \
+    " ground_x REAL, ground_y REAL);"                                                              \
     "CREATE TABLE result_sets(name TEXT NOT NULL, series TEXT NOT NULL,"                           \
     " setup TEXT NOT NULL, PRIMARY KEY(name, series));"                                            \
     "CREATE TABLE clearance(traj TEXT NOT NULL, setup TEXT NOT NULL, status INTEGER NOT NULL,"     \

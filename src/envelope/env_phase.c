@@ -16,7 +16,7 @@ jt_status env_compute_item(env_work *w, long i, jt_error *err)
     env_item *it = &w->items[i];
     const env_series *s = &w->run->e->series[it->series];
     if (w->phase == JT_PHASE_SIMULATE) {
-        return env_compute_traj(s->drop, s->has_danger ? &s->danger : NULL,
+        return env_compute_traj(s->drop, s->has_danger ? &s->danger : NULL, s->clear,
                                 &s->states[it->index], &it->traj_rec, err);
     }
     jt_status st = env_compute_clear(s->drop, s->clear, it->blob, it->blob_size, it->n_samples,
@@ -89,6 +89,9 @@ static jt_status put_traj(env_db *d, sqlite3_stmt *q, const env_item *it, jt_err
     }
     sqlite3_bind_int(q, 13 + ENV_COVER_VALUES + ENV_SEP_VALUES, t->left);
     sqlite3_bind_text(q, 14 + ENV_COVER_VALUES + ENV_SEP_VALUES, t->validity, -1, SQLITE_STATIC);
+    for (int k = 0; k < 3; k++) {
+        bind_real(q, 15 + ENV_COVER_VALUES + ENV_SEP_VALUES + k, t->ground[k]);
+    }
     return env_db_step_done(d, q, err);
 }
 
@@ -155,8 +158,8 @@ static jt_status put_clear(env_db *d, sqlite3_stmt *q, const env_item *it, jt_er
 /* ?, repeated: the placeholders of a table's columns */
 #define P5 "?,?,?,?,?,"
 #define P10 P5 P5
-static const char SQL_PUT_TRAJ[] = "INSERT OR REPLACE INTO trajectories VALUES(" P10 P10 P5
-                                   "?,?,?)";
+static const char SQL_PUT_TRAJ[] = "INSERT OR REPLACE INTO trajectories VALUES(" P10 P10 P10
+                                   "?)";
 static const char SQL_PUT_CLEAR[] = "INSERT OR REPLACE INTO clearance VALUES(" P10 P10 P10
                                     "?,?,?,?,?,?,?,?,?,?)";
 

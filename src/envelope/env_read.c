@@ -231,7 +231,8 @@ static const char SQL_STATE[] =
     " t.t_sep, t.sep_u, t.sep_v, t.sep_w, t.sep_p, t.sep_q, t.sep_r,"                 /* 31-37 */
     " c.d_pass, c.t_pass, c.pass_part_heli, c.carriage_distance, c.carriage_part,"    /* 38-42 */
     " c.t_clear, c.margin_part, c.recontact,"                                         /* 43-45 */
-    " t.validity, s.turn_rate, s.n"                                                   /* 46-48 */
+    " t.validity, s.turn_rate, s.n,"                                                  /* 46-48 */
+    " s.H, t.t_ground, t.ground_x, t.ground_y"                                        /* 49-52 */
     " FROM states s LEFT JOIN trajectories t ON t.hash = s.traj"
     " LEFT JOIN clearance c ON c.traj = s.traj AND c.setup = ?1"
     " WHERE s.series = ?2 AND s.idx = ?3";
@@ -278,6 +279,8 @@ static void fill_record(sqlite3_stmt *q, const double limit[2], jt_state_record 
     r->state.q.altitude = sqlite3_column_double(q, 4);
     r->state.q.turn_rate = sqlite3_column_double(q, 47);
     r->state.q.delta_n = sqlite3_column_double(q, 48) - 1;
+    r->state.q.ground = sqlite3_column_type(q, 49) != SQLITE_NULL; /* NULL: no ground */
+    r->state.q.height = r->state.q.ground ? sqlite3_column_double(q, 49) : 0;
     r->verdict = verdict_of(q);
     for (int k = 0; k < 7; k++) {
         r->trim[k] = real_or_nan(q, 7 + k);
@@ -293,6 +296,10 @@ static void fill_record(sqlite3_stmt *q, const double limit[2], jt_state_record 
     for (int k = 0; k < 3; k++) {
         r->sep_vel_heli[k] = flown ? real_or_nan(q, 32 + k) : NAN;
         r->sep_omega_store[k] = flown ? real_or_nan(q, 35 + k) : NAN;
+    }
+    r->t_ground = flown ? real_or_nan(q, 50) : NAN;
+    for (int k = 0; k < 2; k++) {
+        r->ground_pos_ned[k] = flown ? real_or_nan(q, 51 + k) : NAN;
     }
     r->inflow_gap_deg = flown ? real_or_nan(q, 29) : NAN;
     r->mount_inflow_gap_deg = flown ? real_or_nan(q, 30) : NAN;

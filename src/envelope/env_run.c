@@ -40,7 +40,7 @@ static jt_status alloc_hashes(jt_run *r, jt_error *err)
             return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory");
         }
         for (int i = 0; i < ser->n_states; i++) {
-            env_state_hash(ser->sim_hash, &ser->states[i], r->traj_hash[s][i]);
+            env_state_hash(ser->sim_hash, ser->ground_hash, &ser->states[i], r->traj_hash[s][i]);
         }
     }
     return JT_OK;
@@ -53,8 +53,8 @@ static jt_status insert_series(jt_run *r, sqlite3_stmt *q, int s, jt_error *err)
     const env_units *u = &r->e->units;
     snprintf(units, sizeof units,
              "{\"V\":\"%s\",\"R\":\"%s\",\"S\":\"%s\",\"T\":\"%s\",\"A\":\"%s\","
-             "\"turn_rate\":\"%s\"}",
-             u->name[0], u->name[1], u->name[2], u->name[3], u->name[4], u->turn_rate);
+             "\"turn_rate\":\"%s\",\"H\":\"%s\"}",
+             u->name[0], u->name[1], u->name[2], u->name[3], u->name[4], u->turn_rate, u->H);
     sqlite3_bind_int(q, 1, s + 1);
     sqlite3_bind_text(q, 2, ser->name, -1, SQLITE_STATIC);
     sqlite3_bind_int(q, 3, ser->n_states);
@@ -78,6 +78,11 @@ static jt_status insert_states(jt_run *r, sqlite3_stmt *q, int s, jt_error *err)
         sqlite3_bind_text(q, 8, r->traj_hash[s][i], 64, SQLITE_STATIC);
         sqlite3_bind_double(q, 9, x->turn_rate);
         sqlite3_bind_double(q, 10, 1 + x->delta_n);
+        if (x->ground) {
+            sqlite3_bind_double(q, 11, x->height);
+        } else {
+            sqlite3_bind_null(q, 11); /* no ground */
+        }
         st = env_db_step_done(&r->db, q, err);
     }
     return st;
@@ -99,7 +104,7 @@ static jt_status record_envelope(jt_run *r, jt_error *err)
         env_db_exec(&r->db, "BEGIN IMMEDIATE; DELETE FROM series; DELETE FROM states;", err);
     st = st == JT_OK ? env_db_prepare(&r->db, "INSERT INTO series VALUES(?,?,?,?)", &qs, err) : st;
     st = st == JT_OK
-             ? env_db_prepare(&r->db, "INSERT INTO states VALUES(?,?,?,?,?,?,?,?,?,?)", &qx, err)
+             ? env_db_prepare(&r->db, "INSERT INTO states VALUES(?,?,?,?,?,?,?,?,?,?,?)", &qx, err)
              : st;
     st = st == JT_OK
              ? env_db_prepare(&r->db, "INSERT OR REPLACE INTO result_sets VALUES(?,?,?)", &qr, err)

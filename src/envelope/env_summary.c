@@ -28,7 +28,8 @@ static const char SQL_SUMMARY[] =
     " c.contact_x, c.contact_y, c.contact_z, c.contact_u, c.contact_v, c.contact_w,"  /* 43-48 */
     " c.contact_p, c.contact_q, c.contact_r,"                                         /* 49-51 */
     " t.inflow_gap, t.inflow_alpha, t.inflow_beta, t.inflow_t, t.mount_gap,"          /* 52-56 */
-    " t.validity, s.turn_rate, s.n"                                                   /* 57-59 */
+    " t.validity, s.turn_rate, s.n,"                                                  /* 57-59 */
+    " s.H, t.t_ground, t.ground_x, t.ground_y"                                        /* 60-63 */
     " FROM states s LEFT JOIN trajectories t ON t.hash = s.traj"
     " LEFT JOIN clearance c ON c.traj = s.traj AND c.setup = ?"
     " WHERE s.series = ? ORDER BY s.idx";
@@ -42,7 +43,9 @@ enum {
     COL_COVER = 52,
     COL_VALIDITY = 57,
     COL_TURN_RATE = 58,
-    COL_N = 59
+    COL_N = 59,
+    COL_H = 60,
+    COL_GROUND = 61 /* t_ground, ground_x, ground_y */
 };
 
 static const char *const TAIL_HEADER =
@@ -54,7 +57,7 @@ static const char *const TAIL_HEADER =
     "energy_normal_J,normal_speed_mps,contact_x_m,contact_y_m,contact_z_m,contact_u_mps,"
     "contact_v_mps,contact_w_mps,contact_p_radps,contact_q_radps,contact_r_radps,"
     "inflow_gap_deg,inflow_alpha_deg,inflow_beta_deg,t_inflow_gap_s,mount_inflow_gap_deg,"
-    "polar_coverage,validity,reason";
+    "polar_coverage,t_ground_s,ground_x_m,ground_y_m,validity,reason";
 
 /* "ft/min" -> "ft_per_min": a column name scripts can use as an identifier. */
 static void column_unit(const char *unit, char *out, size_t size)
@@ -86,6 +89,8 @@ static void write_header(FILE *fp, const env_units *u)
     char cu[48];
     column_unit(u->turn_rate, cu, sizeof cu);
     fprintf(fp, ",turn_rate_%s,n", cu);
+    column_unit(u->H, cu, sizeof cu);
+    fprintf(fp, ",H_%s", cu);
     fprintf(fp, ",%s\n", TAIL_HEADER);
 }
 
@@ -137,6 +142,7 @@ static void put_state(FILE *fp, sqlite3_stmt *q, const env_units *u)
     fprintf(fp, ",%.9g", A / u->si_per_unit[ENV_A]);
     fprintf(fp, ",%.9g", sqlite3_column_double(q, COL_TURN_RATE) / u->turn_rate_si_per_unit);
     fprintf(fp, ",%.9g", sqlite3_column_double(q, COL_N));
+    put_real(fp, q, COL_H, 1.0 / u->H_si_per_unit); /* empty without ground */
 }
 
 /* The verdict and reason of one row: a failed or missing trajectory first, then the check. */
@@ -199,6 +205,13 @@ static void put_coverage(FILE *fp, sqlite3_stmt *q, bool flown, const double lim
     bool out = flown && (beyond(q, COL_COVER, limit[0]) || beyond(q, COL_COVER + 4, limit[1]));
     put_text(fp, !flown ? "" : out ? "extrapolated" : "covered");
     n->extrapolated += out;
+    for (int k = COL_GROUND; k < COL_GROUND + 3; k++) { /* the landing: empty when none */
+        if (flown) {
+            put_real(fp, q, k, 1.0);
+        } else {
+            fputc(',', fp);
+        }
+    }
     put_validity(fp, q, flown, out);
 }
 

@@ -177,6 +177,7 @@ static jt_status set_danger(jt_envelope *e, int i, const jt_units *u, jt_error *
     }
     s->has_danger = s->clear != NULL && st == JT_OK;
     env_traj_setup_hash(s->drop_hash, s->has_danger ? &s->danger : NULL, s->sim_hash);
+    env_ground_hash(st == JT_OK ? s->clear : NULL, s->ground_hash);
     return st;
 }
 
@@ -392,8 +393,46 @@ static void keep_worst(corner_worst *w, double gap, double limit, const jt_trim_
     }
 }
 
-static void check_corner(const env_series *s, const jt_trim_query *q, const jt_sink *sink,
-                         const char *path, int *failed, corner_worst worst[2])
+/* The series' lowest ground (the smallest H; false without one). */
+static bool lowest_ground(const env_series *s, double *height)
+{
+    bool any = false;
+    for (int i = 0; i < s->n_states; i++) {
+        if (s->states[i].ground && (!any || s->states[i].height < *height)) {
+            *height = s->states[i].height;
+            any = true;
+        }
+    }
+    return any;
+}
+
+/* A corner's ground above the helicopter's mesh at its trimmed attitude is the case's error,
+ * at the series' H (or its states'): no state of it could be flown. */
+static jt_status check_corner_ground(const env_series *s, const jt_trim_query *q,
+                                     const jt_drop_result *r, jt_error *err)
+{
+    const jt_mesh *heli = s->clear != NULL ? jt_clear_case_helicopter(s->clear) : NULL;
+    if (!q->ground || heli == NULL) {
+        return JT_OK;
+    }
+    jt_vec3 pos;
+    jt_quat att;
+    jt_error e = {0};
+    jt_drop_heli_pose(s->drop, r, 0.0, &pos, &att);
+    if (jt_clear_ground_check(heli, att, q->height, &e) == JT_OK) {
+        return JT_OK;
+    }
+    const jt_cfg_node *at = jt_cfg_get(s->node, "H");
+    at = at != NULL ? at : jt_cfg_get(s->node, "states");
+    return jt_cfg_fail(at != NULL ? at : s->node, err,
+                       "H of series %s at the corner V %.6g m/s, R %.6g m/s, S %.6g rad, dT %.6g "
+                       "K, A %.6g m: %s",
+                       s->name, q->V, q->R, q->S, q->dt, q->altitude, e.message);
+}
+
+static jt_status check_corner(const env_series *s, const jt_trim_query *q, const jt_sink *sink,
+                              const char *path, int *failed, corner_worst worst[2],
+                              jt_error *err)
 {
     jt_drop_result r;
     jt_error e = {0};
@@ -402,7 +441,12 @@ static void check_corner(const env_series *s, const jt_trim_query *q, const jt_s
         jt_warn(sink, path, jt_cfg_node_line(s->node), s->name,
                 "corner V %.6g m/s, R %.6g m/s, S %.6g rad, dT %.6g K, A %.6g m fails: %s",
                 q->V, q->R, q->S, q->dt, q->altitude, e.message);
-        return;
+        return JT_OK;
+    }
+    jt_status st = check_corner_ground(s, q, &r, err);
+    if (st != JT_OK) {
+        jt_drop_result_free(&r);
+        return st;
     }
     jt_drop_coverage cov;
     jt_drop_coverage_check(s->drop, &r, &cov);
@@ -411,6 +455,7 @@ static void check_corner(const env_series *s, const jt_trim_query *q, const jt_s
         keep_worst(&worst[1], cov.dv_gap_deg, cov.dv_limit_deg, q, &cov);
     }
     jt_drop_result_free(&r);
+    return JT_OK;
 }
 
 /* One warning per series and polar: how many corners meet inflow the CFD samples do not
@@ -440,15 +485,16 @@ static int warn_coverage(const env_series *s, int corners, corner_worst worst[2]
 jt_status jt_envelope_check_corners(const jt_envelope *e, const jt_sink *sink,
                                     jt_corner_report *out, jt_error *err)
 {
-    (void)err;
     *out = (jt_corner_report){0};
-    for (int si = 0; si < e->n_series; si++) {
+    jt_status st = JT_OK;
+    for (int si = 0; si < e->n_series && st == JT_OK; si++) {
         const env_series *s = &e->series[si];
-        double lo[5] = {0}, hi[5] = {0};
+        double lo[5] = {0}, hi[5] = {0}, height = 0;
         corner_worst worst[2] = {{.gap = -1.0}, {.gap = -1.0}};
         int corners = 0;
+        bool ground = lowest_ground(s, &height); /* the corners fly over the lowest ground */
         series_box(s, lo, hi);
-        for (int mask = 0; mask < 32; mask++) {
+        for (int mask = 0; mask < 32 && st == JT_OK; mask++) {
             double v[5];
             bool repeat = false; /* an axis with one value has one corner, not two */
             for (int a = 0; a < 5; a++) {
@@ -457,14 +503,14 @@ jt_status jt_envelope_check_corners(const jt_envelope *e, const jt_sink *sink,
             }
             if (!repeat) {
                 jt_trim_query q = {.V = v[0], .R = v[1], .S = v[2], .dt = v[3],
-                                   .altitude = v[4]};
-                check_corner(s, &q, sink, e->path, &out->failed, worst);
+                                   .altitude = v[4], .ground = ground, .height = height};
+                st = check_corner(s, &q, sink, e->path, &out->failed, worst, err);
                 corners++;
             }
         }
         out->corners += corners;
         out->uncovered += worst[0].beyond + worst[1].beyond;
-        out->coverage_warnings += warn_coverage(s, corners, worst, sink);
+        out->coverage_warnings += st == JT_OK ? warn_coverage(s, corners, worst, sink) : 0;
     }
-    return JT_OK;
+    return st;
 }

@@ -8,6 +8,7 @@
 
 #include "jettison/envelope.h"
 #include "jettison/run.h"
+#include "jettison/run_data.h"
 #include "jettison/units.h"
 
 #include <math.h>
@@ -21,6 +22,9 @@ static char folder[512];
 static const char *const cli = JT_CLI_PATH;
 
 static const double KT = 1852.0 / 3600.0, FPM = 0.3048 / 60.0, FT = 0.3048;
+/* a height above ground just below the example helicopter's lowest point, where the store
+   lands before it leaves the danger volume */
+#define GROUND_H "3 m"
 
 /* The example's case text with its data path pointing into the source tree, 1.5 s flights. */
 static void read_base_case(void)
@@ -287,6 +291,49 @@ static void test_manoeuvre_series(void **state)
                l + 2, "repeats");
 }
 
+
+/* The height above ground H: one more list, combined fastest (after n), bare numbers in
+ * envelope.units.H (ft); a state without it has no ground; H <= 0 is refused at its line. */
+static void test_ground_series(void **state)
+{
+    (void)state;
+    jt_envelope *e = load(write_case("ground", "envelope:\n"
+                                               "  series:\n"
+                                               "    - name: g\n"
+                                               "      V: [0, 60]\n"
+                                               "      n: [1]\n"
+                                               "      H: [30, 10 m, 100]\n"
+                                               "    - name: none\n"
+                                               "      V: 60\n"
+                                               "    - name: points\n"
+                                               "      states:\n"
+                                               "        - {V: 60, H: 20 m}\n"
+                                               "        - {V: 60}\n"),
+                          false);
+    assert_int_equal(jt_envelope_state_count(e, 0), 2 * 3);
+    const double H[3] = {30 * FT, 10, 100 * FT};
+    for (int k = 0; k < 6; k++) { /* k = iV * 3 + iH */
+        jt_env_state s = jt_envelope_state(e, 0, k);
+        assert_close(s.q.V, k / 3 * 60 * KT, 1e-12);
+        assert_true(s.q.ground);
+        assert_close(s.q.height, H[k % 3], 1e-12);
+    }
+    assert_false(jt_envelope_state(e, 1, 0).q.ground);
+    assert_true(jt_envelope_state(e, 2, 0).q.ground);
+    assert_close(jt_envelope_state(e, 2, 0).q.height, 20, 1e-12);
+    assert_false(jt_envelope_state(e, 2, 1).q.ground);
+    jt_envelope_destroy(e);
+    int l = envelope_line();
+    load_fails("envelope:\n  series:\n    - name: a\n      V: [80]\n      H: [10, 0]\n",
+               JT_ERR_INPUT, l + 4, "expected a height above ground > 0");
+    load_fails("envelope:\n  series:\n    - {name: a, V: [80], H: -3 m}\n", JT_ERR_INPUT,
+               l + 2, "expected a height above ground > 0");
+    load_fails("envelope:\n  units: {H: kg}\n  series:\n    - {name: a, V: [80], H: 10}\n",
+               JT_ERR_INPUT, l + 1, "not a unit of H");
+    load_fails("envelope:\n  series:\n    - {name: a, V: [80], H: [10, 10]}\n", JT_ERR_INPUT,
+               l + 2, "repeats");
+}
+
 /* ---- runs -------------------------------------------------------------------------------------
  */
 
@@ -389,19 +436,82 @@ static void test_manoeuvre_summary(void **state)
     run_in(e, sub("man"), 2, JT_PHASE_SIMULATE);
     char *f[64];
     char *header = jt_test_read_file(summary_path(sub("man"), "m"));
-    assert_non_null(strstr(header, ",A_ft,turn_rate_deg_per_s,n,pitch_deg,"));
+    assert_non_null(strstr(header, ",A_ft,turn_rate_deg_per_s,n,H_ft,pitch_deg,"));
     free(header);
     for (int k = 0; k < 2; k++) {
         int n = summary_row(summary_path(sub("man"), "m"), k, f);
-        assert_int_equal(n, 58);
+        assert_int_equal(n, 62);
         assert_close(atof(f[6]), k == 0 ? 0 : 6, 1e-9);
         assert_close(atof(f[7]), 1, 1e-12);
-        assert_string_equal(f[14], "unchecked");
+        assert_string_equal(f[15], "unchecked");
     }
     (void)summary_row(summary_path(sub("man"), "p"), 0, f);
     assert_close(atof(f[6]), 0, 0);
     assert_close(atof(f[7]), 0.5, 1e-12);
-    assert_string_equal(f[14], "unchecked");
+    assert_string_equal(f[15], "unchecked");
+    jt_envelope_destroy(e);
+}
+
+
+/* The ground in a run (phase A, the meshes loaded): the summary's H column after n; a state
+ * released low enough lands (t_ground after the separation, about where the helicopter's speed
+ * carries it), one without H has empty landing columns, and a ground above the helicopter's
+ * lowest point fails its state with the check's reason. */
+static void test_ground_summary(void **state)
+{
+    (void)state;
+    jt_envelope *e = load(write_case("ground-run", "envelope:\n"
+                                                   "  series:\n"
+                                                   "    - name: g\n"
+                                                   "      V: [60]\n"
+                                                   "      H: [1 ft, " GROUND_H "]\n"
+                                                   "    - name: air\n"
+                                                   "      V: [60]\n"),
+                          true);
+    run_in(e, sub("ground"), 2, JT_PHASE_SIMULATE);
+    char *header = jt_test_read_file(summary_path(sub("ground"), "g"));
+    assert_non_null(strstr(header, ",turn_rate_deg_per_s,n,H_ft,pitch_deg,"));
+    assert_non_null(strstr(header, ",polar_coverage,t_ground_s,ground_x_m,ground_y_m,validity,"));
+    free(header);
+    char *f[64];
+    int n = summary_row(summary_path(sub("ground"), "g"), 0, f);
+    assert_int_equal(n, 62);
+    assert_close(atof(f[8]), 1, 1e-9);
+    assert_string_equal(f[15], "failed"); /* the ground is above the skids */
+    assert_non_null(strstr(f[61], "below the helicopter's lowest point"));
+    n = summary_row(summary_path(sub("ground"), "g"), 1, f);
+    assert_int_equal(n, 62);
+    assert_string_equal(f[15], "unchecked");
+    double t_sep = atof(f[16]), t_ground = atof(f[57]), x = atof(f[58]), y = atof(f[59]);
+    assert_true(f[57][0] != '\0' && t_ground > t_sep);
+    /* the store falls from the pylon's 1.2 m below the c.g. to the ground 3 m below: the
+       ejectors and its lowest point below its c.g. make it land sooner than a free fall from
+       rest after the release delay (0.05 s) would */
+    assert_true(t_ground < 0.05 + sqrt(2 * (3 - 1.2) / 9.80665));
+    /* carried at 60 kt from the pylon (0.5 m forward, 1.6 m right), less what drag takes */
+    assert_true(x <= 0.5 + 60 * KT * t_ground + 0.5 && x > 0.5 * 60 * KT * t_ground);
+    assert_true(fabs(y - 1.6) < 0.5);
+    /* the database gives the same landing and the state's ground back */
+    jt_run_data *d = jt_test_open_run(sub("ground"), false);
+    jt_state_record r;
+    jt_error err = {0};
+    assert_int_equal(jt_run_data_state(d, 0, 1, &r, &err), JT_OK);
+    assert_true(r.state.q.ground);
+    assert_close(r.state.q.height, 3, 1e-12);
+    assert_close(r.t_ground, t_ground, 1e-8); /* the summary has 9 digits */
+    assert_close(r.ground_pos_ned[0], x, 1e-7);
+    assert_close(r.ground_pos_ned[1], y, 1e-7);
+    assert_int_equal(jt_run_data_state(d, 1, 0, &r, &err), JT_OK);
+    assert_false(r.state.q.ground);
+    assert_true(isnan(r.t_ground));
+    jt_run_data_close(d);
+    n = summary_row(summary_path(sub("ground"), "air"), 0, f);
+    assert_int_equal(n, 62);
+    assert_string_equal(f[8], "");
+    assert_string_equal(f[15], "unchecked");
+    for (int k = 57; k <= 59; k++) {
+        assert_string_equal(f[k], "");
+    }
     jt_envelope_destroy(e);
 }
 
@@ -431,25 +541,25 @@ static void test_threads_identical_and_failed_state(void **state)
     /* state 12 is 300 kt, R 0, S 0: failed, with the trim's reason; state 0 is flown */
     char *f[64];
     int n = summary_row(summary_path(sub("t1"), "full"), 12, f);
-    assert_int_equal(n, 58);
+    assert_int_equal(n, 62);
     assert_string_equal(f[0], "12");
     assert_string_equal(f[1], "300");
-    assert_string_equal(f[14], "failed");
-    for (int k = 15; k <= 56; k++) { /* no flight: no separation, check, inflow or validity */
+    assert_string_equal(f[15], "failed");
+    for (int k = 16; k <= 60; k++) { /* no flight: no separation, check, inflow, landing */
         assert_string_equal(f[k], "");
     }
-    assert_non_null(strstr(f[57], "no trim"));
+    assert_non_null(strstr(f[61], "no trim"));
     n = summary_row(summary_path(sub("t1"), "full"), 0, f);
-    assert_true(strcmp(f[14], "clear") == 0 || strcmp(f[14], "margin") == 0 ||
-                strcmp(f[14], "collision") == 0);
+    assert_true(strcmp(f[15], "clear") == 0 || strcmp(f[15], "margin") == 0 ||
+                strcmp(f[15], "collision") == 0);
     /* separated after the release delay (0.05 s) and the ejectors' stroke */
-    assert_true(atof(f[15]) > 0.05 && atof(f[15]) < 0.5);
-    assert_true(atof(f[18]) > 1);                     /* w: down, away from the pylon, m/s */
-    assert_true(atof(f[25]) > 0 && atof(f[25]) < 10); /* the minimum: metres */
-    assert_true(atof(f[31]) > atof(f[15]));           /* it left the danger volume after */
+    assert_true(atof(f[16]) > 0.05 && atof(f[16]) < 0.5);
+    assert_true(atof(f[19]) > 1);                     /* w: down, away from the pylon, m/s */
+    assert_true(atof(f[26]) > 0 && atof(f[26]) < 10); /* the minimum: metres */
+    assert_true(atof(f[32]) > atof(f[16]));           /* it left the danger volume after */
     /* the inflow's gap to the polar's samples, an angle, and the verdict on it */
-    assert_true(atof(f[50]) >= 0 && atof(f[50]) <= 180);
-    assert_true(strcmp(f[55], atof(f[50]) > 30 ? "extrapolated" : "covered") == 0);
+    assert_true(atof(f[51]) >= 0 && atof(f[51]) <= 180);
+    assert_true(strcmp(f[56], atof(f[51]) > 30 ? "extrapolated" : "covered") == 0);
     jt_envelope_destroy(e);
 }
 
@@ -570,6 +680,8 @@ int main(void)
         cmocka_unit_test(test_bad_envelopes),
         cmocka_unit_test(test_manoeuvre_series),
         cmocka_unit_test(test_manoeuvre_summary),
+        cmocka_unit_test(test_ground_series),
+        cmocka_unit_test(test_ground_summary),
         cmocka_unit_test(test_threads_identical_and_failed_state),
         cmocka_unit_test(test_invalidation),
         cmocka_unit_test(test_database_errors),
