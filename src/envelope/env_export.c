@@ -133,6 +133,9 @@ typedef struct export_state {
     const char *series;
     int index;
     double flight[5];    /* V (m/s), R (m/s, + down), S (rad), dT (K from ISA), A (m) */
+    double turn_rate, n_load; /* rad/s, the load factor */
+    bool ground, landed;      /* a height above ground H (m); where the store landed */
+    double height, t_ground, ground_xy[2]; /* m; s; m, ground frame (docs/frames.md) */
     double trim[N_TRIM]; /* rad */
     bool has_trim[N_TRIM];
     int n;             /* samples */
@@ -267,12 +270,14 @@ static jt_status check_selection(const exporter *ex, jt_error *err)
 
 static const char STATES_SQL[] =
     "SELECT se.name, st.idx, st.V, st.R, st.S, st.dT, st.A, t.status, t.n, t.data, st.traj,"
-    " t.theta, t.phi, t.theta0, t.theta1s, t.theta1c, t.theta0t, t.psi"
+    " t.theta, t.phi, t.theta0, t.theta1s, t.theta1c, t.theta0t, t.psi,"
+    " st.turn_rate, st.n, st.H, t.t_ground, t.ground_x, t.ground_y"
     " FROM states st JOIN series se ON se.id = st.series"
     " LEFT JOIN trajectories t ON t.hash = st.traj"
     " WHERE (?1 IS NULL OR se.name = ?1) AND (?2 < 0 OR st.idx = ?2)"
     " ORDER BY se.id, st.idx";
 enum { COL_NAME, COL_IDX, COL_V, COL_STATUS = 7, COL_N, COL_DATA, COL_HASH, COL_TRIM };
+enum { COL_TURN_RATE = COL_TRIM + 7, COL_LOAD, COL_H, COL_T_GROUND, COL_GROUND_X, COL_GROUND_Y };
 
 /* Unpacks the current row's columns into s (s->col malloc'ed). */
 static jt_status unpack_row(const exporter *ex, sqlite3_stmt *q, export_state *s, jt_error *err)
@@ -319,6 +324,14 @@ static jt_status read_row(const exporter *ex, sqlite3_stmt *q, export_state *s, 
         s->has_trim[i] = sqlite3_column_type(q, COL_TRIM + i) != SQLITE_NULL;
         s->trim[i] = sqlite3_column_double(q, COL_TRIM + i);
     }
+    s->turn_rate = sqlite3_column_double(q, COL_TURN_RATE);
+    s->n_load = sqlite3_column_double(q, COL_LOAD);
+    s->ground = sqlite3_column_type(q, COL_H) != SQLITE_NULL;
+    s->height = sqlite3_column_double(q, COL_H);
+    s->landed = sqlite3_column_type(q, COL_T_GROUND) != SQLITE_NULL;
+    s->t_ground = sqlite3_column_double(q, COL_T_GROUND);
+    s->ground_xy[0] = sqlite3_column_double(q, COL_GROUND_X);
+    s->ground_xy[1] = sqlite3_column_double(q, COL_GROUND_Y);
     return unpack_row(ex, q, s, err);
 }
 
@@ -453,6 +466,16 @@ static jt_status h5_attributes(const h5_visit *v, const export_state *s, const c
         snprintf(name, sizeof name, "trim_%s", TRIM_NAMES[i]);
         st = s->has_trim[i] ? jt_h5_put_attr_double(v->f, base, name, s->trim[i]) : JT_OK;
     }
+    /* the manoeuvre always (0 and 1 in straight 1 g flight); the ground and the landing only
+       where there are (an absent attribute, not a NaN, says none) */
+    st = st == JT_OK ? jt_h5_put_attr_double(v->f, base, "turn_rate", s->turn_rate) : st;
+    st = st == JT_OK ? jt_h5_put_attr_double(v->f, base, "n", s->n_load) : st;
+    st = st == JT_OK && s->ground ? jt_h5_put_attr_double(v->f, base, "H", s->height) : st;
+    st = st == JT_OK && s->landed ? jt_h5_put_attr_double(v->f, base, "t_ground", s->t_ground) : st;
+    st = st == JT_OK && s->landed ? jt_h5_put_attr_double(v->f, base, "ground_x", s->ground_xy[0])
+                                  : st;
+    st = st == JT_OK && s->landed ? jt_h5_put_attr_double(v->f, base, "ground_y", s->ground_xy[1])
+                                  : st;
     return st;
 }
 

@@ -95,13 +95,15 @@ static void make_run(const char *dir)
     exec_ok(db, "INSERT INTO states VALUES"
                 " (1, 0, 20.5, 1.0, 0.0, 0.0, 100.0, 'h0', 0, 1, NULL),"
                 " (1, 1, 30.5, 1.0, 0.0, 0.0, 100.0, 'h1', 0, 1, NULL),"
-                " (1, 2, 40.5, 2.5, -0.087, 15.0, 1524.0, 'h2', 0, 1, NULL),"
+                " (1, 2, 40.5, 2.5, -0.087, 15.0, 1524.0, 'h2', 0.12, 1, 25.0),"
                 " (1, 3, 50.5, 1.0, 0.0, 0.0, 100.0, 'h3', 0, 1, NULL),"
                 " (2, 0, 60.5, 1.0, 0.0, -10.0, 3000.0, 'h4', 0, 1, NULL)");
     insert_traj(db, "h0", 0, N_LOW0, 0);
     insert_traj(db, "h1", 1, 0, 1);
     insert_traj(db, "h2", 0, N_LOW2, 2);
     insert_traj(db, "h4", 0, N_HIGH0, 4);
+    exec_ok(db, "UPDATE trajectories SET t_ground = 1.25, ground_x = 31.5, ground_y = 1.5"
+                " WHERE hash = 'h2'");
     sqlite3_close(db);
 }
 
@@ -315,6 +317,16 @@ static void test_hdf5_all(void **state)
     assert_int_equal(version, 1);
     check_h5_state(file, "low", 0, 0, N_LOW0, (const double[]){20.5, 1.0, 0.0, 0.0, 100.0});
     check_h5_state(file, "low", 2, 2, N_LOW2, (const double[]){40.5, 2.5, -0.087, 15.0, 1524.0});
+    /* the manoeuvre and the ground as attributes; none where there is no ground or landing */
+    assert_true(read_attr(file, "/low/state_2", "turn_rate") == 0.12);
+    assert_true(read_attr(file, "/low/state_2", "n") == 1);
+    assert_true(read_attr(file, "/low/state_2", "H") == 25.0);
+    assert_true(read_attr(file, "/low/state_2", "t_ground") == 1.25);
+    assert_true(read_attr(file, "/low/state_2", "ground_x") == 31.5);
+    assert_true(read_attr(file, "/low/state_2", "ground_y") == 1.5);
+    assert_true(read_attr(file, "/low/state_0", "turn_rate") == 0);
+    assert_false(H5Aexists_by_name(file, "/low/state_0", "H", H5P_DEFAULT) > 0);
+    assert_false(H5Aexists_by_name(file, "/low/state_0", "t_ground", H5P_DEFAULT) > 0);
     check_h5_state(file, "high", 0, 4, N_HIGH0, (const double[]){60.5, 1.0, 0.0, -10.0, 3000.0});
     assert_false(h5_has(file, "/low/state_1")); /* failed */
     assert_false(h5_has(file, "/low/state_3")); /* not simulated */
