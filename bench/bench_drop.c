@@ -89,11 +89,17 @@ static jt_drop_case *load_case(const char *dir, const char *simulation, const jt
     return load_case_with(dir, simulation, "", u);
 }
 
+/* `bench_drop TEXT` runs only the flights whose label contains TEXT (to profile one) */
+static const char *only;
+
 /* A flight over the whole duration (v NULL), or until the store has left the danger volume v,
  * as a run flies it. */
 static void run(const char *label, const jt_drop_case *c, const jt_trim_query *q,
                 const jt_danger_volume *v)
 {
+    if (only != NULL && strstr(label, only) == NULL) {
+        return;
+    }
     double t[RUNS], median, min;
     jt_drop_result r;
     jt_error err = {0};
@@ -108,7 +114,7 @@ static void run(const char *label, const jt_drop_case *c, const jt_trim_query *q
         }
     }
     bench_stats(t, RUNS, &median, &min);
-    printf("%-28s %8.3f ms (min %8.3f)  %ld steps, %ld rejected, %ld force evaluations, %d "
+    printf("%-34s %8.3f ms (min %8.3f)  %ld steps, %ld rejected, %ld force evaluations, %d "
            "samples\n",
            label, 1e3 * median, 1e3 * min, r.store.steps, r.store.rejected, r.store.evals,
            r.store.n);
@@ -136,7 +142,7 @@ static void run_trim(const jt_drop_case *c, const jt_units *u, const jt_trim_que
         t[i] = bench_now() - t0;
     }
     bench_stats(t, RUNS, &median, &min);
-    printf("%-28s %8.3f ms (min %8.3f)  %d Newton iterations\n", "trim alone", 1e3 * median,
+    printf("%-34s %8.3f ms (min %8.3f)  %d Newton iterations\n", "trim alone", 1e3 * median,
            1e3 * min, tr.iterations);
     jt_heli_case_free(&h);
 }
@@ -158,14 +164,15 @@ static void run_coverage(const jt_drop_case *c, const jt_trim_query *q, int n_sa
         t[i] = bench_now() - t0;
     }
     bench_stats(t, RUNS, &median, &min);
-    printf("%-28s %8.3f ms (min %8.3f)  %d polar samples, largest gap %.1f deg\n",
+    printf("%-34s %8.3f ms (min %8.3f)  %d polar samples, largest gap %.1f deg\n",
            "coverage check", 1e3 * median, 1e3 * min,
            n_samples, cov.gap_deg);
     jt_drop_result_free(&r);
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
+    only = argc > 1 ? argv[1] : NULL;
     bench_print_machine();
     jt_units *u = NULL;
     jt_error err = {0};
@@ -194,11 +201,11 @@ int main(void)
     jt_drop_case_destroy(c);
     c = load_case(dir, "{helicopter: 6dof}", u);
     run("trim + 6dof heli + drop", c, &q, NULL);
-    run("  ... to the danger volume", c, &q, &puma);
+    run("  ... 6dof, to the danger volume", c, &q, &puma);
     jt_drop_case_destroy(c);
     c = load_case_with(dir, "{helicopter: 6dof}", strips, u);
     run("trim + 6dof + drop, strips", c, &q, NULL);
-    run("  ... to the danger volume", c, &q, &puma);
+    run("  ... 6dof, strips, to the volume", c, &q, &puma);
     jt_drop_case_destroy(c);
     jt_units_destroy(u);
     snprintf(path, sizeof path, "%s/tank.h5", dir);

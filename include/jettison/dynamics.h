@@ -180,7 +180,20 @@ typedef struct jt_traj_opts {
                              sees the forces just before it, the next starts with those at it;
                              so no step straddles the jump (RK4: not used) */
     int n_breaks;
+    /* State switches (an ejector's stroke running out), up to JT_TRAJ_MAX_SWITCHES: switch i
+       is thrown once switch_value(switch_ctx, i, t, s) is >= 0 (below 0 before). Until it is
+       thrown the forces must stay smooth through it (the model holds its old mode, whatever the
+       value); DOPRI5 locates where the value crosses 0 to switch_tol, ends a step just past it,
+       calls on_switch(switch_ctx, i, t) and restarts from the derivative there, so no trial
+       step straddles the jump. RK4 throws it at the end of the step it crossed in. */
+    int n_switches;
+    double (*switch_value)(void *ctx, int i, double t, const jt_rb_state *s);
+    void (*on_switch)(void *ctx, int i, double t);
+    void *switch_ctx;
+    double switch_tol; /* s; default 1e-10 */
 } jt_traj_opts;
+
+#define JT_TRAJ_MAX_SWITCHES 16
 
 JT_API jt_traj_opts jt_traj_opts_default(void);
 

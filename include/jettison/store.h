@@ -112,5 +112,10 @@ typedef struct jt_ejector_loads {
 /* The n ejectors' loads for the store's c.g. at cg_heli with its axes at heli_from_store. */
 JT_API void jt_ejector_loads_at(const jt_ejector *e, int n, jt_vec3 cg_heli,
                                 jt_mat3 heli_from_store, jt_ejector_loads *out);
+/* The same with the stroke's end decided by the caller (an integrator's switch): ejector i
+ * pushes while pushing[i], its stroke held short of its end, and not at all after. */
+JT_API void jt_ejector_loads_held(const jt_ejector *e, int n, jt_vec3 cg_heli,
+                                  jt_mat3 heli_from_store, const bool *pushing,
+                                  jt_ejector_loads *out);
 
 #endif

@@ -13,6 +13,10 @@
  * Breaks (opts->breaks, a release): a step ends on each, evaluating its stages there at the
  * instant before, and the next starts from the derivative at it, so no trial step straddles a
  * force jump (the controller would creep up on it, rejecting one step after another).
+ * Switches (opts->switch_value, an ejector's stroke running out) are breaks whose time the
+ * state decides: the model keeps its forces smooth through a switch until it is thrown, an
+ * accepted step that crosses one is retaken shorter (Illinois regula falsi on the step size)
+ * until it ends within switch_tol past the crossing, and the switch is thrown there.
  * Every loop is bounded by max_steps: a stiff or broken model fails, never hangs. */
 #include "jettison/dynamics.h"
 
@@ -32,7 +36,8 @@ jt_traj_opts jt_traj_opts_default(void)
                           .min_step = 1e-9,
                           .max_step = 0.0,
                           .rk4_step = 1e-3,
-                          .max_steps = 10000000};
+                          .max_steps = 10000000,
+                          .switch_tol = 1e-10};
 }
 
 static void pack(const jt_rb_state *s, double y[NY])
@@ -57,6 +62,8 @@ typedef struct run {
     jt_traj *out;
     int cap;
     jt_error *err;
+    bool thrown[JT_TRAJ_MAX_SWITCHES];
+    double g[JT_TRAJ_MAX_SWITCHES]; /* each switch's value at the last accepted state */
 } run;
 
 static jt_status rhs(run *r, double t, const double y[NY], double dy[NY])
@@ -133,6 +140,56 @@ static jt_status too_many_steps(run *r, double t)
                    r->o->max_steps, t, r->o->duration);
 }
 
+/* ---- switches ---- */
+
+static double switch_at(const run *r, int i, double t, const double y[NY])
+{
+    jt_rb_state s = unpack(y);
+    return r->o->switch_value(r->o->switch_ctx, i, t, &s);
+}
+
+/* Throws every switch not yet thrown whose value at (t, y) is >= 0 and records the others'
+ * values there; true when one was thrown (the forces changed: the caller re-evaluates). */
+static bool throw_switches(run *r, double t, const double y[NY])
+{
+    bool any = false;
+    for (int i = 0; i < r->o->n_switches; i++) {
+        if (r->thrown[i]) {
+            continue;
+        }
+        r->g[i] = switch_at(r, i, t, y);
+        if (r->g[i] >= 0) {
+            r->thrown[i] = true;
+            any = true;
+            if (r->o->on_switch != NULL) {
+                r->o->on_switch(r->o->switch_ctx, i, t);
+            }
+        }
+    }
+    return any;
+}
+
+/* The switch not yet thrown that the step of size h to (t1, y1) crosses first, by a linear
+ * estimate of each one's value between the step's ends, with its value at the end; -1: none. */
+static int first_crossing(const run *r, double t1, const double y1[NY], double h, double *g1_out)
+{
+    int first = -1;
+    double first_h = 0.0;
+    for (int i = 0; i < r->o->n_switches; i++) {
+        double g1 = r->thrown[i] ? -1.0 : switch_at(r, i, t1, y1);
+        if (!(g1 >= 0)) {
+            continue;
+        }
+        double at = r->g[i] < g1 ? h * -r->g[i] / (g1 - r->g[i]) : h;
+        if (first < 0 || at < first_h) {
+            first = i;
+            first_h = at;
+            *g1_out = g1;
+        }
+    }
+    return first;
+}
+
 /* ---- Dormand-Prince 5(4) ---- */
 
 static const double C[7] = {0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1, 1};
@@ -187,6 +244,42 @@ static jt_status dopri_step(run *r, double t, double h, const double y[NY], doub
     return JT_OK;
 }
 
+/* Switch i's crossing within the accepted step of size h from (t, y): the step is retaken with
+ * sizes in (0, h] (Illinois regula falsi on its value, g_hi >= 0 at h) until it ends within
+ * switch_tol past the crossing. Returns that step's size; ynew and k[6] hold its end. */
+static jt_status locate_switch(run *r, int i, double t, double h, double g_hi, const double y[NY],
+                               double k[7][NY], double ynew[NY], double *h_out)
+{
+    double lo = 0.0, g_lo = r->g[i], hi = h, y_hi[NY], k_hi[NY], yt[NY], en;
+    memcpy(y_hi, ynew, sizeof y_hi);
+    memcpy(k_hi, k[6], sizeof k_hi);
+    int side = 0;
+    jt_status st = JT_OK;
+    for (int it = 0; st == JT_OK && it < 100 && hi - lo > r->o->switch_tol; it++) {
+        double hs = hi - g_hi * (hi - lo) / (g_hi - g_lo);
+        hs = hs > lo && hs < hi ? hs : 0.5 * (lo + hi);
+        st = dopri_step(r, t, hs, y, k, yt, &en, NAN);
+        double g = st == JT_OK ? switch_at(r, i, t + hs, yt) : 0.0;
+        if (st == JT_OK && g >= 0) {
+            hi = hs;
+            g_hi = g;
+            memcpy(y_hi, yt, sizeof y_hi);
+            memcpy(k_hi, k[6], sizeof k_hi);
+            g_lo = side == 1 ? 0.5 * g_lo : g_lo; /* Illinois: the stale end's weight halved */
+            side = 1;
+        } else if (st == JT_OK) {
+            lo = hs;
+            g_lo = g;
+            g_hi = side == -1 ? 0.5 * g_hi : g_hi;
+            side = -1;
+        }
+    }
+    memcpy(ynew, y_hi, sizeof y_hi);
+    memcpy(k[6], k_hi, sizeof k_hi);
+    *h_out = hi;
+    return st;
+}
+
 /* The caller's stop condition, after each sample. */
 static bool stopped(const run *r)
 {
@@ -209,6 +302,7 @@ static jt_status run_dopri(run *r, double y[NY])
     double k[7][NY];
     double t = 0.0, hmax = o->max_step > 0.0 ? o->max_step : o->sample_dt;
     double h = o->first_step > 0.0 ? o->first_step : fmin(hmax, 1e-3);
+    throw_switches(r, t, y);
     jt_status st = rhs(r, t, y, k[0]);
     if (st == JT_OK) {
         st = push_sample(r, t, y, k[0]);
@@ -233,14 +327,20 @@ static jt_status run_dopri(run *r, double y[NY])
             double fac = en > 0.0 ? 0.9 * pow(en, -0.2) : 10.0;
             fac = !isfinite(en) ? 0.2 : fmin(10.0, fmax(0.2, fac));
             if (en <= 1.0) {
-                t = lands ? te : t + hu;
+                double g1 = 0.0, hs = hu;
+                int sw = first_crossing(r, t + hu, ynew, hu, &g1);
+                st = sw >= 0 ? locate_switch(r, sw, t, hu, g1, y, k, ynew, &hs) : JT_OK;
+                bool at_end = lands && hs == hu;
+                t = at_end ? te : t + hs;
                 normalise(ynew, k[6]);
                 memcpy(y, ynew, sizeof ynew);
                 memcpy(k[0], k[6], sizeof k[0]);
                 r->out->steps++;
                 h = fmin(hmax, lands ? fmax(h, hu * fac) : hu * fac);
-                /* past a break the forces are the new ones: the derivative there again */
-                st = lands && at_break ? rhs(r, t, y, k[0]) : JT_OK;
+                /* past a break or a thrown switch the forces are the new ones: the derivative
+                   there again */
+                bool thrown = st == JT_OK && throw_switches(r, t, y);
+                st = st == JT_OK && (thrown || (at_end && at_break)) ? rhs(r, t, y, k[0]) : st;
             } else {
                 r->out->rejected++;
                 h = hu * fmin(1.0, fac);
@@ -294,6 +394,7 @@ static jt_status run_rk4(run *r, double y[NY])
 {
     const jt_traj_opts *o = r->o;
     double k1[NY];
+    throw_switches(r, 0.0, y);
     jt_status st = rhs(r, 0.0, y, k1);
     if (st == JT_OK) {
         st = push_sample(r, 0.0, y, k1);
@@ -313,6 +414,7 @@ static jt_status run_rk4(run *r, double y[NY])
             r->out->steps++;
             if (st == JT_OK) {
                 double t = j + 1 == nsub ? t1 : t0 + (double)(j + 1) * h;
+                throw_switches(r, t, y); /* at the end of the step it crossed in */
                 st = rhs(r, t, y, k1);
                 normalise(y, k1);
             }
@@ -365,11 +467,16 @@ static jt_status check_opts(const jt_traj_opts *o, jt_error *err)
         bad = "method";
     } else if (!breaks_ok(o)) {
         bad = "breaks";
+    } else if (o->n_switches < 0 || o->n_switches > JT_TRAJ_MAX_SWITCHES ||
+               (o->n_switches > 0 && (o->switch_value == NULL || !(o->switch_tol > 0.0)))) {
+        bad = "switches";
     }
     if (bad != NULL) {
         return jt_fail(err, JT_ERR_INPUT, "", 0, bad,
-                       strcmp(bad, "breaks") == 0
-                           ? "expected finite times in increasing order"
+                       strcmp(bad, "breaks") == 0 ? "expected finite times in increasing order"
+                       : strcmp(bad, "switches") == 0
+                           ? "expected at most 16 switches, a switch_value function and "
+                             "switch_tol > 0"
                            : "expected a positive, finite value (rtol >= 1e-15, at most 1e8 "
                              "samples)");
     }

@@ -159,8 +159,35 @@ static bool left_danger(void *ctx, const jt_traj *so_far)
     return h->left;
 }
 
+/* Switch i of the store's flight: ejector i's stroke less its length once the hooks are open
+ * (before, -1: the store is held on its mount). */
+static double stroke_switch(void *ctx, int i, double t_run, const jt_rb_state *s)
+{
+    const drop_ctx *x = ctx;
+    const jt_drop_case *c = x->c;
+    double t = t_run + x->t_offset;
+    if (t < c->delay) {
+        return -1.0;
+    }
+    jt_vec3 heli_pos_ned;
+    jt_quat heli_q;
+    jt_drop_heli_pose(c, x->r, t, &heli_pos_ned, &heli_q);
+    jt_mat3 heli_from_ned = jt_mat3_transpose(jt_quat_to_mat3(heli_q));
+    jt_vec3 cg_heli = jt_mat3_apply(heli_from_ned, jt_vec3_sub(s->pos_ned, heli_pos_ned));
+    jt_mat3 heli_from_store = jt_mat3_mul(heli_from_ned, jt_quat_to_mat3(s->q_ned_from_body));
+    const jt_ejector *e = &c->ejectors[i];
+    return jt_ejector_stroke(e, cg_heli, heli_from_store) - e->stroke;
+}
+
+static void stroke_ended(void *ctx, int i, double t_run)
+{
+    drop_ctx *x = ctx;
+    x->stroke_end[i] = t_run + x->t_offset;
+}
+
 /* The store from its mount for `duration`: t_s and whether it left come from its motion relative
- * to the helicopter. */
+ * to the helicopter. Each ejector pushes until its integrator's switch finds its stroke at its
+ * end, which ends a step (x's stroke_end, where the reaction on the helicopter ends too). */
 static jt_status fly_store(const jt_drop_case *c, drop_ctx *x, const jt_danger_volume *horizon,
                            double duration, jt_drop_result *out, jt_error *err)
 {
@@ -174,6 +201,13 @@ static jt_status fly_store(const jt_drop_case *c, drop_ctx *x, const jt_danger_v
     o.duration = duration;
     o.breaks = &c->delay; /* the hooks open: the rack's hold ends, the ejectors push */
     o.n_breaks = 1;
+    o.n_switches = c->n_ejectors;
+    o.switch_value = stroke_switch;
+    o.on_switch = stroke_ended;
+    o.switch_ctx = x;
+    for (int i = 0; i < MAX_EJECTORS; i++) {
+        x->stroke_end[i] = NAN;
+    }
     horizon_ctx h = {c, out, horizon, x, false, false};
     out->landed = false;
     out->t_ground = NAN;
@@ -189,7 +223,6 @@ static jt_status fly_store(const jt_drop_case *c, drop_ctx *x, const jt_danger_v
     st = st == JT_OK ? jt_drop_relative_motion(c, out, &rel, err) : st;
     if (st == JT_OK) {
         jt_drop_find_separation(c, &rel, &out->separation);
-        jt_drop_stroke_ends(c, &rel, x->stroke_end);
     }
     jt_rel_motion_free(&rel);
     return st == JT_OK && out->separation.reached ? jt_drop_refine_separation(c, x, out, err) : st;
@@ -243,13 +276,13 @@ static jt_status couple_passes(const jt_drop_case *c, const jt_trim_query *state
  * the stroke sooner), the helicopter pushed by the reaction of the store's previous flight,
  * until they agree; then the helicopter once over the whole flight and the store against it.
  * A stroke that outlasts the window (or never ends) is coupled over the whole flight, which
- * lasts `full` s from the release. */
+ * lasts `full` s from the release. `flown`: out holds that first flight already. */
 static jt_status fly_coupled(const jt_drop_case *c, const jt_trim_query *state, drop_ctx *x,
-                             const jt_danger_volume *horizon, double full, jt_drop_result *out,
-                             jt_error *err)
+                             const jt_danger_volume *horizon, double full, bool flown,
+                             jt_drop_result *out, jt_error *err)
 {
     double margin = fmax(0.05, 5 * c->opts.sample_dt);
-    jt_status st = fly_store(c, x, horizon, c->opts.duration, out, err);
+    jt_status st = flown ? JT_OK : fly_store(c, x, horizon, c->opts.duration, out, err);
     double window = full;
     if (st == JT_OK && out->separation.reached) {
         window = fmin(full, out->separation.t - c->delay + margin);
@@ -267,13 +300,13 @@ static jt_status fly_coupled(const jt_drop_case *c, const jt_trim_query *state, 
     return st == JT_OK ? fly_store(c, x, horizon, c->delay + full, out, err) : st;
 }
 
-/* The store and a 6DoF helicopter for `span` s from the release. */
+/* The store and a 6DoF helicopter for `span` s from the release; `flown` as fly_coupled's. */
 static jt_status fly_6dof(const jt_drop_case *c, const jt_trim_query *state, drop_ctx *x,
-                          const jt_danger_volume *horizon, double span, jt_drop_result *out,
-                          jt_error *err)
+                          const jt_danger_volume *horizon, double span, bool flown,
+                          jt_drop_result *out, jt_error *err)
 {
     if (c->n_ejectors > 0) {
-        return fly_coupled(c, state, x, horizon, span, out, err);
+        return fly_coupled(c, state, x, horizon, span, flown, out, err);
     }
     jt_status st = fly_helicopter(c, state, x, NULL, span, out, err);
     return st == JT_OK ? fly_store(c, x, horizon, c->delay + span, out, err) : st;
@@ -281,14 +314,15 @@ static jt_status fly_6dof(const jt_drop_case *c, const jt_trim_query *state, dro
 
 /* How far to fly the 6DoF helicopter first: twice as long as the store takes to leave the
  * danger volume beside the trimmed helicopter (and a tenth of a second), or JT_DROP_HELI_SPAN
- * when it does not leave that way. */
+ * when it does not leave that way. That flight stays in out (*flown) for the ejectors' coupled
+ * passes, which start from it. */
 static double first_span(const jt_drop_case *c, drop_ctx *x, const jt_danger_volume *horizon,
-                         jt_drop_result *out, jt_error *err)
+                         bool *flown, jt_drop_result *out, jt_error *err)
 {
     jt_status st = fly_store(c, x, horizon, c->opts.duration, out, err);
     double t_left = out->store.n > 0 ? out->store.samples[out->store.n - 1].t - c->delay : 0;
     bool left = st == JT_OK && out->left;
-    jt_traj_free(&out->store);
+    *flown = st == JT_OK;
     out->left = false;
     return left ? 2 * t_left + 0.1 : JT_DROP_HELI_SPAN;
 }
@@ -304,9 +338,11 @@ static jt_status fly_with_helicopter(const jt_drop_case *c, const jt_trim_query 
                                      jt_error *err)
 {
     double full = c->opts.duration - c->delay;
-    double span = horizon != NULL ? fmin(full, first_span(c, x, horizon, out, err)) : full;
+    bool flown = false;
+    double span = horizon != NULL ? fmin(full, first_span(c, x, horizon, &flown, out, err)) : full;
     for (;;) {
-        jt_status st = fly_6dof(c, state, x, horizon, span, out, err);
+        jt_status st = fly_6dof(c, state, x, horizon, span, flown, out, err);
+        flown = false;
         if (st != JT_OK || out->left || out->landed || span >= full) {
             return st;
         }

@@ -68,7 +68,8 @@ typedef struct drop_ctx {
                                    a piece of it starts later) */
     double origin_z;            /* geometric altitude of the NED origin (m) */
     double stroke_end[MAX_EJECTORS]; /* s: when each ejector's foot reached the end of its
-                                        stroke in the store's last flight (NaN: never) */
+                                        stroke in the store's last (or current) flight, where
+                                        its integrator threw the switch (NaN: not yet, never) */
     const jt_vec3 *points;      /* the store's lowest-point candidates, store axes from its c.g.
                                    (m); n_points 0: the c.g. itself */
     int n_points;
@@ -108,7 +109,7 @@ typedef struct jt_drop_reaction {
     const jt_traj *store;
     const jt_drop_result *r; /* its steady motion carries the helicopter to the release */
     const double *stroke_end; /* per ejector, when its stroke ended in that flight of the store
-                                 (NaN: it did not; NULL: none known), jt_drop_stroke_ends */
+                                 (NaN: it did not; NULL: none known), drop_ctx's */
 } jt_drop_reaction;
 void jt_drop_reaction_push(void *ctx, double t_heli, jt_vec3 pos_ned, jt_quat q_ned_from_heli,
                            jt_vec3 *force_heli, jt_vec3 *moment_heli);
@@ -162,10 +163,5 @@ bool jt_drop_separated(const jt_drop_case *c, const jt_rel_sample *rel);
  * 1e-7 s on the interpolated motion, the velocity and rates there from the interpolant. */
 void jt_drop_find_separation(const jt_drop_case *c, const jt_rel_motion *rel,
                              jt_drop_separation *out);
-/* When each ejector's foot first reaches the end of its stroke after the hooks open, in rel, to
- * 1e-7 s (NaN: it never does; and beyond the case's ejectors): where the ejectors' reaction on
- * the helicopter steps down. */
-void jt_drop_stroke_ends(const jt_drop_case *c, const jt_rel_motion *rel,
-                         double t_end[MAX_EJECTORS]);
 
 #endif

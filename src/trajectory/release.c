@@ -74,10 +74,36 @@ jt_status jt_drop_loads(void *ctx, double t_run, const jt_rb_state *s, jt_loads 
     add_strip_loads(x, t, v_air_store, s->omega_body, air.density, p_heli, heli_from_store, &f,
                     &m);
     jt_ejector_loads ej;
-    jt_ejector_loads_at(c->ejectors, c->n_ejectors, p_heli, heli_from_store, &ej);
+    bool pushing[MAX_EJECTORS];
+    for (int i = 0; i < c->n_ejectors; i++) {
+        pushing[i] = !(t >= x->stroke_end[i]);
+    }
+    jt_ejector_loads_held(c->ejectors, c->n_ejectors, p_heli, heli_from_store, pushing, &ej);
     out->force_body = jt_vec3_add(f, ej.force_store);
     out->moment_body = jt_vec3_add(m, ej.moment_store);
     return JT_OK;
+}
+
+/* The breaks of a piece of the store's flight from t0 to t1, in its own time: the hooks opening
+ * and the ends of the strokes in between, in order. */
+static int piece_breaks(const jt_drop_case *c, const drop_ctx *x, double t0, double t1,
+                        double *breaks)
+{
+    int n = 0;
+    if (c->delay > t0) {
+        breaks[n++] = c->delay - t0;
+    }
+    for (int i = 0; i < c->n_ejectors; i++) {
+        double b = x->stroke_end[i] - t0;
+        if (b > 0 && x->stroke_end[i] < t1) {
+            int j = n++;
+            for (; j > 0 && breaks[j - 1] > b; j--) {
+                breaks[j] = breaks[j - 1];
+            }
+            breaks[j] = b;
+        }
+    }
+    return n;
 }
 
 /* The store's velocity and rates at t_s, flown there from the sample before it: the samples'
@@ -104,9 +130,10 @@ jt_status jt_drop_refine_separation(const jt_drop_case *c, drop_ctx *x, jt_drop_
         jt_traj_opts o = c->opts;
         o.duration = o.sample_dt = t_s - a->t;
         o.first_step = o.max_step = 0.0;
-        double hooks_open = c->delay - a->t; /* the piece's own time */
-        o.breaks = &hooks_open;
-        o.n_breaks = hooks_open > 0 ? 1 : 0;
+        double breaks[1 + MAX_EJECTORS];
+        o.breaks = breaks;
+        o.n_breaks = piece_breaks(c, x, a->t, t_s, breaks);
+        o.n_switches = 0; /* the strokes end where the flight found they did */
         jt_traj piece = {0};
         x->t_offset = a->t;
         jt_status st = jt_traj_run(&body, &s0, &o, &piece, err);
@@ -232,38 +259,3 @@ void jt_drop_find_separation(const jt_drop_case *c, const jt_rel_motion *rel,
     *out = (jt_drop_separation){true, hi, p.vel_heli, p.omega_store};
 }
 
-static bool stroke_done(const jt_drop_case *c, int i, double t, jt_vec3 cg_heli,
-                        jt_quat q_heli_from_store)
-{
-    const jt_ejector *e = &c->ejectors[i];
-    return t >= c->delay &&
-           jt_ejector_stroke(e, cg_heli, jt_quat_to_mat3(q_heli_from_store)) >= e->stroke;
-}
-
-/* The first time ejector i's stroke is done in rel, or NaN. */
-static double stroke_end(const jt_drop_case *c, const jt_rel_motion *rel, int i)
-{
-    int k = 0;
-    while (k < rel->n && !stroke_done(c, i, rel->samples[k].t, rel->samples[k].pos_heli,
-                                      rel->samples[k].q_heli_from_store)) {
-        k++;
-    }
-    if (k == rel->n) {
-        return NAN;
-    }
-    double lo = k > 0 ? rel->samples[k - 1].t : rel->samples[0].t, hi = rel->samples[k].t;
-    while (hi - lo > 1e-7) {
-        double mid = 0.5 * (lo + hi);
-        jt_rel_pose p = jt_rel_pose_at(rel, mid);
-        *(stroke_done(c, i, mid, p.pos_heli, p.q_heli_from_store) ? &hi : &lo) = mid;
-    }
-    return hi;
-}
-
-void jt_drop_stroke_ends(const jt_drop_case *c, const jt_rel_motion *rel,
-                         double t_end[MAX_EJECTORS])
-{
-    for (int i = 0; i < MAX_EJECTORS; i++) {
-        t_end[i] = i < c->n_ejectors ? stroke_end(c, rel, i) : NAN;
-    }
-}

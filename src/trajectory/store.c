@@ -172,16 +172,21 @@ double jt_ejector_push(const jt_ejector *e, double s)
     return f[k - 1] + u * (f[k] - f[k - 1]);
 }
 
-void jt_ejector_loads_at(const jt_ejector *e, int n, jt_vec3 cg_heli, jt_mat3 heli_from_store,
-                         jt_ejector_loads *out)
+/* The loads; pushing NULL: each ejector by its stroke, else pushing[i] says whether it does. */
+static void ejector_loads(const jt_ejector *e, int n, jt_vec3 cg_heli, jt_mat3 heli_from_store,
+                          const bool *pushing, jt_ejector_loads *out)
 {
     const jt_vec3 zero = {0, 0, 0};
     *out = (jt_ejector_loads){zero, zero, zero, zero, true};
     jt_mat3 store_from_heli = jt_mat3_transpose(heli_from_store);
     for (int i = 0; i < n; i++) {
         double s = jt_ejector_stroke(&e[i], cg_heli, heli_from_store);
-        double push = jt_ejector_push(&e[i], s);
         out->spent = out->spent && s >= e[i].stroke;
+        /* held: the stroke short of its end until the switch is thrown, so the push is a smooth
+           function of the pose until then */
+        double push = pushing == NULL ? jt_ejector_push(&e[i], s)
+                      : pushing[i]    ? jt_ejector_push(&e[i], fmin(s, nextafter(e[i].stroke, 0)))
+                                      : 0.0;
         if (push == 0.0) {
             continue;
         }
@@ -194,4 +199,16 @@ void jt_ejector_loads_at(const jt_ejector *e, int n, jt_vec3 cg_heli, jt_mat3 he
         out->force_heli = jt_vec3_sub(out->force_heli, f_heli);
         out->moment_heli = jt_vec3_sub(out->moment_heli, jt_vec3_cross(e[i].start_heli, f_heli));
     }
+}
+
+void jt_ejector_loads_at(const jt_ejector *e, int n, jt_vec3 cg_heli, jt_mat3 heli_from_store,
+                         jt_ejector_loads *out)
+{
+    ejector_loads(e, n, cg_heli, heli_from_store, NULL, out);
+}
+
+void jt_ejector_loads_held(const jt_ejector *e, int n, jt_vec3 cg_heli, jt_mat3 heli_from_store,
+                           const bool *pushing, jt_ejector_loads *out)
+{
+    ejector_loads(e, n, cg_heli, heli_from_store, pushing, out);
 }

@@ -335,6 +335,95 @@ static void test_breaks(void **state)
     assert_string_equal(err.field, "breaks");
 }
 
+/* A piston: the body (120 kg, no gravity) is pushed along x by 2 kN until it has moved a stroke
+ * of 0.1 m, then coasts. Closed form: the stroke ends at t* = sqrt(2 m L / F), x = F t^2 / (2 m)
+ * before, L + v* (t - t*) after with v* = F t* / m. `thrown` < 0 while the switch is not thrown
+ * (the model keeps pushing, whatever x is); by_state: the force decided by x itself. */
+typedef struct piston {
+    double thrown; /* s; -1: not yet */
+    bool by_state;
+    int calls;     /* of on_switch */
+} piston;
+
+static jt_status piston_force(void *ctx, double t, const jt_rb_state *s, jt_loads *out,
+                              jt_error *err)
+{
+    (void)t;
+    (void)err;
+    const piston *p = ctx;
+    bool pushing = p->by_state ? s->pos_ned.x < 0.1 : p->thrown < 0;
+    out->force_ned.x += pushing ? 2000.0 : 0.0;
+    return JT_OK;
+}
+
+static double piston_switch(void *ctx, int i, double t, const jt_rb_state *s)
+{
+    (void)ctx;
+    (void)i;
+    (void)t;
+    return s->pos_ned.x - 0.1;
+}
+
+static void piston_thrown(void *ctx, int i, double t)
+{
+    piston *p = ctx;
+    assert_int_equal(i, 0);
+    p->thrown = t;
+    p->calls++;
+}
+
+static void test_switches(void **state)
+{
+    /* Oracle: the closed form above at every sample. The switch's instant is located to its
+       tolerance and a step ends there, so nothing is rejected; the force decided by the state
+       instead (the switch moving within each trial step) makes the controller reject steps. */
+    (void)state;
+    jt_rigid_body b = tumbler();
+    b.gravity.kind = JT_GRAVITY_CONSTANT;
+    b.gravity.g0 = 0.0;
+    piston p = {.thrown = -1, .by_state = true};
+    b.force = piston_force;
+    b.force_ctx = &p;
+    jt_rb_state s0 = {{0, 0, 0}, {0, 0, 0}, jt_quat_identity(), {0, 0, 0}};
+    jt_traj_opts o = jt_traj_opts_default();
+    o.duration = 0.5;
+    jt_traj by_state = run_ok(&b, &s0, &o);
+    p.by_state = false;
+    o.n_switches = 1;
+    o.switch_value = piston_switch;
+    o.on_switch = piston_thrown;
+    o.switch_ctx = &p;
+    jt_traj switched = run_ok(&b, &s0, &o);
+    const double m = 120, f = 2000, l = 0.1, t_star = sqrt(2 * m * l / f), v_star = f * t_star / m;
+    printf("rejected steps: %ld by the state, %ld with the switch; thrown at %.12f s (closed "
+           "form %.12f s)\n",
+           by_state.rejected, switched.rejected, p.thrown, t_star);
+    assert_true(by_state.rejected > 5);
+    assert_int_equal(switched.rejected, 0);
+    assert_int_equal(p.calls, 1);
+    assert_close(p.thrown, t_star, 2e-10);
+    for (int i = 0; i < switched.n; i++) {
+        double t = switched.samples[i].t;
+        double x = t < t_star ? 0.5 * f / m * t * t : l + v_star * (t - t_star);
+        assert_close(switched.samples[i].pos_ned.x, x, 1e-9);
+        assert_close(switched.samples[i].vel_ned.x, t < t_star ? f / m * t : v_star, 1e-8);
+    }
+    jt_traj_free(&by_state);
+    jt_traj_free(&switched);
+    /* RK4 throws it at the end of the step it crossed in: within one step of the instant */
+    p = (piston){.thrown = -1};
+    o.method = JT_INTEG_RK4;
+    jt_traj rk4 = run_ok(&b, &s0, &o);
+    assert_true(p.thrown >= t_star && p.thrown < t_star + o.rk4_step + 1e-12);
+    jt_traj_free(&rk4);
+    /* more switches than the integrator keeps are refused, by name */
+    o.n_switches = JT_TRAJ_MAX_SWITCHES + 1;
+    jt_traj tr;
+    jt_error err = {0};
+    assert_int_equal(jt_traj_run(&b, &s0, &o, &tr, &err), JT_ERR_INPUT);
+    assert_string_equal(err.field, "switches");
+}
+
 static void test_failures_are_clean(void **state)
 {
     (void)state;
@@ -380,6 +469,7 @@ int main(void)
         cmocka_unit_test(test_energy_and_momentum),     cmocka_unit_test(test_uniform_spin),
         cmocka_unit_test(test_rk4_order_and_agreement), cmocka_unit_test(test_interpolation_error),
         cmocka_unit_test(test_failures_are_clean),      cmocka_unit_test(test_breaks),
+        cmocka_unit_test(test_switches),
     };
     return cmocka_run_group_tests_name("trajectory_rigid_body", tests, NULL, NULL);
 }

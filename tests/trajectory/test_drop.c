@@ -505,7 +505,9 @@ static void test_horizon_6dof_span(void **state)
     jt_drop_result_free(&full);
     jt_drop_case_destroy(c);
     /* the same with ejectors, whose flights are coupled to the helicopter's: each span's passes
-       start from the trimmed helicopter again, so the doublings end where one whole flight does */
+       converge on the same fixed point, the instants the strokes end (located by the store's
+       integrator, to 1e-10 s), so the doublings end where one whole flight does, to the passes'
+       convergence rather than to the bit */
     write_case("  release:\n    delay: 0.05 s\n    ejectors:\n"
                "      - {point: [0.4, 0, -0.25], axis: [0, 0, 1], force: 10 kN, stroke: 0.1}\n"
                "      - {point: [-0.4, 0, -0.25], axis: [0, 0, 1], force: 10 kN, stroke: 0.1}\n",
@@ -515,8 +517,12 @@ static void test_horizon_6dof_span(void **state)
     assert_int_equal(jt_drop_run_until(c, &q, &never, &cut, &err), JT_OK);
     assert_false(cut.left);
     assert_int_equal(cut.store.n, full.store.n);
-    assert_memory_equal(cut.store.samples, full.store.samples,
-                        sizeof *cut.store.samples * (size_t)cut.store.n);
+    worst = 0;
+    for (int i = 0; i < cut.store.n; i++) {
+        worst = fmax(worst, jt_vec3_dist(cut.store.samples[i].pos_ned, full.store.samples[i].pos_ned));
+    }
+    printf("# with ejectors: %.3g m\n", worst);
+    assert_true(worst < 1e-9);
     jt_drop_result_free(&cut);
     jt_drop_result_free(&full);
     jt_drop_case_destroy(c);
