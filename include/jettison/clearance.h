@@ -365,6 +365,17 @@ JT_API jt_status jt_clear_history_write(const char *path, const jt_mesh *helicop
 JT_API jt_status jt_clear_ground_check(const jt_mesh *heli, jt_quat q_ned_from_heli, double height,
                                        jt_error *err);
 
+/* The same along the helicopter's motion over a flight: n poses at times t (s), its reference
+ * point at pos_ned (m) and attitude q_ned_from_heli, the ground at ground_z_ned (the ground
+ * frame's z of the ground plane, m). JT_ERR_INPUT (field "H", naming the vertex and the two
+ * samples) when its mesh's lowest point comes within the most it can move between two
+ * consecutive poses (the reference point's vertical travel plus the turn times the mesh's
+ * reach) of the ground: conservative, so a helicopter that touches the ground between samples
+ * is never passed. Exact at each pose (every vertex); the mesh's box screens the poses first. */
+JT_API jt_status jt_clear_ground_track(const jt_mesh *heli, int n, const double *t,
+                                       const jt_vec3 *pos_ned, const jt_quat *q_ned_from_heli,
+                                       double ground_z_ned, jt_error *err);
+
 /* B's pose in A's frame at time t of such a motion, for B's c.g. at cg_b (B's mesh frame). */
 JT_API jt_pose jt_clear_motion_pose(const jt_rel_motion *motion, jt_vec3 cg_b, double t);
 

@@ -149,8 +149,33 @@ static jt_status store_points(const jt_clear_case *cc, jt_vec3 **out, int *n, jt
     return JT_OK;
 }
 
+/* The helicopter over the store's flight, at its samples, never at the ground (a descent near
+ * it can reach it before the store is clear). */
+static jt_status ground_along_flight(const jt_drop_case *c, const jt_clear_case *cc,
+                                     const jt_drop_result *r, jt_error *e)
+{
+    int n = r->store.n;
+    double *t = malloc(sizeof *t * (size_t)(n > 0 ? n : 1));
+    jt_vec3 *pos = malloc(sizeof *pos * (size_t)(n > 0 ? n : 1));
+    jt_quat *att = malloc(sizeof *att * (size_t)(n > 0 ? n : 1));
+    jt_status st = t != NULL && pos != NULL && att != NULL
+                       ? JT_OK
+                       : jt_fail(e, JT_ERR_NOMEM, "", 0, "", "no memory for %d poses", n);
+    for (int k = 0; st == JT_OK && k < n; k++) {
+        t[k] = r->store.samples[k].t;
+        jt_drop_heli_pose(c, r, t[k], &pos[k], &att[k]);
+    }
+    st = st == JT_OK ? jt_clear_ground_track(jt_clear_case_helicopter(cc), n, t, pos, att,
+                                             r->ground_z_ned, e)
+                     : st;
+    free(t);
+    free(pos);
+    free(att);
+    return st;
+}
+
 /* The landing (NaN when it did not) and, with the helicopter's mesh, the ground below it at
- * the trimmed attitude: a ground above its lowest point is the state's input error. */
+ * the trimmed attitude and along the flight: a ground it reaches is the state's input error. */
 static jt_status put_ground(env_traj_rec *rec, const jt_drop_case *c, const jt_clear_case *cc,
                             const jt_trim_query *q, const jt_drop_result *r, jt_error *e)
 {
@@ -164,7 +189,8 @@ static jt_status put_ground(env_traj_rec *rec, const jt_drop_case *c, const jt_c
     jt_vec3 pos;
     jt_quat att;
     jt_drop_heli_pose(c, r, 0.0, &pos, &att);
-    return jt_clear_ground_check(jt_clear_case_helicopter(cc), att, q->height, e);
+    jt_status st = jt_clear_ground_check(jt_clear_case_helicopter(cc), att, q->height, e);
+    return st == JT_OK ? ground_along_flight(c, cc, r, e) : st;
 }
 
 jt_status env_compute_traj(const jt_drop_case *c, const jt_danger_volume *horizon,

@@ -456,7 +456,7 @@ static void test_manoeuvre_summary(void **state)
 /* The ground in a run (phase A, the meshes loaded): the summary's H column after n; a state
  * released low enough lands (t_ground after the separation, about where the helicopter's speed
  * carries it), one without H has empty landing columns, and a ground above the helicopter's
- * lowest point fails its state with the check's reason. */
+ * lowest point fails its state with the check's reason, at the trim or later in the flight. */
 static void test_ground_summary(void **state)
 {
     (void)state;
@@ -466,7 +466,11 @@ static void test_ground_summary(void **state)
                                                    "      V: [60]\n"
                                                    "      H: [1 ft, " GROUND_H "]\n"
                                                    "    - name: air\n"
-                                                   "      V: [60]\n"),
+                                                   "      V: [60]\n"
+                                                   "    - name: descent\n"
+                                                   "      V: [60]\n"
+                                                   "      R: [2000]\n"
+                                                   "      H: [" GROUND_H "]\n"),
                           true);
     run_in(e, sub("ground"), 2, JT_PHASE_SIMULATE);
     char *header = jt_test_read_file(summary_path(sub("ground"), "g"));
@@ -512,6 +516,13 @@ static void test_ground_summary(void **state)
     for (int k = 57; k <= 59; k++) {
         assert_string_equal(f[k], "");
     }
+    /* released 3 m up in a 2000 ft/min (10 m/s) descent: the helicopter's skids, clear of the
+       ground at the trim, reach it a fraction of a second later, before the store lands */
+    n = summary_row(summary_path(sub("ground"), "descent"), 0, f);
+    assert_int_equal(n, 62);
+    assert_string_equal(f[15], "failed");
+    assert_non_null(strstr(f[61], "lowest point over the flight"));
+    printf("# descent near the ground: %s\n", f[61]);
     jt_envelope_destroy(e);
 }
 
