@@ -4,6 +4,7 @@
 
 #include "jettison/clearance.h"
 #include "jettison/drop.h"
+#include "jettison/envelope.h"
 #include "jettison/units.h"
 
 
@@ -233,6 +234,24 @@ static double sample_interval(const jt_rel_motion *m)
     return m->n > 1 ? (m->samples[m->n - 1].t - m->samples[0].t) / (m->n - 1) : 0.0;
 }
 
+/* With clearance.main_rotor, the rotor part flapped as the drop file's helicopter flapped
+ * (docs/clearance.md, "The main rotor's disc"); NULL without. */
+static jt_status flapped_rotor(const jt_drop_case *dc, const jt_clear_case *cc, const char *path,
+                               jt_mesh **rotor, jt_error *err)
+{
+    *rotor = NULL;
+    if (jt_clear_case_rotor(cc) == NULL) {
+        return JT_OK;
+    }
+    double(*beta)[3] = NULL;
+    int n = 0;
+    jt_status st = jt_drop_read_flapping(path, &beta, &n, err);
+    st = st == JT_OK ? jt_envelope_rotor_mesh(dc, cc, (const double(*)[3])beta, n, rotor, err)
+                     : st;
+    free(beta);
+    return st;
+}
+
 /* One trajectory file: read, checked, printed. */
 static jt_status check_one(const clear_args *c, const jt_drop_case *dc, const jt_clear_case *cc,
                            int k, jt_clear_traj_result *result, jt_error *err)
@@ -249,7 +268,10 @@ static jt_status check_one(const clear_args *c, const jt_drop_case *dc, const jt
     o.keep_history = o.keep_history || c->history != NULL;
     o.keep_part_history = c->history != NULL;
     const jt_mesh *h = jt_clear_case_helicopter(cc), *s = jt_clear_case_store(cc);
-    st = jt_clear_trajectory(h, s, &motion, &o, result, err);
+    jt_mesh *rotor = NULL;
+    st = flapped_rotor(dc, cc, c->trajectories[k], &rotor, err);
+    st = st == JT_OK ? jt_envelope_clear_motion(cc, rotor, &motion, &o, result, err) : st;
+    jt_mesh_destroy(rotor);
     jt_rel_motion_free(&motion);
     if (st == JT_OK && c->json) {
         print_json(c->trajectories[k], h, s, &sep, result);
@@ -270,11 +292,6 @@ static jt_status run(const clear_args *c, jt_units *u, jt_clear_traj_result *res
     st = st == JT_OK ? jt_clear_case_load(c->case_path, c->helicopter, u, &sink, &cc, err) : st;
     if (st == JT_OK) {
         cli_warn_outside(c->case_path);
-    }
-    if (st == JT_OK && jt_clear_case_rotor(cc) != NULL) { /* docs/clearance.md */
-        jt_warn(&sink, c->case_path, 0, "clearance.main_rotor",
-                "the main rotor is checked as meshed here: `jettison clear` on drop files does "
-                "not cone and tilt it by the flapping yet; `jettison run` does");
     }
     st = st == JT_OK ? cli_check_carriage(dc, cc, err) : st;
     for (int k = 0; st == JT_OK && k < c->n; k++) {

@@ -102,6 +102,11 @@ JT_API jt_status jt_drop_relative_motion(const jt_drop_case *c, const jt_drop_re
  * fault. */
 JT_API jt_status jt_drop_read_motion(const char *path, jt_rel_motion *out, jt_drop_separation *sep,
                                      jt_error *err);
+/* The main rotor's flapping at each sample of a drop file (/helicopter/flapping: beta0, beta1c,
+ * beta1s, rad; what the clearance check cones and tilts the rotor by): *beta malloc'ed, n rows,
+ * the caller frees it. A file without it is JT_ERR_FORMAT naming the dataset. */
+JT_API jt_status jt_drop_read_flapping(const char *path, double (**beta)[3], int *n,
+                                       jt_error *err);
 /* The store's mass, c.g. (from its reference point, where its mesh hangs) and inertia. */
 JT_API jt_mass_props jt_drop_store_mass(const jt_drop_case *c);
 /* The case's helicopter, carrying the case's store (and its helicopter.stores) until the

@@ -69,4 +69,22 @@ JT_API jt_status jt_envelope_check_corners(const jt_envelope *e, const jt_sink *
 JT_API double jt_envelope_display_value(const jt_envelope *e, const jt_env_state *s, int k,
                                         const char **unit);
 
+/* ---- one flight's clearance with the main rotor's real disc (docs/clearance.md) ---- */
+
+/* The case's main-rotor part (clearance.main_rotor) flapped over a flight's n >= 1 flapping
+ * states beta[k] = {beta0, beta1c, beta1s} (rad, the first the release's; what a drop file's
+ * /helicopter/flapping holds), as a mesh of its own (jt_rotor_part_mesh); *out NULL without
+ * clearance.main_rotor. JT_ERR_INPUT for a trim table's helicopter (it gives no flapping). */
+JT_API jt_status jt_envelope_rotor_mesh(const jt_drop_case *dc, const jt_clear_case *cc,
+                                        const double (*beta)[3], int n, jt_mesh **out,
+                                        jt_error *err);
+/* jt_clear_trajectory of the case's helicopter and store along motion, the main-rotor part
+ * replaced by rotor (jt_envelope_rotor_mesh's; NULL: the part as meshed): the rotor checked on
+ * its own with its margin and folded in as its part, as `jettison run` does. opts as
+ * jt_clear_case_opts gives them. */
+JT_API jt_status jt_envelope_clear_motion(const jt_clear_case *cc, const jt_mesh *rotor,
+                                          const jt_rel_motion *motion,
+                                          const jt_clear_traj_opts *opts,
+                                          jt_clear_traj_result *r, jt_error *err);
+
 #endif

@@ -372,46 +372,6 @@ static double sample_interval(const jt_rel_motion *m)
     return m->n > 1 ? (m->samples[m->n - 1].t - m->samples[0].t) / (m->n - 1) : 0.0;
 }
 
-/* The flapped rotor's own check (its part p left out of the helicopter's), folded into r. */
-static jt_status check_rotor(const jt_mesh *rotor, int p, const jt_clear_traj_opts *o,
-                             const jt_clear_case *cc, const jt_rel_motion *motion,
-                             jt_clear_traj_result *r, jt_error *e)
-{
-    jt_clear_traj_opts ro = *o;
-    double margin =
-        o->part_margin != NULL && o->part_margin[p] >= 0 ? o->part_margin[p] : o->margin;
-    ro.part_margin = &margin;
-    ro.skip_a = NULL;
-    ro.mount_part = -1;
-    jt_clear_traj_result q = {0};
-    jt_status st = jt_clear_trajectory(rotor, jt_clear_case_store(cc), motion, &ro, &q, e);
-    st = st == JT_OK ? jt_clear_traj_result_fold_part(r, p, &q, e) : st;
-    jt_clear_traj_result_free(&q);
-    return st;
-}
-
-/* The check of one state: the helicopter's mesh, and with a flapped rotor (rotor not NULL) its
- * rotor part on its own. */
-static jt_status check_state(const jt_clear_case *cc, const jt_mesh *rotor, jt_clear_traj_opts *o,
-                             const jt_rel_motion *motion, jt_clear_traj_result *r, jt_error *e)
-{
-    const jt_mesh *heli = jt_clear_case_helicopter(cc);
-    int np = jt_mesh_part_count(heli), p = rotor != NULL ? jt_clear_case_rotor(cc)->part : -1;
-    bool *skip = rotor != NULL ? calloc((size_t)np, sizeof *skip) : NULL;
-    if (rotor != NULL && skip == NULL) {
-        return jt_fail(e, JT_ERR_NOMEM, "", 0, "", "no memory");
-    }
-    bool exempt = p >= 0 && o->skip_a != NULL && o->skip_a[p];
-    for (int k = 0; skip != NULL && k < np; k++) {
-        skip[k] = (o->skip_a != NULL && o->skip_a[k]) || k == p;
-    }
-    o->skip_a = skip != NULL ? skip : o->skip_a;
-    jt_status st = jt_clear_trajectory(heli, jt_clear_case_store(cc), motion, o, r, e);
-    st = st == JT_OK && rotor != NULL && !exempt ? check_rotor(rotor, p, o, cc, motion, r, e) : st;
-    free(skip);
-    return st;
-}
-
 static jt_status check_motion(const jt_drop_case *dc, const jt_clear_case *cc, const jt_mesh *rotor,
                               const jt_rel_motion *motion, double t_separation, env_clear_rec *rec,
                               jt_error *e)
@@ -419,7 +379,7 @@ static jt_status check_motion(const jt_drop_case *dc, const jt_clear_case *cc, c
     jt_mass_props store = jt_drop_store_mass(dc);
     jt_clear_traj_opts o = jt_clear_case_opts(cc, &store, sample_interval(motion), t_separation);
     jt_clear_traj_result r = {0};
-    jt_status st = check_state(cc, rotor, &o, motion, &r, e);
+    jt_status st = jt_envelope_clear_motion(cc, rotor, motion, &o, &r, e);
     if (st == JT_OK) {
         fill_clear(cc, &r, motion, rec);
         st = pack_history(&r, rec, e);
@@ -434,43 +394,23 @@ static jt_status state_mesh(const jt_drop_case *dc, const jt_clear_case *cc, con
                             int n, jt_mesh **own, jt_error *e)
 {
     *own = NULL;
-    const jt_clear_rotor *cr = jt_clear_case_rotor(cc);
-    if (cr == NULL) {
+    if (jt_clear_case_rotor(cc) == NULL) {
         return JT_OK;
     }
-    const jt_heli_case *hc = jt_drop_helicopter(dc);
-    if (hc->is_table) {
-        return jt_fail(e, JT_ERR_INPUT, "", 0, "clearance.main_rotor",
-                       "a trim table gives no flapping, which the main rotor's disc needs");
+    double(*beta)[3] = malloc(sizeof *beta * (size_t)(n > 0 ? n : 1));
+    if (beta == NULL) {
+        return jt_fail(e, JT_ERR_NOMEM, "", 0, "", "no memory for %d samples", n);
     }
-    jt_rotor_geom g;
-    env_rotor_geom(&hc->heli, cr, &g);
-    jt_flap_range range;
-    jt_flap_range_init(&range);
-    double beta0[3] = {NAN, NAN, NAN};
-    jt_status st = JT_OK;
-    for (int k = 0; k < n && st == JT_OK; k++) {
-        double beta[3];
+    for (int k = 0; k < n; k++) {
         for (int i = 0; i < 3; i++) {
-            beta[i] = col[(size_t)(ENV_HELI_FLAP + i) * n + k];
-            beta0[i] = k == 0 ? beta[i] : beta0[i];
+            beta[k][i] = col[(size_t)(ENV_HELI_FLAP + i) * n + k];
         }
-        st = jt_flap_range_add(&range, beta, e);
     }
-    return st == JT_OK ? jt_rotor_part_mesh(jt_clear_case_helicopter(cc), cr->part, &g, &range,
-                                            beta0, cr->generate, own, e)
-                       : st;
+    jt_status st = jt_envelope_rotor_mesh(dc, cc, (const double(*)[3])beta, n, own, e);
+    free(beta);
+    return st;
 }
 
-void env_rotor_geom(const jt_heli *h, const jt_clear_rotor *cr, jt_rotor_geom *g)
-{
-    *g = (jt_rotor_geom){.hub_heli = h->main.hub_heli,
-                         .shaft_tilt = h->main.shaft_tilt,
-                         .direction = h->main.direction,
-                         .radius = h->main.radius,
-                         .hinge_offset = cr->hinge_offset,
-                         .thickness = cr->thickness};
-}
 
 jt_status env_compute_clear(const jt_drop_case *dc, const jt_clear_case *cc,
                             const unsigned char *blob, size_t size, int n, double t_separation,

@@ -205,6 +205,44 @@ jt_status jt_drop_read_motion(const char *path, jt_rel_motion *out, jt_drop_sepa
     return st;
 }
 
+typedef struct flapping_in {
+    double (**beta)[3];
+    int *n;
+} flapping_in;
+
+static jt_status read_flapping(const jt_h5f *f, void *ctx)
+{
+    flapping_in *in = ctx;
+    int n = 0;
+    jt_status st = jt_h5_need(f, "/helicopter/flapping", "dataset");
+    st = st == JT_OK ? jt_h5_length(f, "/relative/time", &n) : st; /* a row per sample */
+    if (st == JT_OK && n < 1) {
+        st = jt_fail(f->err, JT_ERR_FORMAT, f->path, 0, "/helicopter/flapping", "no samples");
+    }
+    double(*beta)[3] = st == JT_OK ? malloc(sizeof *beta * (size_t)n) : NULL;
+    if (st == JT_OK && beta == NULL) {
+        st = jt_fail(f->err, JT_ERR_NOMEM, f->path, 0, "", "no memory for %d samples", n);
+    }
+    hsize_t dims[2] = {(hsize_t)n, 3};
+    st = st == JT_OK ? jt_h5_get_doubles(f, "/helicopter/flapping", 2, dims, &beta[0][0]) : st;
+    if (st != JT_OK) {
+        free(beta);
+        return st;
+    }
+    *in->beta = beta;
+    *in->n = n;
+    return JT_OK;
+}
+
+jt_status jt_drop_read_flapping(const char *path, double (**beta)[3], int *n, jt_error *err)
+{
+    *beta = NULL;
+    *n = 0;
+    flapping_in in = {beta, n};
+    return jt_h5_load(path, "a drop trajectory (jettison drop -o X.h5, format 3)", read_flapping,
+                      &in, err);
+}
+
 /* /store/v_air_store [n][3]: what the polar was looked up at (jt_drop_inflow_at). */
 static jt_status put_inflow(const jt_h5f *f, const jt_drop_case *c, const jt_drop_result *r)
 {

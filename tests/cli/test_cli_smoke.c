@@ -16,6 +16,13 @@
 
 #include "jt_test.h"
 
+#include "jettison/clearance.h"
+#include "jettison/drop.h"
+#include "jettison/helicopter.h"
+#include "jettison/units.h"
+
+#include <math.h>
+
 static char dir[256];
 
 static bool exists(const char *name)
@@ -33,7 +40,7 @@ static void in_dir(char *out, size_t size, const char *name)
 
 /* The tank-drop example's case, with absolute paths, a one-second drop, unit cubes as meshes
  * and an envelope of two states, as name; store_extra goes below the store's polar. */
-static void write_case(const char *name, const char *store_extra)
+static void write_case_rotor(const char *name, const char *store_extra, const char *rotor)
 {
     char *text = jt_test_read_file(JT_EXAMPLES_DIR "/tank-drop/case.yaml");
     assert_non_null(text);
@@ -53,6 +60,7 @@ static void write_case(const char *name, const char *store_extra)
              "  helicopter:\n"
              "    - {file: %s/meshes/cube_ascii.stl, name: fuselage}\n"
              "    - {file: %s/meshes/cube_binary.stl, name: pylon, origin: [0 m, 1.2 m, 0.15 m]}\n"
+             "%s"
              "  store: {file: %s/meshes/cube_binary.stl, scale: 0.5}\n"
              "  margin: 0.05 m\n"
              "  mount: {part: pylon}\n"
@@ -66,7 +74,7 @@ static void write_case(const char *name, const char *store_extra)
              "      S: [0]\n"
              "      T: [ISA+15]\n"
              "      A: [1000]\n",
-             JT_TEST_DATA_DIR, JT_TEST_DATA_DIR, JT_TEST_DATA_DIR);
+             JT_TEST_DATA_DIR, JT_TEST_DATA_DIR, rotor, JT_TEST_DATA_DIR);
     jt_test_write_in(dir, name, b, extra, NULL, 0);
     free(b);
     free(a);
@@ -101,6 +109,11 @@ static void test_polar(void **state)
     assert_non_null(out);
     assert_true(strlen(out) > 0);
     free(out);
+}
+
+static void write_case(const char *name, const char *store_extra)
+{
+    write_case_rotor(name, store_extra, "");
 }
 
 static void test_trim_and_drop(void **state)
@@ -272,6 +285,100 @@ static void test_inflow_beyond_the_cfd_data(void **state)
     free(json);
 }
 
+/* The main_rotor part's figure in clear's JSON. */
+static double rotor_min_distance(const char *json)
+{
+    const char *at = strstr(json, "{\"part\": \"main_rotor\"");
+    assert_non_null(at);
+    return jt_test_json_number(at, "min_distance_m");
+}
+
+/* `jettison clear` on a drop file cones and tilts the main rotor by the flapping the file holds,
+ * as `jettison run` does (clearance.main_rotor). Oracle: the library's own steps on the same
+ * inputs (the file's flapping over its samples, jt_rotor_part_mesh with the Puma's rotor, the
+ * rotor part checked on its own), and the figure differs from the rotor as meshed. */
+static void test_clear_flapped_rotor(void **state)
+{
+    (void)state;
+    const char *rotor_part = "    - {file: " JT_TEST_DATA_DIR "/meshes/cube_binary.stl, name: "
+                             "main_rotor, origin: [-0.0375 m, 0 m, -2.157 m], scale: 3}\n";
+    char flat_rotor[1024];
+    snprintf(flat_rotor, sizeof flat_rotor, "%s", rotor_part);
+    write_case_rotor("flat.yaml", "", flat_rotor);
+    char flapped[1024];
+    snprintf(flapped, sizeof flapped, "%s  main_rotor: {part: main_rotor}\n", rotor_part);
+    write_case_rotor("rotor.yaml", "", flapped);
+    char flat_case[512], rotor_case[512], h5[512];
+    in_dir(flat_case, sizeof flat_case, "flat.yaml");
+    in_dir(rotor_case, sizeof rotor_case, "rotor.yaml");
+    in_dir(h5, sizeof h5, "rotor-drop.h5");
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "drop", rotor_case, "--V", "100kt", "-o",
+                                         h5, NULL});
+    jt_test_output flat = jt_test_run_output(
+        (const char *const[]){JT_CLI_PATH, "clear", flat_case, h5, "--json", NULL});
+    jt_test_output cone = jt_test_run_output(
+        (const char *const[]){JT_CLI_PATH, "clear", rotor_case, h5, "--json", NULL});
+    if (flat.code != 0 || cone.code != 0) {
+        printf("# %s\n# %s\n", flat.err, cone.err);
+    }
+    assert_int_equal(flat.code, 0);
+    assert_int_equal(cone.code, 0);
+    double d_flat = rotor_min_distance(flat.out), d_cone = rotor_min_distance(cone.out);
+    /* the library's steps */
+    jt_units *u = NULL;
+    jt_error err = {0};
+    assert_int_equal(jt_units_create(&u, &err), JT_OK);
+    jt_drop_case *dc = NULL;
+    jt_clear_case *cc = NULL;
+    assert_int_equal(jt_drop_case_load(rotor_case, u, &dc, &err), JT_OK);
+    assert_int_equal(jt_clear_case_load(rotor_case, NULL, u, NULL, &cc, &err), JT_OK);
+    double(*beta)[3] = NULL;
+    int n = 0;
+    assert_int_equal(jt_drop_read_flapping(h5, &beta, &n, &err), JT_OK);
+    const jt_heli *h = &jt_drop_helicopter(dc)->heli;
+    const jt_clear_rotor *cr = jt_clear_case_rotor(cc);
+    jt_rotor_geom g = {.hub_heli = h->main.hub_heli,
+                       .shaft_tilt = h->main.shaft_tilt,
+                       .direction = h->main.direction,
+                       .radius = h->main.radius,
+                       .hinge_offset = cr->hinge_offset,
+                       .thickness = cr->thickness};
+    jt_flap_range range;
+    jt_flap_range_init(&range);
+    for (int k = 0; k < n; k++) {
+        assert_int_equal(jt_flap_range_add(&range, beta[k], &err), JT_OK);
+    }
+    const jt_mesh *heli = jt_clear_case_helicopter(cc);
+    int part = cr->part;
+    jt_mesh *rotor = NULL;
+    assert_int_equal(jt_rotor_part_mesh(heli, part, &g, &range, beta[0], false, &rotor, &err),
+                     JT_OK);
+    jt_rel_motion motion;
+    jt_drop_separation sep;
+    assert_int_equal(jt_drop_read_motion(h5, &motion, &sep, &err), JT_OK);
+    jt_mass_props store = jt_drop_store_mass(dc);
+    jt_clear_traj_opts o = jt_clear_case_opts(cc, &store, 0, sep.reached ? sep.t : INFINITY);
+    o.skip_a = NULL;
+    o.mount_part = -1;
+    jt_clear_traj_result r = {0};
+    assert_int_equal(jt_clear_trajectory(rotor, jt_clear_case_store(cc), &motion, &o, &r, &err),
+                     JT_OK);
+    printf("# main rotor at 100 kt: coning %.2f deg; closest %.6f m flapped (the library's own "
+           "%.6f m), %.6f m as meshed\n",
+           beta[0][0] / JT_DEG, d_cone, r.parts[0].min.distance, d_flat);
+    assert_close(d_cone, r.parts[0].min.distance, 1e-9);
+    assert_true(fabs(d_cone - d_flat) > 1e-3);
+    jt_clear_traj_result_free(&r);
+    jt_rel_motion_free(&motion);
+    jt_mesh_destroy(rotor);
+    free(beta);
+    jt_clear_case_destroy(cc);
+    jt_drop_case_destroy(dc);
+    jt_units_destroy(u);
+    jt_test_output_free(&flat);
+    jt_test_output_free(&cone);
+}
+
 static int setup(void **state)
 {
     (void)state;
@@ -295,6 +402,7 @@ int main(void)
         cmocka_unit_test(test_trim_and_drop),    cmocka_unit_test(test_mesh_info),
         cmocka_unit_test(test_envelope_and_views), cmocka_unit_test(test_inputs_outside_case_folder),
         cmocka_unit_test(test_inflow_beyond_the_cfd_data),
+        cmocka_unit_test(test_clear_flapped_rotor),
     };
     return cmocka_run_group_tests(tests, setup, teardown);
 }
