@@ -263,6 +263,36 @@ static jt_status put_inflow(const jt_h5f *f, const jt_drop_case *c, const jt_dro
     return st;
 }
 
+/* /state: the flight state the drop was run at (SI), its manoeuvre (turn_rate, n) and, with a
+ * ground, its height and the landing (NaN when the store did not land): what a run's export
+ * writes as attributes of its state groups. */
+static jt_status put_state(const jt_h5f *f, const jt_drop_result *r)
+{
+    const jt_trim_query *q = &r->state;
+    bool landed = r->ground && r->landed;
+    const struct {
+        const char *name;
+        double v;
+    } v[] = {{"V", q->V},
+             {"R", q->R},
+             {"S", q->S},
+             {"dt", q->dt},
+             {"altitude", q->altitude},
+             {"turn_rate", q->turn_rate},
+             {"n", 1.0 + q->delta_n},
+             {"H", q->ground ? q->height : NAN},
+             {"t_ground", landed ? r->t_ground : NAN},
+             {"ground_x", landed ? r->ground_pos_ned.x : NAN},
+             {"ground_y", landed ? r->ground_pos_ned.y : NAN}};
+    jt_status st = jt_h5_put_group(f, "/state");
+    for (size_t i = 0; st == JT_OK && i < sizeof v / sizeof v[0]; i++) {
+        char name[32];
+        snprintf(name, sizeof name, "/state/%s", v[i].name);
+        st = jt_h5_put_double(f, name, v[i].v);
+    }
+    return st;
+}
+
 static jt_status write_traj_h5(const jt_h5f *f, const void *ctx)
 {
     const h5_ctx *x = ctx;
@@ -290,7 +320,7 @@ static jt_status write_traj_h5(const jt_h5f *f, const void *ctx)
     st = st == JT_OK ? put_relative(f, x->c, x->r) : st;
     st = st == JT_OK ? put_inflow(f, x->c, x->r) : st;
     st = st == JT_OK ? put_release(f, x->r) : st;
-    return st;
+    return st == JT_OK ? put_state(f, x->r) : st;
 }
 
 jt_status jt_drop_write_h5(const jt_drop_case *c, const jt_drop_result *r, const char *path,

@@ -652,7 +652,8 @@ static void test_helicopter_responds(void **state)
     jt_drop_result_free(&r);
 }
 
-/* The HDF5 file holds the samples bit for bit (read back with the HDF5 C API). */
+/* The HDF5 file holds the samples bit for bit and the flight state (read back with the HDF5 C
+ * API). */
 static void test_h5_output(void **state)
 {
     (void)state;
@@ -681,6 +682,17 @@ static void test_h5_output(void **state)
     free(v);
     H5Sclose(sp);
     H5Dclose(d);
+    /* the flight state: V as run, straight and level (n 1), no ground (NaN) */
+    const char *names[] = {"/state/V", "/state/n", "/state/H", "/state/t_ground"};
+    double want[] = {30, 1, NAN, NAN};
+    for (int k = 0; k < 4; k++) {
+        double x = 0;
+        d = H5Dopen2(f, names[k], H5P_DEFAULT);
+        assert_true(d >= 0);
+        assert_true(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &x) >= 0);
+        H5Dclose(d);
+        assert_true(isnan(want[k]) ? isnan(x) : x == want[k]);
+    }
     H5Fclose(f);
     jt_drop_result_free(&r);
     jt_drop_case_destroy(c);
