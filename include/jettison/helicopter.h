@@ -335,6 +335,11 @@ JT_API void jt_heli_loads(const jt_heli *h, const jt_trim_x *controls, jt_vec3 v
  * state with zero rates, the trim's flapping. Pure. */
 JT_API void jt_heli_flapping(const jt_heli *h, const jt_trim_x *controls, jt_vec3 v_air_heli,
                              jt_vec3 omega_heli, double density, double beta[3]);
+/* The same in ground effect: the reference point height (m, > 0; <= 0: no ground) above a
+ * flat ground with the helicopter at attitude q_ned_from_heli, as jt_heli_fly flies it. */
+JT_API void jt_heli_flapping_ground(const jt_heli *h, const jt_trim_x *controls,
+                                    jt_vec3 v_air_heli, jt_vec3 omega_heli, double density,
+                                    double height, jt_quat q_ned_from_heli, double beta[3]);
 
 /* Adds a carried store to h (docs/helicopter.md, "The loaded helicopter"). JT_ERR_INPUT naming
  * the field ("mass", "position", "inertia", "stores") for a mass that is not > 0 and finite, a

@@ -29,6 +29,17 @@ void jt_heli_flapping(const jt_heli *h, const jt_trim_x *controls, jt_vec3 v_air
     memcpy(beta, lo.main.beta, sizeof lo.main.beta);
 }
 
+void jt_heli_flapping_ground(const jt_heli *h, const jt_trim_x *controls, jt_vec3 v_air_heli,
+                             jt_vec3 omega_heli, double density, double height,
+                             jt_quat q_ned_from_heli, double beta[3])
+{
+    double hub_height =
+        height > 0 ? heli_hub_height(h, height, jt_quat_to_mat3(q_ned_from_heli)) : 0;
+    heli_loads_out lo;
+    heli_loads_eval_ground(h, controls, v_air_heli, omega_heli, density, hub_height, &lo);
+    memcpy(beta, lo.main.beta, sizeof lo.main.beta);
+}
+
 /* ---- the flight ------------------------------------------------------------------------- */
 
 typedef struct fly_ctx {

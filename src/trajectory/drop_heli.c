@@ -84,7 +84,10 @@ void jt_drop_flapping(const jt_drop_case *c, const jt_drop_result *r, double t, 
         return;
     }
     jt_traj_pose p = jt_heli_motion_pose(&r->heli, t - c->delay);
-    jt_vec3 v_heli = jt_quat_rotate(jt_quat_conj(p.q_ned_from_body), p.vel_ned); /* no wind */
+    /* the reference point's velocity (no wind), where the loads are referred */
+    jt_vec3 v_heli = jt_vec3_add(jt_quat_rotate(jt_quat_conj(p.q_ned_from_body), p.vel_ned),
+                                 jt_vec3_cross(p.omega_body,
+                                               jt_vec3_scale(r->heli.mass.cg_body, -1.0)));
     jt_vec3 ref_ned;
     jt_quat q;
     jt_drop_heli_pose(c, r, t, &ref_ned, &q);
@@ -93,6 +96,8 @@ void jt_drop_flapping(const jt_drop_case *c, const jt_drop_result *r, double t, 
     jt_error e = {0};
     double h = jt_geopotential_altitude(jt_geometric_altitude(r->state.altitude) - z);
     if (jt_atmosphere(h, r->state.dt, &air, &e) == JT_OK) { /* the flight was flown in it */
-        jt_heli_flapping(&c->heli.heli, &r->trim.x, v_heli, p.omega_body, air.density, beta);
+        double height = r->ground ? r->ground_z_ned - z : 0; /* the ground effect flown */
+        jt_heli_flapping_ground(&c->heli.heli, &r->trim.x, v_heli, p.omega_body, air.density,
+                                height, q, beta);
     }
 }

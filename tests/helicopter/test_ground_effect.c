@@ -11,7 +11,8 @@
  * recovered; (4) equilibrium: the 6DoF helicopter flown from its in-ground-effect trim over the
  * same ground starts unaccelerated (the flight's hub height is the trim's); flown from the free
  * trim over the ground it climbs (more thrust at the same collective); (5) the height is checked:
- * a ground with height <= 0 is refused. */
+ * a ground with height <= 0 is refused. (6) jt_heli_flapping_ground at the trim over a ground
+ * is the trim's flapping. */
 #include "jt_test.h"
 
 #include "helicopter/heli_impl.h"
@@ -68,6 +69,17 @@ static void test_hover_cheeseman_bennett(void **state)
             assert_close(saved / induced, 1, 1e-3);
             assert_true(t.power < free.power);
             assert_int_equal((t.validity >> JT_VALIDITY_GROUND_EFFECT) & 1u, z < 0.5 * R);
+            /* the flapping the loads are solved with over that ground is the trim's, and it
+               differs from the free rotor's at the same controls (less inflow, more coning) */
+            double beta[3], beta_free[3];
+            jt_quat att = jt_quat_from_euler321(t.psi, t.x.theta, t.x.phi);
+            jt_vec3 rest = jt_vec3_make(0, 0, 0);
+            jt_heli_flapping_ground(&h, &t.x, t.v_heli, rest, rho0, H, att, beta);
+            jt_heli_flapping(&h, &t.x, t.v_heli, rest, rho0, beta_free);
+            assert_close(beta[0], t.beta0, 1e-12);
+            assert_close(beta[1], t.beta1c, 1e-12);
+            assert_close(beta[2], t.beta1s, 1e-12);
+            assert_true(beta[0] > beta_free[0] + 1e-5);
         }
     }
 }
