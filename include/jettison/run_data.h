@@ -97,6 +97,7 @@ typedef struct jt_run_traj {
     jt_quat *store_q_ned;   /* q_ned_from_store */
     jt_vec3 *heli_pos_ned;  /* the helicopter's reference point, NED, m */
     jt_quat *heli_q_ned;    /* q_ned_from_heli */
+    double (*flapping)[3];  /* the main rotor's: beta0, beta1c, beta1s (rad; NaN: a trim table) */
     jt_rel_motion rel;      /* the store's c.g. relative to the helicopter, in helicopter axes:
                                what phase B checked; jt_clear_motion_pose places the store mesh
                                at any time */
@@ -117,10 +118,18 @@ JT_API void jt_run_traj_free(jt_run_traj *t);
 JT_API const jt_mesh *jt_run_data_helicopter(const jt_run_data *d, int series);
 JT_API const jt_mesh *jt_run_data_store(const jt_run_data *d, int series);
 JT_API jt_vec3 jt_run_data_store_cg(const jt_run_data *d, int series);
+/* The helicopter's mesh of a state as its check saw it: with clearance.main_rotor, the rotor
+ * part flapped over the trajectory's flapping (jt_envelope_rotor_mesh), in *out (free with
+ * jt_mesh_destroy); *out NULL without one (the series' mesh is the state's). JT_ERR_USAGE when
+ * the run was opened without its meshes. */
+JT_API jt_status jt_run_data_state_helicopter(const jt_run_data *d, int series,
+                                              const jt_run_traj *tr, jt_mesh **out,
+                                              jt_error *err);
 /* The store mesh's pose in helicopter axes at time t of a trajectory. */
 JT_API jt_pose jt_run_data_store_pose(const jt_run_data *d, int series, const jt_run_traj *tr,
                                       double t);
-/* The exact closest points of the meshes at time t (helicopter axes), against the helicopter's
+/* The exact closest points of the meshes at time t (helicopter axes; the state's helicopter,
+ * its rotor flapped), against the helicopter's
  * part named heli_part only (the summary's pass_part or min_part_helicopter: the interface is
  * not checked before t_s, so the whole mesh could give another answer), or all parts (NULL). */
 JT_API jt_status jt_run_data_closest(const jt_run_data *d, int series, const jt_run_traj *tr,

@@ -419,8 +419,9 @@ static jt_status alloc_traj(jt_run_traj *t, int n, jt_error *err)
     t->store_q_ned = malloc(sizeof *t->store_q_ned * (size_t)n);
     t->heli_pos_ned = malloc(sizeof *t->heli_pos_ned * (size_t)n);
     t->heli_q_ned = malloc(sizeof *t->heli_q_ned * (size_t)n);
+    t->flapping = malloc(sizeof *t->flapping * (size_t)n);
     if (t->t == NULL || t->store_pos_ned == NULL || t->store_q_ned == NULL ||
-        t->heli_pos_ned == NULL || t->heli_q_ned == NULL) {
+        t->heli_pos_ned == NULL || t->heli_q_ned == NULL || t->flapping == NULL) {
         return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for a trajectory of %d samples", n);
     }
     return JT_OK;
@@ -460,6 +461,9 @@ static jt_status unpack_traj(const jt_run_data *d, sqlite3_stmt *q, jt_run_traj 
         t->store_q_ned[i] = quat_at(col, (int)n, ENV_STORE_Q, i);
         t->heli_pos_ned[i] = vec_at(col, (int)n, ENV_HELI_POS, i);
         t->heli_q_ned[i] = quat_at(col, (int)n, ENV_HELI_Q, i);
+        for (int k = 0; k < 3; k++) {
+            t->flapping[i][k] = col[(size_t)(ENV_HELI_FLAP + k) * n + i];
+        }
     }
     st = st == JT_OK ? env_columns_to_rel(col, (int)n, &t->rel, err) : st;
     free(col);
@@ -537,6 +541,7 @@ void jt_run_traj_free(jt_run_traj *t)
     free(t->store_q_ned);
     free(t->heli_pos_ned);
     free(t->heli_q_ned);
+    free(t->flapping);
     jt_rel_motion_free(&t->rel);
     free(t->history_t);
     free(t->history_d);
@@ -568,10 +573,34 @@ jt_pose jt_run_data_store_pose(const jt_run_data *d, int series, const jt_run_tr
     return jt_clear_motion_pose(&tr->rel, jt_run_data_store_cg(d, series), t);
 }
 
-jt_status jt_run_data_closest(const jt_run_data *d, int series, const jt_run_traj *tr, double t,
-                              const char *heli_part, jt_clear_result *out, jt_error *err)
+jt_status jt_run_data_state_helicopter(const jt_run_data *d, int series, const jt_run_traj *tr,
+                                       jt_mesh **out, jt_error *err)
 {
-    const jt_mesh *h = jt_run_data_helicopter(d, series), *s = jt_run_data_store(d, series);
+    *out = NULL;
+    const jt_clear_case *cc = jt_envelope_clear_case(d->e, series);
+    const jt_mesh *h = jt_run_data_helicopter(d, series);
+    if (h == NULL || cc == NULL) {
+        return jt_fail(err, JT_ERR_USAGE, d->dir, 0, "",
+                       "the run folder was opened without its meshes (load_meshes)");
+    }
+    const jt_clear_rotor *cr = jt_clear_case_rotor(cc);
+    if (cr == NULL) {
+        return JT_OK;
+    }
+    jt_mesh *rotor = NULL;
+    jt_status st = jt_envelope_rotor_mesh(jt_envelope_drop_case(d->e, series), cc,
+                                          (const double(*)[3])tr->flapping, tr->n, &rotor, err);
+    st = st == JT_OK ? jt_mesh_replace_part(h, cr->part, rotor, out, err) : st;
+    jt_mesh_destroy(rotor);
+    return st;
+}
+
+/* jt_run_data_closest against the helicopter's mesh h. */
+static jt_status closest_on(const jt_run_data *d, int series, const jt_mesh *h,
+                            const jt_run_traj *tr, double t, const char *heli_part,
+                            jt_clear_result *out, jt_error *err)
+{
+    const jt_mesh *s = jt_run_data_store(d, series);
     if (h == NULL || s == NULL) {
         return jt_fail(err, JT_ERR_USAGE, d->dir, 0, "",
                        "the run folder was opened without its meshes (load_meshes)");
@@ -599,3 +628,18 @@ jt_status jt_run_data_closest(const jt_run_data *d, int series, const jt_run_tra
     free(skip);
     return st;
 }
+
+jt_status jt_run_data_closest(const jt_run_data *d, int series, const jt_run_traj *tr, double t,
+                              const char *heli_part, jt_clear_result *out, jt_error *err)
+{
+    jt_mesh *flapped = NULL;
+    jt_status st0 = jt_run_data_state_helicopter(d, series, tr, &flapped, err);
+    if (st0 != JT_OK) {
+        return st0;
+    }
+    const jt_mesh *h = flapped != NULL ? flapped : jt_run_data_helicopter(d, series);
+    jt_status st = closest_on(d, series, h, tr, t, heli_part, out, err);
+    jt_mesh_destroy(flapped);
+    return st;
+}
+

@@ -374,6 +374,14 @@ jt_status jt_plot_state_load(const jt_run_data *d, int series, int state, jt_plo
     s->margin = series_margin(d, series);
     s->heli = jt_run_data_helicopter(d, series);
     s->store = jt_run_data_store(d, series);
+    if (s->heli != NULL) { /* as the check saw it: the rotor flapped */
+        st = jt_run_data_state_helicopter(d, series, tr, &s->own_heli, err);
+        s->heli = s->own_heli != NULL ? s->own_heli : s->heli;
+    }
+    if (st != JT_OK) {
+        jt_plot_state_free(s);
+        return st;
+    }
     if (s->store != NULL) {
         s->n_outlines = jt_plot_outline_times(tr, &s->rec, s->heli, s->outline_t);
         for (int i = 0; i < s->n_outlines; i++) {
@@ -396,6 +404,7 @@ void jt_plot_state_free(jt_plot_state_data *s)
         free(tr);
     }
     free(s->own_hist);
+    jt_mesh_destroy(s->own_heli);
     memset(s, 0, sizeof *s);
 }
 

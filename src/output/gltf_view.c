@@ -53,6 +53,7 @@ typedef struct view {
     jt_gltf_opts o;
     jt_state_record rec;
     jt_run_traj tr;
+    jt_mesh *own_heli; /* the state's helicopter when its rotor is flapped (owned), else NULL */
     jt_gltf_shape heli, store;
     int n;                    /* samples */
     float *times;             /* n */
@@ -599,8 +600,11 @@ static jt_status check_inputs(const view *v, const char *path, jt_error *err)
 
 static jt_status decimate_both(view *v, jt_error *err)
 {
-    jt_status st = jt_gltf_decimate(jt_run_data_helicopter(v->d, v->series),
-                                    v->o.max_triangles_heli, "max_triangles_heli", &v->heli, err);
+    jt_status st = jt_run_data_state_helicopter(v->d, v->series, &v->tr, &v->own_heli, err);
+    const jt_mesh *h = v->own_heli != NULL ? v->own_heli : jt_run_data_helicopter(v->d, v->series);
+    st = st == JT_OK ? jt_gltf_decimate(h, v->o.max_triangles_heli, "max_triangles_heli",
+                                        &v->heli, err)
+                     : st;
     return st == JT_OK
                ? jt_gltf_decimate(jt_run_data_store(v->d, v->series), v->o.max_triangles_store,
                                   "max_triangles_store", &v->store, err)
@@ -637,6 +641,7 @@ static void fill_info(const view *v, jt_gltf_info *info)
 static void view_free(view *v)
 {
     jt_run_traj_free(&v->tr);
+    jt_mesh_destroy(v->own_heli);
     jt_gltf_shape_free(&v->heli);
     jt_gltf_shape_free(&v->store);
     free(v->times);

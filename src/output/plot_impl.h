@@ -152,6 +152,7 @@ typedef struct jt_plot_state_data { /* what the plots of one state draw; pointer
     double margin;             /* m; NaN when not known */
     const jt_run_traj *tr;
     const jt_mesh *heli, *store; /* helicopter axes and store mesh frame; NULL: no views */
+    jt_mesh *own_heli;           /* heli when the state's rotor is flapped (owned), else NULL */
     int n_outlines;            /* store outlines drawn, at these times and poses */
     double outline_t[JT_PLOT_OUTLINES];
     jt_pose outline_pose[JT_PLOT_OUTLINES];

@@ -262,7 +262,14 @@ typedef struct frame_ctx {
     jt_camera cam;
     cairo_surface_t *background;
     jt_render_edges edges[2];
+    jt_mesh *own_heli; /* the state's helicopter when its rotor is flapped (owned), else NULL */
 } frame_ctx;
+
+/* The helicopter as the state's check saw it. */
+static const jt_mesh *state_heli(const frame_ctx *c)
+{
+    return c->own_heli != NULL ? c->own_heli : jt_run_data_helicopter(c->d, c->series);
+}
 
 static double font_size(int width)
 {
@@ -367,7 +374,7 @@ static jt_status draw_frame(const frame_ctx *c, double t, cairo_surface_t *s, jt
     cairo_paint(cr);
     cairo_destroy(cr);
     jt_render_body bodies[2] = {
-        {jt_run_data_helicopter(c->d, c->series),
+        {state_heli(c),
          &c->edges[0],
          {jt_mat3_identity(), jt_vec3_make(0, 0, 0)},
          jt_render_heli_colour,
@@ -407,6 +414,8 @@ static jt_status check_request(frame_ctx *c, const double *times, int n, jt_erro
     }
     jt_status st = jt_run_data_state(c->d, c->series, c->state, &c->rec, err);
     st = st == JT_OK ? jt_run_data_trajectory(c->d, c->series, c->state, &c->traj, err) : st;
+    st = st == JT_OK ? jt_run_data_state_helicopter(c->d, c->series, &c->traj, &c->own_heli, err)
+                     : st;
     if (st != JT_OK) {
         return st;
     }
@@ -445,8 +454,8 @@ static jt_status prepare(frame_ctx *c, const jt_camera *cam, const char *backgro
 
 static jt_status build_edges(frame_ctx *c, jt_error *err)
 {
-    jt_status st = jt_render_edges_build(jt_run_data_helicopter(c->d, c->series),
-                                         jt_render_feature_angle, &c->edges[0], err);
+    jt_status st = jt_render_edges_build(state_heli(c), jt_render_feature_angle, &c->edges[0],
+                                         err);
     return st == JT_OK ? jt_render_edges_build(jt_run_data_store(c->d, c->series),
                                                jt_render_feature_angle, &c->edges[1], err)
                        : st;
@@ -510,6 +519,7 @@ jt_status jt_render_state(const jt_run_data *d, int series, int state, const jt_
         cairo_surface_destroy(c.background);
     }
     jt_run_traj_free(&c.traj);
+    jt_mesh_destroy(c.own_heli);
     free(paths);
     free(tmp);
     return st;

@@ -19,6 +19,7 @@
 #include "jettison/clearance.h"
 #include "jettison/drop.h"
 #include "jettison/helicopter.h"
+#include "jettison/run_data.h"
 #include "jettison/units.h"
 
 #include <math.h>
@@ -369,6 +370,42 @@ static void test_clear_flapped_rotor(void **state)
     assert_close(d_cone, r.parts[0].min.distance, 1e-9);
     assert_true(fabs(d_cone - d_flat) > 1e-3);
     jt_clear_traj_result_free(&r);
+    /* the run's views see the state's helicopter as its check did: the rotor part flapped over
+       the stored flight's flapping, vertex for vertex */
+    char run[512];
+    in_dir(run, sizeof run, "rotor-run");
+    jt_test_run_ok((const char *const[]){JT_CLI_PATH, "run", rotor_case, "-o", run, "-q", NULL});
+    jt_run_data *d = jt_test_open_run(run, true);
+    jt_run_traj tr = {0};
+    assert_int_equal(jt_run_data_trajectory(d, 0, 1, &tr, &err), JT_OK);
+    jt_mesh *seen = NULL, *part_mesh = NULL;
+    assert_int_equal(jt_run_data_state_helicopter(d, 0, &tr, &seen, &err), JT_OK);
+    assert_non_null(seen);
+    jt_flap_range_init(&range);
+    for (int k = 0; k < tr.n; k++) {
+        assert_int_equal(jt_flap_range_add(&range, tr.flapping[k], &err), JT_OK);
+    }
+    assert_int_equal(jt_rotor_part_mesh(heli, part, &g, &range, tr.flapping[0], false, &part_mesh,
+                                        &err),
+                     JT_OK);
+    /* the replaced part's triangles come last (jt_mesh_replace_part) */
+    int nt = jt_mesh_triangle_count(part_mesh), first = jt_mesh_triangle_count(seen) - nt;
+    double moved = 0;
+    for (int i = 0; i < nt; i++) {
+        for (int c = 0; c < 3; c++) {
+            jt_vec3 a = jt_mesh_vertex(seen, jt_mesh_triangles(seen)[3 * (first + i) + c]);
+            jt_vec3 b = jt_mesh_vertex(part_mesh, jt_mesh_triangles(part_mesh)[3 * i + c]);
+            jt_vec3 base = jt_mesh_vertex(heli, jt_mesh_triangles(heli)[3 * (first + i) + c]);
+            assert_true(jt_vec3_dist(a, b) == 0);
+            moved = fmax(moved, jt_vec3_dist(a, base));
+        }
+    }
+    printf("# the run's view of state 1: its rotor's vertices moved up to %.3f m\n", moved);
+    assert_true(moved > 1e-3);
+    jt_mesh_destroy(part_mesh);
+    jt_mesh_destroy(seen);
+    jt_run_traj_free(&tr);
+    jt_run_data_close(d);
     jt_rel_motion_free(&motion);
     jt_mesh_destroy(rotor);
     free(beta);
