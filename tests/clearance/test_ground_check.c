@@ -18,15 +18,24 @@
 #include <math.h>
 #include <string.h>
 
-static void test_lowest_vertex_bounds_the_ground(void **state)
+/* The tetrahedron both tests stand on, its vertices in helicopter axes (m). */
+static const double xyz[] = {4, 0, 1.2, -5, 0, 1.0, 0, 2, 0.5, 0, 0, -2};
+
+static jt_mesh *tetrahedron(void)
 {
-    (void)state;
-    const double xyz[] = {4, 0, 1.2, -5, 0, 1.0, 0, 2, 0.5, 0, 0, -2};
     const int tri[] = {0, 1, 2, 0, 3, 1, 1, 3, 2, 2, 3, 0};
     jt_mesh *m = NULL;
     jt_error err = {0};
     jt_mesh_opts o = jt_mesh_opts_default();
     assert_int_equal(jt_mesh_from_arrays(xyz, 4, tri, 4, NULL, NULL, 1, &o, &m, &err), JT_OK);
+    return m;
+}
+
+static void test_lowest_vertex_bounds_the_ground(void **state)
+{
+    (void)state;
+    jt_mesh *m = tetrahedron();
+    jt_error err = {0};
     const double pitches[] = {0, 10 * JT_DEG, -10 * JT_DEG};
     for (int k = 0; k < 3; k++) {
         double th = pitches[k], depth = -INFINITY;
@@ -52,12 +61,8 @@ static void test_lowest_vertex_bounds_the_ground(void **state)
 static void test_descent_reaches_the_ground(void **state)
 {
     (void)state;
-    const double xyz[] = {4, 0, 1.2, -5, 0, 1.0, 0, 2, 0.5, 0, 0, -2};
-    const int tri[] = {0, 1, 2, 0, 3, 1, 1, 3, 2, 2, 3, 0};
-    jt_mesh *m = NULL;
+    jt_mesh *m = tetrahedron();
     jt_error err = {0};
-    jt_mesh_opts o = jt_mesh_opts_default();
-    assert_int_equal(jt_mesh_from_arrays(xyz, 4, tri, 4, NULL, NULL, 1, &o, &m, &err), JT_OK);
     enum { N = 201 };
     double t[N];
     jt_vec3 pos[N];
