@@ -16,6 +16,8 @@ typedef struct jt_store_aero {
                                  store axes (m): 0 when the polar is about the c.g. */
     double clp, cmq, cnr;     /* damping derivatives per rad of p l / 2V etc. (negative damps) */
     double v_floor;           /* the V in l / 2V never drops below this (m/s); default 1 */
+    bool scaled;              /* scale the polar's coefficients (store.polar_scale) */
+    double scale[6];          /* CX CY CZ Cl Cm Cn's factors (when scaled; the polar's 1) */
 } jt_store_aero;
 
 /* Force and moment about the c.g. (store axes) for the store moving at v_air_store relative to

@@ -238,9 +238,10 @@ static jt_status read_mount(jt_drop_case *c, const jt_cfg_node *n, const jt_unit
 static jt_status read_store_mass(jt_drop_case *c, const jt_cfg_node *n, const jt_units *u,
                                  jt_error *err)
 {
-    static const char *const keys[] = {"mass", "cg_offset", "inertia", "polar", "damping",
-                                       "mount", "release", "polar_coverage_warning", "strips",
-                                       NULL};
+    static const char *const keys[] = {"mass",    "cg_offset", "inertia",
+                                       "polar",   "damping",   "mount",
+                                       "release", "polar_coverage_warning", "strips",
+                                       "polar_scale", NULL};
     if (n == NULL) {
         return jt_fail(err, JT_ERR_INPUT, c->path, 0, "store", "missing section 'store:'");
     }
@@ -299,6 +300,25 @@ static jt_status read_strips(jt_drop_case *c, const jt_cfg_node *n, const jt_uni
     return st;
 }
 
+/* polar_scale: {CX: 1, ..., Cn: 1}: factors on the polar's coefficients (what an uncertainty
+ * on the CFD perturbs, docs/flight-mechanics.md "Loads on the store"); each >= 0, 1 by default.
+ * Only a scale other than 1 is applied, so a case without one (or with all 1) is unchanged. */
+static jt_status read_polar_scale(jt_drop_case *c, const jt_cfg_node *n, jt_error *err)
+{
+    static const char *const keys[] = {"CX", "CY", "CZ", "Cl", "Cm", "Cn", NULL};
+    jt_status st = jt_cfg_check_keys(n, keys, err);
+    for (int i = 0; i < JT_NCOEF; i++) {
+        c->aero.scale[i] = 1.0;
+        st = st == JT_OK ? jt_cfg_double(n, keys[i], false, &c->aero.scale[i], err) : st;
+        if (st == JT_OK && (!(c->aero.scale[i] >= 0) || !isfinite(c->aero.scale[i]))) {
+            return jt_cfg_fail(jt_cfg_get(n, keys[i]), err, "expected a factor >= 0 on %s",
+                               keys[i]);
+        }
+        c->aero.scaled = c->aero.scaled || (st == JT_OK && c->aero.scale[i] != 1.0);
+    }
+    return st;
+}
+
 /* The store's aerodynamics and release; read_store_mass has read the rest. */
 static jt_status read_store(jt_drop_case *c, const jt_cfg_node *n, const char *base,
                             const jt_units *u, jt_error *err)
@@ -329,6 +349,9 @@ static jt_status read_store(jt_drop_case *c, const jt_cfg_node *n, const char *b
     c->strips.yaw_rate = jt_cfg_get(d, "cnr") == NULL;
     if (st == JT_OK && jt_cfg_get(n, "strips") != NULL) {
         st = read_strips(c, jt_cfg_get(n, "strips"), u, err);
+    }
+    if (st == JT_OK && jt_cfg_get(n, "polar_scale") != NULL) {
+        st = read_polar_scale(c, jt_cfg_get(n, "polar_scale"), err);
     }
     const jt_cfg_node *r = jt_cfg_get(n, "release");
     if (st == JT_OK && r != NULL) {

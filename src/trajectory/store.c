@@ -19,6 +19,9 @@ void jt_store_aero_forces(const jt_store_aero *a, jt_vec3 v_air_store, jt_vec3 o
     jt_vec3 f = {0, 0, 0}, m = {0, 0, 0};
     if (v > 0) {
         jt_coeffs c = jt_polar_lookup_dir(a->polar, jt_vec3_scale(v_air_store, 1.0 / v));
+        for (int i = 0; a->scaled && i < JT_NCOEF; i++) {
+            c.c[i] *= a->scale[i];
+        }
         f = (jt_vec3){qs * c.c[JT_CX], qs * c.c[JT_CY], qs * c.c[JT_CZ]};
         m = (jt_vec3){qsl * c.c[JT_CL], qsl * c.c[JT_CM], qsl * c.c[JT_CN]};
         m = jt_vec3_add(m, jt_vec3_cross(a->ref_offset_store, f));

@@ -748,6 +748,8 @@ static void test_bad_cases(void **state)
     (void)state;
     expect_error("", "interaction: {difference_vector: {polar: zero.h5}}\n", "kind aero");
     expect_error("  damping: {cmq: -30, cmr: 1}\n", "", "cmr");
+    expect_error("  polar_scale: {CZ: -1}\n", "", "a factor >= 0 on CZ");
+    expect_error("  polar_scale: {CL: 1.1}\n", "", "CL");
     expect_error("", "simulation: {duration: 0 s}\n", "duration > 0");
     expect_error("  release: {lug_travel: 0 mm}\n", "", "lug travel > 0");
     expect_error("  release: {delay: -1 s}\n", "", "delay >= 0");

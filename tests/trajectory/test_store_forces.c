@@ -1,5 +1,6 @@
 /* The store's forces from a polar of known constant coefficients: q S C, the moment transfer to
- * the c.g., the damping derivatives, and ejector pushes over their strokes. */
+ * the c.g., the damping derivatives, the polar's scale factors, and ejector pushes over their
+ * strokes. */
 #include "jt_test.h"
 
 #include "jettison/polar.h"
@@ -35,6 +36,21 @@ static void test_aero(void **state)
     jt_store_aero_forces(&a, (jt_vec3){v * cos(0.2), 0, v * sin(0.2)}, (jt_vec3){0, 2, 0}, rho,
                          &f2, &m2);
     assert_close(m2.y - m.y, qs * 3 * -20 * (2 * 3 / (2 * v)), 1e-8 * qs);
+    /* store.polar_scale: CZ doubled and Cm halved scale those coefficients alone, before the
+       moment transfer (the transfer of the doubled CZ follows it) */
+    jt_store_aero scaled = a;
+    scaled.scaled = true;
+    for (int i = 0; i < JT_NCOEF; i++) {
+        scaled.scale[i] = 1;
+    }
+    scaled.scale[JT_CZ] = 2;
+    scaled.scale[JT_CM] = 0.5;
+    jt_store_aero_forces(&scaled, (jt_vec3){v * cos(0.2), 0, v * sin(0.2)}, (jt_vec3){0, 0, 0},
+                         rho, &f2, &m2);
+    assert_close(f2.x, f.x, 1e-12 * qs);
+    assert_close(f2.z, -0.2 * qs, 1e-9 * qs);
+    assert_close(m2.y, 0.025 * qs * 3 - 0.5 * f2.z, 1e-8 * qs);
+    assert_close(m2.x, m.x, 1e-12 * qs);
     /* still air: no force, damping through the floor speed is q-scaled: zero too */
     jt_store_aero_forces(&a, (jt_vec3){0, 0, 0}, (jt_vec3){1, 1, 1}, rho, &f, &m);
     assert_close(jt_vec3_norm(f), 0, 0);
