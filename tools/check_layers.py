@@ -52,6 +52,7 @@ OWNER = {
     "airflow.h": "trajectory",
     "clearance.h": "clearance",
     "envelope.h": "envelope", "run.h": "envelope", "run_data.h": "envelope",
+    "uncertainty.h": "envelope",
     "output.h": "output", "plots.h": "output", "gltf.h": "output", "render.h": "output",
     "example.h": "example",
     "jettison.h": None,  # the umbrella: for programs over the library, never inside it

@@ -24,6 +24,7 @@
 #include "jettison/envelope.h"  /* steps 2 and 3 over envelopes: the envelope file, its states */
 #include "jettison/run.h"       /* running an envelope: threads, MPI, the database, export */
 #include "jettison/run_data.h"  /* reading a run's records back: states, trajectories, meshes */
+#include "jettison/uncertainty.h" /* the uncertainty of a case: its samples, their statistics */
 #include "jettison/plots.h"  /* polar plots, envelope maps and state plots */
 #include "jettison/gltf.h"   /* one state of a run as an animated glTF file */
 #include "jettison/render.h" /* camera-matched renders of a run's state */
