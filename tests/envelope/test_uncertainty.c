@@ -442,6 +442,9 @@ static void test_determinism(void **state)
     double v0[4];
     assert_int_equal(jt_uq_sample(a, 0, v0, NULL), JT_OK);
     print_message("sample 0: %.17g %.17g %.17g %.17g\n", v0[0], v0[1], v0[2], v0[3]);
+    static const double want[4] = {301.47804654852439, 0.070996497772634032,
+                                   0.066349257438064191, 9.5491382756817416};
+    assert_memory_equal(v0, want, sizeof want);
     jt_uq_destroy(a);
     jt_uq_destroy(b);
     jt_uq_destroy(c);
