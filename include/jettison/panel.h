@@ -82,4 +82,47 @@ JT_API jt_status jt_panel_difference_vector_samples(const jt_panel *p, jt_vec3 p
                                                     const double (*angles_deg)[2], int n,
                                                     const char *path, jt_error *err);
 
+/* ---- the field tabulated on a lattice (docs/estimate-panel.md, "The field along a flight") ----
+ *
+ * A direct query costs O(panels); a store's flight asks for W at its c.g. and its strip stations
+ * at every force evaluation. jt_panel_field tabulates W once at the nodes of a regular lattice
+ * (a box, axes of the panels' frame) and interpolates the nine entries trilinearly in a cell
+ * whose centre is more than near_cells cell diagonals from the surface (a lower bound of the
+ * distance: centroid distance minus the panel's circumradius); a cell nearer the surface, a
+ * point outside the box and a cell with a node inside the body are evaluated directly. Every
+ * node is computed on its own by the same sum, so the table is the same to the bit whatever the
+ * thread count (OpenMP over nodes); immutable after build, any number of threads may query it. */
+typedef struct jt_panel_field jt_panel_field; /* opaque, immutable after build */
+
+typedef struct jt_panel_field_opts {
+    jt_vec3 lo, hi;    /* m: the lattice's box (lo < hi along each axis) */
+    double spacing;    /* m: the nodes' spacing (each axis rounds it down to fit the box) */
+    double near_cells; /* cell diagonals from the surface below which a cell is evaluated
+                          directly: default 1.5 */
+    int max_nodes;     /* refuse more (JT_ERR_INPUT): default 2,000,000 (144 MB of table) */
+} jt_panel_field_opts;
+
+JT_API jt_panel_field_opts jt_panel_field_opts_default(void);
+
+typedef struct jt_panel_field_report {
+    int nodes[3];        /* along x, y, z */
+    long cells, tabulated; /* cells, and those interpolated */
+    long nodes_inside;   /* nodes inside the body */
+    double seconds;      /* wall-clock time of the build */
+} jt_panel_field_report;
+
+/* Tabulates p's W over the box (p is borrowed: it must outlive the field). JT_ERR_INPUT for an
+ * empty box, a spacing <= 0 or more than max_nodes nodes (with the count). */
+JT_API jt_status jt_panel_field_build(const jt_panel *p, const jt_panel_field_opts *opts,
+                                      jt_panel_field **out, jt_error *err);
+JT_API void jt_panel_field_destroy(jt_panel_field *f);
+JT_API const jt_panel_field_report *jt_panel_field_get_report(const jt_panel_field *f);
+
+/* W at point (as jt_panel_disturbance): from the table where the point's cell is tabulated,
+ * else directly. Returns false, with W = 0, for a point inside the body (there the field is not
+ * defined; never an error: a store inside the fuselage is a collision, found elsewhere). */
+JT_API bool jt_panel_field_at(const jt_panel_field *f, jt_vec3 point, jt_mat3 *w);
+/* Whether point's cell is interpolated (false: evaluated directly, or outside the box). */
+JT_API bool jt_panel_field_tabulated(const jt_panel_field *f, jt_vec3 point);
+
 #endif

@@ -18,14 +18,6 @@
 #include <string.h>
 #include <time.h>
 
-struct jt_panel {
-    int n;
-    jt_tri_panel *t;
-    double *sigma; /* sigma[k n + j]: panel j's source density for the unit freestream e_k */
-    double far_ratio;
-    jt_panel_report rep;
-};
-
 jt_panel_opts jt_panel_opts_default(void)
 {
     return (jt_panel_opts){.parts = NULL, .n_parts = 0, .max_panels = 12000, .far_ratio = 10.0};
@@ -317,6 +309,11 @@ void jt_panel_destroy(jt_panel *p)
 const jt_panel_report *jt_panel_get_report(const jt_panel *p)
 {
     return &p->rep;
+}
+
+jt_mat3 jt_panel_induced(const jt_panel *p, jt_vec3 x, double *omega)
+{
+    return induced(p, x, -1, omega);
 }
 
 jt_status jt_panel_disturbance(const jt_panel *p, jt_vec3 point, jt_mat3 *w, jt_error *err)
