@@ -28,7 +28,7 @@ LAYERS = {
     "cfd": ["core"],
     "estimate": ["core", "mesh", "polar"],
     "helicopter": ["core", "atmosphere", "dynamics"],
-    "trajectory": ["core", "atmosphere", "dynamics", "helicopter", "polar"],
+    "trajectory": ["core", "atmosphere", "mesh", "dynamics", "polar", "estimate", "helicopter"],
     "clearance": ["core", "mesh", "dynamics", "trajectory"],
     "envelope": ["core", "atmosphere", "mesh", "dynamics", "polar", "helicopter",
                  "trajectory", "clearance"],

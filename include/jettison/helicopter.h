@@ -165,7 +165,12 @@ JT_API const char *jt_inflow_state_name(jt_inflow_state s);
  *                               the steady helicopter flies its arc with that trim, and over
  *                               the store's flight the path turned by more than
  *                               JT_PULL_UP_ARC_LIMIT: the weight's direction in body axes has
- *                               moved by as much, which the trim does not balance */
+ *                               moved by as much, which the trim does not balance
+ *   fuselage-field:inside       (the drop's, interaction.difference_vector.field: panel) the
+ *                               store's c.g. or a strip station was inside the panelled
+ *                               fuselage at a sample: the panel method's field is not defined
+ *                               there and its gust was taken as 0 (the store is in the
+ *                               fuselage: a collision the clearance step finds) */
 #define JT_TRIM_VALIDITY_LIST(X)                                                                   \
     X(JT_VALIDITY_NEGATIVE_POWER, "negative-power")                                                \
     X(JT_VALIDITY_VORTEX_RING, "vortex-ring")                                                      \
@@ -175,7 +180,8 @@ JT_API const char *jt_inflow_state_name(jt_inflow_state s);
     X(JT_VALIDITY_TAILPLANE, "tailplane-lift-clamped")                                             \
     X(JT_VALIDITY_FIN, "fin-lift-clamped")                                                         \
     X(JT_VALIDITY_GROUND_EFFECT, "ground-effect-fit:height")                                       \
-    X(JT_VALIDITY_PULL_UP_ARC, "pull-up-arc")
+    X(JT_VALIDITY_PULL_UP_ARC, "pull-up-arc")                                                      \
+    X(JT_VALIDITY_FIELD_INSIDE, "fuselage-field:inside")
 typedef enum jt_validity_id { JT_TRIM_VALIDITY_LIST(JT_HELI_LIST_ID) } jt_validity_id;
 /* rad: how far a pull-up's or push-over's path may turn over a flight before pull-up-arc */
 #define JT_PULL_UP_ARC_LIMIT (5.0 * JT_DEG)

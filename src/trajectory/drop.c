@@ -332,6 +332,19 @@ static unsigned arc_validity(const jt_drop_result *r, double t_end)
     return beyond ? 1u << (unsigned)JT_VALIDITY_PULL_UP_ARC : 0u;
 }
 
+/* fuselage-field:inside when the store's c.g. or a strip station was inside the panelled
+ * fuselage at a sample (judged on the samples: a trial step the integrator rejected is not the
+ * flight). */
+static unsigned field_validity(const drop_ctx *x, const jt_drop_result *r)
+{
+    for (int k = 0; x->c->field != NULL && k < r->store.n; k++) {
+        if (!jt_drop_field_defined(x, &r->store.samples[k])) {
+            return 1u << (unsigned)JT_VALIDITY_FIELD_INSIDE;
+        }
+    }
+    return 0u;
+}
+
 jt_status jt_drop_run_until(const jt_drop_case *c, const jt_trim_query *state,
                             const jt_danger_volume *horizon, jt_drop_result *out, jt_error *err)
 {
@@ -389,6 +402,7 @@ static jt_status run_flight(const jt_drop_case *c, const jt_trim_query *state,
                   : fly_store(c, &x, horizon, c->opts.duration, out, err);
     if (st == JT_OK && out->store.n > 0) {
         out->trim.validity |= arc_validity(out, out->store.samples[out->store.n - 1].t);
+        out->trim.validity |= field_validity(&x, out);
     }
     if (st != JT_OK) {
         jt_drop_result_free(out);

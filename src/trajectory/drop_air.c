@@ -23,14 +23,20 @@ static jt_rotor_wake wake_over_ground(const drop_ctx *x, jt_vec3 heli_pos_ned,
 }
 
 /* The downwash of wake and the fuselage's gust at p_heli (heli axes), a point of the store
- * carried at carried_heli: the gust fades as that point moves away from where it was carried
- * (for the c.g. the mount) */
+ * carried at carried_heli: the polar's gust fades as that point moves away from where it was
+ * carried (for the c.g. the mount); the panel method's is its field at p_heli for the air met at
+ * the mount. */
 static jt_vec3 local_wind_heli(const drop_ctx *x, const jt_rotor_wake *wake, jt_vec3 p_heli,
                                jt_vec3 carried_heli)
 {
     jt_vec3 w = {0, 0, 0};
     if (x->has_wake) {
         w = jt_rotor_wake_velocity(wake, p_heli);
+    }
+    if (x->c->field != NULL) {
+        jt_mat3 dist; /* 0 inside the body: jt_drop_field_defined marks such a flight */
+        (void)jt_panel_field_at(x->c->field, p_heli, &dist);
+        return jt_vec3_add(w, jt_mat3_apply(dist, x->u_mount_heli));
     }
     double s = jt_vec3_dist(p_heli, carried_heli);
     return jt_vec3_add(
@@ -119,6 +125,27 @@ void jt_drop_airflow_setup(const jt_drop_case *c, const jt_trim *tr, drop_ctx *x
         x->gust_at_mount_heli =
             jt_fuselage_gust(c->dv_polar, jt_drop_air_at_mount_heli(c, tr, x), 1.0);
     }
+    if (c->field != NULL) {
+        x->u_mount_heli = jt_drop_air_at_mount_heli(c, tr, x);
+    }
+}
+
+bool jt_drop_field_defined(const drop_ctx *x, const jt_traj_sample *s)
+{
+    if (x->c->field == NULL) {
+        return true;
+    }
+    jt_vec3 p_heli;
+    jt_mat3 heli_from_store, w;
+    (void)jt_drop_store_air_velocity(x, s->t, s->pos_ned, s->vel_ned, s->q_ned_from_body, &p_heli,
+                                     &heli_from_store);
+    bool ok = jt_panel_field_at(x->c->field, p_heli, &w);
+    const jt_store_strips *st = &x->c->strips;
+    for (int j = 0; ok && j < jt_store_strip_count(st); j++) {
+        jt_vec3 at = jt_vec3_add(p_heli, jt_mat3_apply(heli_from_store, jt_store_strip_point(st, j)));
+        ok = jt_panel_field_at(x->c->field, at, &w);
+    }
+    return ok;
 }
 
 /* ---- the inflow met ---- */

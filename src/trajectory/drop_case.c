@@ -4,6 +4,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include "jettison/drop.h"
 #include "jettison/config.h"
+#include "jettison/mesh.h"
+#include "jettison/panel.h"
 #include "jettison/polar.h"
 #include "jettison/store.h"
 #include "jettison/units.h"
@@ -21,6 +23,8 @@ void jt_drop_case_destroy(jt_drop_case *c)
         jt_heli_case_free(&c->heli);
         jt_polar_destroy(c->polar);
         jt_polar_destroy(c->dv_polar);
+        jt_panel_field_destroy(c->field);
+        jt_panel_destroy(c->panels);
         free(c);
     }
 }
@@ -389,11 +393,141 @@ static jt_status read_rotor(jt_drop_case *c, const jt_cfg_node *n, const jt_unit
     return st;
 }
 
+/* ---- the fuselage's field by the panel method (difference_vector.field: panel) ---- */
+
+/* parts: [names] of the mesh's parts to panel, into idx (at most max); absent: every part. */
+static jt_status read_parts(const jt_cfg_node *dv, const jt_mesh *m, int *idx, int max, int *n,
+                            jt_error *err)
+{
+    const jt_cfg_node *list = jt_cfg_get(dv, "parts");
+    *n = 0;
+    if (list == NULL) {
+        return JT_OK;
+    }
+    if (jt_cfg_node_kind(list) != JT_CFG_SEQ || jt_cfg_size(list) < 1 ||
+        jt_cfg_size(list) > max) {
+        return jt_cfg_fail(list, err, "expected a list of 1 to %d part names of the mesh", max);
+    }
+    for (int i = 0; i < jt_cfg_size(list); i++) {
+        const char *name = jt_cfg_node_scalar(jt_cfg_at(list, i));
+        int k = -1;
+        for (int j = 0; name != NULL && j < jt_mesh_part_count(m) && k < 0; j++) {
+            k = strcmp(jt_mesh_get_part(m, j)->name, name) == 0 ? j : -1;
+        }
+        if (k < 0) {
+            return jt_cfg_fail(jt_cfg_at(list, i), err, "no part '%s' in the mesh (its first "
+                               "part is '%s')", name != NULL ? name : "",
+                               jt_mesh_get_part(m, 0)->name);
+        }
+        idx[(*n)++] = k;
+    }
+    return JT_OK;
+}
+
+/* The lattice's box (heli axes): lattice.min/max, default the mount from 3 m ahead to 3 m aft,
+ * 2 m to either side, 1.5 m above to 3.5 m below (where a store separating from it flies;
+ * beyond, the field is summed directly), and its spacing (default 0.2 m). */
+static jt_status read_lattice(const jt_drop_case *c, const jt_cfg_node *dv, const jt_units *u,
+                              jt_panel_field_opts *o, jt_error *err)
+{
+    static const char *const keys[] = {"min", "max", "spacing", NULL};
+    const jt_cfg_node *l = jt_cfg_get(dv, "lattice");
+    *o = jt_panel_field_opts_default();
+    o->spacing = 0.2;
+    o->lo = jt_vec3_add(c->mount_heli, (jt_vec3){-3, -2, -1.5});
+    o->hi = jt_vec3_add(c->mount_heli, (jt_vec3){3, 2, 3.5});
+    jt_status st = l != NULL ? jt_cfg_check_keys(l, keys, err) : JT_OK;
+    st = st == JT_OK && l != NULL ? get_vec(l, "min", false, u, "m", &o->lo, err) : st;
+    st = st == JT_OK && l != NULL ? get_vec(l, "max", false, u, "m", &o->hi, err) : st;
+    st = st == JT_OK && l != NULL
+             ? jt_cfg_quantity(l, "spacing", false, u, "m", "m", &o->spacing, err)
+             : st;
+    bool ordered = o->lo.x < o->hi.x && o->lo.y < o->hi.y && o->lo.z < o->hi.z;
+    if (st == JT_OK && !ordered) {
+        return jt_cfg_fail(l, err, "expected min < max along each axis (heli axes, m)");
+    }
+    if (st == JT_OK && !(o->spacing > 0)) {
+        return jt_cfg_fail(jt_cfg_get(l, "spacing"), err, "expected a lattice spacing > 0");
+    }
+    return st;
+}
+
+/* The panels of the mesh's parts and their lattice; any failure at the mesh's line. */
+static jt_status build_field(jt_drop_case *c, const jt_cfg_node *dv, const jt_mesh *m,
+                             const char *path, const jt_units *u, jt_error *err)
+{
+    int parts[64], n_parts = 0;
+    jt_panel_field_opts fo;
+    jt_status st = read_parts(dv, m, parts, 64, &n_parts, err);
+    st = st == JT_OK ? read_lattice(c, dv, u, &fo, err) : st;
+    if (st != JT_OK) {
+        return st;
+    }
+    jt_panel_opts po = jt_panel_opts_default();
+    po.parts = n_parts > 0 ? parts : NULL;
+    po.n_parts = n_parts;
+    jt_error inner;
+    st = jt_panel_build(m, &po, &c->panels, &inner);
+    st = st == JT_OK ? jt_panel_field_build(c->panels, &fo, &c->field, &inner) : st;
+    if (st != JT_OK) {
+        return jt_cfg_fail(jt_cfg_get(dv, "mesh"), err, "'%s': %s", path, inner.message);
+    }
+    jt_mat3 w;
+    if (!jt_panel_field_at(c->field, c->mount_heli, &w)) {
+        return jt_cfg_fail(jt_cfg_get(dv, "mesh"), err, "the store's c.g. on the mount (%g, %g, "
+                           "%g) m is inside the panelled body of '%s': expected the fuselage's "
+                           "surface in helicopter axes (m), the mount outside it",
+                           c->mount_heli.x, c->mount_heli.y, c->mount_heli.z, path);
+    }
+    return JT_OK;
+}
+
+/* field: panel: the keys the polar's gust takes make no sense here (nor the reverse). */
+static jt_status check_field_keys(const jt_cfg_node *dv, bool panel, jt_error *err)
+{
+    static const char *const polar_only[] = {"polar", "fade", "distance", "coverage_warning",
+                                             NULL};
+    static const char *const panel_only[] = {"mesh", "parts", "lattice", NULL};
+    const char *const *wrong = panel ? polar_only : panel_only;
+    for (int i = 0; wrong[i] != NULL; i++) {
+        if (jt_cfg_get(dv, wrong[i]) != NULL) {
+            return jt_cfg_fail(jt_cfg_get(dv, wrong[i]), err,
+                               "'%s' belongs to field: %s; with field: %s give %s", wrong[i],
+                               panel ? "polar" : "panel", panel ? "panel" : "polar",
+                               panel ? "mesh, parts, lattice" : "polar, fade, distance, "
+                                                                "coverage_warning");
+        }
+    }
+    return JT_OK;
+}
+
+static jt_status read_panel_field(jt_drop_case *c, const jt_cfg_node *dv, const char *base,
+                                  const jt_units *u, jt_error *err)
+{
+    const char *rel = NULL;
+    char path[1024];
+    jt_status st = jt_cfg_string(dv, "mesh", false, &rel, err);
+    if (st == JT_OK && rel == NULL) {
+        return jt_cfg_fail(dv, err, "field: panel needs 'mesh': the fuselage's closed surface "
+                           "(helicopter axes, m), coarse (a few thousand triangles)");
+    }
+    st = st == JT_OK ? jt_path_join(base, rel, path, sizeof path, err) : st;
+    jt_mesh *m = NULL;
+    jt_error inner;
+    if (st == JT_OK && jt_mesh_load(path, NULL, &m, &inner) != JT_OK) {
+        st = jt_cfg_fail(jt_cfg_get(dv, "mesh"), err, "%s", inner.message);
+    }
+    st = st == JT_OK ? build_field(c, dv, m, path, u, err) : st;
+    jt_mesh_destroy(m);
+    return st;
+}
+
 static jt_status read_interaction(jt_drop_case *c, const jt_cfg_node *n, const char *base,
                                   const jt_units *u, jt_error *err)
 {
     static const char *const keys[] = {"downwash", "rotor", "difference_vector", NULL};
-    static const char *const dv_keys[] = {"polar", "fade", "distance", "coverage_warning", NULL};
+    static const char *const dv_keys[] = {"field", "polar",   "fade",    "distance",
+                                          "coverage_warning", "mesh", "parts", "lattice", NULL};
     static const char *const fades[] = {"linear", "cosine", "exponential", NULL};
     c->downwash = true;
     c->fade = JT_FADE_COSINE;
@@ -414,8 +548,14 @@ static jt_status read_interaction(jt_drop_case *c, const jt_cfg_node *n, const c
     if (st != JT_OK || dv == NULL) {
         return st;
     }
-    int fade = (int)c->fade;
+    static const char *const fields[] = {"polar", "panel", NULL};
+    int field = 0, fade = (int)c->fade;
     st = jt_cfg_check_keys(dv, dv_keys, err);
+    st = st == JT_OK ? jt_cfg_enum(dv, "field", false, fields, &field, err) : st;
+    st = st == JT_OK ? check_field_keys(dv, field == 1, err) : st;
+    if (st != JT_OK || field == 1) {
+        return st == JT_OK ? read_panel_field(c, dv, base, u, err) : st;
+    }
     c->dv_cov.field = "interaction.difference_vector.polar";
     st = st == JT_OK ? load_polar(dv, "polar", base, JT_KIND_FLOW, &c->dv_polar, &c->dv_cov, err)
                      : st;

@@ -8,6 +8,7 @@
 
 #include "jettison/airflow.h"
 #include "jettison/drop.h"
+#include "jettison/panel.h"
 #include "jettison/store.h"
 
 enum { MAX_EJECTORS = 8 };
@@ -46,6 +47,10 @@ struct jt_drop_case {
     double rotor_radius, rotor_tilt;
     jt_fade_law fade;
     double fade_length; /* m */
+    /* interaction.difference_vector.field: panel (else both NULL): the fuselage's panels and
+       their lattice, built once per loaded case, read by every flight */
+    jt_panel *panels;
+    jt_panel_field *field;
     jt_traj_opts opts;
     jt_gravity gravity;
     bool heli_6dof; /* the helicopter flies in 6DoF after the release (frozen
@@ -63,6 +68,8 @@ typedef struct drop_ctx {
     jt_rotor_wake wake;
     bool has_wake;
     jt_vec3 gust_at_mount_heli; /* the unfaded fuselage gust */
+    jt_vec3 u_mount_heli;       /* field: panel: the air's velocity at the mount (heli axes),
+                                   whose disturbance W(p) u the field gives at p */
     double altitude, dt;        /* geopotential altitude of the release (m), ISA offset (K) */
     double t_offset;            /* s: the flight's time at the integrator's 0 (a re-flight of
                                    a piece of it starts later) */
@@ -131,6 +138,9 @@ jt_vec3 jt_drop_store_air_velocity(const drop_ctx *x, double t, jt_vec3 pos_ned,
  * c.g. at p_heli (store axes), for the strip correction (jt_store_strip_loads). */
 void jt_drop_strip_winds(const drop_ctx *x, double t, jt_vec3 p_heli, jt_mat3 heli_from_store,
                          jt_vec3 *dwind_store);
+/* Whether the panel method's field is defined at the store's c.g. and every strip station at
+ * sample s (true without field: panel): false when one is inside the panelled fuselage. */
+bool jt_drop_field_defined(const drop_ctx *x, const jt_traj_sample *s);
 /* The inflow at the store's sample s (jt_drop_inflow_at). */
 jt_drop_inflow jt_drop_inflow_of(const drop_ctx *x, const jt_traj_sample *s);
 

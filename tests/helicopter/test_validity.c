@@ -119,9 +119,11 @@ static void test_flags_by_definition(void **state)
         seen[JT_VALIDITY_TAIL_VORTEX_RING]++;
     }
     for (int id = 0; id < JT_VALIDITY_COUNT; id++) {
-        /* pull-up-arc is the drop's, over a flight (test_drop_manoeuvre), never a trim's */
-        assert_true(id != JT_VALIDITY_PULL_UP_ARC || seen[id] == 0);
-        if (seen[id] == 0 && id != JT_VALIDITY_PULL_UP_ARC) {
+        /* pull-up-arc and fuselage-field:inside are the drop's, over a flight
+           (test_drop_manoeuvre, test_drop_panel), never a trim's */
+        bool drops = id == JT_VALIDITY_PULL_UP_ARC || id == JT_VALIDITY_FIELD_INSIDE;
+        assert_true(!drops || seen[id] == 0);
+        if (seen[id] == 0 && !drops) {
             fail_msg("no state on the grid raised %s", jt_validity_name(id));
         }
     }
