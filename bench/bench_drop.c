@@ -2,10 +2,16 @@
  * releasing the example fuel tank (its kriging polar built from examples/tank) through the
  * rotor downwash; a 3 s trajectory sampled at 100 Hz. Times the trim alone, and trim + flight,
  * with DOPRI5 (rtol = atol = 1e-8), with RK4 at 1 ms, and with the helicopter flown in 6DoF
- * after the release, median and minimum of N runs, with the store integrator's work counters. A program, not a test: nothing here asserts. */
+ * after the release, median and minimum of N runs, with the store integrator's work counters;
+ * and the fuselage's gust by the panel method along the flight (difference_vector.field:
+ * panel, the example's fuselage at resolution 0.15, ~3.7k panels): the case's build (panels and
+ * lattice), one W directly and from the lattice, and the drops. A program, not a test: nothing
+ * here asserts. */
 #define _DEFAULT_SOURCE /* sysconf, uname, mkdtemp */
 #include "bench_common.h"
 #include "jettison/drop.h"
+#include "jettison/example.h"
+#include "jettison/panel.h"
 #include "jettison/polar_job.h"
 #include "jettison/units.h"
 
@@ -164,6 +170,73 @@ static void run_coverage(const jt_drop_case *c, const jt_trim_query *q, int n_sa
     jt_drop_result_free(&r);
 }
 
+/* The example's fuselage, coarse as its mount.h5 is built (resolution 0.15), as dir/fuselage.stl;
+ * and a direct and a tabulated W at the mount's side (per call, median of RUNS x 1000). */
+static void prepare_panel(const char *dir)
+{
+    jt_example_opts go = jt_example_opts_default();
+    go.resolution = 0.15;
+    jt_mesh *m = NULL;
+    jt_error err = {0};
+    char path[1024];
+    snprintf(path, sizeof path, "%s/fuselage.stl", dir);
+    if (jt_example_helicopter(&go, &m, &err) != JT_OK ||
+        jt_example_write_stl(m, 0, path, &err) != JT_OK) {
+        fail(&err);
+    }
+    jt_mesh_destroy(m);
+}
+
+static void run_field_points(const jt_drop_case *c, const char *dir)
+{
+    (void)c;
+    jt_mesh *m = NULL;
+    jt_panel *p = NULL;
+    jt_panel_field *f = NULL;
+    jt_error err = {0};
+    char path[1024];
+    snprintf(path, sizeof path, "%s/fuselage.stl", dir);
+    jt_panel_field_opts fo = jt_panel_field_opts_default();
+    fo.spacing = 0.2;
+    fo.lo = (jt_vec3){-2.5, -0.4, -0.3};
+    fo.hi = (jt_vec3){3.5, 3.6, 4.7};
+    double t0 = bench_now();
+    if (jt_mesh_load(path, NULL, &m, &err) != JT_OK || jt_panel_build(m, NULL, &p, &err) != JT_OK) {
+        fail(&err);
+    }
+    double t1 = bench_now();
+    if (jt_panel_field_build(p, &fo, &f, &err) != JT_OK) {
+        fail(&err);
+    }
+    double t2 = bench_now();
+    const jt_panel_field_report *r = jt_panel_field_get_report(f);
+    printf("%-28s %8.3f s panels (%d), %.3f s lattice (%d x %d x %d, %ld of %ld cells "
+           "tabulated)\n", "field: panel, build", t1 - t0, jt_panel_get_report(p)->panels,
+           t2 - t1, r->nodes[0], r->nodes[1], r->nodes[2], r->tabulated, r->cells);
+    const jt_vec3 far = {0.5, 2.6, 2.2}; /* 1 m outboard of and below the mount */
+    double td[RUNS], tl[RUNS], median_d, median_l, min;
+    jt_mat3 w;
+    for (int i = 0; i < RUNS; i++) {
+        double a = bench_now();
+        for (int k = 0; k < 20; k++) {
+            (void)jt_panel_disturbance(p, far, &w, &err);
+        }
+        double b = bench_now();
+        for (int k = 0; k < 1000; k++) {
+            (void)jt_panel_field_at(f, far, &w);
+        }
+        td[i] = (b - a) / 20;
+        tl[i] = (bench_now() - b) / 1000;
+    }
+    bench_stats(td, RUNS, &median_d, &min);
+    bench_stats(tl, RUNS, &median_l, &min);
+    printf("%-28s %8.3f us direct, %.3f us from the lattice (tabulated: %s)\n", "  one W",
+           1e6 * median_d, 1e6 * median_l, jt_panel_field_tabulated(f, far) ? "yes" : "no");
+    jt_panel_field_destroy(f);
+    jt_panel_destroy(p);
+    jt_mesh_destroy(m);
+}
+
 int main(void)
 {
     bench_print_machine();
@@ -200,7 +273,26 @@ int main(void)
     run("trim + 6dof + drop, strips", c, &q, NULL);
     run("  ... to the danger volume", c, &q, &puma);
     jt_drop_case_destroy(c);
+    prepare_panel(dir);
+    double t0 = bench_now();
+    c = load_case_with(dir, "{}", "interaction: {difference_vector: {field: panel, mesh: "
+                       "fuselage.stl}}\n", u);
+    printf("%-28s %8.3f s (the mesh, the panels and the lattice)\n", "field: panel, case load",
+           bench_now() - t0);
+    run_field_points(c, dir);
+    run("trim + drop, field: panel", c, &q, NULL);
+    run("  ... to the danger volume", c, &q, &puma);
+    jt_drop_case_destroy(c);
+    char both[512];
+    snprintf(both, sizeof both, "%sinteraction: {difference_vector: {field: panel, mesh: "
+             "fuselage.stl}}\n", strips);
+    c = load_case_with(dir, "{}", both, u);
+    run("trim + drop, panel + strips", c, &q, NULL);
+    run("  ... to the danger volume", c, &q, &puma);
+    jt_drop_case_destroy(c);
     jt_units_destroy(u);
+    snprintf(path, sizeof path, "%s/fuselage.stl", dir);
+    remove(path);
     snprintf(path, sizeof path, "%s/tank.h5", dir);
     remove(path);
     snprintf(path, sizeof path, "%s/case.yaml", dir);

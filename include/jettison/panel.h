@@ -98,7 +98,7 @@ typedef struct jt_panel_field_opts {
     jt_vec3 lo, hi;    /* m: the lattice's box (lo < hi along each axis) */
     double spacing;    /* m: the nodes' spacing (each axis rounds it down to fit the box) */
     double near_cells; /* cell diagonals from the surface below which a cell is evaluated
-                          directly: default 1.5 */
+                          directly: default 1 */
     int max_nodes;     /* refuse more (JT_ERR_INPUT): default 2,000,000 (144 MB of table) */
 } jt_panel_field_opts;
 

@@ -31,7 +31,7 @@ struct jt_panel_field {
 
 jt_panel_field_opts jt_panel_field_opts_default(void)
 {
-    return (jt_panel_field_opts){.spacing = 0.1, .near_cells = 1.5, .max_nodes = 2000000};
+    return (jt_panel_field_opts){.spacing = 0.1, .near_cells = 1.0, .max_nodes = 2000000};
 }
 
 static double wall_seconds(void)

@@ -424,18 +424,18 @@ static jt_status read_parts(const jt_cfg_node *dv, const jt_mesh *m, int *idx, i
     return JT_OK;
 }
 
-/* The lattice's box (heli axes): lattice.min/max, default the mount from 3 m ahead to 3 m aft,
- * 2 m to either side, 1.5 m above to 3.5 m below (where a store separating from it flies;
- * beyond, the field is summed directly), and its spacing (default 0.2 m). */
+/* The lattice's box (heli axes): lattice.min/max, default the mount from 2.5 m ahead to 2.5 m
+ * aft, 1.5 m to either side, 1 m above to 3.5 m below (where a store separating from it and its
+ * strip stations fly; beyond, the field is summed directly), and its spacing (default 0.1 m:
+ * interpolated from 0.26 m off the surface, a pylon's distance). */
 static jt_status read_lattice(const jt_drop_case *c, const jt_cfg_node *dv, const jt_units *u,
                               jt_panel_field_opts *o, jt_error *err)
 {
     static const char *const keys[] = {"min", "max", "spacing", NULL};
     const jt_cfg_node *l = jt_cfg_get(dv, "lattice");
     *o = jt_panel_field_opts_default();
-    o->spacing = 0.2;
-    o->lo = jt_vec3_add(c->mount_heli, (jt_vec3){-3, -2, -1.5});
-    o->hi = jt_vec3_add(c->mount_heli, (jt_vec3){3, 2, 3.5});
+    o->lo = jt_vec3_add(c->mount_heli, (jt_vec3){-2.5, -1.5, -1});
+    o->hi = jt_vec3_add(c->mount_heli, (jt_vec3){2.5, 1.5, 3.5});
     jt_status st = l != NULL ? jt_cfg_check_keys(l, keys, err) : JT_OK;
     st = st == JT_OK && l != NULL ? get_vec(l, "min", false, u, "m", &o->lo, err) : st;
     st = st == JT_OK && l != NULL ? get_vec(l, "max", false, u, "m", &o->hi, err) : st;
@@ -464,13 +464,17 @@ static jt_status build_field(jt_drop_case *c, const jt_cfg_node *dv, const jt_me
         return st;
     }
     jt_panel_opts po = jt_panel_opts_default();
+    po.far_ratio = 5; /* half the cost of 10, the same error against Lamb's spheroid
+                         (test_panel_field) */
     po.parts = n_parts > 0 ? parts : NULL;
     po.n_parts = n_parts;
     jt_error inner;
-    st = jt_panel_build(m, &po, &c->panels, &inner);
-    st = st == JT_OK ? jt_panel_field_build(c->panels, &fo, &c->field, &inner) : st;
-    if (st != JT_OK) {
+    if (jt_panel_build(m, &po, &c->panels, &inner) != JT_OK) {
         return jt_cfg_fail(jt_cfg_get(dv, "mesh"), err, "'%s': %s", path, inner.message);
+    }
+    if (jt_panel_field_build(c->panels, &fo, &c->field, &inner) != JT_OK) {
+        const jt_cfg_node *l = jt_cfg_get(dv, "lattice");
+        return jt_cfg_fail(l != NULL ? l : dv, err, "the lattice: %s", inner.message);
     }
     jt_mat3 w;
     if (!jt_panel_field_at(c->field, c->mount_heli, &w)) {

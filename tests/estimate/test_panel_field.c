@@ -23,14 +23,15 @@ typedef struct fixture {
     jt_panel_field *f;
 } fixture;
 
-/* The 4:1 spheroid (a = 4 m, b = 1 m) of 1872 panels, and its lattice over
- * [-5, 5] x [-2.5, 2.5] x [-2.5, 2.5] m at 0.2 m. */
+/* The 4:1 spheroid (a = 4 m, b = 1 m) of 1872 panels, built as the drop's field is (far_ratio
+ * 5), and its lattice over [-5, 5] x [-2.5, 2.5] x [-2.5, 2.5] m at 0.1 m, near_cells 1 (the
+ * drop's defaults). */
 static jt_panel_field_opts box_opts(void)
 {
     jt_panel_field_opts o = jt_panel_field_opts_default();
     o.lo = jt_vec3_make(-5, -2.5, -2.5);
     o.hi = jt_vec3_make(5, 2.5, 2.5);
-    o.spacing = 0.2;
+    o.spacing = 0.1;
     return o;
 }
 
@@ -39,7 +40,9 @@ static int setup(void **state)
     fixture *fx = calloc(1, sizeof *fx);
     jt_error err;
     fx->m = spheroid_mesh(4, 1, 40, 24, false, 0);
-    assert_int_equal(jt_panel_build(fx->m, NULL, &fx->p, &err), JT_OK);
+    jt_panel_opts po = jt_panel_opts_default();
+    po.far_ratio = 5; /* as the drop's field builds it */
+    assert_int_equal(jt_panel_build(fx->m, &po, &fx->p, &err), JT_OK);
     jt_panel_field_opts o = box_opts();
     assert_int_equal(jt_panel_field_build(fx->p, &o, &fx->f, &err), JT_OK);
     const jt_panel_field_report *r = jt_panel_field_get_report(fx->f);
@@ -81,10 +84,10 @@ static double max_entry_diff(jt_mat3 a, jt_mat3 b)
 }
 
 /* Oracle: the direct sum. The trilinear error is h^2/8 times the second derivative per axis,
- * largest in the cells nearest the surface (1.5 diagonals, 0.5 m here, where the faceted body's
- * field still varies over a panel's size) and near the tips. Measured at h = 0.2 m: the largest
- * entry of W_lattice - W_direct 2.6e-3 (W itself up to ~0.5 there); 9.5e-4 with near_cells 3
- * (half the cells then direct). */
+ * largest in the cells nearest the surface (one diagonal, 0.17 m, here), where the faceted
+ * body's field still varies over a panel's size, and near the tips. Measured, the largest entry
+ * of W_lattice - W_direct over the tabulated points (W itself up to ~0.5 there): 2.6e-3 at
+ * h = 0.1 m and near_cells 1 (1.8e-3 with 1.5, 3.4e-3 with 0.5); 5.6e-3 at h = 0.2 m. */
 static void test_lattice_against_direct(void **state)
 {
     fixture *fx = *state;
