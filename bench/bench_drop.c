@@ -197,9 +197,8 @@ static void run_field_points(const jt_drop_case *c, const char *dir)
     char path[1024];
     snprintf(path, sizeof path, "%s/fuselage.stl", dir);
     jt_panel_field_opts fo = jt_panel_field_opts_default();
-    fo.spacing = 0.2;
-    fo.lo = (jt_vec3){-2.5, -0.4, -0.3};
-    fo.hi = (jt_vec3){3.5, 3.6, 4.7};
+    fo.lo = (jt_vec3){-2.0, 0.1, 0.2}; /* the drop's default box about the mount */
+    fo.hi = (jt_vec3){3.0, 3.1, 4.7};
     double t0 = bench_now();
     if (jt_mesh_load(path, NULL, &m, &err) != JT_OK || jt_panel_build(m, NULL, &p, &err) != JT_OK) {
         fail(&err);

@@ -87,8 +87,8 @@ JT_API jt_status jt_panel_difference_vector_samples(const jt_panel *p, jt_vec3 p
  * A direct query costs O(panels); a store's flight asks for W at its c.g. and its strip stations
  * at every force evaluation. jt_panel_field tabulates W once at the nodes of a regular lattice
  * (a box, axes of the panels' frame) and interpolates the nine entries trilinearly in a cell
- * whose centre is more than near_cells cell diagonals from the surface (a lower bound of the
- * distance: centroid distance minus the panel's circumradius); a cell nearer the surface, a
+ * whose centre is more than near_cells cell diagonals from the surface (the distance to the
+ * nearest panel, less half the diagonal from a node); a cell nearer the surface, a
  * point outside the box and a cell with a node inside the body are evaluated directly. Every
  * node is computed on its own by the same sum, so the table is the same to the bit whatever the
  * thread count (OpenMP over nodes); immutable after build, any number of threads may query it. */
@@ -96,9 +96,10 @@ typedef struct jt_panel_field jt_panel_field; /* opaque, immutable after build *
 
 typedef struct jt_panel_field_opts {
     jt_vec3 lo, hi;    /* m: the lattice's box (lo < hi along each axis) */
-    double spacing;    /* m: the nodes' spacing (each axis rounds it down to fit the box) */
+    double spacing;    /* m: the nodes' spacing (each axis rounds it down to fit the box):
+                          default 0.15 */
     double near_cells; /* cell diagonals from the surface below which a cell is evaluated
-                          directly: default 1 */
+                          directly: default 2 */
     int max_nodes;     /* refuse more (JT_ERR_INPUT): default 2,000,000 (144 MB of table) */
 } jt_panel_field_opts;
 

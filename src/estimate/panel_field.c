@@ -2,11 +2,11 @@
  * docs/estimate-panel.md "The field along a flight"): built once, then a trilinear lookup of the
  * nine entries where the cell is far enough from the surface, the direct sum elsewhere.
  *
- * Build: (1) a lower bound of every node's distance to the surface; (2) a cell is a candidate
- * when that bound at one of its nodes, less half the cell's diagonal, leaves its centre more than
- * near_cells diagonals from the surface; (3) W at the candidates' nodes, each node on its own (the
- * same sum whatever the thread count); (4) a candidate with a node inside the body (then all of
- * it is inside: it does not reach the surface) is not tabulated. */
+ * Build: (1) every node's distance to the surface (to the nearest panel); (2) a cell is a
+ * candidate when that distance at one of its nodes, less half the cell's diagonal, leaves its
+ * centre more than near_cells diagonals from the surface; (3) W at the candidates' nodes, each
+ * node on its own (the same sum whatever the thread count); (4) a candidate with a node inside
+ * the body (then all of it is inside: it does not reach the surface) is not tabulated. */
 #define _POSIX_C_SOURCE 200809L /* clock_gettime */
 
 #include "jettison/panel.h"
@@ -31,7 +31,7 @@ struct jt_panel_field {
 
 jt_panel_field_opts jt_panel_field_opts_default(void)
 {
-    return (jt_panel_field_opts){.spacing = 0.1, .near_cells = 1.0, .max_nodes = 2000000};
+    return (jt_panel_field_opts){.spacing = 0.15, .near_cells = 2.0, .max_nodes = 2000000};
 }
 
 static double wall_seconds(void)
@@ -58,12 +58,45 @@ static jt_vec3 node_point(const jt_panel_field *f, long id)
     return (jt_vec3){f->lo.x + i * f->h.x, f->lo.y + j * f->h.y, f->lo.z + k * f->h.z};
 }
 
-/* min over panels of |x - c| - circumradius: never more than the distance to the surface */
-static double surface_distance_bound(const jt_panel *p, const double *radius, jt_vec3 x)
+static double segment_distance(jt_vec3 x, jt_vec3 a, jt_vec3 b)
 {
-    double d = INFINITY;
+    jt_vec3 ab = jt_vec3_sub(b, a);
+    double t = jt_vec3_dot(jt_vec3_sub(x, a), ab) / jt_vec3_dot(ab, ab);
+    t = t < 0 ? 0 : (t > 1 ? 1 : t);
+    return jt_vec3_dist(x, jt_vec3_add(a, jt_vec3_scale(ab, t)));
+}
+
+/* The distance from x to the flat triangle t: to its plane where x projects inside it, else to
+ * the nearest of its edges. */
+static double triangle_distance(const jt_tri_panel *t, jt_vec3 x)
+{
+    double h = jt_vec3_dot(jt_vec3_sub(x, t->q[0]), t->n);
+    jt_vec3 p = jt_vec3_sub(x, jt_vec3_scale(t->n, h));
+    bool inside = true;
+    for (int e = 0; e < 3; e++) { /* p left of each edge, seen along n (counter-clockwise) */
+        jt_vec3 a = t->q[e], b = t->q[(e + 1) % 3];
+        inside = inside && jt_vec3_dot(jt_vec3_cross(jt_vec3_sub(b, a), jt_vec3_sub(p, a)),
+                                       t->n) >= 0;
+    }
+    if (inside) {
+        return fabs(h);
+    }
+    return fmin(segment_distance(x, t->q[0], t->q[1]),
+                fmin(segment_distance(x, t->q[1], t->q[2]), segment_distance(x, t->q[2], t->q[0])));
+}
+
+/* The distance from x to the surface: the nearest centroid bounds it from above, so only the
+ * panels whose centroid distance less their circumradius is below that bound can be nearer. */
+static double surface_distance(const jt_panel *p, const double *radius, jt_vec3 x)
+{
+    double upper = INFINITY, d = INFINITY;
     for (int j = 0; j < p->n; j++) {
-        d = fmin(d, jt_vec3_dist(x, p->t[j].c) - radius[j]);
+        upper = fmin(upper, jt_vec3_dist(x, p->t[j].c));
+    }
+    for (int j = 0; j < p->n; j++) {
+        if (jt_vec3_dist(x, p->t[j].c) - radius[j] <= upper) {
+            d = fmin(d, triangle_distance(&p->t[j], x));
+        }
     }
     return d;
 }
@@ -114,7 +147,7 @@ static void mark_candidates(jt_panel_field *f, const double *radius, double near
     long nodes = (long)f->n[0] * f->n[1] * f->n[2];
 #pragma omp parallel for schedule(static)
     for (long id = 0; id < nodes; id++) {
-        dist[id] = surface_distance_bound(f->p, radius, node_point(f, id));
+        dist[id] = surface_distance(f->p, radius, node_point(f, id));
     }
     double diag = jt_vec3_norm(f->h);
     for (int k = 0; k + 1 < f->n[2]; k++) {

@@ -35,7 +35,7 @@ static jt_vec3 local_wind_heli(const drop_ctx *x, const jt_rotor_wake *wake, jt_
     }
     if (x->c->field != NULL) {
         jt_mat3 dist; /* 0 inside the body: jt_drop_field_defined marks such a flight */
-        (void)jt_panel_field_at(x->c->field, p_heli, &dist);
+        (void)jt_drop_field_at(x->c, p_heli, &dist);
         return jt_vec3_add(w, jt_mat3_apply(dist, x->u_mount_heli));
     }
     double s = jt_vec3_dist(p_heli, carried_heli);
@@ -130,6 +130,14 @@ void jt_drop_airflow_setup(const jt_drop_case *c, const jt_trim *tr, drop_ctx *x
     }
 }
 
+bool jt_drop_field_at(const jt_drop_case *c, jt_vec3 p_heli, jt_mat3 *w)
+{
+    if (jt_panel_field_tabulated(c->field, p_heli)) {
+        return jt_panel_field_at(c->field, p_heli, w);
+    }
+    return jt_panel_field_at(c->field_far, p_heli, w); /* its table, or the direct sum */
+}
+
 bool jt_drop_field_defined(const drop_ctx *x, const jt_traj_sample *s)
 {
     if (x->c->field == NULL) {
@@ -139,11 +147,12 @@ bool jt_drop_field_defined(const drop_ctx *x, const jt_traj_sample *s)
     jt_mat3 heli_from_store, w;
     (void)jt_drop_store_air_velocity(x, s->t, s->pos_ned, s->vel_ned, s->q_ned_from_body, &p_heli,
                                      &heli_from_store);
-    bool ok = jt_panel_field_at(x->c->field, p_heli, &w);
+    bool ok = jt_drop_field_at(x->c, p_heli, &w);
     const jt_store_strips *st = &x->c->strips;
     for (int j = 0; ok && j < jt_store_strip_count(st); j++) {
-        jt_vec3 at = jt_vec3_add(p_heli, jt_mat3_apply(heli_from_store, jt_store_strip_point(st, j)));
-        ok = jt_panel_field_at(x->c->field, at, &w);
+        jt_vec3 r = jt_store_strip_point(st, j);
+        jt_vec3 at = jt_vec3_add(p_heli, jt_mat3_apply(heli_from_store, r));
+        ok = jt_drop_field_at(x->c, at, &w);
     }
     return ok;
 }

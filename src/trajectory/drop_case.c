@@ -24,6 +24,7 @@ void jt_drop_case_destroy(jt_drop_case *c)
         jt_polar_destroy(c->polar);
         jt_polar_destroy(c->dv_polar);
         jt_panel_field_destroy(c->field);
+        jt_panel_field_destroy(c->field_far);
         jt_panel_destroy(c->panels);
         free(c);
     }
@@ -452,7 +453,30 @@ static jt_status read_lattice(const jt_drop_case *c, const jt_cfg_node *dv, cons
     return st;
 }
 
-/* The panels of the mesh's parts and their lattice; any failure at the mesh's line. */
+/* The coarse lattice around the whole panelled body: its box grown by FAR_MARGIN, every
+ * FAR_SPACING (where a store beside the fuselage flies along it, beyond the fine lattice). */
+#define FAR_MARGIN 2.0  /* m */
+#define FAR_SPACING 0.4 /* m */
+static jt_panel_field_opts far_lattice(const jt_mesh *m, const int *parts, int n_parts)
+{
+    jt_panel_field_opts o = jt_panel_field_opts_default();
+    o.spacing = FAR_SPACING;
+    o.near_cells = 1.5;
+    o.lo = (jt_vec3){INFINITY, INFINITY, INFINITY};
+    o.hi = (jt_vec3){-INFINITY, -INFINITY, -INFINITY};
+    for (int i = 0; i < (n_parts > 0 ? n_parts : jt_mesh_part_count(m)); i++) {
+        const jt_mesh_part *p = jt_mesh_get_part(m, n_parts > 0 ? parts[i] : i);
+        o.lo = (jt_vec3){fmin(o.lo.x, p->bbox_min.x), fmin(o.lo.y, p->bbox_min.y),
+                         fmin(o.lo.z, p->bbox_min.z)};
+        o.hi = (jt_vec3){fmax(o.hi.x, p->bbox_max.x), fmax(o.hi.y, p->bbox_max.y),
+                         fmax(o.hi.z, p->bbox_max.z)};
+    }
+    o.lo = jt_vec3_sub(o.lo, (jt_vec3){FAR_MARGIN, FAR_MARGIN, FAR_MARGIN});
+    o.hi = jt_vec3_add(o.hi, (jt_vec3){FAR_MARGIN, FAR_MARGIN, FAR_MARGIN});
+    return o;
+}
+
+/* The panels of the mesh's parts and their lattices; any failure at the mesh's line. */
 static jt_status build_field(jt_drop_case *c, const jt_cfg_node *dv, const jt_mesh *m,
                              const char *path, const jt_units *u, jt_error *err)
 {
@@ -475,6 +499,10 @@ static jt_status build_field(jt_drop_case *c, const jt_cfg_node *dv, const jt_me
     if (jt_panel_field_build(c->panels, &fo, &c->field, &inner) != JT_OK) {
         const jt_cfg_node *l = jt_cfg_get(dv, "lattice");
         return jt_cfg_fail(l != NULL ? l : dv, err, "the lattice: %s", inner.message);
+    }
+    jt_panel_field_opts far = far_lattice(m, parts, n_parts);
+    if (jt_panel_field_build(c->panels, &far, &c->field_far, &inner) != JT_OK) {
+        return jt_cfg_fail(jt_cfg_get(dv, "mesh"), err, "the body's lattice: %s", inner.message);
     }
     jt_mat3 w;
     if (!jt_panel_field_at(c->field, c->mount_heli, &w)) {

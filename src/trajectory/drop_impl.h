@@ -50,7 +50,9 @@ struct jt_drop_case {
     /* interaction.difference_vector.field: panel (else both NULL): the fuselage's panels and
        their lattice, built once per loaded case, read by every flight */
     jt_panel *panels;
-    jt_panel_field *field;
+    jt_panel_field *field;     /* fine, around the mount (interaction...lattice) */
+    jt_panel_field *field_far; /* coarse, around the whole body: where a store goes along the
+                                  fuselage, off the fine lattice */
     jt_traj_opts opts;
     jt_gravity gravity;
     bool heli_6dof; /* the helicopter flies in 6DoF after the release (frozen
@@ -138,6 +140,9 @@ jt_vec3 jt_drop_store_air_velocity(const drop_ctx *x, double t, jt_vec3 pos_ned,
  * c.g. at p_heli (store axes), for the strip correction (jt_store_strip_loads). */
 void jt_drop_strip_winds(const drop_ctx *x, double t, jt_vec3 p_heli, jt_mat3 heli_from_store,
                          jt_vec3 *dwind_store);
+/* W at p_heli (field: panel): from the fine lattice where it is tabulated, else the coarse
+ * one's (which sums directly where it is not tabulated); false and 0 inside the body. */
+bool jt_drop_field_at(const jt_drop_case *c, jt_vec3 p_heli, jt_mat3 *w);
 /* Whether the panel method's field is defined at the store's c.g. and every strip station at
  * sample s (true without field: panel): false when one is inside the panelled fuselage. */
 bool jt_drop_field_defined(const drop_ctx *x, const jt_traj_sample *s);

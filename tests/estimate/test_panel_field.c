@@ -24,14 +24,13 @@ typedef struct fixture {
 } fixture;
 
 /* The 4:1 spheroid (a = 4 m, b = 1 m) of 1872 panels, built as the drop's field is (far_ratio
- * 5), and its lattice over [-5, 5] x [-2.5, 2.5] x [-2.5, 2.5] m at 0.1 m, near_cells 1 (the
- * drop's defaults). */
+ * 5), and its lattice over [-5, 5] x [-2.5, 2.5] x [-2.5, 2.5] m at the defaults the drop uses
+ * (0.15 m, near_cells 2). */
 static jt_panel_field_opts box_opts(void)
 {
     jt_panel_field_opts o = jt_panel_field_opts_default();
     o.lo = jt_vec3_make(-5, -2.5, -2.5);
     o.hi = jt_vec3_make(5, 2.5, 2.5);
-    o.spacing = 0.1;
     return o;
 }
 
@@ -84,10 +83,10 @@ static double max_entry_diff(jt_mat3 a, jt_mat3 b)
 }
 
 /* Oracle: the direct sum. The trilinear error is h^2/8 times the second derivative per axis,
- * largest in the cells nearest the surface (one diagonal, 0.17 m, here), where the faceted
+ * largest in the cells nearest the surface (two diagonals, 0.52 m, here), where the faceted
  * body's field still varies over a panel's size, and near the tips. Measured, the largest entry
- * of W_lattice - W_direct over the tabulated points (W itself up to ~0.5 there): 2.6e-3 at
- * h = 0.1 m and near_cells 1 (1.8e-3 with 1.5, 3.4e-3 with 0.5); 5.6e-3 at h = 0.2 m. */
+ * of W_lattice - W_direct over the tabulated points (W itself up to ~0.5 there): 2.4e-3 at
+ * h = 0.15 m, near_cells 2 (5.0e-3 with 1.5); 2.6e-3 at h = 0.1 m, near_cells 1.5. */
 static void test_lattice_against_direct(void **state)
 {
     fixture *fx = *state;
@@ -116,7 +115,7 @@ static void test_lattice_against_direct(void **state)
     printf("%d points tabulated, %d direct; max |W_lattice - W_direct| %.2e\n", tabulated, direct,
            worst);
     assert_true(tabulated > 2000);
-    assert_true(worst < 3.5e-3);
+    assert_true(worst < 3e-3);
 }
 
 /* Oracle: Lamb's closed form for the 4:1 spheroid, axial (x) and cross flow (y, z), at points
