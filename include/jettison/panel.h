@@ -89,7 +89,8 @@ JT_API jt_status jt_panel_difference_vector_samples(const jt_panel *p, jt_vec3 p
  * (a box, axes of the panels' frame) and interpolates the nine entries trilinearly in a cell
  * whose centre is more than near_cells cell diagonals from the surface (the distance to the
  * nearest panel, less half the diagonal from a node); a cell nearer the surface, a
- * point outside the box and a cell with a node inside the body are evaluated directly. Every
+ * point outside the box and a cell with a node inside the body are evaluated directly, but for
+ * a cell wholly inside (every node inside, none within a diagonal of the surface): 0. Every
  * node is computed on its own by the same sum, so the table is the same to the bit whatever the
  * thread count (OpenMP over nodes); immutable after build, any number of threads may query it. */
 typedef struct jt_panel_field jt_panel_field; /* opaque, immutable after build */
@@ -123,7 +124,8 @@ JT_API const jt_panel_field_report *jt_panel_field_get_report(const jt_panel_fie
  * else directly. Returns false, with W = 0, for a point inside the body (there the field is not
  * defined; never an error: a store inside the fuselage is a collision, found elsewhere). */
 JT_API bool jt_panel_field_at(const jt_panel_field *f, jt_vec3 point, jt_mat3 *w);
-/* Whether point's cell is interpolated (false: evaluated directly, or outside the box). */
+/* Whether point's cell is answered from the table: interpolated, or wholly inside the body
+ * (false: summed directly, or outside the box). */
 JT_API bool jt_panel_field_tabulated(const jt_panel_field *f, jt_vec3 point);
 
 #endif

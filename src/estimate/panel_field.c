@@ -19,13 +19,15 @@
 #include <string.h>
 #include <time.h>
 
+enum { CELL_DIRECT = 0, CELL_TABLE = 1, CELL_INSIDE = 2 };
+
 struct jt_panel_field {
     const jt_panel *p;
     jt_vec3 lo, h; /* the box's low corner and the nodes' spacing per axis (m) */
     int n[3];
     double *w;             /* 9 per node, row-major W */
     unsigned char *inside; /* per node */
-    unsigned char *tab;    /* per cell: interpolated */
+    unsigned char *tab;    /* per cell: CELL_DIRECT, CELL_TABLE or CELL_INSIDE */
     jt_panel_field_report rep;
 };
 
@@ -177,9 +179,11 @@ static bool node_needed(const jt_panel_field *f, int i, int j, int k)
     return false;
 }
 
-/* Steps (3) and (4). */
-static void tabulate(jt_panel_field *f)
+/* Steps (3) and (4); and the cells wholly inside the body: every node inside and none within a
+ * diagonal of the surface (so the cell does not reach it), marked CELL_INSIDE. */
+static void tabulate(jt_panel_field *f, const double *dist)
 {
+    double diag = jt_vec3_norm(f->h);
     long nodes = (long)f->n[0] * f->n[1] * f->n[2];
 #pragma omp parallel for schedule(dynamic, 64)
     for (long id = 0; id < nodes; id++) {
@@ -187,7 +191,9 @@ static void tabulate(jt_panel_field *f)
             k = (int)(id / ((long)f->n[0] * f->n[1]));
         double om = 0;
         jt_mat3 w = {{{0}}};
-        if (node_needed(f, i, j, k)) {
+        /* a node off every candidate but at a cell's depth inside the body: only its solid
+           angle is wanted (a cell wholly inside answers 0 without a sum) */
+        if (node_needed(f, i, j, k) || dist[id] > diag) {
             w = jt_panel_induced(f->p, node_point(f, id), &om);
         }
         f->inside[id] = om < -2.0 * JT_PI;
@@ -197,10 +203,15 @@ static void tabulate(jt_panel_field *f)
         for (int j = 0; j + 1 < f->n[1]; j++) {
             for (int i = 0; i + 1 < f->n[0]; i++) {
                 unsigned char *t = &f->tab[cell_index(f, i, j, k)];
-                for (int c = 0; *t && c < 8; c++) {
-                    *t = !f->inside[node_index(f, i + (c & 1), j + ((c >> 1) & 1), k + (c >> 2))];
+                bool all_in = true, deep = true;
+                for (int c = 0; c < 8; c++) {
+                    long id = node_index(f, i + (c & 1), j + ((c >> 1) & 1), k + (c >> 2));
+                    *t = *t && !f->inside[id];
+                    all_in = all_in && f->inside[id];
+                    deep = deep && dist[id] > diag;
                 }
-                f->rep.tabulated += *t;
+                *t = all_in && deep ? CELL_INSIDE : *t;
+                f->rep.tabulated += *t == CELL_TABLE;
             }
         }
     }
@@ -224,7 +235,7 @@ static jt_status fill(jt_panel_field *f, const jt_panel_field_opts *o, jt_error 
     }
     if (st == JT_OK) {
         mark_candidates(f, radius, o->near_cells, dist);
-        tabulate(f);
+        tabulate(f, dist);
     }
     for (long id = 0; st == JT_OK && id < nodes; id++) {
         f->rep.nodes_inside += f->inside[id];
@@ -296,7 +307,7 @@ bool jt_panel_field_tabulated(const jt_panel_field *f, jt_vec3 point)
 {
     int c[3];
     double u[3];
-    return locate(f, point, c, u) && f->tab[cell_index(f, c[0], c[1], c[2])];
+    return locate(f, point, c, u) && f->tab[cell_index(f, c[0], c[1], c[2])] != CELL_DIRECT;
 }
 
 static void interpolate(const jt_panel_field *f, const int c[3], const double u[3], jt_mat3 *w)
@@ -317,9 +328,14 @@ bool jt_panel_field_at(const jt_panel_field *f, jt_vec3 point, jt_mat3 *w)
 {
     int c[3];
     double u[3];
-    if (locate(f, point, c, u) && f->tab[cell_index(f, c[0], c[1], c[2])]) {
+    unsigned char t = locate(f, point, c, u) ? f->tab[cell_index(f, c[0], c[1], c[2])] : 0;
+    if (t == CELL_TABLE) {
         interpolate(f, c, u, w);
         return true;
+    }
+    if (t == CELL_INSIDE) {
+        *w = (jt_mat3){{{0}}};
+        return false;
     }
     double om;
     *w = jt_panel_induced(f->p, point, &om);

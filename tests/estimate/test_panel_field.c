@@ -146,7 +146,8 @@ static void test_lattice_against_lamb(void **state)
     }
 }
 
-/* Inside the body the field is not defined: false and W = 0, directly or in a cell. */
+/* Inside the body the field is not defined: false and W = 0, directly or in a cell; deep inside
+ * (the centre, a metre from the surface) from the table, without a sum. */
 static void test_inside(void **state)
 {
     fixture *fx = *state;
@@ -156,6 +157,8 @@ static void test_inside(void **state)
         assert_false(jt_panel_field_at(fx->f, in[i], &w));
         assert_true(max_entry_diff(w, (jt_mat3){{{0}}}) == 0.0);
     }
+    assert_true(jt_panel_field_tabulated(fx->f, jt_vec3_make(0, 0, 0)));
+    assert_false(jt_panel_field_tabulated(fx->f, jt_vec3_make(0, 0.95, 0)));
 }
 
 /* The table is the same to the bit on one thread and on several. */
