@@ -36,11 +36,11 @@ static jt_vec3 local_wind_heli(const drop_ctx *x, const jt_rotor_wake *wake, jt_
     if (x->c->field != NULL) {
         jt_mat3 dist; /* 0 inside the body: jt_drop_field_defined marks such a flight */
         (void)jt_drop_field_at(x->c, p_heli, &dist);
-        return jt_vec3_add(w, jt_mat3_apply(dist, x->u_mount_heli));
+        return jt_vec3_add(w, jt_vec3_scale(jt_mat3_apply(dist, x->u_mount_heli), x->c->dv_scale));
     }
     double s = jt_vec3_dist(p_heli, carried_heli);
-    return jt_vec3_add(
-        w, jt_vec3_scale(x->gust_at_mount_heli, jt_fade(x->c->fade, x->c->fade_length, s)));
+    double fade = jt_fade(x->c->fade, x->c->fade_length, s) * x->c->dv_scale;
+    return jt_vec3_add(w, jt_vec3_scale(x->gust_at_mount_heli, fade));
 }
 
 static jt_vec3 local_wind_ned(const drop_ctx *x, jt_vec3 heli_pos_ned, jt_mat3 ned_from_heli,
@@ -118,8 +118,8 @@ void jt_drop_airflow_setup(const jt_drop_case *c, const jt_trim *tr, drop_ctx *x
     x->has_wake = c->downwash && c->has_rotor && tr->v_i > 0;
     if (x->has_wake) {
         jt_vec3 normal = {sin(c->rotor_tilt), 0, -cos(c->rotor_tilt)};
-        x->wake = jt_rotor_wake_make(c->rotor_hub_heli, normal, c->rotor_radius, tr->v_i, tr->chi,
-                                     u_air_heli);
+        x->wake = jt_rotor_wake_make(c->rotor_hub_heli, normal, c->rotor_radius,
+                                     tr->v_i * c->downwash_scale, tr->chi, u_air_heli);
     }
     if (c->dv_polar != NULL) {
         x->gust_at_mount_heli =

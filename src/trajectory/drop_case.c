@@ -577,18 +577,32 @@ static jt_status read_panel_field(jt_drop_case *c, const jt_cfg_node *dv, const 
     return st;
 }
 
+/* An optional factor >= 0 (default 1): what an uncertainty perturbs (docs/uncertainty.md). */
+static jt_status read_factor(const jt_cfg_node *n, const char *key, double *out, jt_error *err)
+{
+    jt_status st = jt_cfg_double(n, key, false, out, err);
+    if (st == JT_OK && (!(*out >= 0) || !isfinite(*out))) {
+        st = jt_cfg_fail(jt_cfg_get(n, key), err, "expected a factor >= 0");
+    }
+    return st;
+}
+
 static jt_status read_interaction(jt_drop_case *c, const jt_cfg_node *n, const char *base,
                                   const jt_units *u, jt_error *err)
 {
-    static const char *const keys[] = {"downwash", "rotor", "difference_vector", NULL};
+    static const char *const keys[] = {"downwash", "rotor", "difference_vector",
+                                       "downwash_scale", NULL};
     static const char *const dv_keys[] = {"field", "polar",   "fade",    "distance",
-                                          "coverage_warning", "mesh", "parts", "lattice", NULL};
+                                          "coverage_warning", "mesh", "parts", "lattice",
+                                          "scale", NULL};
     static const char *const fades[] = {"linear", "cosine", "exponential", NULL};
     c->downwash = true;
     c->fade = JT_FADE_COSINE;
     c->fade_length = 2.0;
+    c->downwash_scale = c->dv_scale = 1.0;
     jt_status st = n != NULL ? jt_cfg_check_keys(n, keys, err) : JT_OK;
     st = st == JT_OK && n != NULL ? jt_cfg_bool(n, "downwash", false, &c->downwash, err) : st;
+    st = st == JT_OK && n != NULL ? read_factor(n, "downwash_scale", &c->downwash_scale, err) : st;
     st = st == JT_OK ? read_rotor(c, n != NULL ? jt_cfg_get(n, "rotor") : NULL, u, err) : st;
     if (st == JT_OK && c->downwash && !c->has_rotor) {
         return jt_fail(err, JT_ERR_INPUT, n != NULL ? jt_cfg_node_file(n) : c->path,
@@ -606,6 +620,7 @@ static jt_status read_interaction(jt_drop_case *c, const jt_cfg_node *n, const c
     static const char *const fields[] = {"polar", "panel", NULL};
     int field = 0, fade = (int)c->fade;
     st = jt_cfg_check_keys(dv, dv_keys, err);
+    st = st == JT_OK ? read_factor(dv, "scale", &c->dv_scale, err) : st;
     st = st == JT_OK ? jt_cfg_enum(dv, "field", false, fields, &field, err) : st;
     st = st == JT_OK ? check_field_keys(dv, field == 1, err) : st;
     if (st != JT_OK || field == 1) {

@@ -47,6 +47,9 @@ struct jt_drop_case {
     double rotor_radius, rotor_tilt;
     jt_fade_law fade;
     double fade_length; /* m */
+    double downwash_scale, dv_scale; /* factors on the store's downwash and the fuselage's gust
+                                        (interaction.downwash_scale, .difference_vector.scale;
+                                        1: the models' own, exactly) */
     /* interaction.difference_vector.field: panel (else both NULL): the fuselage's panels and
        their lattice, built once per loaded case, read by every flight */
     jt_panel *panels;

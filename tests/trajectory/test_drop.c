@@ -549,6 +549,56 @@ static void test_danger_volume_left(void **state)
     assert_false(jt_danger_volume_left(&v, &s));
 }
 
+/* Flies the case with rest and returns the flight (the caller frees it). */
+static jt_drop_result fly_with(const char *rest, const jt_trim_query *q)
+{
+    write_case("  damping: {clp: -0.5, cmq: -30, cnr: -30}\n", rest);
+    jt_drop_result r;
+    fly(&r, q);
+    return r;
+}
+
+/* The scale factors an uncertainty perturbs (docs/uncertainty.md). Oracle: a downwash scaled by
+ * 0 is no downwash and a gust scaled by 0 no gust, bit for bit; scales of 1 change nothing, bit
+ * for bit; a gust scaled by 2 doubles the air the gust adds at the store on its mount. */
+static void test_interaction_scales(void **state)
+{
+    (void)state;
+    const jt_trim_query q = {.V = 30, .R = -2, .S = 0.1, .dt = 15, .altitude = 500};
+    const char *dv = "difference_vector: {polar: dv.h5, fade: cosine, distance: 2 m";
+    char text[512];
+    const char *const pairs[][2] = {
+        {"interaction: {downwash: false}\n", "interaction: {downwash_scale: 0}\n"},
+        {"interaction: {downwash: true}\n", "interaction: {downwash_scale: 1}\n"},
+    };
+    for (int k = 0; k < 2; k++) {
+        jt_drop_result a = fly_with(pairs[k][0], &q), b = fly_with(pairs[k][1], &q);
+        assert_int_equal(a.store.n, b.store.n);
+        assert_memory_equal(a.store.samples, b.store.samples,
+                            sizeof *a.store.samples * (size_t)a.store.n);
+        jt_drop_result_free(&a);
+        jt_drop_result_free(&b);
+    }
+    /* the air the store meets on its mount: the freestream and the gust, scaled */
+    jt_vec3 v_air[3];
+    for (int k = 0; k < 3; k++) {
+        snprintf(text, sizeof text, "interaction: {downwash: false, %s, scale: %d}}\n", dv, k);
+        write_case("", text);
+        jt_drop_case *c = NULL;
+        jt_error err = {0};
+        jt_drop_result r;
+        assert_int_equal(load(&c, &err), JT_OK);
+        assert_int_equal(jt_drop_run(c, &q, &r, &err), JT_OK);
+        v_air[k] = jt_drop_inflow_at(c, &r, 0).v_air_store;
+        jt_drop_result_free(&r);
+        jt_drop_case_destroy(c);
+    }
+    double d1 = jt_vec3_dist(v_air[1], v_air[0]), d2 = jt_vec3_dist(v_air[2], v_air[0]);
+    printf("# the gust on the mount: %.6f m/s at scale 1, %.6f at 2\n", d1, d2);
+    assert_true(d1 > 0.1); /* the dv polar's 0.1 of 30 m/s in each axis */
+    assert_close(d2, 2 * d1, 1e-9 * d1);
+}
+
 static void test_deterministic(void **state)
 {
     (void)state;
@@ -750,6 +800,9 @@ static void test_bad_cases(void **state)
     expect_error("  damping: {cmq: -30, cmr: 1}\n", "", "cmr");
     expect_error("  polar_scale: {CZ: -1}\n", "", "a factor >= 0 on CZ");
     expect_error("  polar_scale: {CL: 1.1}\n", "", "CL");
+    expect_error("", "interaction: {downwash_scale: -1}\n", "a factor >= 0");
+    expect_error("", "interaction: {difference_vector: {polar: dv.h5, scale: -2}}\n",
+                 "a factor >= 0");
     expect_error("", "simulation: {duration: 0 s}\n", "duration > 0");
     expect_error("  release: {lug_travel: 0 mm}\n", "", "lug travel > 0");
     expect_error("  release: {delay: -1 s}\n", "", "delay >= 0");
@@ -1160,6 +1213,7 @@ int main(void)
         cmocka_unit_test(test_horizon_6dof_span),
         cmocka_unit_test(test_inverse_square_gravity),
         cmocka_unit_test(test_deterministic),
+        cmocka_unit_test(test_interaction_scales),
         cmocka_unit_test(test_strips_uniform_air),
         cmocka_unit_test(test_h5_output),
         cmocka_unit_test(test_helicopter_responds),
