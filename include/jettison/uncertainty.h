@@ -13,6 +13,9 @@
 #include "jettison/core.h"
 #include "jettison/units.h"
 
+#include <stddef.h>
+#include <stdint.h>
+
 typedef struct jt_uq_spec jt_uq_spec; /* a checked section; immutable, safe from many threads */
 
 /* Reads section (the case's `uncertainty:` map) against root (the case document the values
@@ -29,6 +32,10 @@ JT_API int jt_uq_parameters(const jt_uq_spec *s); /* how many parameters */
 JT_API const char *jt_uq_key(const jt_uq_spec *s, int i);
 JT_API const char *jt_uq_unit(const jt_uq_spec *s, int i);
 JT_API double jt_uq_nominal(const jt_uq_spec *s, int i);
+JT_API uint64_t jt_uq_seed(const jt_uq_spec *s);
+/* Parameter i's distribution as a JSON object ({"distribution": "normal", "sigma": ...,
+ * "truncate": ...} or {"distribution": "uniform", "from": ..., "to": ...}, in its unit). */
+JT_API void jt_uq_describe(const jt_uq_spec *s, int i, char *out, size_t size);
 
 /* Sample j (0 <= j < N): one value per parameter, in each parameter's unit, into
  * values[jt_uq_parameters(s)]. A pure function of the spec and j: the same bits on any thread,

@@ -279,6 +279,27 @@ char *jt_format_exact(double v, char *buf, size_t size)
     return buf;
 }
 
+char *jt_format_exact_plain(double v, char *buf, size_t size)
+{
+    jt_format_exact(v, buf, size);
+    const char *e = strchr(buf, 'e');
+    if (e == NULL || !(fabs(v) >= 1e-4 && fabs(v) < 1e15)) {
+        return buf;
+    }
+    int exponent = atoi(e + 1), digits = 0;
+    for (const char *p = buf; p < e; p++) {
+        digits += *p >= '0' && *p <= '9';
+    }
+    int decimals = digits - 1 - exponent;
+    char plain[64];
+    double back = 0;
+    snprintf(plain, sizeof plain, "%.*f", decimals > 0 ? decimals : 0, v);
+    if (jt_parse_double(plain, &back) && back == v && strlen(plain) < size) {
+        memcpy(buf, plain, strlen(plain) + 1);
+    }
+    return buf;
+}
+
 bool jt_parse_int(const char *s, long *out)
 {
     if (s == NULL || *s == '\0') {

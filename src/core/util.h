@@ -52,6 +52,9 @@ bool jt_parse_int(const char *s, long *out);
 /* v in the fewest significant digits (%.1g ... %.17g) that jt_parse_double reads back as the
  * same double: "1.4", not "1.3999999999999999"; NaN and Inf as %g. Returns buf. */
 char *jt_format_exact(double v, char *buf, size_t size);
+/* The same digits without an exponent where the value lies in [1e-4, 1e15) in magnitude
+ * ("1600", not "1.6e+03"): what a person would write in a case file. */
+char *jt_format_exact_plain(double v, char *buf, size_t size);
 
 /* ---- hashing ---- */
 typedef struct jt_sha256 {

@@ -570,6 +570,11 @@ jt_status env_parse_envelope(jt_envelope *e, const jt_units *u, jt_error *err)
     return st;
 }
 
+const jt_cfg *env_series_cfg(const jt_envelope *e, int s)
+{
+    return e->series[s].cfg != NULL ? e->series[s].cfg : e->cfg;
+}
+
 void env_series_free(env_series *s)
 {
     free(s->states);

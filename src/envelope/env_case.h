@@ -4,6 +4,7 @@
 #define JT_ENV_CASE_H
 
 #include "jettison/envelope.h"
+#include "jettison/uncertainty.h"
 
 #include <pthread.h>
 
@@ -36,6 +37,18 @@ typedef struct env_inputs {
     const jt_sink *sink; /* where an input outside it is reported (may be NULL) */
 } env_inputs;
 
+/* One sample of a series' uncertainty (docs/uncertainty.md, "The run"): the series' case with
+ * the sample's override merged, and what its results are keyed by. */
+typedef struct env_sample {
+    jt_cfg *cfg;
+    jt_drop_case *drop;   /* the series' own when the sample changes none of its sections */
+    jt_clear_case *clear; /* the series' own unless a key is in the clearance section */
+    bool own_drop, own_clear;
+    bool has_danger;
+    jt_danger_volume danger;
+    char drop_hash[65], sim_hash[65], ground_hash[65], clear_hash[65];
+} env_sample;
+
 typedef struct env_series {
     char name[ENV_NAME_MAX];
     const jt_cfg_node *node, *override; /* in the envelope's document */
@@ -55,6 +68,13 @@ typedef struct env_series {
                                 store's lowest point, the helicopter's above the ground) */
     char clear_hash[65];     /* what its clearance results depend on, besides a trajectory */
     char own_clear_hash[65]; /* the same for the case's own helicopter (with another's) */
+    jt_uq_spec *uq;          /* the case's uncertainty, read against this series' case (NULL:
+                                none) */
+    int n_samples;           /* jt_uq_samples(uq), 0 without */
+    env_sample *samples;     /* [n_samples] */
+    double *sample_values;   /* [n_samples][jt_uq_parameters], each in its parameter's unit */
+    double *sample_si;       /* the same in SI (the samples files') */
+    char (*si_unit)[24];     /* each parameter's SI unit ("" for a bare number) */
 } env_series;
 
 struct jt_envelope {
@@ -88,6 +108,21 @@ jt_status env_path_hash(env_inputs *in, const char *path, char hex[65], jt_error
 void env_ground_hash(const jt_clear_case *cc, char hex[65]);
 void env_state_hash(const char sim_hash[65], const char ground_hash[65], const jt_trim_query *q,
                     char hex[65]);
+
+/* env_uq.c: the samples of series i (none without an uncertainty section), after its own
+ * drop and clearance cases and danger volume. */
+jt_status env_samples_load(jt_envelope *e, int i, const jt_units *u, const jt_sink *sink,
+                           jt_error *err);
+void env_samples_free(env_series *s);
+/* env_danger.c: the danger volume that ends a flight of drop case d beside clearance case c;
+ * env_danger_in with the helicopter's mesh bound (its main rotor swept over the flapping the
+ * flights allow for, env_rotor_bound: NULL when it has none) made already. */
+jt_status env_danger_of(const jt_drop_case *d, const jt_clear_case *c, jt_danger_volume *v,
+                        jt_error *err);
+jt_status env_rotor_bound(const jt_drop_case *d, const jt_clear_case *c, jt_mesh **out,
+                          jt_error *err);
+void env_danger_in(const jt_drop_case *d, const jt_clear_case *c, const jt_mesh *bound,
+                   jt_danger_volume *v);
 
 /* The series' document: its own merged one, or the case's. */
 const jt_cfg *env_series_cfg(const jt_envelope *e, int s);

@@ -9,10 +9,10 @@
 #include <stddef.h>
 #include <stdint.h>
 
-/* 3: separation, per-part checks, the closest pass; 4: the trim's validity; 5: the states'
+/* 6: the uncertainty's samples (table samples); 3: separation, per-part checks, the closest pass; 4: the trim's validity; 5: the states'
  * manoeuvre (turn_rate, n) and height above ground (H), the main rotor's flapping per sample
  * (ENV_HELI_FLAP) and the store's landing (t_ground, ground_x, ground_y) */
-enum { JT_ENV_FORMAT_VERSION = 5 };
+enum { JT_ENV_FORMAT_VERSION = 6 };
 
 /* The schema, created once in a new database. Hashes are SHA-256 in hex.
  * - meta: format_version, case_path (the case file's real path), program_version.
@@ -36,7 +36,10 @@ enum { JT_ENV_FORMAT_VERSION = 5 };
  *   the verdict (result), the times of separation and of leaving the danger volume, the
  *   minimum after separation, the closest pass, the carriage distance, the first margin
  *   violation, the first contact; history: jt_env_pack of t, the distance held to, then each of
- *   n_history_parts parts' distance (n_history each). */
+ *   n_history_parts parts' distance (n_history each).
+ * - samples: the uncertainty's samples of each state as last run (docs/uncertainty.md): the
+ *   trajectory key (traj) and clearance setup (setup) of sample j of the state, whose results
+ *   are rows of trajectories and clearance like the nominal's. */
 #define JT_ENV_SCHEMA                                                                              \
     "CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);"                                \
     "CREATE TABLE series(id INTEGER PRIMARY KEY, name TEXT UNIQUE NOT NULL,"                       \
@@ -64,7 +67,9 @@ enum { JT_ENV_FORMAT_VERSION = 5 };
     " contact_y REAL, contact_z REAL, contact_u REAL, contact_v REAL, contact_w REAL,"             \
     " contact_p REAL, contact_q REAL, contact_r REAL, checks INTEGER,"                             \
     " n_history INTEGER NOT NULL, n_history_parts INTEGER NOT NULL, history BLOB,"                 \
-    " PRIMARY KEY(traj, setup));"
+    " PRIMARY KEY(traj, setup));"                                                                  \
+    "CREATE TABLE samples(series INTEGER NOT NULL, idx INTEGER NOT NULL, sample INTEGER NOT NULL," \
+    " traj TEXT NOT NULL, setup TEXT NOT NULL, PRIMARY KEY(series, idx, sample));"
 
 /* The stored trajectory: ENV_COLUMNS columns of n samples each, column-major, SI. store_*: the
  * store's c.g. in the ground frame (NED) and its attitude and rates (store axes); heli_*: the

@@ -139,7 +139,7 @@ static int recv_buf(buf *b, int from, bool poll, MPI_Status *status)
 
 typedef struct wire_item {
     long i;
-    int series, index, n_samples;
+    int series, index, sample, n_samples;
     double t_sep;
     char traj[65], setup[65];
     size_t blob_size;
@@ -147,7 +147,7 @@ typedef struct wire_item {
 
 static void put_item(buf *b, long i, const env_item *it)
 {
-    wire_item h = {.i = i, .series = it->series, .index = it->index,
+    wire_item h = {.i = i, .series = it->series, .index = it->index, .sample = it->sample,
                    .n_samples = it->n_samples, .t_sep = it->t_sep, .blob_size = it->blob_size};
     memcpy(h.traj, it->traj, 65);
     memcpy(h.setup, it->setup, 65);
@@ -161,7 +161,8 @@ static bool get_item(buf *b, long *i, env_item *it)
     if (!get(b, &h, sizeof h)) {
         return false;
     }
-    *it = (env_item){.series = h.series, .index = h.index, .n_samples = h.n_samples,
+    *it = (env_item){.series = h.series, .index = h.index, .sample = h.sample,
+                     .n_samples = h.n_samples,
                      .t_sep = h.t_sep, .blob_size = h.blob_size};
     *i = h.i;
     memcpy(it->traj, h.traj, 65);

@@ -11,15 +11,29 @@
 #include <stdlib.h>
 #include <string.h>
 
+env_item_case env_case_of(const env_series *s, int sample)
+{
+    if (sample < 0) {
+        return (env_item_case){.drop = s->drop, .clear = s->clear,
+                               .danger = s->has_danger ? &s->danger : NULL,
+                               .clear_hash = s->clear_hash};
+    }
+    const env_sample *x = &s->samples[sample];
+    return (env_item_case){.drop = x->drop, .clear = x->clear,
+                           .danger = x->has_danger ? &x->danger : NULL,
+                           .clear_hash = x->clear_hash};
+}
+
 jt_status env_compute_item(env_work *w, long i, jt_error *err)
 {
     env_item *it = &w->items[i];
     const env_series *s = &w->run->e->series[it->series];
+    env_item_case c = env_case_of(s, it->sample);
     if (w->phase == JT_PHASE_SIMULATE) {
-        return env_compute_traj(s->drop, s->has_danger ? &s->danger : NULL, s->clear,
-                                &s->states[it->index], &it->traj_rec, err);
+        return env_compute_traj(c.drop, c.danger, c.clear, &s->states[it->index], &it->traj_rec,
+                                err);
     }
-    jt_status st = env_compute_clear(s->drop, s->clear, it->blob, it->blob_size, it->n_samples,
+    jt_status st = env_compute_clear(c.drop, c.clear, it->blob, it->blob_size, it->n_samples,
                                      it->t_sep, &it->clear_rec, err);
     free(it->blob);
     it->blob = NULL;

@@ -36,6 +36,34 @@ static void write_inputs(FILE *fp, const env_inputs *in)
     fprintf(fp, "\n  ],\n");
 }
 
+/* The series' sampling (docs/uncertainty.md): what N samples can show, and each parameter. */
+static void write_sampling(FILE *fp, const env_series *ser)
+{
+    if (ser->n_samples == 0) {
+        return;
+    }
+    double low, high;
+    jt_uq_clopper_pearson(0, ser->n_samples, 0.95, &low, &high, NULL);
+    fprintf(fp, ",\n     \"uncertainty\": {\"samples\": %d, \"seed\": %llu, "
+                "\"sampling\": \"latin-hypercube\", \"confidence\": 0.95, "
+                "\"p_collision_high_when_none\": %.6g, \"parameters\": [",
+            ser->n_samples, (unsigned long long)jt_uq_seed(ser->uq), high);
+    for (int k = 0; k < jt_uq_parameters(ser->uq); k++) {
+        char d[256];
+        jt_uq_describe(ser->uq, k, d, sizeof d);
+        fprintf(fp, "%s\n       {\"key\": ", k > 0 ? "," : "");
+        json_string(fp, jt_uq_key(ser->uq, k));
+        fprintf(fp, ", \"unit\": ");
+        json_string(fp, jt_uq_unit(ser->uq, k));
+        fprintf(fp, ", \"samples_file_unit\": ");
+        json_string(fp, ser->si_unit[k]);
+        char nom[40];
+        fprintf(fp, ", \"nominal\": %s, \"draws\": %s}",
+                jt_format_exact(jt_uq_nominal(ser->uq, k), nom, sizeof nom), d);
+    }
+    fprintf(fp, "]}");
+}
+
 static void write_series(FILE *fp, const jt_run *r, const env_counts *c)
 {
     fprintf(fp, "  \"series\": [");
@@ -47,10 +75,12 @@ static void write_series(FILE *fp, const jt_run *r, const env_counts *c)
                     "\"hang_up\": %ld, \"undetermined\": %ld, "
                     "\"failed\": %ld, \"pending\": %ld, \"extrapolated\": %ld, "
                     "\"trajectory_setup\": \"%s\", "
-                    "\"clearance_setup\": \"%s\"}",
+                    "\"clearance_setup\": \"%s\"",
                 ser->n_states, c[s].clear, c[s].margin, c[s].collisions, c[s].hang_ups,
                 c[s].undetermined, c[s].failed, c[s].pending, c[s].extrapolated, ser->sim_hash,
                 ser->clear_hash);
+        write_sampling(fp, ser);
+        fputc('}', fp);
     }
     fprintf(fp, "\n  ],\n");
 }

@@ -26,11 +26,34 @@ double env_now(void)
 /* ---- opening: the envelope as it is now --------------------------------------------------------
  */
 
+/* Sample j of state i: keyed like the nominal, by the sample's own case. */
+static jt_status alloc_sample_hashes(jt_run *r, int s, jt_error *err)
+{
+    const env_series *ser = &r->e->series[s];
+    if (ser->n_samples == 0) {
+        return JT_OK;
+    }
+    size_t n = (size_t)ser->n_samples * (size_t)ser->n_states;
+    r->sample_hash[s] = malloc(sizeof **r->sample_hash * n);
+    if (r->sample_hash[s] == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for the samples' keys");
+    }
+    for (int j = 0; j < ser->n_samples; j++) {
+        const env_sample *x = &ser->samples[j];
+        for (int i = 0; i < ser->n_states; i++) {
+            env_state_hash(x->sim_hash, x->ground_hash, &ser->states[i],
+                           r->sample_hash[s][(size_t)j * (size_t)ser->n_states + (size_t)i]);
+        }
+    }
+    return JT_OK;
+}
+
 static jt_status alloc_hashes(jt_run *r, jt_error *err)
 {
     const jt_envelope *e = r->e;
     r->traj_hash = calloc((size_t)e->n_series, sizeof *r->traj_hash);
-    if (r->traj_hash == NULL) {
+    r->sample_hash = calloc((size_t)e->n_series, sizeof *r->sample_hash);
+    if (r->traj_hash == NULL || r->sample_hash == NULL) {
         return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory");
     }
     for (int s = 0; s < e->n_series; s++) {
@@ -42,8 +65,18 @@ static jt_status alloc_hashes(jt_run *r, jt_error *err)
         for (int i = 0; i < ser->n_states; i++) {
             env_state_hash(ser->sim_hash, ser->ground_hash, &ser->states[i], r->traj_hash[s][i]);
         }
+        jt_status st = alloc_sample_hashes(r, s, err);
+        if (st != JT_OK) {
+            return st;
+        }
     }
     return JT_OK;
+}
+
+const char *env_sample_hash(const jt_run *r, int s, int i, int j)
+{
+    const env_series *ser = &r->e->series[s];
+    return r->sample_hash[s][(size_t)j * (size_t)ser->n_states + (size_t)i];
 }
 
 static jt_status insert_series(jt_run *r, sqlite3_stmt *q, int s, jt_error *err)
@@ -88,6 +121,23 @@ static jt_status insert_states(jt_run *r, sqlite3_stmt *q, int s, jt_error *err)
     return st;
 }
 
+static jt_status insert_samples(jt_run *r, sqlite3_stmt *q, int s, jt_error *err)
+{
+    const env_series *ser = &r->e->series[s];
+    jt_status st = JT_OK;
+    for (int i = 0; i < ser->n_states && st == JT_OK; i++) {
+        for (int j = 0; j < ser->n_samples && st == JT_OK; j++) {
+            sqlite3_bind_int(q, 1, s + 1);
+            sqlite3_bind_int(q, 2, i);
+            sqlite3_bind_int(q, 3, j);
+            sqlite3_bind_text(q, 4, env_sample_hash(r, s, i, j), 64, SQLITE_STATIC);
+            sqlite3_bind_text(q, 5, ser->samples[j].clear_hash, 64, SQLITE_STATIC);
+            st = env_db_step_done(&r->db, q, err);
+        }
+    }
+    return st;
+}
+
 static jt_status insert_setup(jt_run *r, sqlite3_stmt *q, int s, jt_error *err)
 {
     sqlite3_bind_text(q, 1, r->e->result_set, -1, SQLITE_STATIC);
@@ -99,9 +149,10 @@ static jt_status insert_setup(jt_run *r, sqlite3_stmt *q, int s, jt_error *err)
 /* Replaces the envelope tables in one transaction: a crash leaves the old or the new. */
 static jt_status record_envelope(jt_run *r, jt_error *err)
 {
-    sqlite3_stmt *qs = NULL, *qx = NULL, *qr = NULL;
-    jt_status st =
-        env_db_exec(&r->db, "BEGIN IMMEDIATE; DELETE FROM series; DELETE FROM states;", err);
+    sqlite3_stmt *qs = NULL, *qx = NULL, *qr = NULL, *qj = NULL;
+    jt_status st = env_db_exec(
+        &r->db, "BEGIN IMMEDIATE; DELETE FROM series; DELETE FROM states; DELETE FROM samples;",
+        err);
     st = st == JT_OK ? env_db_prepare(&r->db, "INSERT INTO series VALUES(?,?,?,?)", &qs, err) : st;
     st = st == JT_OK
              ? env_db_prepare(&r->db, "INSERT INTO states VALUES(?,?,?,?,?,?,?,?,?,?,?)", &qx, err)
@@ -109,11 +160,15 @@ static jt_status record_envelope(jt_run *r, jt_error *err)
     st = st == JT_OK
              ? env_db_prepare(&r->db, "INSERT OR REPLACE INTO result_sets VALUES(?,?,?)", &qr, err)
              : st;
+    st = st == JT_OK ? env_db_prepare(&r->db, "INSERT INTO samples VALUES(?,?,?,?,?)", &qj, err)
+                     : st;
     for (int s = 0; s < r->e->n_series && st == JT_OK; s++) {
         st = insert_series(r, qs, s, err);
         st = st == JT_OK ? insert_states(r, qx, s, err) : st;
         st = st == JT_OK ? insert_setup(r, qr, s, err) : st;
+        st = st == JT_OK ? insert_samples(r, qj, s, err) : st;
     }
+    sqlite3_finalize(qj);
     sqlite3_finalize(qs);
     sqlite3_finalize(qx);
     sqlite3_finalize(qr);
@@ -161,7 +216,11 @@ void jt_run_close(jt_run *r)
     for (int s = 0; r->traj_hash != NULL && s < r->e->n_series; s++) {
         free(r->traj_hash[s]);
     }
+    for (int s = 0; r->sample_hash != NULL && s < r->e->n_series; s++) {
+        free(r->sample_hash[s]);
+    }
     free(r->traj_hash);
+    free(r->sample_hash);
     env_db_close(&r->db);
     free(r);
 }
@@ -196,8 +255,8 @@ static bool listed_before(const env_item *items, long n, const char *traj, const
     return false;
 }
 
-static jt_status push_item(env_work *w, int s, int i, const char *traj, const char *setup,
-                           jt_error *err)
+static jt_status push_item(env_work *w, int s, int i, int sample, const char *traj,
+                           const char *setup, jt_error *err)
 {
     if (w->n == w->cap) {
         long cap = w->cap > 0 ? 2 * w->cap : 256;
@@ -212,6 +271,7 @@ static jt_status push_item(env_work *w, int s, int i, const char *traj, const ch
     memset(it, 0, sizeof *it);
     it->series = s;
     it->index = i;
+    it->sample = sample;
     memcpy(it->traj, traj, 65);
     if (setup != NULL) {
         memcpy(it->setup, setup, 65);
@@ -227,13 +287,15 @@ jt_status env_list_simulate(jt_run *r, env_work *w, jt_error *err)
         env_db_prepare(&r->db, "SELECT status FROM trajectories WHERE hash = ?", &q, err);
     for (int s = 0; s < r->e->n_series && st == JT_OK; s++) {
         for (int i = 0; i < r->e->series[s].n_states && st == JT_OK; i++) {
-            bool have = false;
-            const char *h = r->traj_hash[s][i];
-            st = env_exists(&r->db, q, h, NULL, &have, err);
-            if (st == JT_OK && !have && !listed_before(w->items, w->n, h, NULL)) {
-                st = push_item(w, s, i, h, NULL, err);
-            } else if (st == JT_OK && have) {
-                w->skipped++;
+            for (int j = -1; j < r->e->series[s].n_samples && st == JT_OK; j++) {
+                bool have = false;
+                const char *h = j < 0 ? r->traj_hash[s][i] : env_sample_hash(r, s, i, j);
+                st = env_exists(&r->db, q, h, NULL, &have, err);
+                if (st == JT_OK && !have && !listed_before(w->items, w->n, h, NULL)) {
+                    st = push_item(w, s, i, j, h, NULL, err);
+                } else if (st == JT_OK && have) {
+                    w->skipped++;
+                }
             }
         }
     }
@@ -254,16 +316,19 @@ jt_status env_list_clear(jt_run *r, env_work *w, jt_error *err)
                                       &qs, err)
                      : st;
     for (int s = 0; s < r->e->n_series && st == JT_OK; s++) {
-        const char *setup = r->e->series[s].clear_hash;
-        for (int i = 0; i < r->e->series[s].n_states && st == JT_OK; i++) {
-            const char *h = r->traj_hash[s][i];
-            bool flown = false, done = false;
-            st = env_exists(&r->db, qs, h, NULL, &flown, err);
-            st = st == JT_OK && flown ? env_exists(&r->db, qc, h, setup, &done, err) : st;
-            if (st == JT_OK && flown && !done && !listed_before(w->items, w->n, h, setup)) {
-                st = push_item(w, s, i, h, setup, err);
-            } else if (st == JT_OK && done) {
-                w->skipped++;
+        const env_series *ser = &r->e->series[s];
+        for (int i = 0; i < ser->n_states && st == JT_OK; i++) {
+            for (int j = -1; j < ser->n_samples && st == JT_OK; j++) {
+                const char *h = j < 0 ? r->traj_hash[s][i] : env_sample_hash(r, s, i, j);
+                const char *setup = j < 0 ? ser->clear_hash : ser->samples[j].clear_hash;
+                bool flown = false, done = false;
+                st = env_exists(&r->db, qs, h, NULL, &flown, err);
+                st = st == JT_OK && flown ? env_exists(&r->db, qc, h, setup, &done, err) : st;
+                if (st == JT_OK && flown && !done && !listed_before(w->items, w->n, h, setup)) {
+                    st = push_item(w, s, i, j, h, setup, err);
+                } else if (st == JT_OK && done) {
+                    w->skipped++;
+                }
             }
         }
     }

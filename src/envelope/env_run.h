@@ -12,12 +12,14 @@ struct jt_run {
     char dir[4096];
     env_db db;
     char (**traj_hash)[65]; /* [series][state]: the state's trajectory key */
+    char (**sample_hash)[65]; /* [series][sample * n_states + state]: a sample's (none: NULL) */
     double t_open;
 };
 
 /* One state to compute: its first occurrence (states of equal key are computed once). */
 typedef struct env_item {
     int series, index;
+    int sample; /* the uncertainty's sample, -1 for the nominal case */
     char traj[65], setup[65];
     env_traj_rec traj_rec;   /* phase A's result */
     unsigned char *blob;     /* phase B's input: the stored trajectory */
@@ -45,6 +47,8 @@ typedef struct env_counts {
 } env_counts;
 
 double env_now(void);
+/* The trajectory key of sample j of state i of series s. */
+const char *env_sample_hash(const jt_run *r, int s, int i, int j);
 int env_threads(const jt_run_opts *o);
 int env_batch(const jt_run_opts *o);
 /* summary-<series>.csv of every series; per_series[s] counts its verdicts. */
@@ -54,6 +58,15 @@ jt_status env_list_clear(jt_run *r, env_work *w, jt_error *err);
 void env_work_free(env_work *w);
 jt_status env_exists(env_db *d, sqlite3_stmt *q, const char *a, const char *b, bool *yes,
                      jt_error *err);
+
+/* What item it is computed with: its series' cases, or its sample's. */
+typedef struct env_item_case {
+    const jt_drop_case *drop;
+    const jt_clear_case *clear;
+    const jt_danger_volume *danger; /* NULL: none */
+    const char *clear_hash;
+} env_item_case;
+env_item_case env_case_of(const env_series *s, int sample);
 
 /* Phase B's input of item i, read from the database. */
 jt_status env_fetch_traj(env_work *w, long i, jt_error *err);

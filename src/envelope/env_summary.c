@@ -2,6 +2,7 @@
  * uninterrupted one does): summary-<series>.csv per series and run.json. */
 #define _POSIX_C_SOURCE 200809L
 #include "envelope/env_run.h"
+#include "envelope/env_uq_out.h"
 
 #include "jettison/atmosphere.h"
 
@@ -73,7 +74,7 @@ static void column_unit(const char *unit, char *out, size_t size)
     out[k] = '\0';
 }
 
-static void write_header(FILE *fp, const env_units *u)
+static void write_header(FILE *fp, const env_units *u, bool samples)
 {
     static const char *const axis[ENV_AXES] = {"V", "R", "S", "T", "A"};
     fprintf(fp, "state");
@@ -91,7 +92,7 @@ static void write_header(FILE *fp, const env_units *u)
     fprintf(fp, ",turn_rate_%s,n", cu);
     column_unit(u->H, cu, sizeof cu);
     fprintf(fp, ",H_%s", cu);
-    fprintf(fp, ",%s\n", TAIL_HEADER);
+    fprintf(fp, ",%s%s%s\n", TAIL_HEADER, samples ? "," : "", samples ? ENV_UQ_HEADER : "");
 }
 
 static void put_real(FILE *fp, sqlite3_stmt *q, int col, double scale)
@@ -273,7 +274,6 @@ static void put_row(FILE *fp, sqlite3_stmt *q, const env_units *u, const double 
     put_check(fp, q, checked);
     put_coverage(fp, q, flown, limit, n);
     put_text(fp, reason);
-    fputc('\n', fp);
 }
 
 static void mkdir_result_set(const char *dir)
@@ -308,19 +308,32 @@ static jt_status write_series(jt_run *r, int s, sqlite3_stmt *q, env_counts *n, 
     if (st != JT_OK) {
         return st;
     }
-    write_header(f.fp, &r->e->units);
+    write_header(f.fp, &r->e->units, r->e->series[s].n_samples > 0);
+    env_uq_ctx uq;
+    st = env_uq_begin(r, s, &uq, err);
+    if (st != JT_OK) {
+        jt_atomic_abort(&f);
+        return st;
+    }
     double limit[2];
     jt_drop_coverage_limits(r->e->series[s].drop, &limit[0], &limit[1]);
     sqlite3_bind_text(q, 1, r->e->series[s].clear_hash, 64, SQLITE_STATIC);
     sqlite3_bind_int(q, 2, s + 1);
     int rc;
-    while ((rc = sqlite3_step(q)) == SQLITE_ROW) {
+    while ((rc = sqlite3_step(q)) == SQLITE_ROW && st == JT_OK) {
         put_row(f.fp, q, &r->e->units, limit, n);
+        st = env_uq_state(&uq, sqlite3_column_int(q, 0), f.fp, err);
+        fputc('\n', f.fp);
     }
     sqlite3_reset(q);
-    if (rc != SQLITE_DONE) {
+    if (st == JT_OK && rc != SQLITE_DONE) {
+        st = env_db_fail(r->db.db, r->db.path, err, "reading the results");
+    }
+    st = st == JT_OK ? env_uq_finish(&uq, err) : st;
+    env_uq_end(&uq);
+    if (st != JT_OK) {
         jt_atomic_abort(&f);
-        return env_db_fail(r->db.db, r->db.path, err, "reading the results");
+        return st;
     }
     return jt_atomic_commit(&f, err);
 }

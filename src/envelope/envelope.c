@@ -18,11 +18,6 @@
 
 static const char *const CLEAR_SECTIONS[] = {"clearance", "store", "simulation"};
 
-const jt_cfg *env_series_cfg(const jt_envelope *e, int s)
-{
-    return e->series[s].cfg != NULL ? e->series[s].cfg : e->cfg;
-}
-
 static jt_status merge_override(jt_envelope *e, env_series *s, jt_error *err)
 {
     static const char *const skip[] = {"envelope", NULL};
@@ -94,54 +89,6 @@ static jt_status load_clear(jt_envelope *e, int i, const jt_envelope_opts *o, co
                                   err);
 }
 
-/* rad: the flapping the flights' danger volume allows for, at every azimuth, beyond any trim's
- * (docs/clearance.md, "The main rotor's disc"): up to 30 deg, down to 15 (the coning keeps the
- * blades up; the example's trims reach -9.9 and 23 deg). A flight flapping more is still
- * checked against its own disc, and found undetermined if its flight ended too early. */
-#define ENV_FLAP_UP (30.0 * JT_DEG)
-#define ENV_FLAP_DOWN (15.0 * JT_DEG)
-
-/* The helicopter's mesh with its main rotor (if any) swept over that range. */
-static jt_status rotor_bound(const env_series *s, const jt_clear_case *c, jt_mesh **out,
-                             jt_error *err)
-{
-    *out = NULL;
-    const jt_clear_rotor *cr = jt_clear_case_rotor(c);
-    const jt_heli_case *hc = jt_drop_helicopter(s->drop);
-    if (cr == NULL || hc->is_table) {
-        return JT_OK;
-    }
-    const jt_mesh *h = jt_clear_case_helicopter(c);
-    jt_rotor_geom g;
-    env_rotor_geom(&hc->heli, cr, &g);
-    if (!cr->generate) {
-        double thickness;
-        jt_rotor_part_extent(h, cr->part, &g, &g.radius, &thickness);
-        g.thickness = fmax(g.thickness, thickness);
-    }
-    jt_flap_range r;
-    jt_flap_range_init(&r);
-    const double up[3] = {ENV_FLAP_UP, 0, 0}, down[3] = {-ENV_FLAP_DOWN, 0, 0};
-    jt_status st = jt_flap_range_add(&r, up, err);
-    st = st == JT_OK ? jt_flap_range_add(&r, down, err) : st;
-    return st == JT_OK ? jt_rotor_flap_mesh(h, cr->part, &g, &r, up, true, out, err) : st;
-}
-
-static jt_status danger_of(const env_series *s, const jt_clear_case *c, jt_danger_volume *v,
-                           jt_error *err)
-{
-    jt_mass_props m = jt_drop_store_mass(s->drop);
-    jt_clear_traj_opts o = jt_clear_case_opts(c, &m, 0, INFINITY);
-    jt_mesh *bound = NULL;
-    jt_status st = rotor_bound(s, c, &bound, err);
-    if (st == JT_OK) {
-        jt_clear_danger_volume(bound != NULL ? bound : jt_clear_case_helicopter(c),
-                               jt_clear_case_store(c), &o, v);
-    }
-    jt_mesh_destroy(bound);
-    return st;
-}
-
 /* With another helicopter the trajectories are still the case's own (so that they are reused):
  * its own helicopter's danger volume, from an earlier series of the same clearance, or its
  * meshes loaded for it. */
@@ -158,7 +105,7 @@ static jt_status own_danger(jt_envelope *e, int i, const jt_units *u, jt_error *
     }
     jt_clear_case *own = NULL;
     st = st == JT_OK ? jt_clear_case_load_cfg(env_series_cfg(e, i), NULL, u, NULL, &own, err) : st;
-    st = st == JT_OK ? danger_of(s, own, &s->danger, err) : st;
+    st = st == JT_OK ? env_danger_of(s->drop, own, &s->danger, err) : st;
     jt_clear_case_destroy(own);
     return st;
 }
@@ -171,7 +118,7 @@ static jt_status set_danger(jt_envelope *e, int i, const jt_units *u, jt_error *
     env_series *s = &e->series[i];
     jt_status st = JT_OK;
     if (s->clear != NULL && e->helicopter[0] == '\0') {
-        st = danger_of(s, s->clear, &s->danger, err);
+        st = env_danger_of(s->drop, s->clear, &s->danger, err);
     } else if (s->clear != NULL) {
         st = own_danger(e, i, u, err);
     }
@@ -292,6 +239,7 @@ static jt_status load_all(jt_envelope *e, const jt_units *u, const jt_envelope_o
         st = st == JT_OK ? load_clear(e, i, o, u, err) : st;
         st = st == JT_OK && e->series[i].clear != NULL ? check_mount(e, i, o, err) : st;
         st = st == JT_OK ? set_danger(e, i, u, err) : st;
+        st = st == JT_OK ? env_samples_load(e, i, u, o->sink, err) : st;
     }
     return st;
 }
@@ -329,6 +277,7 @@ void jt_envelope_destroy(jt_envelope *e)
         return;
     }
     for (int i = 0; i < e->n_series; i++) {
+        env_samples_free(&e->series[i]);
         env_series_free(&e->series[i]);
     }
     free(e->series);

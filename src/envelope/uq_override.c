@@ -200,7 +200,7 @@ jt_status jt_uq_override(const jt_uq_spec *s, const jt_cfg_node *root, int j, ch
     bool ok = true;
     for (int i = 0; ok && i < s->n; i++) {
         char num[40], value[80];
-        jt_format_exact(v[i], num, sizeof num); /* the shortest text that reads back exact */
+        jt_format_exact_plain(v[i], num, sizeof num); /* the shortest that reads back exact */
         snprintf(value, sizeof value, "%s%s%s", num, s->p[i].unit[0] != '\0' ? " " : "",
                  s->p[i].unit);
         ok = put(&tree, root, &s->p[i], value);

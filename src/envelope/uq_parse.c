@@ -7,6 +7,7 @@
 #include "core/util.h"
 
 #include <lapacke.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -528,4 +529,26 @@ const char *jt_uq_unit(const jt_uq_spec *s, int i)
 double jt_uq_nominal(const jt_uq_spec *s, int i)
 {
     return s != NULL && i >= 0 && i < s->n ? s->p[i].nominal : NAN;
+}
+
+uint64_t jt_uq_seed(const jt_uq_spec *s) { return s != NULL ? s->seed : 0; }
+
+/* One line of JSON: what parameter i's draws are, in its unit. */
+void jt_uq_describe(const jt_uq_spec *s, int i, char *out, size_t size)
+{
+    if (s == NULL || i < 0 || i >= s->n) {
+        snprintf(out, size, "{}");
+        return;
+    }
+    const uq_param *p = &s->p[i];
+    char a[40], b[40], t[40];
+    if (p->dist == UQ_UNIFORM) {
+        snprintf(out, size, "{\"distribution\": \"uniform\", \"from\": %s, \"to\": %s}",
+                 jt_format_exact(p->from, a, sizeof a), jt_format_exact(p->to, b, sizeof b));
+        return;
+    }
+    snprintf(out, size, "{\"distribution\": \"normal\", \"sigma\": %s, \"truncate\": %s}",
+             jt_format_exact(p->sigma, a, sizeof a),
+             p->truncate > 0 ? jt_format_exact(p->truncate, t, sizeof t) : "null");
+    (void)b;
 }

@@ -755,7 +755,7 @@ jt_status jt_drop_case_load_cfg(const jt_cfg *cfg, const jt_units *u, jt_drop_ca
     /* every stage's sections: a misspelt one (simulaton:) would silently mean the defaults */
     static const char *const sections[] = {"helicopter", "store",    "interaction", "simulation",
                                            "clearance",  "envelope", "cfd",         "polar",
-                                           "polars",     NULL};
+                                           "polars",     "uncertainty", NULL};
     jt_status st = jt_cfg_check_keys(root, sections, err);
     st = st == JT_OK ? jt_heli_case_load_cfg(cfg, u, &c->heli, err) : st;
     st = st == JT_OK ? read_store_mass(c, jt_cfg_get(root, "store"), u, err) : st;

@@ -89,7 +89,7 @@ static void make_run(const char *dir)
     assert_int_equal(sqlite3_open(path, &db), SQLITE_OK);
     exec_ok(db, "PRAGMA journal_mode = WAL");
     exec_ok(db, JT_ENV_SCHEMA);
-    exec_ok(db, "INSERT INTO meta VALUES('format_version', '5'), ('case_path', '/x/case.yaml'),"
+    exec_ok(db, "INSERT INTO meta VALUES('format_version', '6'), ('case_path', '/x/case.yaml'),"
                 " ('program_version', 'test')");
     exec_ok(db, "INSERT INTO series VALUES(1, 'low', 4, 'kt'), (2, 'high', 1, 'kt')");
     exec_ok(db, "INSERT INTO states VALUES"
@@ -451,9 +451,9 @@ static void test_bad_database(void **state)
     make_run(dir);
     snprintf(path, sizeof path, "%s/jettison.db", dir);
     assert_int_equal(sqlite3_open(path, &db), SQLITE_OK);
-    exec_ok(db, "UPDATE meta SET value = '6' WHERE key = 'format_version'");
+    exec_ok(db, "UPDATE meta SET value = '7' WHERE key = 'format_version'");
     sqlite3_close(db);
-    e = expect_fail(dir, JT_EXPORT_HDF5, NULL, -1, JT_ERR_FORMAT, "format '6'");
+    e = expect_fail(dir, JT_EXPORT_HDF5, NULL, -1, JT_ERR_FORMAT, "format '7'");
     assert_string_equal(e.field, "format_version");
 
     /* the run folder given as the database file */
