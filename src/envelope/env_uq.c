@@ -141,11 +141,11 @@ static jt_status load_sample(jt_envelope *e, int i, int j, const danger_setup *d
     return st;
 }
 
-/* A refusal of the section against this series' case says which series, since an override
- * may have removed what the key names. */
+/* A refusal of the section against a series' case merged with its override says which
+ * series, since the override may have removed what the key names. */
 static jt_status in_series(const env_series *s, jt_status st, jt_error *err)
 {
-    if (st != JT_OK && err != NULL) {
+    if (st != JT_OK && err != NULL && s->override != NULL) {
         char m[sizeof err->message + 256];
         snprintf(m, sizeof m, "series %s: %s (a series whose override changes what a key names "
                  "can give its own uncertainty.parameters in its override)", s->name,
