@@ -29,6 +29,7 @@
 #include <math.h>
 #include <sqlite3.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/resource.h>
 
 #ifndef JT_CLI_PATH
@@ -59,6 +60,22 @@ static const char ENVELOPE_SMALL[] =
     "      S: [-5 deg, 5 deg]\n"
     "      T: [ISA, ISA+20]\n"
     "      A: [0 ft]\n";
+
+/* --samples N: the uncertainty of docs/uncertainty.md on the tank (issue 21's example), N
+ * samples per state, each a flight and a check beside the nominal's */
+static const char UNCERTAINTY[] =
+    "uncertainty:\n"
+    "  samples: %d\n"
+    "  seed: 1\n"
+    "  parameters:\n"
+    "    - {key: store.mass, distribution: normal, sigma: 3 %%}\n"
+    "    - {key: store.release.delay, distribution: uniform, from: 0.03 s, to: 0.08 s}\n"
+    "    - {key: \"store.mount.position[0]\", distribution: normal, sigma: 20 mm}\n"
+    "    - {key: \"store.release.ejectors[0].force\", distribution: normal, sigma: 5 %%,"
+    " truncate: 3, group: cartridge}\n"
+    "    - {key: \"store.release.ejectors[1].force\", distribution: normal, sigma: 5 %%,"
+    " truncate: 3, group: cartridge}\n"
+    "    - {key: store.polar_scale.CZ, distribution: normal, sigma: 10 %%, truncate: 3}\n";
 
 static char scratch[256]; /* the temporary folder, kept on a failure for a look */
 
@@ -436,8 +453,35 @@ static bool same_file(const char *a, const char *b)
 
 /* ---- main -------------------------------------------------------------------------------- */
 
-int main(void)
+static int samples_arg(int argc, char **argv)
 {
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--samples") == 0 && i + 1 < argc && atoi(argv[i + 1]) > 0) {
+            return atoi(argv[i + 1]);
+        }
+        fprintf(stderr, "usage: bench_envelope [--samples N]\n");
+        exit(2);
+    }
+    return 0;
+}
+
+/* The database's size on disk (with SQLite's write-ahead log). */
+static double db_megabytes(const char *run_dir)
+{
+    const char *ext[] = {"", "-wal"};
+    double mb = 0;
+    for (int k = 0; k < 2; k++) {
+        char path[1024];
+        struct stat st;
+        snprintf(path, sizeof path, "%s/jettison.db%s", run_dir, ext[k]);
+        mb += stat(path, &st) == 0 ? (double)st.st_size / 1e6 : 0.0;
+    }
+    return mb;
+}
+
+int main(int argc, char **argv)
+{
+    int samples = samples_arg(argc, argv);
     setvbuf(stdout, NULL, _IOLBF, 0); /* figures as they come, also into a file */
     openblas_set_num_threads(1);
     bench_print_machine();
@@ -489,7 +533,16 @@ int main(void)
     snprintf(case_path, sizeof case_path, "%s/case.yaml", dir);
     const char *hist_env = getenv("JT_BENCH_HISTORY");
     bool history_on = hist_env == NULL || strcmp(hist_env, "0") != 0;
-    write_case(case_path, small ? ENVELOPE_SMALL : ENVELOPE_FULL, history_on);
+    char envelope[2048];
+    int k0 = samples > 0 ? snprintf(envelope, sizeof envelope, UNCERTAINTY, samples) : 0;
+    snprintf(envelope + k0, sizeof envelope - (size_t)k0, "%s",
+             small ? ENVELOPE_SMALL : ENVELOPE_FULL);
+    write_case(case_path, envelope, history_on);
+    if (samples > 0) {
+        printf("uncertainty: %d samples per state (mass, delay, mount x, both ejectors' force "
+               "as one cartridge, the polar's CZ): each a flight and a check, figures only\n",
+               samples);
+    }
     printf("setup: polar built in %.2f s, meshes written in %.2f s (make_example_meshes.py "
            "--resolution %g)\n", t_polar, t_meshes, resolution);
     printf("meshes (jettison mesh info):\n");
@@ -541,6 +594,8 @@ int main(void)
         }
         if (k == n_threads - 1) {
             print_database(run_dir, s.wall_clear, s.threads);
+            printf("database:  %.1f MB (jettison.db with its log) for %ld states x %d "
+                   "samples\n", db_megabytes(run_dir), n_states, samples + 1);
         }
     }
     for (int k = 1; k < n_threads; k++) {
@@ -554,7 +609,14 @@ int main(void)
         print_run("resume", &s, open_s, all_s);
     }
     double target = 30.0 * (double)n_states / 1300.0;
-    if (n_threads > 0) {
+    if (n_threads > 0 && samples > 0) { /* issue 21: 1300 x 100 samples in <= 10 minutes */
+        target = 600.0 * (double)n_states * samples / (1300.0 * 100.0);
+        printf("target: %ld states x %d samples in <= %.1f s (10 min for 1300 x 100): %s "
+               "(%.2f s on %d threads; %.2f ms of wall per sample)\n",
+               n_states, samples, target, wall[n_threads - 1] <= target ? "met" : "NOT met",
+               wall[n_threads - 1], threads[n_threads - 1],
+               1e3 * wall[n_threads - 1] / ((double)n_states * (samples + 1)));
+    } else if (n_threads > 0) {
         printf("target: the whole envelope in <= 30 s (%.1f s for %ld states): %s (%.2f s on "
                "%d threads)\n",
                target, n_states, wall[n_threads - 1] <= target ? "met" : "NOT met",

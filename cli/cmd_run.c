@@ -5,6 +5,7 @@
 
 #include "jettison/envelope.h"
 #include "jettison/run.h"
+#include "jettison/uncertainty.h"
 #include "jettison/units.h"
 
 #include <math.h>
@@ -150,6 +151,22 @@ static void default_dir(const char *case_path, char *out, size_t size)
     }
 }
 
+/* What a series' samples are and what their number can show (docs/uncertainty.md). */
+static void print_sampling(const jt_envelope *e, int i)
+{
+    const jt_uq_spec *q = jt_envelope_uncertainty(e, i);
+    if (q == NULL) {
+        return;
+    }
+    int n = jt_uq_samples(q);
+    double low, high;
+    jt_uq_clopper_pearson(0, n, 0.95, &low, &high, NULL);
+    printf("  uncertainty: %d sample%s per state of %d parameter%s (%ld flights and checks); "
+           "none of %d colliding shows P(collision) < %.3g %% at 95 %% confidence\n",
+           n, n == 1 ? "" : "s", jt_uq_parameters(q), jt_uq_parameters(q) == 1 ? "" : "s",
+           (long)n * jt_envelope_state_count(e, i), n, 100.0 * high);
+}
+
 static void print_outcome(const run_args *c, const char *dir, const jt_envelope *e,
                           const jt_run_stats *s)
 {
@@ -178,6 +195,12 @@ static void print_outcome(const run_args *c, const char *dir, const jt_envelope 
     for (int i = 0; i < jt_envelope_series_count(e); i++) {
         printf("summary: %s/%s%ssummary-%s.csv\n", dir, main_set ? "" : set, main_set ? "" : "/",
                jt_envelope_series_name(e, i));
+        if (jt_envelope_uncertainty(e, i) != NULL) {
+            print_sampling(e, i);
+            printf("  samples: %s/%s%suncertainty/%s-state-N.csv; parameters ranked: "
+                   "sensitivity-%s.csv there\n", dir, main_set ? "" : set, main_set ? "" : "/",
+                   jt_envelope_series_name(e, i), jt_envelope_series_name(e, i));
+        }
     }
 }
 
@@ -253,6 +276,7 @@ static int plan(const run_args *c, jt_units *u)
         int n = jt_envelope_state_count(e, i);
         total += n;
         printf("series %s: %d states\n", jt_envelope_series_name(e, i), n);
+        print_sampling(e, i);
     }
     jt_corner_report cr;
     st = jt_envelope_check_corners(e, &sink, &cr, &err);

@@ -44,6 +44,8 @@ JT_API jt_env_state jt_envelope_state(const jt_envelope *e, int series, int inde
 JT_API const jt_drop_case *jt_envelope_drop_case(const jt_envelope *e, int series);
 /* NULL unless loaded with load_clearance. */
 JT_API const jt_clear_case *jt_envelope_clear_case(const jt_envelope *e, int series);
+/* The series' uncertainty (docs/uncertainty.md), read against its case; NULL without one. */
+JT_API const struct jt_uq_spec *jt_envelope_uncertainty(const jt_envelope *e, int series);
 /* The result set the clearance results go to ("main" unless another helicopter is given). */
 JT_API const char *jt_envelope_result_set(const jt_envelope *e);
 

@@ -373,11 +373,13 @@ static double sample_interval(const jt_rel_motion *m)
 }
 
 static jt_status check_motion(const jt_drop_case *dc, const jt_clear_case *cc, const jt_mesh *rotor,
-                              const jt_rel_motion *motion, double t_separation, env_clear_rec *rec,
-                              jt_error *e)
+                              const jt_rel_motion *motion, double t_separation, bool history,
+                              env_clear_rec *rec, jt_error *e)
 {
     jt_mass_props store = jt_drop_store_mass(dc);
     jt_clear_traj_opts o = jt_clear_case_opts(cc, &store, sample_interval(motion), t_separation);
+    o.keep_history = o.keep_history && history;
+    o.keep_part_history = o.keep_part_history && history;
     jt_clear_traj_result r = {0};
     jt_status st = jt_envelope_clear_motion(cc, rotor, motion, &o, &r, e);
     if (st == JT_OK) {
@@ -414,7 +416,7 @@ static jt_status state_mesh(const jt_drop_case *dc, const jt_clear_case *cc, con
 
 jt_status env_compute_clear(const jt_drop_case *dc, const jt_clear_case *cc,
                             const unsigned char *blob, size_t size, int n, double t_separation,
-                            env_clear_rec *rec, jt_error *err)
+                            bool history, env_clear_rec *rec, jt_error *err)
 {
     double *col = NULL;
     size_t count = 0;
@@ -425,7 +427,7 @@ jt_status env_compute_clear(const jt_drop_case *dc, const jt_clear_case *cc,
     st = st == JT_OK ? env_columns_to_rel(col, n, &motion, &e) : st;
     st = st == JT_OK ? state_mesh(dc, cc, col, n, &heli, &e) : st;
     free(col);
-    st = st == JT_OK ? check_motion(dc, cc, heli, &motion, t_separation, rec, &e) : st;
+    st = st == JT_OK ? check_motion(dc, cc, heli, &motion, t_separation, history, rec, &e) : st;
     jt_mesh_destroy(heli);
     jt_rel_motion_free(&motion);
     if (st != JT_OK && fatal(st)) {

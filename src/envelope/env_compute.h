@@ -64,10 +64,11 @@ jt_status env_compute_traj(const jt_drop_case *c, const jt_danger_volume *horizo
                            jt_error *err);
 void env_traj_rec_free(env_traj_rec *rec);
 /* Phase B for one stored trajectory (blob of n samples, t_s from phase A, INFINITY for a
- * hang-up), likewise. */
+ * hang-up), likewise; the distance history only when history and the case asks for it (an
+ * uncertainty's sample keeps its figures, not its history). */
 jt_status env_compute_clear(const jt_drop_case *dc, const jt_clear_case *cc,
                             const unsigned char *blob, size_t size, int n, double t_separation,
-                            env_clear_rec *rec, jt_error *err);
+                            bool history, env_clear_rec *rec, jt_error *err);
 void env_clear_rec_free(env_clear_rec *rec);
 /* The main rotor's geometry of a clearance.main_rotor on helicopter h (its data set). */
 void env_rotor_geom(const jt_heli *h, const jt_clear_rotor *cr, jt_rotor_geom *g);

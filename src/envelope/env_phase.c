@@ -34,7 +34,7 @@ jt_status env_compute_item(env_work *w, long i, jt_error *err)
                                 err);
     }
     jt_status st = env_compute_clear(c.drop, c.clear, it->blob, it->blob_size, it->n_samples,
-                                     it->t_sep, &it->clear_rec, err);
+                                     it->t_sep, it->sample < 0, &it->clear_rec, err);
     free(it->blob);
     it->blob = NULL;
     return st;

@@ -306,6 +306,11 @@ const jt_clear_case *jt_envelope_clear_case(const jt_envelope *e, int s)
     return e->series[s].clear;
 }
 
+const jt_uq_spec *jt_envelope_uncertainty(const jt_envelope *e, int s)
+{
+    return e->series[s].uq;
+}
+
 /* ---- plan: trims (and flights) at the corners of each series' box ---------------------------- */
 
 static void series_box(const env_series *s, double lo[5], double hi[5])

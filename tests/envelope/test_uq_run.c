@@ -115,6 +115,7 @@ static const char *write_case(const char *name, const char *mount_y, const char 
              "clearance:\n  helicopter:\n    - {file: wall.stl, name: wall}\n"
              "  store: {file: store.stl, origin: [0 mm, %s, 0 mm]}\n  margin: 0.05 m\n"
              "  distance_tolerance: " DIST_TOL_TEXT "\n"
+             "  history: true\n" /* the nominal's, which a sample leaves out: the same d_pass */
              "%s"
              "envelope:\n  series:\n    - name: toy\n      V: [30 m/s]\n      R: [0]\n"
              "      S: [0]\n      T: [ISA]\n      A: [300 m]\n",
