@@ -208,7 +208,7 @@ if(JT_BUILD_TESTS)
   endif()
   # the plot tests read their PNGs back, or draw a map, with cairo, which the library links
   # privately
-  foreach(t test_polar_plot test_env_plot)
+  foreach(t test_polar_plot test_env_plot test_uq_run)
     if(TARGET ${t})
       target_link_libraries(${t} PRIVATE PkgConfig::CAIRO)
     endif()

@@ -16,7 +16,7 @@
 static const char view_help[] =
     "Usage: jettison view RUN --state N [--series NAME] [-o OUT.glb]\n"
     "                     [--frame helicopter|ground] [--max-triangles N]\n"
-    "                     [--max-store-triangles N] [--exact]\n"
+    "                     [--max-store-triangles N] [--exact] [--sample J|worst]\n"
     "                     [--helicopter MESH|CASE.yaml [--name SET]]\n"
     "\n"
     "Writes flight state N of the run folder RUN (by `jettison run`) as one animated glTF 2.0\n"
@@ -37,12 +37,16 @@ static const char view_help[] =
     "                         one; 0 keeps every triangle\n"
     "  --max-store-triangles  the same for the store (default 8000)\n"
     "  --exact                keep every triangle of both meshes\n"
+    "  --sample   a sample of the state's uncertainty instead of the nominal: its index (the\n"
+    "             samples file's `sample`) or `worst` (the summary's worst_sample); default\n"
+    "             output RUN/views/SERIES-state-N-sample-J.glb (docs/uncertainty.md)\n"
     "  --helicopter, --name   the other helicopter geometry of a result set (as `jettison\n"
     "                         clear --helicopter`): its mesh and its results; default output\n"
     "                         RUN/SET/views/...\n";
 
 typedef struct view_args {
     const char *run, *state, *series, *output, *frame, *max_heli, *max_store, *helicopter, *name;
+    const char *sample;
     bool exact;
 } view_args;
 
@@ -68,6 +72,7 @@ static int parse_args(int argc, char **argv, view_args *c)
         r = r == 0 ? cli_option(&a, arg, "--max-store-triangles", &c->max_store) : r;
         r = r == 0 ? cli_option(&a, arg, "--helicopter", &c->helicopter) : r;
         r = r == 0 ? cli_option(&a, arg, "--name", &c->name) : r;
+        r = r == 0 ? cli_option(&a, arg, "--sample", &c->sample) : r;
         if (r == -1) {
             return cli_usage_error("view", "option %s needs a value", arg);
         }
@@ -110,6 +115,9 @@ static int parse_opts(const view_args *c, int *state, jt_gltf_opts *o)
             rc = cli_usage_error("view", "--frame %s: expected helicopter or ground", c->frame);
         }
     }
+    if (rc == EXIT_OK && c->sample != NULL && strcmp(c->sample, "worst") != 0) {
+        rc = parse_count("--sample", c->sample, &o->sample);
+    }
     if (rc == EXIT_OK && c->max_heli != NULL) {
         rc = parse_count("--max-triangles", c->max_heli, &o->max_triangles_heli);
     }
@@ -135,18 +143,21 @@ static jt_status make_dir(const char *dir, jt_error *err)
 
 /* RUN/views/SERIES-state-N.glb, or RUN/SET/views/... for another helicopter's result set (whose
  * summaries are in RUN/SET/ too); the folders are made when missing. */
-static jt_status default_output(const jt_run_data *d, int series, int state, char *out, size_t size,
-                                jt_error *err)
+static jt_status default_output(const jt_run_data *d, int series, int state, int sample,
+                                char *out, size_t size, jt_error *err)
 {
     const jt_envelope *e = jt_run_data_envelope(d);
     const char *run = jt_run_data_dir(d), *set = jt_envelope_result_set(e);
     bool main_set = set == NULL || strcmp(set, "main") == 0;
-    char set_dir[4096], views[4200];
+    char set_dir[4096], views[4200], tail[32] = "";
+    if (sample >= 0) {
+        snprintf(tail, sizeof tail, "-sample-%d", sample);
+    }
     bool fits =
         cli_pathf(set_dir, sizeof set_dir, "%s/%s", run, main_set ? "" : set) &&
         cli_pathf(views, sizeof views, "%s/views", main_set ? run : set_dir) &&
-        cli_pathf(out, size, "%s/%s-state-%d.glb", views, jt_envelope_series_name(e, series),
-                  state);
+        cli_pathf(out, size, "%s/%s-state-%d%s.glb", views, jt_envelope_series_name(e, series),
+                  state, tail);
     if (!fits) {
         return jt_fail(err, JT_ERR_USAGE, run, 0, "", "the output path is too long: give -o");
     }
@@ -171,8 +182,30 @@ static void print_info(const char *path, const jt_gltf_info *in)
     }
 }
 
-static jt_status run_view(const view_args *c, int state, const jt_gltf_opts *o, jt_error *err)
+/* --sample worst: the state's worst sample, as the summary names it. */
+static jt_status worst_sample(const jt_run_data *d, int series, int state, int *sample,
+                              jt_error *err)
 {
+    jt_state_uq q;
+    jt_status st = jt_run_data_state_uq(d, series, state, &q, err);
+    if (st == JT_OK && q.samples == 0) {
+        return jt_fail(err, JT_ERR_USAGE, jt_run_data_dir(d), 0, "sample",
+                       "--sample worst: series '%s' has no uncertainty",
+                       jt_envelope_series_name(jt_run_data_envelope(d), series));
+    }
+    if (st == JT_OK && q.worst < 0) {
+        return jt_fail(err, JT_ERR_INPUT, jt_run_data_dir(d), 0, "sample",
+                       "--sample worst: state %d has no sample with a closest pass or a "
+                       "collision yet (pending, failed or undetermined)", state);
+    }
+    *sample = q.worst;
+    return st;
+}
+
+static jt_status run_view(const view_args *c, int state, const jt_gltf_opts *opts, jt_error *err)
+{
+    jt_gltf_opts own = *opts;
+    const jt_gltf_opts *o = &own;
     jt_sink sink = cli_warning_sink();
     jt_run_data_opts ro = {
         .load_meshes = true, .helicopter = c->helicopter, .result_set = c->name, .sink = &sink};
@@ -180,15 +213,21 @@ static jt_status run_view(const view_args *c, int state, const jt_gltf_opts *o, 
     jt_status st = jt_run_data_open(c->run, &ro, &d, err);
     int series = -1;
     st = st == JT_OK ? jt_run_data_find_series(d, c->series, &series, err) : st;
+    if (st == JT_OK && c->sample != NULL && strcmp(c->sample, "worst") == 0) {
+        st = worst_sample(d, series, state, &own.sample, err);
+    }
     char out[4096];
     if (st == JT_OK && c->output == NULL) {
-        st = default_output(d, series, state, out, sizeof out, err);
+        st = default_output(d, series, state, o->sample, out, sizeof out, err);
     } else if (st == JT_OK) {
         st = cli_copy(out, sizeof out, c->output, err);
     }
     jt_gltf_info info;
     st = st == JT_OK ? jt_view_gltf(d, series, state, out, o, &info, err) : st;
     if (st == JT_OK) {
+        if (o->sample >= 0) {
+            printf("sample %d of state %d\n", o->sample, state);
+        }
         print_info(out, &info);
     }
     jt_run_data_close(d);

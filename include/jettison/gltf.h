@@ -19,6 +19,8 @@ typedef struct jt_gltf_opts {
                                 decimated (vertex clustering per part) to fit; 0: every
                                 triangle, exact; else at least 4 a part; default 60000 */
     int max_triangles_store; /* the same for the store; default 8000 */
+    int sample;              /* the state's uncertainty sample (docs/uncertainty.md) written
+                                instead of the nominal; default -1: the nominal */
 } jt_gltf_opts;
 JT_API jt_gltf_opts jt_gltf_opts_default(void);
 

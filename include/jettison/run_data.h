@@ -89,6 +89,24 @@ typedef struct jt_state_record {
 /* The summary's row of state `index` of a series. JT_ERR_USAGE for an index out of range. */
 JT_API jt_status jt_run_data_state(const jt_run_data *d, int series, int index,
                                    jt_state_record *out, jt_error *err);
+/* The same for sample `sample` of the series' uncertainty (docs/uncertainty.md; -1: the
+ * nominal, as jt_run_data_state). JT_ERR_USAGE for a sample out of range. */
+JT_API jt_status jt_run_data_sample_state(const jt_run_data *d, int series, int index,
+                                          int sample, jt_state_record *out, jt_error *err);
+
+/* A state's uncertainty, as the summary's last columns give it (docs/uncertainty.md). */
+typedef struct jt_state_uq {
+    int samples;         /* per state; 0: the series has no uncertainty (the rest is unset) */
+    int undecided;       /* failed, undetermined or pending samples: counted as collisions */
+    int pending;         /* not yet flown and checked: the probabilities are NaN */
+    double p_collision[3]; /* the estimate, its one-sided 95 % lower and upper bounds */
+    double p_unsafe[3];  /* the same for any verdict but clear */
+    double d_pass_q[3];  /* m: d_pass at 5, 50 and 95 % (a collision counts 0 m; NaN: none) */
+    int worst;           /* the worst sample (the collision of the most normal energy, else the
+                            closest pass); -1: none */
+} jt_state_uq;
+JT_API jt_status jt_run_data_state_uq(const jt_run_data *d, int series, int index,
+                                      jt_state_uq *out, jt_error *err);
 /* A stored trajectory of both bodies, and the distance history of its check. */
 typedef struct jt_run_traj {
     int n;                  /* samples */
@@ -111,6 +129,10 @@ typedef struct jt_run_traj {
  * the message says which). Free with jt_run_traj_free. */
 JT_API jt_status jt_run_data_trajectory(const jt_run_data *d, int series, int index,
                                         jt_run_traj *out, jt_error *err);
+/* The same for a sample of the series' uncertainty (-1: the nominal). A sample's check keeps
+ * no distance history (n_history 0). */
+JT_API jt_status jt_run_data_sample_trajectory(const jt_run_data *d, int series, int index,
+                                               int sample, jt_run_traj *out, jt_error *err);
 JT_API void jt_run_traj_free(jt_run_traj *t);
 
 /* The meshes of a series (NULL unless opened with load_meshes) and the store's c.g. in its mesh

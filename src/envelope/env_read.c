@@ -10,6 +10,7 @@
 #include "envelope/env_case.h"
 #include "envelope/env_compute.h"
 #include "envelope/env_db.h"
+#include "envelope/env_uq_out.h"
 
 #include "jettison/atmosphere.h"
 #include "jettison/units.h"
@@ -220,6 +221,15 @@ static jt_status check_index(const jt_run_data *d, int series, int index, jt_err
     return JT_OK;
 }
 
+/* A state's row, or its uncertainty's sample ?4 (-1: the nominal, which no sample row has):
+ * the sample's trajectory and clearance setup in place of the state's. */
+#define SQL_STATE_FROM                                                                            \
+    " FROM states s LEFT JOIN samples j ON j.series = s.series AND j.idx = s.idx"                \
+    " AND j.sample = ?4"                                                                           \
+    " LEFT JOIN trajectories t ON t.hash = COALESCE(j.traj, s.traj)"                               \
+    " LEFT JOIN clearance c ON c.traj = COALESCE(j.traj, s.traj)"                                  \
+    " AND c.setup = COALESCE(j.setup, ?1)"
+
 static const char SQL_STATE[] =
     "SELECT s.V, s.R, s.S, s.dT, s.A,"                                                /* 0-4 */
     " t.status, t.reason, t.theta, t.phi, t.theta0, t.theta1s, t.theta1c, t.theta0t," /* 5-12 */
@@ -233,8 +243,7 @@ static const char SQL_STATE[] =
     " c.t_clear, c.margin_part, c.recontact,"                                         /* 43-45 */
     " t.validity, s.turn_rate, s.n,"                                                  /* 46-48 */
     " s.H, t.t_ground, t.ground_x, t.ground_y"                                        /* 49-52 */
-    " FROM states s LEFT JOIN trajectories t ON t.hash = s.traj"
-    " LEFT JOIN clearance c ON c.traj = s.traj AND c.setup = ?1"
+    SQL_STATE_FROM
     " WHERE s.series = ?2 AND s.idx = ?3";
 
 static double real_or_nan(sqlite3_stmt *q, int col)
@@ -337,9 +346,10 @@ static void fill_record(sqlite3_stmt *q, const double limit[2], jt_state_record 
 }
 
 /* The row of state `index` of a series: sql with ?1 the series' clearance setup, ?2 the
- * series' id, ?3 the state's index; *rc is the first step's answer. */
+ * series' id, ?3 the state's index, ?4 the sample (-1: the nominal); *rc is the first step's
+ * answer. */
 static jt_status query_state(const jt_run_data *d, const char *sql, int series, int index,
-                             sqlite3_stmt **q, int *rc, jt_error *err)
+                             int sample, sqlite3_stmt **q, int *rc, jt_error *err)
 {
     env_db *db = (env_db *)&d->db; /* sqlite3 statements need a non-const handle */
     jt_status st = env_db_prepare(db, sql, q, err);
@@ -349,22 +359,64 @@ static jt_status query_state(const jt_run_data *d, const char *sql, int series, 
     sqlite3_bind_text(*q, 1, d->e->series[series].clear_hash, 64, SQLITE_STATIC);
     sqlite3_bind_int(*q, 2, series + 1);
     sqlite3_bind_int(*q, 3, index);
+    sqlite3_bind_int(*q, 4, sample);
     *rc = sqlite3_step(*q);
+    return JT_OK;
+}
+
+/* A sample index of the series' uncertainty, or -1 for the nominal. */
+static jt_status check_sample(const jt_run_data *d, int series, int sample, jt_error *err)
+{
+    int n = d->e->series[series].n_samples;
+    if (sample < -1 || sample >= n) {
+        return n == 0 ? jt_fail(err, JT_ERR_USAGE, d->dir, 0, "sample",
+                                "sample %d: series '%s' has no uncertainty", sample,
+                                d->e->series[series].name)
+                      : jt_fail(err, JT_ERR_USAGE, d->dir, 0, "sample",
+                                "sample %d is out of range: series '%s' has samples 0 to %d per "
+                                "state", sample, d->e->series[series].name, n - 1);
+    }
     return JT_OK;
 }
 
 jt_status jt_run_data_state(const jt_run_data *d, int series, int index, jt_state_record *out,
                             jt_error *err)
 {
+    return jt_run_data_sample_state(d, series, index, -1, out, err);
+}
+
+jt_status jt_run_data_state_uq(const jt_run_data *d, int series, int index, jt_state_uq *out,
+                               jt_error *err)
+{
+    *out = (jt_state_uq){.worst = -1};
+    jt_status st = check_index(d, series, index, err);
+    env_uq_row row;
+    st = st == JT_OK ? env_uq_stats((env_db *)&d->db, d->e, series, index, &row, err) : st;
+    if (st == JT_OK && row.n > 0) {
+        *out = (jt_state_uq){.samples = row.n, .undecided = row.undecided,
+                             .pending = row.pending, .worst = row.worst};
+        for (int k = 0; k < 3; k++) {
+            out->p_collision[k] = row.pending > 0 ? NAN : row.p_collision[k];
+            out->p_unsafe[k] = row.pending > 0 ? NAN : row.p_unsafe[k];
+            out->d_pass_q[k] = row.q[k];
+        }
+    }
+    return st;
+}
+
+jt_status jt_run_data_sample_state(const jt_run_data *d, int series, int index, int sample,
+                                   jt_state_record *out, jt_error *err)
+{
     memset(out, 0, sizeof *out);
     jt_status st = check_index(d, series, index, err);
+    st = st == JT_OK ? check_sample(d, series, sample, err) : st;
     if (st != JT_OK) {
         return st;
     }
     const env_db *db = &d->db;
     sqlite3_stmt *q = NULL;
     int rc = SQLITE_DONE;
-    st = query_state(d, SQL_STATE, series, index, &q, &rc, err);
+    st = query_state(d, SQL_STATE, series, index, sample, &q, &rc, err);
     if (st != JT_OK) {
         return st;
     }
@@ -389,10 +441,9 @@ jt_status jt_run_data_state(const jt_run_data *d, int series, int index, jt_stat
 /* ---- one trajectory ------------------------------------------------------------------------ */
 
 static const char SQL_TRAJ[] =
-    "SELECT t.status, t.reason, t.n, t.data, c.n_history, c.history, s.traj,"
+    "SELECT t.status, t.reason, t.n, t.data, c.n_history, c.history, COALESCE(j.traj, s.traj),"
     " c.n_history_parts"
-    " FROM states s LEFT JOIN trajectories t ON t.hash = s.traj"
-    " LEFT JOIN clearance c ON c.traj = s.traj AND c.setup = ?1 AND c.status = 0"
+    SQL_STATE_FROM " AND c.status = 0"
     " WHERE s.series = ?2 AND s.idx = ?3";
 
 static jt_status no_trajectory(const jt_run_data *d, sqlite3_stmt *q, int series, int index,
@@ -507,12 +558,19 @@ static jt_status unpack_history(const jt_run_data *d, sqlite3_stmt *q, jt_run_tr
 jt_status jt_run_data_trajectory(const jt_run_data *d, int series, int index, jt_run_traj *out,
                                  jt_error *err)
 {
+    return jt_run_data_sample_trajectory(d, series, index, -1, out, err);
+}
+
+jt_status jt_run_data_sample_trajectory(const jt_run_data *d, int series, int index, int sample,
+                                        jt_run_traj *out, jt_error *err)
+{
     memset(out, 0, sizeof *out);
     jt_status st = check_index(d, series, index, err);
+    st = st == JT_OK ? check_sample(d, series, sample, err) : st;
     const env_db *db = &d->db;
     sqlite3_stmt *q = NULL;
     int rc = SQLITE_DONE;
-    st = st == JT_OK ? query_state(d, SQL_TRAJ, series, index, &q, &rc, err) : st;
+    st = st == JT_OK ? query_state(d, SQL_TRAJ, series, index, sample, &q, &rc, err) : st;
     if (st != JT_OK) {
         return st;
     }

@@ -53,12 +53,12 @@ static jt_status read_samples(env_uq_ctx *c, int i, jt_error *err)
     }
     sqlite3_reset(c->q);
     if (rc != SQLITE_DONE && rc != SQLITE_ROW) {
-        return env_db_fail(c->run->db.db, c->run->db.path, err, "reading the samples");
+        return env_db_fail(c->db->db, c->db->path, err, "reading the samples");
     }
     if (n != c->n) {
-        return jt_fail(err, JT_ERR_FORMAT, c->run->db.path, 0, "samples",
+        return jt_fail(err, JT_ERR_FORMAT, c->db->path, 0, "samples",
                        "state %d of series %s has %d samples recorded, not %d", i,
-                       c->run->e->series[c->series].name, n, c->n);
+                       c->e->series[c->series].name, n, c->n);
     }
     return JT_OK;
 }
@@ -186,7 +186,7 @@ static void put_exact(FILE *fp, double v)
  * replays the sample bit for bit), verdict and distances. */
 static jt_status write_samples_file(const env_uq_ctx *c, int i, jt_error *err)
 {
-    const env_series *s = &c->run->e->series[c->series];
+    const env_series *s = &c->e->series[c->series];
     int np = jt_uq_parameters(s->uq);
     char path[4096];
     if (!jt_pathf(path, sizeof path, "%s/%s-state-%d.csv", c->dir, s->name, i)) {
@@ -220,7 +220,7 @@ static jt_status write_samples_file(const env_uq_ctx *c, int i, jt_error *err)
  * varies too little to rank. */
 static void accumulate(env_uq_ctx *c, const double *y, env_uq_rank *acc)
 {
-    const env_series *s = &c->run->e->series[c->series];
+    const env_series *s = &c->e->series[c->series];
     int np = jt_uq_parameters(s->uq);
     for (int k = 0; k < np; k++) {
         int m = 0;
@@ -252,10 +252,11 @@ static void add_sensitivity(env_uq_ctx *c)
     accumulate(c, hit, c->rank_collision);
 }
 
-jt_status env_uq_begin(jt_run *r, int s, env_uq_ctx *c, jt_error *err)
+static jt_status alloc_ctx(env_db *db, const jt_envelope *e, int s, env_uq_ctx *c,
+                           jt_error *err)
 {
-    const env_series *ser = &r->e->series[s];
-    *c = (env_uq_ctx){.run = r, .series = s, .n = ser->n_samples};
+    const env_series *ser = &e->series[s];
+    *c = (env_uq_ctx){.db = db, .e = e, .series = s, .n = ser->n_samples};
     if (c->n == 0) {
         return JT_OK;
     }
@@ -271,6 +272,19 @@ jt_status env_uq_begin(jt_run *r, int s, env_uq_ctx *c, jt_error *err)
         env_uq_end(c);
         return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for %d samples", c->n);
     }
+    jt_status st = env_db_prepare(db, SQL_SAMPLES, &c->q, err);
+    if (st != JT_OK) {
+        env_uq_end(c);
+    }
+    return st;
+}
+
+jt_status env_uq_begin(jt_run *r, int s, env_uq_ctx *c, jt_error *err)
+{
+    jt_status st = alloc_ctx(&r->db, r->e, s, c, err);
+    if (st != JT_OK || c->n == 0) {
+        return st;
+    }
     bool main_set = strcmp(r->e->result_set, "main") == 0;
     if (!(main_set ? jt_pathf(c->dir, sizeof c->dir, "%s/uncertainty", r->dir)
                    : jt_pathf(c->dir, sizeof c->dir, "%s/%s/uncertainty", r->dir,
@@ -279,10 +293,23 @@ jt_status env_uq_begin(jt_run *r, int s, env_uq_ctx *c, jt_error *err)
         return jt_fail(err, JT_ERR_USAGE, r->dir, 0, "", "run folder path too long");
     }
     mkdir(c->dir, 0777); /* exists already, or the first file's open names the failure */
-    jt_status st = env_db_prepare(&r->db, SQL_SAMPLES, &c->q, err);
-    if (st != JT_OK) {
-        env_uq_end(c);
+    return JT_OK;
+}
+
+jt_status env_uq_stats(env_db *db, const jt_envelope *e, int s, int i, env_uq_row *row,
+                       jt_error *err)
+{
+    env_uq_ctx c;
+    *row = (env_uq_row){.worst = -1};
+    jt_status st = alloc_ctx(db, e, s, &c, err);
+    if (st != JT_OK || c.n == 0) {
+        return st;
     }
+    st = read_samples(&c, i, err);
+    if (st == JT_OK) {
+        stats_of(&c, row, err);
+    }
+    env_uq_end(&c);
     return st;
 }
 
@@ -323,7 +350,7 @@ static double mean_abs(const env_uq_rank *r)
  * d_pass, the largest first; then the same with the collision. */
 static jt_status write_sensitivity(const env_uq_ctx *c, jt_error *err)
 {
-    const env_series *s = &c->run->e->series[c->series];
+    const env_series *s = &c->e->series[c->series];
     int np = jt_uq_parameters(s->uq);
     env_uq_order *o = malloc(sizeof *o * (size_t)(np > 0 ? np : 1));
     char path[4096];

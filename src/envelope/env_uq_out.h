@@ -36,7 +36,8 @@ typedef struct env_uq_order {
 } env_uq_order;
 
 typedef struct env_uq_ctx {
-    jt_run *run;
+    env_db *db;
+    const jt_envelope *e;
     int series, n; /* n: samples per state, 0 for none (then every call does nothing) */
     char dir[4096];
     sqlite3_stmt *q;
@@ -52,5 +53,8 @@ jt_status env_uq_state(env_uq_ctx *c, int i, FILE *summary, jt_error *err);
 /* The series' sensitivity file; frees c. */
 jt_status env_uq_finish(env_uq_ctx *c, jt_error *err);
 void env_uq_end(env_uq_ctx *c);
+/* State i's figures alone (series s without samples: row->n 0), for the readers of a run. */
+jt_status env_uq_stats(env_db *db, const jt_envelope *e, int s, int i, env_uq_row *row,
+                       jt_error *err);
 
 #endif

@@ -9,6 +9,8 @@
  * file. */
 #include "output/env_plot.h"
 
+#include "jettison/uncertainty.h"
+
 #include "core/util.h"
 
 #include <stdio.h>
@@ -89,15 +91,19 @@ static jt_status read_cells(const jt_run_data *d, int series, jt_plot_cell *cell
         return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for a state record");
     }
     jt_status st = JT_OK;
+    bool uq = jt_envelope_uncertainty(e, series) != NULL;
     for (int i = 0; i < n && st == JT_OK; i++) {
+        jt_state_uq q = {.p_collision = {NAN, NAN, NAN}};
         st = jt_run_data_state(d, series, i, rec, err);
+        st = st == JT_OK && uq ? jt_run_data_state_uq(d, series, i, &q, err) : st;
         if (st == JT_OK) {
             const char *u;
             states[i] = rec->state;
             cells[i] = (jt_plot_cell){i, jt_envelope_display_value(e, &rec->state, 0, &u),
                                       jt_envelope_display_value(e, &rec->state, 1, &u),
                                       rec->verdict, rec->d_pass,
-                                      rec->extrapolated || rec->validity[0] != '\0'};
+                                      rec->extrapolated || rec->validity[0] != '\0',
+                                      q.samples > 0 ? q.p_collision[2] : NAN};
         }
     }
     free(rec);
@@ -472,17 +478,25 @@ static jt_status check_opts(const jt_plot_opts *o, const char *dir, jt_error *er
     return JT_OK;
 }
 
+/* The maps of a series: by the closest pass, and with an uncertainty also by the probability
+ * of a collision (SERIES_vr_p_SLICE). */
 static jt_status plot_series(const jt_run_data *d, int series, const char *dir,
                              const jt_plot_opts *o, const sink_out *out, jt_error *err)
 {
     jt_plot_vr_maps maps;
+    const jt_uq_spec *uq = jt_envelope_uncertainty(jt_run_data_envelope(d), series);
     jt_status st = jt_plot_vr_maps_build(d, series, &maps, err);
-    for (int i = 0; i < maps.n && st == JT_OK; i++) {
-        char name[160], stem[400];
-        jt_plot_safe_name(maps.maps[i].series, "series", name, sizeof name);
-        snprintf(stem, sizeof stem, "%s_vr_%s", name, maps.maps[i].tag);
-        figure fig = {.map = &maps.maps[i], .kind = 0, .width = o->width, .height = o->height};
-        st = write_formats(o, dir, stem, &fig, out, err);
+    for (int p = 0; p <= (uq != NULL); p++) {
+        for (int i = 0; i < maps.n && st == JT_OK; i++) {
+            char name[160], stem[400];
+            jt_plot_safe_name(maps.maps[i].series, "series", name, sizeof name);
+            snprintf(stem, sizeof stem, "%s_vr_%s%s", name, p ? "p_" : "", maps.maps[i].tag);
+            maps.maps[i].probability = p == 1;
+            maps.maps[i].samples = jt_uq_samples(uq);
+            figure fig = {.map = &maps.maps[i], .kind = 0, .width = o->width,
+                          .height = o->height};
+            st = write_formats(o, dir, stem, &fig, out, err);
+        }
     }
     jt_plot_vr_maps_free(&maps);
     return st;

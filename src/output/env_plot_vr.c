@@ -204,6 +204,31 @@ static void validity_mark(cairo_t *cr, double x, double y, double cell)
     cairo_fill(cr);
 }
 
+/* A probability's place on the map's log scale: 0 at 0.1 % and below, 1 at 100 %. */
+double jt_plot_probability_t(double p)
+{
+    return fmin(1.0, fmax(0.0, (log10(fmax(p, 1e-3)) + 3.0) / 3.0));
+}
+
+static jt_plot_rgb cell_fill(const jt_plot_vr_map *m, const jt_plot_cell *c)
+{
+    if (m->probability) { /* dark = likely, as dark = close on the distance map */
+        return isfinite(c->p_high) ? jt_plot_distance_colour(1.0 - jt_plot_probability_t(c->p_high))
+                                   : jt_plot_no_distance_colour();
+    }
+    return isfinite(c->d_pass) ? jt_plot_distance_colour(jt_plot_range_t(m->dist, c->d_pass))
+                               : jt_plot_no_distance_colour();
+}
+
+static void cell_value(const jt_plot_vr_map *m, const jt_plot_cell *c, char *buf, size_t size)
+{
+    if (m->probability) {
+        snprintf(buf, size, "<%.2g%%", 100.0 * c->p_high);
+    } else {
+        snprintf(buf, size, "%.3f m", c->d_pass);
+    }
+}
+
 static void draw_cell(cairo_t *cr, const jt_plot_vr_map *m, const jt_plot_frame *f, int k,
                       double page_font)
 {
@@ -212,9 +237,8 @@ static void draw_cell(cairo_t *cr, const jt_plot_vr_map *m, const jt_plot_frame 
     int ring = jt_plot_vr_ring(&r);
     /* the cell's text grows with a large cell, within reason */
     double font = fmin(1.4 * page_font, fmax(page_font, fmin(r.w, r.h) / 6.0));
-    bool has_d = isfinite(c->d_pass);
-    jt_plot_rgb fill = has_d ? jt_plot_distance_colour(jt_plot_range_t(m->dist, c->d_pass))
-                             : jt_plot_no_distance_colour();
+    bool has_d = isfinite(m->probability ? c->p_high : c->d_pass);
+    jt_plot_rgb fill = cell_fill(m, c);
     fill_rect(cr, r.x0, r.y0, r.w, r.h, jt_plot_verdict_colour(c->verdict));
     fill_rect(cr, r.x0 + ring, r.y0 + ring, r.w - 2 * ring, r.h - 2 * ring, fill);
     if (c->verdict == JT_VERDICT_FAILED) { /* no number to show: a cross says "no result" */
@@ -249,7 +273,7 @@ static void draw_cell(cairo_t *cr, const jt_plot_vr_map *m, const jt_plot_frame 
         jt_plot_text_at(cr, cx, two ? cy - 0.15 * font : cy, 0.5, two ? 1.0 : 0.5, buf);
     }
     if (two) {
-        snprintf(buf, sizeof buf, "%.3f m", c->d_pass);
+        cell_value(m, c, buf, sizeof buf);
         jt_plot_text_at(cr, cx, cy + 0.25 * font, 0.5, 0.0, buf);
     }
     cairo_set_font_size(cr, page_font);
@@ -331,17 +355,22 @@ static void vr_legend(cairo_t *cr, const jt_plot_vr_map *m, int width, int heigh
     cairo_set_line_width(cr, 1.0);
     cairo_stroke(cr);
     char buf[64];
-    for (int i = 0; i <= 4; i++) {
+    for (int i = 0; i <= (m->probability ? 3 : 4); i++) {
         double v = m->dist.lo + i * (m->dist.hi - m->dist.lo) / 4.0;
         double y = bottom - i * (bottom - top) / 4.0;
         snprintf(buf, sizeof buf, "%.3g", v);
+        if (m->probability) { /* 100 % at the dark bottom, 0.1 % at the light top */
+            y = bottom - i * (bottom - top) / 3.0;
+            snprintf(buf, sizeof buf, "%g %%", 100.0 * pow(10.0, -i));
+        }
         cairo_move_to(cr, x + w, y);
         cairo_line_to(cr, x + w + 4.0, y);
         cairo_stroke(cr);
         jt_plot_text_at(cr, x + w + 7.0, y, 0.0, 0.5, buf);
     }
-    jt_plot_text_at(cr, x - 8.0, top - 10.0, 0.0, 1.0, "closest pass (m)");
-    if (isfinite(m->margin) && m->margin > 0.0 && m->margin <= m->dist.hi) {
+    jt_plot_text_at(cr, x - 8.0, top - 10.0, 0.0, 1.0,
+                    m->probability ? "P(collision) <= (95 %)" : "closest pass (m)");
+    if (!m->probability && isfinite(m->margin) && m->margin > 0.0 && m->margin <= m->dist.hi) {
         double y = bottom - (bottom - top) * jt_plot_range_t(m->dist, m->margin);
         jt_plot_set_rgb(cr, jt_plot_verdict_colour(JT_VERDICT_MARGIN));
         cairo_set_line_width(cr, 2.5);
@@ -385,7 +414,8 @@ void jt_plot_vr_draw(cairo_t *cr, const jt_plot_vr_map *m, int width, int height
     vr_axes(cr, m, &f, font);
     vr_legend(cr, m, width, height, font);
     char buf[512];
-    snprintf(buf, sizeof buf, "%s: envelope at %s", m->series, m->slice);
+    snprintf(buf, sizeof buf, "%s: %senvelope at %s", m->series,
+             m->probability ? "probability of a collision over the " : "", m->slice);
     jt_plot_set_rgb(cr, (jt_plot_rgb){0.0, 0.0, 0.0});
     cairo_set_font_size(cr, font * 1.15);
     jt_plot_text_at(cr, 0.5 * width, 0.5 * VR_TOP - 6.0, 0.5, 0.5, buf);
@@ -400,7 +430,13 @@ void jt_plot_vr_draw(cairo_t *cr, const jt_plot_vr_map *m, int width, int height
              count_verdict(m, JT_VERDICT_PENDING) + count_verdict(m, JT_VERDICT_UNCHECKED),
              count_outside_model(m));
     jt_plot_text_at(cr, 0.5 * width, height - 8.0 - 1.3 * font, 0.5, 1.0, buf);
-    jt_plot_text_at(cr, 0.5 * width, height - 8.0, 0.5, 1.0,
-                    "Fill: the closest pass (grey: none); number: the state (the summary's "
-                    "`state`)");
+    if (m->probability) {
+        snprintf(buf, sizeof buf,
+                 "Fill: the one-sided 95 %% upper bound on P(collision) from %d samples a state "
+                 "(grey: pending); number: the state", m->samples);
+    } else {
+        snprintf(buf, sizeof buf, "Fill: the closest pass (grey: none); number: the state (the "
+                 "summary's `state`)");
+    }
+    jt_plot_text_at(cr, 0.5 * width, height - 8.0, 0.5, 1.0, buf);
 }

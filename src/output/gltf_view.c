@@ -78,7 +78,8 @@ jt_gltf_opts jt_gltf_opts_default(void)
 {
     return (jt_gltf_opts){.frame = JT_GLTF_FRAME_HELICOPTER,
                           .max_triangles_heli = 60000,
-                          .max_triangles_store = 8000};
+                          .max_triangles_store = 8000,
+                          .sample = -1};
 }
 
 /* ---- the animation tracks -------------------------------------------------------------------- */
@@ -681,8 +682,9 @@ jt_status jt_view_gltf(const jt_run_data *d, int series, int state, const char *
                      "series %d: not one of the run's", series);
     }
     st = st == JT_OK ? check_inputs(&v, path, err) : st;
-    st = st == JT_OK ? jt_run_data_state(d, series, state, &v.rec, err) : st;
-    st = st == JT_OK ? jt_run_data_trajectory(d, series, state, &v.tr, err) : st;
+    st = st == JT_OK ? jt_run_data_sample_state(d, series, state, v.o.sample, &v.rec, err) : st;
+    st = st == JT_OK ? jt_run_data_sample_trajectory(d, series, state, v.o.sample, &v.tr, err)
+                     : st;
     st = st == JT_OK ? make_tracks(&v, err) : st;
     st = st == JT_OK ? decimate_both(&v, err) : st;
     st = st == JT_OK ? find_markers(&v, err) : st;

@@ -88,6 +88,9 @@ typedef struct jt_plot_cell { /* one state on the map */
                             collision); NaN when the store passes no part */
     bool outside_model;  /* the state lies outside a model's range (marked): the summary's
                             validity, the polar extrapolated included */
+    double p_high;       /* the one-sided 95 % upper bound on P(collision) over the state's
+                            uncertainty samples, what a probability map is filled by; NaN
+                            without an uncertainty or while a sample is pending */
 } jt_plot_cell;
 
 typedef struct jt_plot_vr_map { /* the states of one (S, T, A) slice of a series */
@@ -97,6 +100,9 @@ typedef struct jt_plot_vr_map { /* the states of one (S, T, A) slice of a series
     char v_unit[16], r_unit[16];
     double margin;      /* m, the clearance margin (NaN when not known) */
     jt_plot_range dist; /* m: the colour range of the distances, the same for a series' slices */
+    bool probability;   /* filled by the cells' p_high (a log scale, 0.1 % to 100 %) instead of
+                           their d_pass */
+    int samples;        /* per state, for the probability map's key */
     int n;
     jt_plot_cell *cells;
     int nv, nr;         /* distinct V and R values, ascending: the columns and rows */
@@ -127,6 +133,9 @@ jt_plot_frame jt_plot_vr_frame(const jt_plot_vr_map *m, int width, int height);
  * rest is filled with the distance colour, the state index written in its middle. */
 jt_plot_frame jt_plot_vr_cell(const jt_plot_vr_map *m, const jt_plot_frame *f, int k);
 int jt_plot_vr_ring(const jt_plot_frame *cell);
+/* A probability's place on the probability map's scale (log10, 0 at 0.1 %, 1 at 100 %); the
+ * cell's fill is jt_plot_distance_colour(1 - t). */
+double jt_plot_probability_t(double p);
 
 /* ---- state plots: distance over time, side and top views (env_plot_state.c) ---------------- */
 

@@ -18,12 +18,16 @@
 #include "jt_test.h"
 
 #include "jettison/envelope.h"
+#include "jettison/gltf.h"
 #include "jettison/polar.h"
 #include "jettison/run.h"
 #include "jettison/run_data.h"
 #include "jettison/uncertainty.h"
 #include "jettison/units.h"
 
+#include "output/env_plot.h"
+
+#include <cairo.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -449,12 +453,90 @@ static void test_deterministic(void **state)
     free(text);
 }
 
+/* The fill of the probability map's cell of state 0, read back from the drawn map. */
+static jt_plot_rgb p_map_fill(const jt_run_data *d, double *p_high)
+{
+    jt_plot_vr_maps maps;
+    jt_error err = {0};
+    assert_int_equal(jt_plot_vr_maps_build(d, 0, &maps, &err), JT_OK);
+    jt_plot_vr_map *m = &maps.maps[0];
+    m->probability = true;
+    m->samples = 30;
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 960, 540);
+    cairo_t *cr = cairo_create(s);
+    jt_plot_vr_draw(cr, m, 960, 540);
+    cairo_destroy(cr);
+    cairo_surface_flush(s);
+    jt_plot_frame f = jt_plot_vr_frame(m, 960, 540);
+    jt_plot_frame c = jt_plot_vr_cell(m, &f, 0);
+    int x = c.x0 + jt_plot_vr_ring(&c) + 2, y = c.y0 + c.h / 2;
+    const unsigned char *px = cairo_image_surface_get_data(s) +
+                              (size_t)y * (size_t)cairo_image_surface_get_stride(s) + 4 * (size_t)x;
+    uint32_t v = *(const uint32_t *)(const void *)px;
+    jt_plot_rgb got = {((v >> 16) & 255) / 255.0, ((v >> 8) & 255) / 255.0, (v & 255) / 255.0};
+    *p_high = m->cells[0].p_high;
+    cairo_surface_destroy(s);
+    jt_plot_vr_maps_free(&maps);
+    return got;
+}
+
+/* What the readers of a run give of its samples: the state's figures as the summary's, a
+ * sample's record as its row of the samples file, the worst sample as a 3D view, and the
+ * probability map's fill by the upper bound. */
+static void test_readers(void **state)
+{
+    (void)state;
+    const char *uq = "uncertainty:\n  samples: 30\n  seed: 5\n  parameters:\n"
+                     "    - {key: \"clearance.store.origin[1]\", distribution: normal,"
+                     " sigma: 300 mm}\n";
+    run_case(write_case("readers", "1600 mm", "0 mm", uq), "readers", 2, BOTH, NULL);
+    char path[1024];
+    snprintf(path, sizeof path, "%s/readers", dir);
+    jt_run_data *d = jt_test_open_run(path, true);
+    jt_state_uq q;
+    jt_error err = {0};
+    assert_int_equal(jt_run_data_state_uq(d, 0, 0, &q, &err), JT_OK);
+    assert_int_equal(q.samples, 30);
+    assert_close(q.p_collision[2], summary_value("readers", "p_collision_high"), 1e-8);
+    assert_int_equal(q.worst, (int)summary_value("readers", "worst_sample"));
+    printf("%d samples: p_collision %.4f [%.4f, %.4f], worst sample %d\n", q.samples,
+           q.p_collision[0], q.p_collision[1], q.p_collision[2], q.worst);
+    snprintf(path, sizeof path, "%s/readers/uncertainty/toy-state-0.csv", dir);
+    csv c;
+    csv_read(path, &c);
+    jt_state_record rec;
+    for (int j = 0; j < 30; j += 7) {
+        assert_int_equal(jt_run_data_sample_state(d, 0, 0, j, &rec, &err), JT_OK);
+        assert_string_equal(jt_verdict_name(rec.verdict), c.cell[j + 1][csv_col(&c, "result")]);
+        const char *want = c.cell[j + 1][csv_col(&c, "min_distance_m")];
+        assert_true(want[0] == '\0' ? isnan(rec.min_distance)
+                                     : rec.min_distance == strtod(want, NULL));
+    }
+    free(c.text);
+    assert_int_equal(jt_run_data_sample_state(d, 0, 0, 30, &rec, &err), JT_ERR_USAGE);
+    /* the worst sample as a 3D view: its own trajectory, its own closest pass */
+    jt_gltf_opts o = jt_gltf_opts_default();
+    o.sample = q.worst;
+    jt_gltf_info info;
+    snprintf(path, sizeof path, "%s/worst.glb", dir);
+    assert_int_equal(jt_view_gltf(d, 0, 0, path, &o, &info, &err), JT_OK);
+    assert_int_equal(jt_run_data_sample_state(d, 0, 0, q.worst, &rec, &err), JT_OK);
+    assert_true(info.samples > 10);
+    assert_true(info.contact == isfinite(rec.t_contact));
+    double p_high;
+    jt_plot_rgb got = p_map_fill(d, &p_high);
+    jt_plot_rgb want = jt_plot_distance_colour(1.0 - jt_plot_probability_t(p_high));
+    assert_true(p_high == q.p_collision[2]);
+    assert_true(fabs(got.r - want.r) + fabs(got.g - want.g) + fabs(got.b - want.b) < 0.02);
+    jt_run_data_close(d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_linear_gaussian_toy), cmocka_unit_test(test_bounds_coverage),
         cmocka_unit_test(test_zero_width), cmocka_unit_test(test_replay),
-        cmocka_unit_test(test_deterministic),
+        cmocka_unit_test(test_deterministic), cmocka_unit_test(test_readers),
     };
     return cmocka_run_group_tests(tests, group_setup, group_teardown);
 }

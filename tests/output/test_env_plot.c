@@ -374,10 +374,10 @@ static void check_validity_mark(const jt_plot_vr_map *m, const jt_plot_frame *f)
 static void test_cells_of_a_list(void **state)
 {
     (void)state;
-    const jt_plot_cell cells[] = {{0, 0.0, 0.0, JT_VERDICT_CLEAR, 0.5, true},
-                                  {1, 80.0, 500.0, JT_VERDICT_MARGIN, 0.1, false},
-                                  {2, 300.0, 0.0, JT_VERDICT_FAILED, NAN, false},
-                                  {3, 35.0, -200.0, JT_VERDICT_COLLISION, 0.0, false}};
+    const jt_plot_cell cells[] = {{0, 0.0, 0.0, JT_VERDICT_CLEAR, 0.5, true, NAN},
+                                  {1, 80.0, 500.0, JT_VERDICT_MARGIN, 0.1, false, NAN},
+                                  {2, 300.0, 0.0, JT_VERDICT_FAILED, NAN, false, NAN},
+                                  {3, 35.0, -200.0, JT_VERDICT_COLLISION, 0.0, false, NAN}};
     jt_plot_vr_map m = {0};
     assert_int_equal(jt_plot_vr_map_init(&m, cells, 4, NULL), JT_OK);
     assert_int_equal(m.nv, 4);
