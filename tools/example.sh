@@ -66,8 +66,40 @@ demo="$out/demo/results"
 ./build/jettison plot "$demo" --series empty --state 72 > /dev/null
 ./build/jettison view "$demo" --series empty --state 72
 ./build/jettison render "$demo" --series empty --state 72 --camera "$out/demo/camera.yaml"
+echo "--- the probability of a collision (docs/uncertainty.md): the same case at no sideslip,"
+echo "    each state flown again with 20 samples of the tank's mass, c.g., release delay, lift"
+echo "    and the fuselage's gust:"
+python3 - "$out/demo/case.yaml" "$out/demo/uncertainty.yaml" <<'PY'
+import sys
+s = open(sys.argv[1]).read()
+for old, new in [("S: [-30 deg, -15 deg, 0 deg, 15 deg, 30 deg]", "S: [0 deg]"),
+                 ("V: {from: 0 kt, to: 150 kt, step: 30 kt}", "V: {from: 60 kt, to: 150 kt, step: 30 kt}")]:
+    if s.count(old) != 2:
+        sys.exit("example.sh: the example case changed: '%s' is not in both series" % old)
+    s = s.replace(old, new)
+i = s.index("\nenvelope:")
+s = s[:i] + """
+uncertainty:
+  samples: 20
+  seed: 1
+  parameters:
+    - {key: store.mass, distribution: normal, sigma: 3 %}
+    - {key: "store.cg_offset[0]", distribution: normal, sigma: 20 mm}
+    - {key: store.release.delay, distribution: uniform, from: 0.03 s, to: 0.08 s}
+    - {key: store.polar_scale.CZ, distribution: normal, sigma: 10 %, truncate: 3}
+    - {key: interaction.difference_vector.scale, distribution: uniform, from: 0.8, to: 1.2}""" + s[i:]
+open(sys.argv[2], "w").write(s)
+PY
+uq="$out/demo/results-uncertainty"
+./build/jettison run "$out/demo/uncertainty.yaml" -o "$uq"
+./build/jettison plot "$uq" > /dev/null
+./build/jettison view "$uq" --series empty --state 14 --sample worst
+head -3 "$uq/uncertainty/sensitivity-empty.csv"
 echo "The summaries (one row per flight state: verdict, separation, closest pass, minimum distance,"
 echo "  contact, energies): $demo/summary-part-full.csv, $demo/summary-empty.csv"
 echo "The plots: $demo/plots/ (<series>_vr_S.._T.._A...png: one V-R map per slice;"
 echo "  empty_state72_{distance,side,top}.png); the 3D file (glTF, opens in Blender or any"
 echo "  glTF viewer): $demo/views/empty-state-72.glb; the camera frames: $demo/renders/"
+echo "With the uncertainty: $uq/summary-*.csv (p_collision and its bounds, the d_pass quantiles,"
+echo "  the worst sample), $uq/uncertainty/ (a samples file per state, the parameters ranked),"
+echo "  $uq/plots/*_vr_p_*.png (the probability maps)"

@@ -2,7 +2,7 @@
  * `uncertainty:` section read and checked against the case, its samples drawn (a Latin
  * hypercube from the seed, a pure function of the sample's index), each sample as an override of
  * the case, and the statistics of a probability of collision (Clopper-Pearson, Spearman's rank
- * correlation). The envelope run does not use it yet.
+ * correlation). The envelope run flies each sample (docs/uncertainty.md, "The run").
  *
  * Values are in the unit the case gives the nominal in ("300 kg": kg; "10 kN": kN; bare: the
  * number as written), so an override prints them back exactly. */
