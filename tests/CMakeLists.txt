@@ -11,7 +11,8 @@ pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 set(JT_MEMCHECK_NATIVE test_clear_query test_fcl_cross test_clear_case test_heli_flight
     test_polar_plot test_interp test_trim test_tri_dist test_vector_polar test_env_run
     test_env_cli test_example test_panel test_example_case test_render test_gltf test_env_plot
-    test_env_kill test_env_faults test_rotor_sections test_panel_field test_drop_panel)
+    test_env_kill test_env_faults test_rotor_sections test_panel_field test_drop_panel
+    test_uq_run)
 
 # The CLI smoke tests: in the valgrind pass each jettison they start runs under memcheck
 # (jt_test_spawn), the test program itself natively.
@@ -97,6 +98,10 @@ if(TARGET test_env_cli)
   target_link_libraries(test_env_cli PRIVATE PkgConfig::SQLITE3)
   target_compile_definitions(test_env_cli PRIVATE JT_TEST_HAVE_MPI=$<BOOL:${MPI_C_FOUND}>)
   set_tests_properties(envelope.test_env_cli PROPERTIES TIMEOUT 1500)
+endif()
+# The uncertainty's run test also runs its samples across MPI ranks when it can.
+if(TARGET test_uq_run)
+  target_compile_definitions(test_uq_run PRIVATE JT_TEST_HAVE_MPI=$<BOOL:${MPI_C_FOUND}>)
 endif()
 # cmake --install into a temporary prefix, then a user's program built against the installed
 # library with pkg-config and with find_package(jettison), and run: 10-30 s, most of it CMake

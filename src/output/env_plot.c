@@ -486,7 +486,8 @@ static jt_status plot_series(const jt_run_data *d, int series, const char *dir,
     jt_plot_vr_maps maps;
     const jt_uq_spec *uq = jt_envelope_uncertainty(jt_run_data_envelope(d), series);
     jt_status st = jt_plot_vr_maps_build(d, series, &maps, err);
-    for (int p = 0; p <= (uq != NULL); p++) {
+    int kinds = uq != NULL ? 2 : 1; /* by the closest pass; and by the probability */
+    for (int p = 0; p < kinds; p++) {
         for (int i = 0; i < maps.n && st == JT_OK; i++) {
             char name[160], stem[400];
             jt_plot_safe_name(maps.maps[i].series, "series", name, sizeof name);

@@ -32,6 +32,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
+
+#ifndef JT_TEST_HAVE_MPI
+#define JT_TEST_HAVE_MPI 0
+#endif
 
 static char dir[512];
 static jt_units *units;
@@ -420,7 +425,32 @@ static void assert_same_file(const char *a, const char *b, const char *name)
     free(y);
 }
 
-/* 1 and 2 threads, and a run stopped after its flights and resumed, write the same bytes. */
+/* The same case across 2 MPI ranks (jettison run under mpirun), when Open MPI is here. */
+static void run_mpi(const char *case_path, const char *run)
+{
+    if (access("/usr/bin/mpirun", X_OK) != 0 || !JT_TEST_HAVE_MPI) {
+        printf("MPI: not here (no /usr/bin/mpirun, or libjettison without MPI): not run\n");
+        return;
+    }
+    char out[1024];
+    snprintf(out, sizeof out, "%s/%s", dir, run);
+#if defined(__SANITIZE_ADDRESS__)
+    setenv("ASAN_OPTIONS", "detect_leaks=0", 1); /* Open MPI's own initialisation leaks */
+#endif
+    const char *const argv[] = {"/usr/bin/mpirun", "--oversubscribe", "--allow-run-as-root",
+                                "-n", "2", JT_CLI_PATH, "run", case_path, "-o", out, "-q",
+                                NULL};
+    char *o = NULL, *e = NULL;
+    int code = jt_test_run(argv, &o, &e);
+    if (code != 0) {
+        fail_msg("mpirun -n 2 jettison run: exit %d: %s", code, e != NULL ? e : "");
+    }
+    free(o);
+    free(e);
+}
+
+/* 1 and 2 threads, 2 MPI ranks, and a run stopped after its flights and resumed, write the
+ * same bytes. */
 static void test_deterministic(void **state)
 {
     (void)state;
@@ -436,11 +466,18 @@ static void test_deterministic(void **state)
     run_case(p, "det-resumed", 2, BOTH, &s);
     assert_int_equal(s.simulated, 0);
     assert_int_equal(s.skipped_simulate, 25);
+    run_mpi(p, "det-mpi");
+    char mpi_summary[1024];
+    snprintf(mpi_summary, sizeof mpi_summary, "%s/det-mpi/summary-toy.csv", dir);
+    bool mpi = access(mpi_summary, F_OK) == 0;
     const char *files[] = {"summary-toy.csv", "uncertainty/toy-state-0.csv",
                            "uncertainty/sensitivity-toy.csv"};
     for (int k = 0; k < 3; k++) {
         assert_same_file("det-1", "det-2", files[k]);
         assert_same_file("det-1", "det-resumed", files[k]);
+        if (mpi) {
+            assert_same_file("det-1", "det-mpi", files[k]);
+        }
     }
     /* the mesh's offset moves d_pass one for one; the mass a little (through the trim) */
     char path[1024];
