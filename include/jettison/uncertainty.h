@@ -33,6 +33,9 @@ JT_API const char *jt_uq_key(const jt_uq_spec *s, int i);
 JT_API const char *jt_uq_unit(const jt_uq_spec *s, int i);
 JT_API double jt_uq_nominal(const jt_uq_spec *s, int i);
 JT_API uint64_t jt_uq_seed(const jt_uq_spec *s);
+/* `sensitivity: states`: the run ranks the parameters per state too, not only over the
+ * envelope (the default, `sensitivity: envelope`). */
+JT_API bool jt_uq_per_state_sensitivity(const jt_uq_spec *s);
 /* Parameter i's distribution as a JSON object ({"distribution": "normal", "sigma": ...,
  * "truncate": ...} or {"distribution": "uniform", "from": ..., "to": ...}, in its unit). */
 JT_API void jt_uq_describe(const jt_uq_spec *s, int i, char *out, size_t size);

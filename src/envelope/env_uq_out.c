@@ -216,40 +216,74 @@ static jt_status write_samples_file(const env_uq_ctx *c, int i, jt_error *err)
     return jt_atomic_commit(&f, err);
 }
 
-/* Spearman's rho of each parameter with y over the samples where y is finite; NaN where it
- * varies too little to rank. */
-static void accumulate(env_uq_ctx *c, const double *y, env_uq_rank *acc)
+/* Spearman's rho of parameter k with y over the samples where y is finite; NaN where it
+ * varies too little to rank (fewer than 3 such samples, or y constant). */
+static double state_rho(env_uq_ctx *c, const double *y, int k)
 {
     const env_series *s = &c->e->series[c->series];
-    int np = jt_uq_parameters(s->uq);
-    for (int k = 0; k < np; k++) {
-        int m = 0;
-        for (int j = 0; j < c->n; j++) {
-            if (isfinite(y[j])) {
-                c->x[m] = s->sample_si[(size_t)j * (size_t)np + (size_t)k];
-                c->y[m++] = y[j];
-            }
+    int np = jt_uq_parameters(s->uq), m = 0;
+    for (int j = 0; j < c->n; j++) {
+        if (isfinite(y[j])) {
+            c->x[m] = s->sample_si[(size_t)j * (size_t)np + (size_t)k];
+            c->y[m++] = y[j];
         }
-        double rho = NAN;
-        jt_error ignored = {0};
-        if (m >= 3 && jt_uq_spearman(c->x, c->y, m, &rho, &ignored) == JT_OK && isfinite(rho)) {
-            acc[k].sum += rho;
-            acc[k].states++;
-            acc[k].max_abs = fmax(acc[k].max_abs, fabs(rho));
-        }
+    }
+    double rho = NAN;
+    jt_error ignored = {0};
+    if (m < 3 || jt_uq_spearman(c->x, c->y, m, &rho, &ignored) != JT_OK) {
+        return NAN;
+    }
+    return rho;
+}
+
+static void accumulate(env_uq_rank *acc, double rho)
+{
+    if (isfinite(rho)) {
+        acc->sum += rho;
+        acc->states++;
+        acc->max_abs = fmax(acc->max_abs, fabs(rho));
     }
 }
 
-static void add_sensitivity(env_uq_ctx *c)
+/* The state's rho of each parameter with d_pass and with a collision: into the series' sums,
+ * and with `sensitivity: states` into the state's own file. */
+static jt_status add_sensitivity(env_uq_ctx *c, int i, jt_error *err)
 {
+    const env_series *s = &c->e->series[c->series];
+    int np = jt_uq_parameters(s->uq);
     double *d = c->pass; /* free again: the quantiles are taken */
     double *hit = d + c->n;
     for (int j = 0; j < c->n; j++) {
         d[j] = pass_of(&c->sample[j]);
         hit[j] = is(&c->sample[j], "collision") || undecided(&c->sample[j]) ? 1.0 : 0.0;
     }
-    accumulate(c, d, c->rank_pass);
-    accumulate(c, hit, c->rank_collision);
+    bool own = jt_uq_per_state_sensitivity(s->uq);
+    char path[4096];
+    jt_atomic_file f;
+    jt_status st = JT_OK;
+    if (own && !jt_pathf(path, sizeof path, "%s/%s-state-%d-sensitivity.csv", c->dir, s->name,
+                         i)) {
+        return jt_fail(err, JT_ERR_USAGE, c->dir, 0, "", "run folder path too long");
+    }
+    st = own ? jt_atomic_open(&f, path, err) : st;
+    if (st != JT_OK) {
+        return st;
+    }
+    if (own) {
+        fprintf(f.fp, "parameter,rho_d_pass,rho_collision\n");
+    }
+    for (int k = 0; k < np; k++) {
+        double rd = state_rho(c, d, k), rc = state_rho(c, hit, k);
+        accumulate(&c->rank_pass[k], rd);
+        accumulate(&c->rank_collision[k], rc);
+        if (own) {
+            fprintf(f.fp, "%s", jt_uq_key(s->uq, k));
+            put_num(f.fp, rd);
+            put_num(f.fp, rc);
+            fputc('\n', f.fp);
+        }
+    }
+    return own ? jt_atomic_commit(&f, err) : JT_OK;
 }
 
 static jt_status alloc_ctx(env_db *db, const jt_envelope *e, int s, env_uq_ctx *c,
@@ -325,9 +359,7 @@ jt_status env_uq_state(env_uq_ctx *c, int i, FILE *summary, jt_error *err)
         put_row(summary, &row);
         c->states++;
         c->pending += row.pending > 0;
-        if (row.pending == 0) {
-            add_sensitivity(c);
-        }
+        st = row.pending == 0 ? add_sensitivity(c, i, err) : st;
     }
     return st == JT_OK ? write_samples_file(c, i, err) : st;
 }

@@ -39,6 +39,7 @@ struct jt_uq_spec {
     int dims; /* independent draws: one per group, one per parameter outside groups */
     uq_param p[UQ_MAX_PARAMS];
     bool correlated;                     /* a correlation matrix (over the parameters) */
+    bool per_state_sensitivity;          /* sensitivity: states (a file per state too) */
     double chol[UQ_MAX_PARAMS * UQ_MAX_PARAMS]; /* its lower Cholesky factor, row-major n x n */
 };
 

@@ -477,13 +477,18 @@ static jt_status read_counts(const jt_cfg_node *sec, jt_uq_spec *s, jt_error *er
         return jt_cfg_fail(jt_cfg_get(sec, "seed"), err, "expected a seed >= 0");
     }
     s->seed = (uint64_t)seed;
+    static const char *const where[] = {"envelope", "states", NULL};
+    int k = 0;
+    st = st == JT_OK ? jt_cfg_enum(sec, "sensitivity", false, where, &k, err) : st;
+    s->per_state_sensitivity = k == 1;
     return st;
 }
 
 jt_status jt_uq_parse(const jt_cfg_node *section, const jt_cfg_node *root, const jt_units *u,
                       jt_uq_spec **out, jt_error *err)
 {
-    static const char *const keys[] = {"samples", "seed", "parameters", "correlation", NULL};
+    static const char *const keys[] = {"samples",     "seed",        "parameters",
+                                       "correlation", "sensitivity", NULL};
     *out = NULL;
     if (section == NULL) {
         return JT_OK;
@@ -532,6 +537,11 @@ double jt_uq_nominal(const jt_uq_spec *s, int i)
 }
 
 uint64_t jt_uq_seed(const jt_uq_spec *s) { return s != NULL ? s->seed : 0; }
+
+bool jt_uq_per_state_sensitivity(const jt_uq_spec *s)
+{
+    return s != NULL && s->per_state_sensitivity;
+}
 
 /* One line of JSON: what parameter i's draws are, in its unit. */
 void jt_uq_describe(const jt_uq_spec *s, int i, char *out, size_t size)

@@ -523,11 +523,27 @@ static jt_plot_rgb p_map_fill(const jt_run_data *d, double *p_high)
 static void test_readers(void **state)
 {
     (void)state;
-    const char *uq = "uncertainty:\n  samples: 30\n  seed: 5\n  parameters:\n"
+    char path[1024];
+    const char *uq = "uncertainty:\n  samples: 30\n  seed: 5\n  sensitivity: states\n"
+                     "  parameters:\n"
                      "    - {key: \"clearance.store.origin[1]\", distribution: normal,"
                      " sigma: 300 mm}\n";
     run_case(write_case("readers", "1600 mm", "0 mm", uq), "readers", 2, BOTH, NULL);
-    char path[1024];
+    /* one state: its own ranking is the envelope's */
+    char *own = NULL, *all = NULL;
+    snprintf(path, sizeof path, "%s/readers/uncertainty/toy-state-0-sensitivity.csv", dir);
+    own = jt_test_read_file(path);
+    snprintf(path, sizeof path, "%s/readers/uncertainty/sensitivity-toy.csv", dir);
+    all = jt_test_read_file(path);
+    assert_non_null(own);
+    assert_non_null(all);
+    const char *rho = strstr(own, "clearance.store.origin[1],") + 26;
+    assert_true(strtod(rho, NULL) < -0.99);
+    char mean[64];
+    snprintf(mean, sizeof mean, ",%.*s,", (int)strcspn(rho, ","), rho);
+    assert_non_null(strstr(all, mean));
+    free(own);
+    free(all);
     snprintf(path, sizeof path, "%s/readers", dir);
     jt_run_data *d = jt_test_open_run(path, true);
     jt_state_uq q;
