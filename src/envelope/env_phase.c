@@ -24,17 +24,46 @@ env_item_case env_case_of(const env_series *s, int sample)
                            .clear_hash = x->clear_hash};
 }
 
+/* A sample's flight is stored as its figures only (docs/uncertainty.md, "The run"): the
+ * same pure function flies it again, bit for bit, where its samples are needed. */
+static jt_status refly(const env_series *s, const env_item_case *c, env_item *it, jt_error *err)
+{
+    env_traj_rec rec = {0};
+    jt_status st = env_compute_traj(c->drop, c->danger, c->clear, &s->states[it->index], &rec,
+                                    err);
+    if (st == JT_OK && (rec.status != 0 || rec.data == NULL)) {
+        st = jt_fail(err, JT_ERR_INTERNAL, "", 0, "", "a stored flight failed when flown again "
+                     "(%s): its inputs changed under the same key", rec.reason);
+    }
+    if (st == JT_OK) {
+        it->blob = rec.data;
+        it->blob_size = rec.size;
+        it->n_samples = rec.n;
+        rec.data = NULL;
+    }
+    env_traj_rec_free(&rec);
+    return st;
+}
+
 jt_status env_compute_item(env_work *w, long i, jt_error *err)
 {
     env_item *it = &w->items[i];
     const env_series *s = &w->run->e->series[it->series];
     env_item_case c = env_case_of(s, it->sample);
     if (w->phase == JT_PHASE_SIMULATE) {
-        return env_compute_traj(c.drop, c.danger, c.clear, &s->states[it->index], &it->traj_rec,
-                                err);
+        jt_status st = env_compute_traj(c.drop, c.danger, c.clear, &s->states[it->index],
+                                        &it->traj_rec, err);
+        if (it->sample >= 0) { /* its figures only: phase B and the views fly it again */
+            env_traj_rec_free(&it->traj_rec);
+            it->traj_rec.size = 0;
+        }
+        return st;
     }
-    jt_status st = env_compute_clear(c.drop, c.clear, it->blob, it->blob_size, it->n_samples,
-                                     it->t_sep, it->sample < 0, &it->clear_rec, err);
+    jt_status st = it->blob == NULL ? refly(s, &c, it, err) : JT_OK;
+    st = st == JT_OK ? env_compute_clear(c.drop, c.clear, it->blob, it->blob_size,
+                                         it->n_samples, it->t_sep, it->sample < 0, &it->clear_rec,
+                                         err)
+                     : st;
     free(it->blob);
     it->blob = NULL;
     return st;
@@ -52,19 +81,21 @@ jt_status env_fetch_traj(env_work *w, long i, jt_error *err)
     }
     sqlite3_bind_text(q, 1, it->traj, 64, SQLITE_STATIC);
     int rc = sqlite3_step(q);
+    bool stored = false;
     if (rc == SQLITE_ROW) {
         it->n_samples = sqlite3_column_int(q, 0);
         it->t_sep = sqlite3_column_type(q, 2) == SQLITE_NULL ? INFINITY
                                                              : sqlite3_column_double(q, 2);
-        it->blob_size = (size_t)sqlite3_column_bytes(q, 1);
-        it->blob = malloc(it->blob_size > 0 ? it->blob_size : 1);
+        stored = sqlite3_column_type(q, 1) != SQLITE_NULL; /* NULL: a sample's, flown again */
+        it->blob_size = stored ? (size_t)sqlite3_column_bytes(q, 1) : 0;
+        it->blob = stored ? malloc(it->blob_size > 0 ? it->blob_size : 1) : NULL;
         if (it->blob != NULL && it->blob_size > 0) {
             memcpy(it->blob, sqlite3_column_blob(q, 1), it->blob_size);
         }
     }
     st = rc != SQLITE_ROW ? env_db_fail(d->db, d->path, err, "reading a stored trajectory")
-         : it->blob == NULL ? jt_fail(err, JT_ERR_NOMEM, d->path, 0, "", "no memory")
-                            : JT_OK;
+         : stored && it->blob == NULL ? jt_fail(err, JT_ERR_NOMEM, d->path, 0, "", "no memory")
+                                      : JT_OK;
     sqlite3_finalize(q);
     return st;
 }

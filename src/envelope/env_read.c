@@ -490,12 +490,9 @@ static jt_quat quat_at(const double *col, int n, int first, int i)
                      col[(size_t)(first + 2) * n + i], col[(size_t)(first + 3) * n + i]};
 }
 
-static jt_status unpack_traj(const jt_run_data *d, sqlite3_stmt *q, jt_run_traj *t, jt_error *err)
+static jt_status unpack_blob(const jt_run_data *d, const char *hash, sqlite3_int64 n,
+                             const void *blob, int size, jt_run_traj *t, jt_error *err)
 {
-    sqlite3_int64 n = sqlite3_column_int64(q, 2);
-    const void *blob = sqlite3_column_blob(q, 3);
-    int size = sqlite3_column_bytes(q, 3);
-    const char *hash = (const char *)sqlite3_column_text(q, 6);
     if (n < 2 || n > INT32_MAX / ENV_COLUMNS || blob == NULL) {
         return jt_fail(err, JT_ERR_FORMAT, d->db.path, 0, "trajectories",
                        "trajectory %.16s: %lld samples and %d bytes of data: a damaged run "
@@ -518,6 +515,46 @@ static jt_status unpack_traj(const jt_run_data *d, sqlite3_stmt *q, jt_run_traj 
     }
     st = st == JT_OK ? env_columns_to_rel(col, (int)n, &t->rel, err) : st;
     free(col);
+    return st;
+}
+
+static jt_status unpack_traj(const jt_run_data *d, sqlite3_stmt *q, jt_run_traj *t, jt_error *err)
+{
+    return unpack_blob(d, (const char *)sqlite3_column_text(q, 6), sqlite3_column_int64(q, 2),
+                       sqlite3_column_blob(q, 3), sqlite3_column_bytes(q, 3), t, err);
+}
+
+/* A sample's flight, stored as its figures only, flown again from its case: the same bits as
+ * the run's, provided its key (column 6) is still what the case gives. */
+static jt_status refly_sample(const jt_run_data *d, sqlite3_stmt *q, int series, int index,
+                              int sample, jt_run_traj *t, jt_error *err)
+{
+    const env_series *s = &d->e->series[series];
+    const env_sample *x = &s->samples[sample];
+    if (s->needs_danger && !x->has_danger) {
+        return jt_fail(err, JT_ERR_USAGE, d->dir, 0, "sample",
+                       "a sample's flight is flown again from its case, which needs the meshes "
+                       "(its danger volume): open the run with load_meshes");
+    }
+    char key[65];
+    const char *stored = (const char *)sqlite3_column_text(q, 6);
+    env_state_hash(x->sim_hash, x->ground_hash, &s->states[index], key);
+    if (stored == NULL || strcmp(key, stored) != 0) {
+        return jt_fail(err, JT_ERR_INPUT, d->db.path, 0, "samples",
+                       "series '%s' state %d sample %d: the case has changed since the run (its "
+                       "key is not the stored one): run it again (jettison run)", s->name,
+                       index, sample);
+    }
+    env_traj_rec rec = {0};
+    jt_status st = env_compute_traj(x->drop, x->has_danger ? &x->danger : NULL, x->clear,
+                                    &s->states[index], &rec, err);
+    if (st == JT_OK && rec.status != 0) {
+        st = jt_fail(err, JT_ERR_INPUT, d->db.path, 0, "samples",
+                     "series '%s' state %d sample %d failed when flown again: %s", s->name,
+                     index, sample, rec.reason);
+    }
+    st = st == JT_OK ? unpack_blob(d, key, rec.n, rec.data, (int)rec.size, t, err) : st;
+    env_traj_rec_free(&rec);
     return st;
 }
 
@@ -576,7 +613,10 @@ jt_status jt_run_data_sample_trajectory(const jt_run_data *d, int series, int in
     }
     if (rc == SQLITE_ROW) {
         bool flown = sqlite3_column_type(q, 0) != SQLITE_NULL && sqlite3_column_int(q, 0) == 0;
-        st = flown ? unpack_traj(d, q, out, err) : no_trajectory(d, q, series, index, err);
+        bool figures_only = flown && sample >= 0 && sqlite3_column_type(q, 3) == SQLITE_NULL;
+        st = figures_only ? refly_sample(d, q, series, index, sample, out, err)
+             : flown      ? unpack_traj(d, q, out, err)
+                          : no_trajectory(d, q, series, index, err);
         st = st == JT_OK ? unpack_history(d, q, out, err) : st;
     } else {
         st = rc == SQLITE_DONE ? jt_fail(err, JT_ERR_INPUT, db->path, 0, "states",

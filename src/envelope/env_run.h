@@ -22,7 +22,8 @@ typedef struct env_item {
     int sample; /* the uncertainty's sample, -1 for the nominal case */
     char traj[65], setup[65];
     env_traj_rec traj_rec;   /* phase A's result */
-    unsigned char *blob;     /* phase B's input: the stored trajectory */
+    unsigned char *blob;     /* phase B's input: the stored trajectory; NULL when only its
+                                figures are stored (a sample's): phase B flies it again */
     size_t blob_size;
     int n_samples;
     double t_sep;            /* phase B's input: t_s (INFINITY: a hang-up) */

@@ -364,6 +364,27 @@ static void test_zero_width(void **state)
     free(c.text);
 }
 
+/* A sample's flight is stored as its figures only and flown again when asked for: bit for
+ * bit the replayed case's stored flight. */
+static void same_flight(const char *run, int sample, const char *replay)
+{
+    char a[1024], b[1024];
+    snprintf(a, sizeof a, "%s/%s", dir, run);
+    snprintf(b, sizeof b, "%s/%s", dir, replay);
+    jt_run_data *da = jt_test_open_run(a, true), *db = jt_test_open_run(b, true);
+    jt_run_traj ta, tb;
+    jt_error err = {0};
+    assert_int_equal(jt_run_data_sample_trajectory(da, 0, 0, sample, &ta, &err), JT_OK);
+    assert_int_equal(jt_run_data_trajectory(db, 0, 0, &tb, &err), JT_OK);
+    assert_int_equal(ta.n, tb.n);
+    assert_memory_equal(ta.rel.samples, tb.rel.samples, sizeof *ta.rel.samples * (size_t)ta.n);
+    assert_memory_equal(ta.store_pos_ned, tb.store_pos_ned, sizeof *ta.store_pos_ned * (size_t)ta.n);
+    jt_run_traj_free(&ta);
+    jt_run_traj_free(&tb);
+    jt_run_data_close(da);
+    jt_run_data_close(db);
+}
+
 /* A sample's row put back into the case as a plain value (SI, as the file gives it) flies and
  * checks the same: the same verdict and d_pass to the bit. The mount is given in mm, so the
  * row's metres are a conversion the replay must reproduce exactly. */
@@ -397,6 +418,7 @@ static void test_replay(void **state)
         snprintf(run, sizeof run, "replay-%d", j - 1);
         run_case(p, run, 1, BOTH, NULL);
         double d = nominal_d_pass(run);
+        same_flight("replayed", j - 1, run);
         const char *want = c.cell[j][csv_col(&c, "d_pass_m")];
         printf("sample %d: d_pass %s m, replayed %.17g m\n", j - 1, want, d);
         assert_true(want[0] == '\0' ? isnan(d) : d == strtod(want, NULL));
