@@ -179,6 +179,32 @@ static jt_status alloc_samples(env_series *s, const jt_units *u, jt_error *err)
     return st;
 }
 
+/* A sample the case reader refuses (a mass drawn below 0) is the section's fault: said at the
+ * section, with the sample's values and the reader's own complaint. */
+static jt_status sample_refused(const env_series *s, const jt_cfg_node *section, int j,
+                                jt_error *err)
+{
+    char values[256] = "";
+    size_t k = 0;
+    int np = jt_uq_parameters(s->uq);
+    for (int p = 0; p < np && k + 1 < sizeof values; p++) {
+        char num[40];
+        jt_format_exact_plain(s->sample_values[(size_t)j * (size_t)np + (size_t)p], num,
+                              sizeof num);
+        int w = snprintf(values + k, sizeof values - k, "%s%s = %s%s%s", p > 0 ? ", " : "",
+                         jt_uq_key(s->uq, p), num, jt_uq_unit(s->uq, p)[0] ? " " : "",
+                         jt_uq_unit(s->uq, p));
+        k += w > 0 ? (size_t)w : 0;
+    }
+    char why[sizeof err->message + 160];
+    snprintf(why, sizeof why, "%s%s%s", err->field, err->field[0] ? ": " : "", err->message);
+    jt_status st = jt_cfg_fail(section, err,
+                               "sample %d of series %s (%s) is not a case the reader accepts: "
+                               "%s; narrow or truncate (truncate: N sigmas) the distributions so "
+                               "that every sample is", j, s->name, values, why);
+    return st;
+}
+
 jt_status env_samples_load(jt_envelope *e, int i, const jt_units *u, const jt_sink *sink,
                            jt_error *err)
 {
@@ -200,6 +226,7 @@ jt_status env_samples_load(jt_envelope *e, int i, const jt_units *u, const jt_si
     }
     for (int j = 0; j < s->n_samples && st == JT_OK; j++) {
         st = load_sample(e, i, j, &ds, u, sink, err);
+        st = st == JT_ERR_INPUT ? sample_refused(s, section, j, err) : st;
     }
     jt_mesh_destroy(ds.bound);
     jt_clear_case_destroy(ds.own);
