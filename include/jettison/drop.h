@@ -143,6 +143,14 @@ JT_API jt_status jt_drop_run_until(const jt_drop_case *c, const jt_trim_query *s
 JT_API jt_status jt_drop_run_ground(const jt_drop_case *c, const jt_trim_query *state,
                                     const jt_danger_volume *horizon, const jt_vec3 *points, int n,
                                     jt_drop_result *out, jt_error *err);
+/* The same from a trim made already: trim is jt_heli_case_trim(jt_drop_helicopter(c), state,
+ * jt_trim_opts_default()) of this case or of one whose helicopter case is the same (NULL: made
+ * here). What a run's uncertainty shares between the samples of a state that change nothing
+ * the trim depends on; the flight is bit for bit the one that trims itself. */
+JT_API jt_status jt_drop_run_trimmed(const jt_drop_case *c, const jt_trim_query *state,
+                                     const jt_trim *trim, const jt_danger_volume *horizon,
+                                     const jt_vec3 *points, int n, jt_drop_result *out,
+                                     jt_error *err);
 JT_API void jt_drop_result_free(jt_drop_result *r);
 
 /* ---- the air the store meets, and how well its polars cover it ---- */

@@ -46,6 +46,10 @@ typedef struct jt_run_stats {
                                   samples than its coverage warning (jt_drop_coverage) */
     double wall_simulate, wall_clear, wall_total; /* s */
     int threads, ranks;
+    long trims; /* with an uncertainty: the trims this process made in phase A, a state's one
+                   shared by its nominal flight and the samples that change no trim input, plus
+                   one per sample that does (0 without an uncertainty, and for the other MPI
+                   ranks' work) */
 } jt_run_stats;
 
 typedef struct jt_run jt_run; /* an open run folder: its database; one thread at a time */

@@ -46,6 +46,8 @@ typedef struct env_sample {
     bool own_drop, own_clear;
     bool has_danger;
     jt_danger_volume danger;
+    bool same_trim; /* its helicopter case is the series' (no trim input sampled): it flies
+                       from the state's trim */
     char drop_hash[65], sim_hash[65], ground_hash[65], clear_hash[65];
 } env_sample;
 

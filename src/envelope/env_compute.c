@@ -197,13 +197,20 @@ jt_status env_compute_traj(const jt_drop_case *c, const jt_danger_volume *horizo
                            const jt_clear_case *cc, const jt_trim_query *q, env_traj_rec *rec,
                            jt_error *err)
 {
+    return env_compute_traj_trimmed(c, NULL, horizon, cc, q, rec, err);
+}
+
+jt_status env_compute_traj_trimmed(const jt_drop_case *c, const jt_trim *trim,
+                                   const jt_danger_volume *horizon, const jt_clear_case *cc,
+                                   const jt_trim_query *q, env_traj_rec *rec, jt_error *err)
+{
     jt_drop_result r;
     jt_rel_motion rel = {0};
     jt_error e = {0};
     jt_vec3 *points = NULL;
     int n_points = 0;
     jt_status st = q->ground ? store_points(cc, &points, &n_points, &e) : JT_OK;
-    st = st == JT_OK ? jt_drop_run_ground(c, q, horizon, points, n_points, &r, &e) : st;
+    st = st == JT_OK ? jt_drop_run_trimmed(c, q, trim, horizon, points, n_points, &r, &e) : st;
     free(points);
     rec->validity[0] = '\0';
     for (int k = 0; k < 3; k++) {

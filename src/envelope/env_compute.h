@@ -62,6 +62,10 @@ typedef struct env_clear_rec {
 jt_status env_compute_traj(const jt_drop_case *c, const jt_danger_volume *horizon,
                            const jt_clear_case *cc, const jt_trim_query *q, env_traj_rec *rec,
                            jt_error *err);
+/* The same from a trim made already (jt_drop_run_trimmed; NULL: made here). */
+jt_status env_compute_traj_trimmed(const jt_drop_case *c, const jt_trim *trim,
+                                   const jt_danger_volume *horizon, const jt_clear_case *cc,
+                                   const jt_trim_query *q, env_traj_rec *rec, jt_error *err);
 void env_traj_rec_free(env_traj_rec *rec);
 /* Phase B for one stored trajectory (blob of n samples, t_s from phase A, INFINITY for a
  * hang-up), likewise; the distance history only when history and the case asks for it (an

@@ -7,6 +7,7 @@
  * not take a core from the ranks that compute. */
 #define _POSIX_C_SOURCE 200809L
 #include "envelope/env_run.h"
+#include "envelope/env_trims.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -384,6 +385,10 @@ static void worker_phase(jt_run *local, const jt_run_opts *o, int phase, int thr
         }
         env_work w = {.phase = phase, .opts = o, .run = local, .n = count,
                       .items = calloc((size_t)count, sizeof(env_item))};
+        if (phase == JT_PHASE_SIMULATE) { /* a chunk holds a state's samples together */
+            jt_error ignored = {0};
+            (void)env_trims_create(local->e, &w.trims, &ignored); /* none: each trims itself */
+        }
         long *q = realloc(ids, sizeof *ids * (size_t)count);
         ids = q != NULL ? q : ids;
         jt_error e = {0};

@@ -4,6 +4,7 @@
 #include "envelope/env_run.h"
 
 #include "envelope/env_sched.h"
+#include "envelope/env_trims.h"
 
 #include <math.h>
 #include <omp.h>
@@ -51,8 +52,15 @@ jt_status env_compute_item(env_work *w, long i, jt_error *err)
     const env_series *s = &w->run->e->series[it->series];
     env_item_case c = env_case_of(s, it->sample);
     if (w->phase == JT_PHASE_SIMULATE) {
-        jt_status st = env_compute_traj(c.drop, c.danger, c.clear, &s->states[it->index],
-                                        &it->traj_rec, err);
+        jt_trim t;
+        bool shared = w->trims != NULL && (it->sample < 0 || s->samples[it->sample].same_trim) &&
+                      env_trims_get(w->trims, it->series, it->index, c.drop,
+                                    &s->states[it->index], &t);
+        if (w->trims != NULL && !shared) {
+            env_trims_own(w->trims);
+        }
+        jt_status st = env_compute_traj_trimmed(c.drop, shared ? &t : NULL, c.danger, c.clear,
+                                                &s->states[it->index], &it->traj_rec, err);
         if (it->sample >= 0) { /* its figures only: phase B and the views fly it again */
             env_traj_rec_free(&it->traj_rec);
             it->traj_rec.size = 0;
@@ -285,6 +293,7 @@ static jt_status run_phase(jt_run *r, const jt_run_opts *o, int phase, env_work 
     *w = (env_work){.phase = phase, .opts = o, .run = r, .t_start = env_now()};
     jt_status st = phase == JT_PHASE_SIMULATE ? env_list_simulate(r, w, err)
                                               : env_list_clear(r, w, err);
+    st = st == JT_OK && phase == JT_PHASE_SIMULATE ? env_trims_create(r->e, &w->trims, err) : st;
     if (st != JT_OK) {
         return st;
     }
@@ -292,7 +301,11 @@ static jt_status run_phase(jt_run *r, const jt_run_opts *o, int phase, env_work 
     env_sched s = {.n = w->n, .threads = env_threads(o), .batch = env_batch(o), .ctx = w,
                    .fetch = phase == JT_PHASE_CLEAR ? sched_fetch : NULL,
                    .compute = sched_compute, .commit = sched_commit};
-    return env_sched_run(&s, err);
+    st = env_sched_run(&s, err);
+    w->trims_made = w->trims != NULL ? w->trims->made + w->trims->own : 0;
+    env_trims_destroy(w->trims);
+    w->trims = NULL;
+    return st;
 }
 
 static jt_status check_phases(const jt_run *r, const jt_run_opts *o, jt_error *err)
@@ -334,6 +347,7 @@ jt_status jt_run_execute(jt_run *r, const jt_run_opts *opts, jt_run_stats *stats
         *(sim ? &z.simulated : &z.cleared) = w.done;
         *(sim ? &z.skipped_simulate : &z.skipped_clear) = w.skipped;
         *(sim ? &z.wall_simulate : &z.wall_clear) = env_now() - t;
+        z.trims += sim ? w.trims_made : 0;
         env_work_free(&w);
     }
     z.wall_total = env_now() - t0;

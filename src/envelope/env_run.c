@@ -6,6 +6,7 @@
 #include "envelope/env_run.h"
 
 #include "envelope/env_sched.h"
+#include "envelope/env_trims.h"
 
 #include "core/util.h"
 
@@ -345,5 +346,6 @@ void env_work_free(env_work *w)
         free(w->items[k].blob);
     }
     free(w->items);
+    env_trims_destroy(w->trims);
     *w = (env_work){0};
 }

@@ -39,6 +39,9 @@ typedef struct env_work {
     double t_start;
     const jt_run_opts *opts;
     jt_run *run;
+    struct env_trims *trims; /* phase A: the states' trims shared by their samples (NULL:
+                                each flight trims itself) */
+    long trims_made;
 } env_work;
 
 /* One series' verdicts, as the summary counts them. */

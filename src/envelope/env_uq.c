@@ -110,6 +110,10 @@ static jt_status load_sample(jt_envelope *e, int i, int j, const danger_setup *d
         x->own_drop = true;
         st = jt_drop_case_load_cfg(x->cfg, u, &x->drop, err);
     }
+    if (st == JT_OK) { /* equal bytes, equal trims; a table's pointer differs: its own */
+        const jt_heli_case *a = jt_drop_helicopter(x->drop), *b = jt_drop_helicopter(s->drop);
+        x->same_trim = !a->is_table && (a == b || memcmp(a, b, sizeof *a) == 0);
+    }
     if (st == JT_OK && e->helicopter[0] != '\0') {
         st = env_path_hash(&e->inputs, e->helicopter, extra, err);
     }

@@ -388,26 +388,34 @@ jt_status jt_drop_run_until(const jt_drop_case *c, const jt_trim_query *state,
 }
 
 static jt_status run_flight(const jt_drop_case *c, const jt_trim_query *state,
-                            const jt_danger_volume *horizon, const jt_vec3 *points, int n,
-                            jt_drop_result *out, jt_error *err);
+                            const jt_trim *trim, const jt_danger_volume *horizon,
+                            const jt_vec3 *points, int n, jt_drop_result *out, jt_error *err);
 
 jt_status jt_drop_run_ground(const jt_drop_case *c, const jt_trim_query *state,
                              const jt_danger_volume *horizon, const jt_vec3 *points, int n,
                              jt_drop_result *out, jt_error *err)
+{
+    return jt_drop_run_trimmed(c, state, NULL, horizon, points, n, out, err);
+}
+
+jt_status jt_drop_run_trimmed(const jt_drop_case *c, const jt_trim_query *state,
+                              const jt_trim *trim, const jt_danger_volume *horizon,
+                              const jt_vec3 *points, int n, jt_drop_result *out, jt_error *err)
 {
     memset(out, 0, sizeof *out);
     jt_vec3 *from_cg = state->ground ? points_from_cg(c, points, n) : NULL;
     if (state->ground && n > 0 && points != NULL && from_cg == NULL) {
         return jt_fail(err, JT_ERR_NOMEM, c->path, 0, "store", "out of memory");
     }
-    jt_status st = run_flight(c, state, horizon, from_cg, from_cg != NULL ? n : 0, out, err);
+    jt_status st =
+        run_flight(c, state, trim, horizon, from_cg, from_cg != NULL ? n : 0, out, err);
     free(from_cg);
     return st;
 }
 
 static jt_status run_flight(const jt_drop_case *c, const jt_trim_query *state,
-                            const jt_danger_volume *horizon, const jt_vec3 *points, int n,
-                            jt_drop_result *out, jt_error *err)
+                            const jt_trim *trim, const jt_danger_volume *horizon,
+                            const jt_vec3 *points, int n, jt_drop_result *out, jt_error *err)
 {
     out->state = *state;
     out->ground = state->ground;
@@ -415,7 +423,12 @@ static jt_status run_flight(const jt_drop_case *c, const jt_trim_query *state,
     out->t_ground = NAN;
     out->ground_pos_ned = (jt_vec3){NAN, NAN, NAN};
     jt_trim_opts to = jt_trim_opts_default();
-    jt_status st = jt_heli_case_trim(&c->heli, state, &to, &out->trim, err);
+    jt_status st = JT_OK;
+    if (trim != NULL) {
+        out->trim = *trim;
+    } else {
+        st = jt_heli_case_trim(&c->heli, state, &to, &out->trim, err);
+    }
     if (st != JT_OK) {
         return st;
     }

@@ -254,7 +254,9 @@ static void test_linear_gaussian_toy(void **state)
     const double d0 = nominal_d_pass("nominal");
     printf("nominal d_pass %.9f m (the wall's face %.3f m from the store's side)\n", d0, D0);
     assert_true(d0 > 0.1 && d0 < D0); /* the fall tilts towards the wall */
-    run_case(write_case("toy", "1600 mm", "0 mm", UQ_ORIGIN), "toy", 2, BOTH, NULL);
+    jt_run_stats s;
+    run_case(write_case("toy", "1600 mm", "0 mm", UQ_ORIGIN), "toy", 2, BOTH, &s);
+    assert_int_equal(s.trims, 1); /* the mesh's origin is no trim input: one trim, shared */
     char path[1024];
     snprintf(path, sizeof path, "%s/toy/uncertainty/toy-state-0.csv", dir);
     csv c;
@@ -385,27 +387,29 @@ static void same_flight(const char *run, int sample, const char *replay)
     jt_run_data_close(db);
 }
 
-/* A sample's row put back into the case as a plain value (SI, as the file gives it) flies and
- * checks the same: the same verdict and d_pass to the bit. The mount is given in mm, so the
- * row's metres are a conversion the replay must reproduce exactly. */
-static void test_replay(void **state)
+/* key: the sampled key beside the release delay (its samples file's column), given in mm; a
+ * trim input (the mount's position: each sample trims itself) or not (the mesh's origin:
+ * every sample flies from the nominal's trim). trims: how many phase A made. */
+static void replay_key(const char *name, const char *key, bool mount, long trims)
 {
-    (void)state;
-    const char *uq = "uncertainty:\n  samples: 6\n  seed: 3\n  parameters:\n"
-                     "    - {key: \"store.mount.position[1]\", distribution: normal, sigma: 200 mm}\n"
-                     "    - {key: store.release.delay, distribution: uniform, from: 0.01 s,"
-                     " to: 0.2 s}\n";
-    run_case(write_case("replayed", "1600 mm", "0 mm", uq), "replayed", 2, BOTH, NULL);
+    char uq[512];
+    snprintf(uq, sizeof uq, "uncertainty:\n  samples: 6\n  seed: 3\n  parameters:\n"
+             "    - {key: \"%s\", distribution: normal, sigma: 200 mm}\n"
+             "    - {key: store.release.delay, distribution: uniform, from: 0.01 s,"
+             " to: 0.2 s}\n", key);
+    jt_run_stats s;
+    run_case(write_case(name, "1600 mm", "0 mm", uq), name, 2, BOTH, &s);
+    printf("%s: %ld trims for 7 flights\n", key, s.trims);
+    assert_int_equal(s.trims, trims);
     char path[1024];
-    snprintf(path, sizeof path, "%s/replayed/uncertainty/toy-state-0.csv", dir);
+    snprintf(path, sizeof path, "%s/%s/uncertainty/toy-state-0.csv", dir, name);
     csv c;
     csv_read(path, &c);
     for (int j = 1; j <= 6; j += 2) {
-        char y[64], run[32];
-        snprintf(y, sizeof y, "%s m", c.cell[j][csv_col(&c, "store.mount.position[1]")]);
-        char name[32];
-        snprintf(name, sizeof name, "replay-%d", j - 1);
-        const char *p = write_case(name, y, "0 mm", "");
+        char y[64], run[64];
+        snprintf(y, sizeof y, "%s m", c.cell[j][csv_col(&c, key)]);
+        snprintf(run, sizeof run, "%s-%d", name, j - 1);
+        const char *p = write_case(run, mount ? y : "1600 mm", mount ? "0 mm" : y, "");
         /* the delay: the case's is replaced by the row's */
         char *text = jt_test_read_file(p);
         char delay[96];
@@ -415,10 +419,9 @@ static void test_replay(void **state)
         jt_test_write_file(p, replaced);
         free(text);
         free(replaced);
-        snprintf(run, sizeof run, "replay-%d", j - 1);
         run_case(p, run, 1, BOTH, NULL);
         double d = nominal_d_pass(run);
-        same_flight("replayed", j - 1, run);
+        same_flight(name, j - 1, run);
         const char *want = c.cell[j][csv_col(&c, "d_pass_m")];
         printf("sample %d: d_pass %s m, replayed %.17g m\n", j - 1, want, d);
         assert_true(want[0] == '\0' ? isnan(d) : d == strtod(want, NULL));
@@ -430,6 +433,17 @@ static void test_replay(void **state)
         free(sum);
     }
     free(c.text);
+}
+
+/* A sample's row put back into the case as plain values (SI, as the file gives them) flies and
+ * checks the same: the same verdict and d_pass to the bit, and the same flight, whether the
+ * sample trimmed itself or flew from the state's shared trim. The key is given in mm, so the
+ * row's metres are a conversion the replay must reproduce exactly. */
+static void test_replay(void **state)
+{
+    (void)state;
+    replay_key("replay-mount", "store.mount.position[1]", true, 7);
+    replay_key("replay-origin", "clearance.store.origin[1]", false, 1);
 }
 
 static void assert_same_file(const char *a, const char *b, const char *name)
