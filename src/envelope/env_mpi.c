@@ -391,6 +391,9 @@ static void worker_phase(jt_run *local, const jt_run_opts *o, int phase, int thr
         }
         long *q = realloc(ids, sizeof *ids * (size_t)count);
         ids = q != NULL ? q : ids;
+        if (q != NULL) {
+            memset(q, 0, sizeof *q * (size_t)count); /* every id is read from the message */
+        }
         jt_error e = {0};
         jt_status st = w.items == NULL || q == NULL
                            ? jt_fail(&e, JT_ERR_NOMEM, "", 0, "", "no memory on a rank")

@@ -112,6 +112,9 @@ static jt_status load_sample(jt_envelope *e, int i, int j, const danger_setup *d
     }
     if (st == JT_OK) { /* equal bytes, equal trims; a table's pointer differs: its own */
         const jt_heli_case *a = jt_drop_helicopter(x->drop), *b = jt_drop_helicopter(s->drop);
+        /* Byte equality is enough and never too little: padding that differs only costs the
+           sample a trim of its own, and equal bytes are equal numbers, so the same trim. */
+        /* NOLINTNEXTLINE(bugprone-suspicious-memory-comparison) */
         x->same_trim = !a->is_table && (a == b || memcmp(a, b, sizeof *a) == 0);
     }
     if (st == JT_OK && e->helicopter[0] != '\0') {
