@@ -56,9 +56,10 @@ static jt_status read_samples(env_uq_ctx *c, int i, jt_error *err)
         return env_db_fail(c->db->db, c->db->path, err, "reading the samples");
     }
     if (n != c->n) {
-        return jt_fail(err, JT_ERR_FORMAT, c->db->path, 0, "samples",
-                       "state %d of series %s has %d samples recorded, not %d", i,
-                       c->e->series[c->series].name, n, c->n);
+        return jt_fail(err, JT_ERR_INPUT, c->db->path, 0, "samples",
+                       "state %d of series %s has %d uncertainty samples in the run, but its "
+                       "case asks for %d: the case changed since the run; run it again "
+                       "(jettison run)", i, c->e->series[c->series].name, n, c->n);
     }
     return JT_OK;
 }
