@@ -45,6 +45,11 @@ JT_API void jt_uq_describe(const jt_uq_spec *s, int i, char *out, size_t size);
  * rank or machine. JT_ERR_USAGE when j is out of range. */
 JT_API jt_status jt_uq_sample(const jt_uq_spec *s, int j, double *values, jt_error *err);
 
+/* Value v of parameter i as the case reads it back exactly: the shortest decimal that is the
+ * same double, then the parameter's unit ("1734.2 mm"; "0.9" without one): what
+ * jt_uq_override writes; into out (size >= 80). */
+JT_API void jt_uq_value_text(const jt_uq_spec *s, int i, double v, char *out, size_t size);
+
 /* Sample j as YAML text (a flow map, NUL-terminated, malloc'd into *text) that jt_cfg_merge
  * over the case sets exactly the sample's values: a list on a key's path is given whole, the
  * case's own entries with the one value changed (jt_cfg_merge replaces lists whole). */

@@ -51,9 +51,8 @@ static jt_status to_si(const env_series *s, const jt_units *u, const double *v, 
             si[k] = v[k];
             continue;
         }
-        char num[40], text[80];
-        jt_format_exact_plain(v[k], num, sizeof num); /* the override's text */
-        snprintf(text, sizeof text, "%s %s", num, unit);
+        char text[80];
+        jt_uq_value_text(s->uq, k, v[k], text, sizeof text); /* the override's own text */
         st = jt_units_parse(u, text, s->si_unit[k], NULL, &si[k], err);
     }
     return st;
@@ -195,12 +194,11 @@ static jt_status sample_refused(const env_series *s, const jt_cfg_node *section,
     size_t k = 0;
     int np = jt_uq_parameters(s->uq);
     for (int p = 0; p < np && k + 1 < sizeof values; p++) {
-        char num[40];
-        jt_format_exact_plain(s->sample_values[(size_t)j * (size_t)np + (size_t)p], num,
-                              sizeof num);
-        int w = snprintf(values + k, sizeof values - k, "%s%s = %s%s%s", p > 0 ? ", " : "",
-                         jt_uq_key(s->uq, p), num, jt_uq_unit(s->uq, p)[0] ? " " : "",
-                         jt_uq_unit(s->uq, p));
+        char text[80];
+        jt_uq_value_text(s->uq, p, s->sample_values[(size_t)j * (size_t)np + (size_t)p], text,
+                         sizeof text);
+        int w = snprintf(values + k, sizeof values - k, "%s%s = %s", p > 0 ? ", " : "",
+                         jt_uq_key(s->uq, p), text);
         k += w > 0 ? (size_t)w : 0;
     }
     char why[sizeof err->message + 160];

@@ -187,6 +187,14 @@ static void emit(sbuf *b, const onode *o)
     put_str(b, o->kind == JT_CFG_MAP ? "}" : "]");
 }
 
+void jt_uq_value_text(const jt_uq_spec *s, int i, double v, char *out, size_t size)
+{
+    char num[40];
+    jt_format_exact_plain(v, num, sizeof num); /* the shortest that reads back exact */
+    const char *unit = s != NULL && i >= 0 && i < s->n ? s->p[i].unit : "";
+    snprintf(out, size, "%s%s%s", num, unit[0] != '\0' ? " " : "", unit);
+}
+
 jt_status jt_uq_override(const jt_uq_spec *s, const jt_cfg_node *root, int j, char **text,
                          jt_error *err)
 {
@@ -199,10 +207,8 @@ jt_status jt_uq_override(const jt_uq_spec *s, const jt_cfg_node *root, int j, ch
     onode tree = {.kind = JT_CFG_MAP};
     bool ok = true;
     for (int i = 0; ok && i < s->n; i++) {
-        char num[40], value[80];
-        jt_format_exact_plain(v[i], num, sizeof num); /* the shortest that reads back exact */
-        snprintf(value, sizeof value, "%s%s%s", num, s->p[i].unit[0] != '\0' ? " " : "",
-                 s->p[i].unit);
+        char value[80];
+        jt_uq_value_text(s, i, v[i], value, sizeof value);
         ok = put(&tree, root, &s->p[i], value);
     }
     sbuf b = {0};
