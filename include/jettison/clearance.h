@@ -95,6 +95,30 @@ JT_API jt_status jt_clear_query(const jt_mesh *a, const jt_mesh *b, const jt_pos
  * when it grazes an edge or a vertex. */
 JT_API bool jt_mesh_point_inside(const jt_mesh *a, int part, jt_vec3 p);
 
+/* ---- queries kept from pose to pose ------------------------------------------------------ */
+
+/* The queries of one body pair along a sequence of nearby poses (a trajectory), each answered
+ * as jt_clear_query answers it, from what the earlier ones learnt (docs/clearance.md,
+ * "Coherence"): the pairs of bounding volumes their walks stopped at, each with the lower bound
+ * of its distance where it was last tested. No point of B moves relative to A farther than the
+ * motion bound of a pose change, so a bound less the motion since stays a bound, and a pair it
+ * still prunes is not tested again. The answer does not depend on this history, except which of
+ * two equally close pairs is reported and, with a tolerance, where in it the distance lands.
+ * A tracker holds the meshes (not owned: they must outlive it) and is used by one thread at a
+ * time; any pose may follow any other (a far jump costs a fresh walk). */
+typedef struct jt_clear_tracker jt_clear_tracker;
+
+/* A tracker of mesh b against mesh a. JT_ERR_NOMEM on failure (then *out is NULL). */
+JT_API jt_status jt_clear_tracker_create(const jt_mesh *a, const jt_mesh *b,
+                                         jt_clear_tracker **out, jt_error *err);
+/* One query at pose b_in_a: opts, errors and *out as jt_clear_query's (its seed too, when
+ * given, besides the tracker's own: the previous answer). Any mode, tolerance and skip lists
+ * from call to call; a change of skip lists starts afresh. */
+JT_API jt_status jt_clear_tracker_query(jt_clear_tracker *t, const jt_pose *b_in_a,
+                                        const jt_clear_opts *opts, jt_clear_result *out,
+                                        jt_error *err);
+JT_API void jt_clear_tracker_destroy(jt_clear_tracker *t);
+
 /* ---- along a trajectory ----------------------------------------------------------------- */
 
 /* The verdict on one trajectory (docs/clearance.md, "Verdicts"), in order of precedence (a

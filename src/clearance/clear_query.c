@@ -30,10 +30,7 @@
  * pairs proven no closer than a pair already found (every bound is padded against rounding).
  * Containment (no touching triangles, one body inside a closed part of the other) is decided
  * by ray parity from one vertex per part. */
-#include "jettison/clearance.h"
-
-#include "mesh/mesh_internal.h"
-#include "clearance/tri_dist.h"
+#include "clearance/clear_query_impl.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -49,53 +46,14 @@
  * box's (1, 1.5, 2, 3, 4 and 6 measured: 2; smaller costs fine meshes more than it saves) */
 #define LEAF_RATIO 2.0
 
-/* 16 bytes: the heap moves them */
-typedef struct pair {
-    int a;                        /* A's node */
-    unsigned b : 31, split_a : 1; /* B's node; do its children split A's node (else B's)? */
-    double lb;                    /* lower bound of their distance, m */
-} pair;
-
-typedef struct query {
-    const bvh *ta, *tb;
-    jt_mat3 r; /* B's frame to A's */
-    jt_vec3 t;
-    jt_query_mode mode;
-    double bound;   /* the best distance so far (WITHIN: the margin; COLLIDE: 0) */
-    double cut;     /* prune pairs no closer than this: bound, less the tolerance */
-    double tol_abs, tol_rel; /* DISTANCE: the answer may exceed the exact one by this much */
-    jt_tri_dist best;
-    int best_a, best_b; /* slots in ta->tri, tb->tri; -1 none */
-    bool done;      /* the answer is known: stop */
-    long bv_tests, tri_tests;
-    pair *stack;
-    int sp, cap;
-} query;
-
-
-
-static bool prunes(const query *q, double lb)
-{
-    return q->mode == JT_QUERY_COLLIDE ? lb > 0.0 : lb >= q->cut;
-}
-
-/* B's box placed in A's frame (what every test of that box against A's boxes needs): the
- * centre at once, the axes when a test first needs them (the spheres drop many pairs first). */
-typedef struct placed {
-    jt_vec3 centre;  /* in A's frame */
-    jt_vec3 axes[3]; /* B's unit axes in A's frame, once `placed_axes` */
-    const bvh_node *n;
-    int b; /* n's index */
-    bool placed_axes;
-} placed;
-
-static placed place(const query *q, int b)
+cq_placed cq_place(const cq_query *q, int b)
 {
     const bvh_node *nb = &q->tb->nodes[b];
-    return (placed){jt_vec3_add(jt_mat3_apply(q->r, nb->centre), q->t), {{0, 0, 0}}, nb, b, false};
+    return (cq_placed){jt_vec3_add(jt_mat3_apply(q->r, nb->centre), q->t), {{0, 0, 0}}, nb, b,
+                       false};
 }
 
-static void place_axes(const query *q, placed *p)
+static void place_axes(const cq_query *q, cq_placed *p)
 {
     for (int j = 0; j < 3; j++) {
         p->axes[j] = jt_mat3_apply(q->r, jt_vec3_make(p->n->axes.m[j][0], p->n->axes.m[j][1],
@@ -110,7 +68,7 @@ static void place_axes(const query *q, placed *p)
  * the centres is the larger loosens the bound more (a thick store node facing a thin fuselage
  * panel: the store's), so it is split, B's unless A's extent is SPLIT_BIAS^-1 times B's; both
  * extents are the bound's own terms. Unrolled by hand: this is the inner loop of every query. */
-static double bv_lower_bound(query *q, const bvh_node *na, placed *pb, bool *split_a)
+static double bv_lower_bound(cq_query *q, const bvh_node *na, cq_placed *pb, bool *split_a)
 {
     q->bv_tests++;
     const bvh_node *nb = pb->n;
@@ -122,11 +80,12 @@ static double bv_lower_bound(query *q, const bvh_node *na, placed *pb, bool *spl
     const double cut = q->mode == JT_QUERY_COLLIDE ? 0.0 : q->cut; /* prune lb >= cut */
     const double reach = cut + rs;
     if (q->mode != JT_QUERY_COLLIDE && dd >= reach * reach) {
-        return cut; /* |d| - ra - rb >= cut (to rounding, as every bound here) */
+        /* |d| - ra - rb >= cut (to rounding, as every bound here) */
+        return q->true_bounds ? sqrt(dd) - rs : cut;
     }
     const double dn = sqrt(dd);
     double lb = dn - rs;
-    if (prunes(q, lb)) {
+    if (cq_prunes(q, lb)) {
         return lb;
     }
     const jt_mat3 *A = &na->axes;
@@ -151,7 +110,7 @@ static double bv_lower_bound(query *q, const bvh_node *na, placed *pb, bool *spl
         *split_a = SPLIT_BIAS * ea >= eb;
         double g = dn - (ea + eb) * (1.0 + 1e-12) / dn;
         lb = g > lb ? g : lb;
-        if (prunes(q, lb)) {
+        if (cq_prunes(q, lb)) {
             return lb;
         }
     }
@@ -207,7 +166,7 @@ static double bv_lower_bound(query *q, const bvh_node *na, placed *pb, bool *spl
             lb = g > lb ? g : lb;
         }
     }
-    if (prunes(q, lb)) {
+    if (cq_prunes(q, lb)) {
         return lb;
     }
     if (q->mode != JT_QUERY_COLLIDE) {
@@ -247,7 +206,7 @@ static double bv_lower_bound(query *q, const bvh_node *na, placed *pb, bool *spl
 
 /* A leaf's triangles against the other node's box: the least of their gaps (jt_tri_box_gap; A's
  * leaf against B's placed box, or B's leaf, placed in A's frame, against A's box). */
-static double leaf_gap_a(const query *q, const bvh_node *na, const placed *pb)
+static double leaf_gap_a(const cq_query *q, const bvh_node *na, const cq_placed *pb)
 {
     double g = INFINITY;
     for (int i = na->first; i < na->first + na->count; i++) {
@@ -256,7 +215,7 @@ static double leaf_gap_a(const query *q, const bvh_node *na, const placed *pb)
     return g;
 }
 
-static double leaf_gap_b(const query *q, const bvh_node *na, const placed *pb)
+static double leaf_gap_b(const cq_query *q, const bvh_node *na, const cq_placed *pb)
 {
     const jt_vec3 ax[3] = {{na->axes.m[0][0], na->axes.m[0][1], na->axes.m[0][2]},
                            {na->axes.m[1][0], na->axes.m[1][1], na->axes.m[1][2]},
@@ -277,14 +236,14 @@ static double leaf_gap_b(const query *q, const bvh_node *na, const placed *pb)
  * m short at 2 m under the example's 12-triangle pylon, and every store node within 0.1 m of
  * the answer opened). Leaves of a fine mesh are not (their triangles fill their flat boxes),
  * and two leaves go to the triangle tests, which have their own cheap bounds. */
-static pair pair_bound(query *q, int a, placed *pb)
+cq_pair cq_pair_bound(cq_query *q, int a, cq_placed *pb)
 {
     const bvh_node *na = &q->ta->nodes[a], *nb = pb->n;
     bool split_a;
-    pair p = {a, (unsigned)pb->b, 0, 0.0};
+    cq_pair p = {a, (unsigned)pb->b, 0, 0.0};
     p.lb = bv_lower_bound(q, na, pb, &split_a);
     p.split_a = split_a;
-    if (prunes(q, p.lb) || (na->child < 0) == (nb->child < 0)) {
+    if (cq_prunes(q, p.lb) || (na->child < 0) == (nb->child < 0)) {
         return p;
     }
     if (na->child < 0 && na->radius >= LEAF_RATIO * nb->radius) {
@@ -299,7 +258,7 @@ static pair pair_bound(query *q, int a, placed *pb)
 }
 
 /* Heap order: the lower bound, then the nodes (a total order: the walk is deterministic). */
-static bool less(double lb, int a, int b, const pair *p)
+static bool less(double lb, int a, int b, const cq_pair *p)
 {
     if (lb != p->lb) {
         return lb < p->lb;
@@ -307,11 +266,11 @@ static bool less(double lb, int a, int b, const pair *p)
     return a != p->a ? a < p->a : b < p->b;
 }
 
-static bool push(query *q, pair in)
+static bool push(cq_query *q, cq_pair in)
 {
     if (q->sp == q->cap) {
         int cap = 2 * q->cap;
-        pair *s = q->cap == STACK_LOCAL ? malloc((size_t)cap * sizeof *s)
+        cq_pair *s = q->cap == STACK_LOCAL ? malloc((size_t)cap * sizeof *s)
                                         : realloc(q->stack, (size_t)cap * sizeof *s);
         if (s == NULL) {
             return false;
@@ -322,7 +281,7 @@ static bool push(query *q, pair in)
         q->stack = s;
         q->cap = cap;
     }
-    pair *h = q->stack;
+    cq_pair *h = q->stack;
     int i = q->sp++;
     if (q->mode != JT_QUERY_DISTANCE) { /* a stack: depth first, any pair within ends it */
         h[i] = in;
@@ -340,7 +299,7 @@ static bool push(query *q, pair in)
 }
 
 /* Puts `in` at the root of the n-entry heap h and sifts it down to its place. */
-static void sift_down(pair *h, int n, pair in)
+static void sift_down(cq_pair *h, int n, cq_pair in)
 {
     int i = 0;
     for (;;) {
@@ -360,10 +319,10 @@ static void sift_down(pair *h, int n, pair in)
     h[i] = in;
 }
 
-static pair pop(query *q)
+static cq_pair pop(cq_query *q)
 {
-    pair *h = q->stack;
-    pair top = h[0];
+    cq_pair *h = q->stack;
+    cq_pair top = h[0];
     if (q->mode != JT_QUERY_DISTANCE) {
         return h[--q->sp];
     }
@@ -373,15 +332,14 @@ static pair pop(query *q)
 }
 
 /* DISTANCE: pushes `in` and pops the least pair in one sift down (the top is less than in). */
-static pair push_pop(query *q, pair in)
+static cq_pair push_pop(cq_query *q, cq_pair in)
 {
-    pair top = q->stack[0];
+    cq_pair top = q->stack[0];
     sift_down(q->stack, q->sp, in);
     return top;
 }
 
-/* Tests triangle slots sa (A) and sb (B) and keeps the pair when it beats the bound. */
-static void triangle_pair(query *q, int sa, int sb)
+double cq_triangle_pair(cq_query *q, int sa, int sb)
 {
     jt_vec3 b_in_a[3];
     jt_tri_transform(q->r, q->t, q->tb->tri[sb].v, b_in_a);
@@ -391,11 +349,11 @@ static void triangle_pair(query *q, int sa, int sb)
     if (q->mode == JT_QUERY_COLLIDE) {
         jt_vec3 p;
         if (!jt_tri_tri_intersect(ta, b_in_a, &p)) {
-            return;
+            return 0.0; /* apart, by how much not asked */
         }
         r = (jt_tri_dist){0.0, p, p, jt_vec3_make(0, 0, 0), true};
     } else if (jt_tri_tri_within(ta, b_in_a, q->bound, &r) == JT_TRI_SEPARATED) {
-        return;
+        return q->bound;
     }
     q->best = r;
     q->best_a = sa;
@@ -403,35 +361,38 @@ static void triangle_pair(query *q, int sa, int sb)
     q->bound = r.dist;
     q->cut = r.dist - fmax(q->tol_abs, q->tol_rel * r.dist);
     q->done = r.intersecting || q->mode != JT_QUERY_DISTANCE;
+    return r.dist;
 }
 
-static void leaf_pair(query *q, const bvh_node *na, const bvh_node *nb)
+double cq_leaf_pair(cq_query *q, const bvh_node *na, const bvh_node *nb)
 {
+    double lb = INFINITY;
     for (int i = na->first; i < na->first + na->count && !q->done; i++) {
         for (int j = nb->first; j < nb->first + nb->count && !q->done; j++) {
-            triangle_pair(q, i, j);
+            lb = fmin(lb, cq_triangle_pair(q, i, j));
         }
     }
+    return q->done ? 0.0 : lb; /* done: pairs left untested */
 }
 
 /* Tests the child pairs (a0, b0) and (a1, b1) and pushes the survivors, the nearer on top. */
-static bool descend(query *q, int a0, int b0, int a1, int b1)
+static bool descend(cq_query *q, int a0, int b0, int a1, int b1)
 {
-    placed p0 = place(q, b0), p1 = p0;
+    cq_placed p0 = cq_place(q, b0), p1 = p0;
     if (b1 != b0) {
-        p1 = place(q, b1);
+        p1 = cq_place(q, b1);
     }
-    pair c0 = pair_bound(q, a0, &p0);
-    pair c1 = pair_bound(q, a1, b1 != b0 ? &p1 : &p0);
+    cq_pair c0 = cq_pair_bound(q, a0, &p0);
+    cq_pair c1 = cq_pair_bound(q, a1, b1 != b0 ? &p1 : &p0);
     if (c0.lb < c1.lb) {
-        pair t = c0;
+        cq_pair t = c0;
         c0 = c1, c1 = t;
     }
-    return (prunes(q, c0.lb) || push(q, c0)) && (prunes(q, c1.lb) || push(q, c1));
+    return (cq_prunes(q, c0.lb) || push(q, c0)) && (cq_prunes(q, c1.lb) || push(q, c1));
 }
 
 /* The child pairs of pair p: a leaf is never split, else as the pair's bound chose. */
-static void children(const query *q, const pair *p, int *a0, int *b0, int *a1, int *b1)
+void cq_children(const cq_query *q, const cq_pair *p, int *a0, int *b0, int *a1, int *b1)
 {
     const bvh_node *na = &q->ta->nodes[p->a], *nb = &q->tb->nodes[p->b];
     if (na->child >= 0 && (nb->child < 0 || p->split_a)) {
@@ -444,17 +405,17 @@ static void children(const query *q, const pair *p, int *a0, int *b0, int *a1, i
 /* DISTANCE: best first from the heap, but each popped pair is followed down its nearer child
  * pair at once (the farther one goes to the heap): half the heap operations, and the first
  * leaf pair, which sets the bound, is reached after one descent. */
-static bool walk_distance(query *q)
+static bool walk_distance(cq_query *q)
 {
     if (q->sp == 0) {
         return true;
     }
-    pair p = pop(q);
-    placed pb = {{0, 0, 0}, {{0, 0, 0}}, NULL, -1, false}; /* p's B box, kept while p's B node is */
-    while (!prunes(q, p.lb)) { /* best first: once p prunes, every pair left does */
+    cq_pair p = pop(q);
+    cq_placed pb = {{0, 0, 0}, {{0, 0, 0}}, NULL, -1, false}; /* p's B box, kept while p's B node is */
+    while (!cq_prunes(q, p.lb)) { /* best first: once p prunes, every pair left does */
         const bvh_node *na = &q->ta->nodes[p.a], *nb = &q->tb->nodes[p.b];
         if (na->child < 0 && nb->child < 0) {
-            leaf_pair(q, na, nb);
+            cq_leaf_pair(q, na, nb);
             if (q->done || q->sp == 0) {
                 break;
             }
@@ -462,37 +423,37 @@ static bool walk_distance(query *q)
             continue;
         }
         int a0, b0, a1, b1;
-        children(q, &p, &a0, &b0, &a1, &b1);
-        pair c0, c1;
-        placed p1;
+        cq_children(q, &p, &a0, &b0, &a1, &b1);
+        cq_pair c0, c1;
+        cq_placed p1;
         if (b0 == b1) { /* A split: B's placed box serves both */
             if (pb.n != nb) {
-                pb = place(q, (int)p.b);
+                pb = cq_place(q, (int)p.b);
             }
-            c0 = pair_bound(q, a0, &pb);
-            c1 = pair_bound(q, a1, &pb);
+            c0 = cq_pair_bound(q, a0, &pb);
+            c1 = cq_pair_bound(q, a1, &pb);
             p1 = pb;
         } else {
-            pb = place(q, b0);
-            p1 = place(q, b1);
-            c0 = pair_bound(q, a0, &pb);
-            c1 = pair_bound(q, a1, &p1);
+            pb = cq_place(q, b0);
+            p1 = cq_place(q, b1);
+            c0 = cq_pair_bound(q, a0, &pb);
+            c1 = cq_pair_bound(q, a1, &p1);
         }
         if (c1.lb < c0.lb) {
-            pair ct = c0;
+            cq_pair ct = c0;
             c0 = c1, c1 = ct;
-            placed pt = pb;
+            cq_placed pt = pb;
             pb = p1;
             p1 = pt;
         }
-        if (prunes(q, c0.lb)) { /* both */
+        if (cq_prunes(q, c0.lb)) { /* both */
             if (q->sp == 0) {
                 break;
             }
             p = pop(q);
             continue;
         }
-        if (!prunes(q, c1.lb) && !push(q, c1)) {
+        if (!cq_prunes(q, c1.lb) && !push(q, c1)) {
             return false;
         }
         p = c0;
@@ -503,23 +464,23 @@ static bool walk_distance(query *q)
     return true;
 }
 
-static bool walk(query *q)
+static bool walk(cq_query *q)
 {
     if (q->mode == JT_QUERY_DISTANCE) {
         return walk_distance(q);
     }
     while (q->sp > 0 && !q->done) {
-        pair p = pop(q);
-        if (prunes(q, p.lb)) {
+        cq_pair p = pop(q);
+        if (cq_prunes(q, p.lb)) {
             continue;
         }
         const bvh_node *na = &q->ta->nodes[p.a], *nb = &q->tb->nodes[p.b];
         if (na->child < 0 && nb->child < 0) {
-            leaf_pair(q, na, nb);
+            cq_leaf_pair(q, na, nb);
             continue;
         }
         int a0, b0, a1, b1;
-        children(q, &p, &a0, &b0, &a1, &b1);
+        cq_children(q, &p, &a0, &b0, &a1, &b1);
         if (!descend(q, a0, b0, a1, b1)) {
             return false;
         }
@@ -529,7 +490,7 @@ static bool walk(query *q)
 
 static int cmp_lb_desc(const void *x, const void *y)
 {
-    const pair *a = x, *b = y;
+    const cq_pair *a = x, *b = y;
     if (a->lb != b->lb) {
         return a->lb > b->lb ? -1 : 1;
     }
@@ -537,7 +498,7 @@ static int cmp_lb_desc(const void *x, const void *y)
 }
 
 /* Pushes the root pairs of the parts not skipped, the nearest last (on top). */
-static bool push_roots(query *q, const jt_clear_opts *o)
+static bool push_roots(cq_query *q, const jt_clear_opts *o)
 {
     int first = q->sp;
     for (int pa = 0; pa < q->ta->n_parts; pa++) {
@@ -547,9 +508,9 @@ static bool push_roots(query *q, const jt_clear_opts *o)
                 (o->skip_b != NULL && o->skip_b[pb])) {
                 continue;
             }
-            placed pr = place(q, rb);
-            pair p = pair_bound(q, ra, &pr);
-            if (!prunes(q, p.lb) && !push(q, p)) {
+            cq_placed pr = cq_place(q, rb);
+            cq_pair p = cq_pair_bound(q, ra, &pr);
+            if (!cq_prunes(q, p.lb) && !push(q, p)) {
                 return false;
             }
         }
@@ -721,7 +682,7 @@ jt_clear_opts jt_clear_opts_default(void)
     return (jt_clear_opts){.mode = JT_QUERY_DISTANCE, .seed_tri_a = -1, .seed_tri_b = -1};
 }
 
-static jt_status check_query(const jt_mesh *a, const jt_mesh *b, const jt_pose *pose,
+jt_status cq_check_query(const jt_mesh *a, const jt_mesh *b, const jt_pose *pose,
                              const jt_clear_opts *o, jt_error *err)
 {
     if (a == NULL || b == NULL || pose == NULL) {
@@ -752,17 +713,17 @@ static jt_status check_query(const jt_mesh *a, const jt_mesh *b, const jt_pose *
 }
 
 /* Starts the walk from the seed pair's distance at this pose (when its parts take part). */
-static void apply_seed(query *q, const jt_mesh *a, const jt_mesh *b, const jt_clear_opts *o)
+static void apply_seed(cq_query *q, const jt_mesh *a, const jt_mesh *b, const jt_clear_opts *o)
 {
     int ta = o->seed_tri_a, tb = o->seed_tri_b;
     if (ta < 0 || q->mode != JT_QUERY_DISTANCE || skipped(o->skip_a, a->tri_part[ta]) ||
         skipped(o->skip_b, b->tri_part[tb])) {
         return;
     }
-    triangle_pair(q, a->tree.tri_slot[ta], b->tree.tri_slot[tb]);
+    cq_triangle_pair(q, a->tree.tri_slot[ta], b->tree.tri_slot[tb]);
 }
 
-static void fill_result(const query *q, const jt_mesh *a, const jt_mesh *b, jt_clear_result *out)
+static void fill_result(const cq_query *q, const jt_mesh *a, const jt_mesh *b, jt_clear_result *out)
 {
     const double nan = NAN;
     *out = (jt_clear_result){.distance = INFINITY, .point_a = {nan, nan, nan},
@@ -807,17 +768,26 @@ static void containment(const jt_mesh *a, const jt_mesh *b, const jt_pose *pose,
                              .part_b = a_in_b ? part : -1, .bv_tests = bv, .tri_tests = tri};
 }
 
+void cq_finish(const cq_query *q, const jt_mesh *a, const jt_mesh *b, const jt_pose *b_in_a,
+               const jt_clear_opts *o, jt_clear_result *out)
+{
+    fill_result(q, a, b, out);
+    if (!out->colliding && !o->no_containment) {
+        containment(a, b, b_in_a, o, out);
+    }
+}
+
 jt_status jt_clear_query(const jt_mesh *a, const jt_mesh *b, const jt_pose *b_in_a,
                          const jt_clear_opts *opts, jt_clear_result *out, jt_error *err)
 {
     jt_clear_opts def = jt_clear_opts_default();
     const jt_clear_opts *o = opts != NULL ? opts : &def;
-    jt_status st = check_query(a, b, b_in_a, o, err);
+    jt_status st = cq_check_query(a, b, b_in_a, o, err);
     if (st != JT_OK) {
         return st;
     }
-    pair local[STACK_LOCAL];
-    query q = {.ta = &a->tree, .tb = &b->tree, .r = b_in_a->rot, .t = b_in_a->pos,
+    cq_pair local[STACK_LOCAL];
+    cq_query q = {.ta = &a->tree, .tb = &b->tree, .r = b_in_a->rot, .t = b_in_a->pos,
                .mode = o->mode, .best_a = -1, .best_b = -1, .stack = local, .cap = STACK_LOCAL};
     q.bound = o->mode == JT_QUERY_WITHIN ? o->margin : (o->mode == JT_QUERY_COLLIDE ? 0.0
                                                                                     : INFINITY);
@@ -832,11 +802,8 @@ jt_status jt_clear_query(const jt_mesh *a, const jt_mesh *b, const jt_pose *b_in
         free(q.stack);
     }
     if (!ok) {
-        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for the query's pair stack");
+        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for the query's cq_pair stack");
     }
-    fill_result(&q, a, b, out);
-    if (!out->colliding && !o->no_containment) {
-        containment(a, b, b_in_a, o, out);
-    }
+    cq_finish(&q, a, b, b_in_a, o, out);
     return JT_OK;
 }

@@ -1363,6 +1363,248 @@ static void test_point_inside(void **state)
     gfree(&g2);
 }
 
+/* ---- the tracker: queries kept from pose to pose ------------------------------------------- */
+
+/* The cylinder of radius r about the x axis, angles phi0..phi1, x 0..len, nu x nv quads (two
+ * triangles each, open), placed at off. */
+static void add_cyl_patch(geom *g, jt_vec3 off, double r, double phi0, double phi1, double len,
+                          int nu, int nv, int part)
+{
+    int first = g->nv;
+    for (int i = 0; i <= nu; i++) {
+        for (int j = 0; j <= nv; j++) {
+            double x = len * i / nu, ph = phi0 + (phi1 - phi0) * j / nv;
+            gv(g, jt_vec3_add(off, (jt_vec3){x, r * cos(ph), r * sin(ph)}));
+        }
+    }
+#define CV(i, j) (first + (i) * (nv + 1) + (j))
+    for (int i = 0; i < nu; i++) {
+        for (int j = 0; j < nv; j++) {
+            gt(g, CV(i, j), CV(i + 1, j), CV(i + 1, j + 1), part);
+            gt(g, CV(i, j), CV(i + 1, j + 1), CV(i, j + 1), part);
+        }
+    }
+#undef CV
+}
+
+static jt_clear_result tquery(jt_clear_tracker *t, const jt_pose *p, const jt_clear_opts *o)
+{
+    jt_clear_result r;
+    jt_error err = {0};
+    jt_status st = jt_clear_tracker_query(t, p, o, &r, &err);
+    if (st != JT_OK) {
+        fail_msg("jt_clear_tracker_query: %s (%s)", err.message, jt_status_name(st));
+    }
+    return r;
+}
+
+/* A path of B: from p0 to p1 while turning by `angle` about `axis`, s in [0, 1]. */
+typedef struct path {
+    jt_vec3 p0, p1, axis;
+    double angle;
+} path;
+
+static jt_pose path_at(const path *w, double s)
+{
+    jt_vec3 pos = jt_vec3_add(w->p0, jt_vec3_scale(jt_vec3_sub(w->p1, w->p0), s));
+    return jt_pose_make(pos, jt_quat_from_axis_angle(w->axis, w->angle * s));
+}
+
+typedef struct track_work {
+    long tracked, plain; /* bounding-volume and triangle tests of the exact distance queries */
+    int poses, colliding, within;
+} track_work;
+
+/* n poses along a path, each against the brute force: one tracker asked the exact distance
+ * alone, and one asked every mode in turn (exact, to a tolerance, within the margin, collide),
+ * both with A's parts skip_a skipped from pose `skip_from` on. */
+static void check_track(const jt_mesh *a, const jt_mesh *b, const path *w, int n, double margin,
+                        const bool *skip_a, int skip_from, track_work *tw)
+{
+    jt_clear_tracker *t1 = NULL, *t2 = NULL;
+    jt_error err = {0};
+    assert_int_equal(jt_clear_tracker_create(a, b, &t1, &err), JT_OK);
+    assert_int_equal(jt_clear_tracker_create(a, b, &t2, &err), JT_OK);
+    for (int k = 0; k < n; k++) {
+        jt_pose p = path_at(w, (double)k / (n - 1));
+        const bool *skip = k >= skip_from ? skip_a : NULL;
+        brute bf = brute_force(a, b, &p, skip, NULL);
+        jt_clear_opts o = opts_mode(JT_QUERY_DISTANCE, 0, true);
+        o.skip_a = skip;
+        jt_clear_result r = tquery(t1, &p, &o), plain = query(a, b, &p, &o);
+        if (!dist_equal(r.distance, bf.dist)) {
+            fail_msg("pose %d: tracked distance %.17g, brute force %.17g", k, r.distance, bf.dist);
+        }
+        assert_int_equal(r.colliding, bf.intersecting);
+        check_pair(a, b, &p, &r);
+        tw->tracked += r.bv_tests + r.tri_tests;
+        tw->plain += plain.bv_tests + plain.tri_tests;
+        tw->poses++;
+        tw->colliding += bf.intersecting;
+        tw->within += bf.dist < margin;
+        switch (k % 4) {
+        case 0: {
+            jt_clear_result e = tquery(t2, &p, &o);
+            assert_true(dist_equal(e.distance, bf.dist));
+            break;
+        }
+        case 1: {
+            o.tolerance = 0.01;
+            o.rel_tolerance = 0.05;
+            jt_clear_result e = tquery(t2, &p, &o);
+            assert_true(e.distance >= bf.dist - 1e-12 &&
+                        e.distance <= bf.dist + fmax(0.01, 0.05 * e.distance) + 1e-12);
+            check_pair(a, b, &p, &e);
+            break;
+        }
+        case 2:
+            if (fabs(bf.dist - margin) > 1e-9) {
+                jt_clear_opts ow = opts_mode(JT_QUERY_WITHIN, margin, true);
+                ow.skip_a = skip;
+                assert_int_equal(tquery(t2, &p, &ow).within, bf.dist < margin);
+            }
+            break;
+        default: {
+            jt_clear_opts oc = opts_mode(JT_QUERY_COLLIDE, 0, true);
+            oc.skip_a = skip;
+            assert_int_equal(tquery(t2, &p, &oc).colliding, bf.intersecting);
+        }
+        }
+    }
+    jt_clear_tracker_destroy(t1);
+    jt_clear_tracker_destroy(t2);
+}
+
+/* Paths through contact and out again, slivers, parts skipped midway, and jumps: the tracker's
+ * answers are the brute force's at every pose. */
+static void test_track_brute(void **state)
+{
+    (void)state;
+    geom gs = {0}, gx = {0}, gt_ = {0}, gu = {0}, gm = {0};
+    add_sphere(&gs, (jt_vec3){0, 0, 0}, 1.0, 8, 0);
+    add_box(&gx, (jt_vec3){0.1, 0, 0}, (jt_vec3){0.4, 0.3, 0.2}, 0, -1);
+    add_torus(&gt_, 1.0, 0.35, 16, 8, 0);
+    uint64_t s = 81;
+    add_soup(&gu, &s, 200, 1.0, 3);
+    add_box(&gm, (jt_vec3){-1, 0, 0}, (jt_vec3){0.5, 0.5, 0.5}, 0, -1);
+    add_sphere(&gm, (jt_vec3){0, 1.2, 0}, 0.5, 8, 1);
+    add_box(&gm, (jt_vec3){1.2, 0, 0}, (jt_vec3){0.3, 0.6, 0.2}, 2, -1);
+    jt_mesh *sph = gmesh(&gs), *box = gmesh(&gx), *tor = gmesh(&gt_), *soup = gmesh(&gu),
+            *multi = gmesh(&gm);
+    track_work tw = {0};
+    const path through = {{-2.5, 0.3, 0.1}, {2.5, -0.2, 0.3}, {0.3, 0.4, 0.866}, 2.0};
+    check_track(sph, box, &through, 150, 0.2, NULL, 1 << 30, &tw);
+    const path ring = {{0, 0, 1.3}, {0.4, 0.2, -1.3}, {1, 0, 0}, 1.5};
+    check_track(tor, sph, &ring, 120, 0.1, NULL, 1 << 30, &tw);
+    const path sliver = {{-2, 0, 0}, {2, 0.5, 0}, {0, 0, 1}, 3.0};
+    check_track(soup, box, &sliver, 120, 0.15, NULL, 1 << 30, &tw);
+    bool skip[3] = {true, false, true};
+    const path multi_path = {{-1.5, -1.2, 0}, {1.5, 1.5, 0.2}, {0, 1, 0}, 1.0};
+    check_track(multi, box, &multi_path, 120, 0.3, skip, 60, &tw);
+    print_message("tracker: %d poses (%d colliding, %d within the margin), %ld tests tracked, "
+                  "%ld from the roots\n",
+                  tw.poses, tw.colliding, tw.within, tw.tracked, tw.plain);
+    assert_true(tw.colliding > 0 && tw.within > tw.colliding && tw.within < tw.poses);
+    /* jumps: every pose far from the last */
+    jt_clear_tracker *t = NULL;
+    jt_error err = {0};
+    assert_int_equal(jt_clear_tracker_create(tor, soup, &t, &err), JT_OK);
+    for (int i = 0; i < 60; i++) {
+        jt_pose p = rpose(&s, 2.0);
+        jt_clear_opts o = opts_mode(JT_QUERY_DISTANCE, 0, i % 2 == 0);
+        jt_clear_result r = tquery(t, &p, &o), q = query(tor, soup, &p, &o);
+        assert_true(dist_equal(r.distance, q.distance));
+        assert_int_equal(r.colliding, q.colliding);
+        assert_int_equal(r.contained, q.contained);
+    }
+    jt_clear_tracker_destroy(t);
+    jt_mesh *meshes[] = {sph, box, tor, soup, multi};
+    geom *geoms[] = {&gs, &gx, &gt_, &gu, &gm};
+    for (int i = 0; i < 5; i++) {
+        jt_mesh_destroy(meshes[i]);
+        gfree(geoms[i]);
+    }
+}
+
+/* Near-parallel smooth surfaces, where every leaf pair near the answer is within a fraction of
+ * a millimetre of it: a fine cylindrical patch B sliding 1 mm to 3 cm outside a fine cylinder
+ * A, and two flat grids 1e-6 m apart; the same 1e6 m from the origin. Exact at every pose, and
+ * the tracker does less work than walks from the roots. */
+static void check_near_parallel(jt_vec3 origin, track_work *tw)
+{
+    geom ga = {0}, gb = {0}, gc = {0}, gd = {0};
+    add_cyl_patch(&ga, origin, 1.0, -0.6, 0.6, 1.5, 40, 24, 0);           /* 1920 */
+    add_cyl_patch(&gb, (jt_vec3){0, 0, 0}, 1.001, -0.2, 0.2, 0.4, 12, 8, 0); /* 192 */
+    jt_mesh *a = gmesh(&ga), *b = gmesh(&gb);
+    const path slide = {jt_vec3_add(origin, (jt_vec3){0.1, 0, 0}),
+                        jt_vec3_add(origin, (jt_vec3){1.0, 0.03, 0.0}), {1, 0, 0}, 0.3};
+    check_track(a, b, &slide, 80, 0.01, NULL, 1 << 30, tw);
+    /* flat grids: A in z = 0 (origin), B 1e-6 above, sliding and turning about z */
+    for (int i = 0; i <= 20; i++) {
+        for (int j = 0; j <= 20; j++) {
+            gv(&gc, jt_vec3_add(origin, (jt_vec3){0.05 * i, 0.05 * j, 0}));
+            gv(&gd, (jt_vec3){0.02 * i, 0.02 * j, 0});
+        }
+    }
+    for (int i = 0; i < 20; i++) {
+        for (int j = 0; j < 20; j++) {
+            int v = i * 21 + j;
+            gt(&gc, v, v + 21, v + 22, 0);
+            gt(&gc, v, v + 22, v + 1, 0);
+            gt(&gd, v, v + 21, v + 22, 0);
+            gt(&gd, v, v + 22, v + 1, 0);
+        }
+    }
+    jt_mesh *c = gmesh(&gc), *d = gmesh(&gd);
+    const path glide = {jt_vec3_add(origin, (jt_vec3){0.1, 0.1, 1e-6}),
+                        jt_vec3_add(origin, (jt_vec3){0.5, 0.4, 1e-6}), {0, 0, 1}, 0.2};
+    check_track(c, d, &glide, 60, 1e-3, NULL, 1 << 30, tw);
+    jt_mesh_destroy(a);
+    jt_mesh_destroy(b);
+    jt_mesh_destroy(c);
+    jt_mesh_destroy(d);
+    gfree(&ga);
+    gfree(&gb);
+    gfree(&gc);
+    gfree(&gd);
+}
+
+static void test_track_near_parallel(void **state)
+{
+    (void)state;
+    track_work near = {0}, far = {0};
+    check_near_parallel((jt_vec3){0, 0, 0}, &near);
+    check_near_parallel((jt_vec3){6e5, -6e5, 6e5}, &far); /* 1.04e6 m out */
+    print_message("near-parallel: %ld tests tracked, %ld from the roots; 1e6 m out: %ld, %ld\n",
+                  near.tracked, near.plain, far.tracked, far.plain);
+    assert_true(near.tracked < near.plain && far.tracked < far.plain);
+}
+
+/* A tracker refuses what jt_clear_query refuses, and goes on after it. */
+static void test_track_bad_input(void **state)
+{
+    (void)state;
+    jt_mesh *a = box_mesh((jt_vec3){0, 0, 0}, (jt_vec3){1, 1, 1}, -1);
+    jt_mesh *b = box_mesh((jt_vec3){0, 0, 0}, (jt_vec3){0.5, 0.5, 0.5}, -1);
+    jt_clear_tracker *t = NULL;
+    jt_error err = {0};
+    assert_int_equal(jt_clear_tracker_create(NULL, b, &t, &err), JT_ERR_USAGE);
+    assert_null(t);
+    assert_int_equal(jt_clear_tracker_create(a, b, &t, &err), JT_OK);
+    jt_pose bad = jt_pose_make((jt_vec3){3, 0, 0}, jt_quat_identity());
+    bad.rot.m[0][0] = 2;
+    jt_clear_result r;
+    assert_int_equal(jt_clear_tracker_query(t, &bad, NULL, &r, &err), JT_ERR_INPUT);
+    assert_int_equal(jt_clear_tracker_query(NULL, &bad, NULL, &r, &err), JT_ERR_USAGE);
+    jt_pose p = jt_pose_make((jt_vec3){3, 0, 0}, jt_quat_identity());
+    assert_int_equal(jt_clear_tracker_query(t, &p, NULL, &r, &err), JT_OK);
+    assert_close(r.distance, 1.5, 1e-15);
+    jt_clear_tracker_destroy(t);
+    jt_clear_tracker_destroy(NULL);
+    jt_mesh_destroy(a);
+    jt_mesh_destroy(b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1384,6 +1626,9 @@ int main(void)
         cmocka_unit_test(test_large_brute),
         cmocka_unit_test(test_fan_leaves),
         cmocka_unit_test(test_large_faces_over_fine_mesh),
+        cmocka_unit_test(test_track_bad_input),
+        cmocka_unit_test(test_track_brute),
+        cmocka_unit_test(test_track_near_parallel),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
