@@ -34,6 +34,8 @@ enum { N_TRAJ = 3000, N_RAND = 1000, REPEATS = 3 };
 #define MARGIN 0.1     /* m */
 #define SCALE 7.0      /* ROBIN's body is 2 units long: 14 m */
 #define START_GAP 0.03 /* m, tank top to store pylon bottom */
+#define HISTORY_TOL 1e-3     /* m, jt_clear_opts.tolerance of the history_tol kind */
+#define HISTORY_REL_TOL 0.005 /* and its rel_tolerance */
 
 /* ---- a growing triangle mesh with parts ------------------------------------------------------ */
 
@@ -424,7 +426,7 @@ static void make_trajectory(jt_pose *p)
 
 /* The tank's support point towards the surface lands at `u` outside a random point of the
  * helicopter (area-weighted), along that triangle's outward normal. */
-static void make_random(const gmesh *h, const gmesh *s, jt_pose *p)
+static void make_random(const gmesh *h, const gmesh *s, jt_pose *p, int n_poses)
 {
     double *cum = malloc(sizeof *cum * (size_t)h->nt);
     double total = 0;
@@ -436,7 +438,7 @@ static void make_random(const gmesh *h, const gmesh *s, jt_pose *p)
         total += 0.5 * jt_vec3_norm(jt_vec3_cross(e1, e2));
         cum[i] = total;
     }
-    for (int k = 0; k < N_RAND; k++) {
+    for (int k = 0; k < n_poses; k++) {
         double x = rng_uniform() * total;
         int lo = 0, hi = h->nt - 1;
         while (lo < hi) {
@@ -481,11 +483,13 @@ static void make_random(const gmesh *h, const gmesh *s, jt_pose *p)
 
 /* ---- timing ---------------------------------------------------------------------------------- */
 
-typedef enum { Q_DIST, Q_SEEDED, Q_WITHIN, Q_COLLIDE } qkind;
+/* Q_HISTORY: a distance to jt_clear_traj_opts' history_tol (dense case only) */
+typedef enum { Q_DIST, Q_SEEDED, Q_WITHIN, Q_COLLIDE, Q_HISTORY } qkind;
 
 typedef struct answer {
     double distance;
     bool flag; /* within or colliding */
+    long bv, tri; /* Jettison's work on this pose */
 } answer;
 
 typedef struct run {
@@ -503,6 +507,10 @@ static run run_jt(qkind kind, const jt_pose *poses, int n, bool containment, ans
              : kind == Q_COLLIDE ? JT_QUERY_COLLIDE
                                  : JT_QUERY_DISTANCE;
     o.margin = MARGIN;
+    if (kind == Q_HISTORY) {
+        o.tolerance = HISTORY_TOL;
+        o.rel_tolerance = HISTORY_REL_TOL;
+    }
     run r = {0, 0, 0};
     jt_error err;
     jt_clear_result res;
@@ -518,6 +526,8 @@ static run run_jt(qkind kind, const jt_pose *poses, int n, bool containment, ans
         }
         ans[k].distance = res.distance;
         ans[k].flag = kind == Q_WITHIN ? res.within : res.colliding;
+        ans[k].bv = res.bv_tests;
+        ans[k].tri = res.tri_tests;
         r.bv += res.bv_tests;
         r.tri += res.tri_tests;
     }
@@ -540,7 +550,8 @@ static run run_fcl(qkind kind, const jt_pose *poses, int n, answer *ans)
             rot[i] = poses[k].rot.m[i / 3][i % 3];
         }
         switch (kind) {
-        case Q_DIST: fcl_ref_distance(fh, fs, rot, pos, &res); break;
+        case Q_DIST:
+        case Q_HISTORY: fcl_ref_distance(fh, fs, rot, pos, &res); break; /* FCL's exact */
         case Q_SEEDED:
             fcl_ref_distance_seeded(fh, fs, rot, pos, sa, sb, &res);
             sa = res.tri_a;
@@ -557,7 +568,8 @@ static run run_fcl(qkind kind, const jt_pose *poses, int n, answer *ans)
 }
 #endif
 
-static const char *kind_name[] = {"distance", "distance seeded", "within 0.1 m", "collide"};
+static const char *kind_name[] = {"distance", "distance seeded", "within 0.1 m", "collide",
+                                   "distance history_tol"};
 
 /* The median-time repeat of REPEATS, with Jettison and FCL interleaved (FCL not with
  * containment, which it does not test). */
@@ -711,7 +723,7 @@ int main(void)
 #endif
     jt_pose *traj = malloc(sizeof *traj * N_TRAJ), *rnd = malloc(sizeof *rnd * N_RAND);
     make_trajectory(traj);
-    make_random(&h, &s, rnd);
+    make_random(&h, &s, rnd, N_RAND);
     pose_set("trajectory", traj, N_TRAJ, true);
     /* the start of the drop alone, while the tank is within 0.5 m of the helicopter */
     int n_near = 0;
