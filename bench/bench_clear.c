@@ -22,6 +22,7 @@
 
 #include "jettison/clearance.h"
 
+#include <malloc.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -391,6 +392,8 @@ static void make_tank(gmesh *g)
     }
 }
 
+#include "bench_dense.h" /* the dense case's geometry: uses the helpers above */
+
 /* ---- poses ----------------------------------------------------------------------------------- */
 
 static uint64_t rng_state = 0x9e3779b97f4a7c15u;
@@ -661,8 +664,363 @@ static void pose_set(const char *set, const jt_pose *poses, int n, bool seeded)
     free(exact);
 }
 
-int main(void)
+/* ---- the dense case (bench_dense.h) ---------------------------------------------------------- */
+
+enum { N_DTRAJ = 2000, N_DRAND = 500, N_SUB = 20 };
+#define DENSE_START_GAP 0.003 /* m, the slide's first closest-point distance */
+#define DENSE_END_GAP 1.0     /* m, and its last */
+#define SUB_MAX_D 0.05        /* m: near pairs are counted on poses closer than this */
+
+/* Bytes of the heap in use (glibc: small blocks and mmapped ones). */
+static size_t heap_in_use(void)
 {
+    struct mallinfo2 mi = mallinfo2();
+    return mi.uordblks + mi.hblkhd;
+}
+
+/* The gap wanted at step s in [0, 1] of the slide: 3 mm growing smoothly to 1 m. */
+static double slide_gap(double s)
+{
+    return DENSE_START_GAP + (DENSE_END_GAP - DENSE_START_GAP) * s * s * (3.0 - 2.0 * s);
+}
+
+/* Moves the tank at *p along y (out from the fuselage's right side), its rotation, x and z
+ * kept, until jt_clear_query measures `gap` (to 1e-4 of it); gives the last distance measured. */
+static double slide_place(jt_pose *p, double gap)
+{
+    jt_clear_opts o = jt_clear_opts_default();
+    o.no_containment = true;
+    jt_clear_result res;
+    jt_error err;
+    double d = 0;
+    for (int it = 0; it < 30; it++) {
+        if (jt_clear_query(jh, js, p, &o, &res, &err) != JT_OK) {
+            fprintf(stderr, "bench_clear: jt_clear_query failed: %s\n", err.message);
+            exit(1);
+        }
+        d = res.distance;
+        if (res.colliding) {
+            p->pos.y += 0.05;
+            continue;
+        }
+        if (fabs(gap - d) <= 1e-4 * gap) {
+            break;
+        }
+        p->pos.y += (gap - d) / fmax(res.normal.y, 0.3);
+    }
+    return d;
+}
+
+/* n poses of the tank sliding aft along the fuselage's right side, x 2.6 m to 5.6 m, slowly
+ * yawing (4 deg), pitching (2 deg) and rolling (25 deg), its gap growing from 3 mm to 1 m
+ * (each pose placed by slide_place). Gives the largest |distance - wanted gap|. */
+static double make_slide(jt_pose *p, int n, double *d_first)
+{
+    double y = DENSE_FUS_W + TANK_C + DENSE_START_GAP + 0.05, worst = 0;
+    for (int k = 0; k < n; k++) {
+        double s = n > 1 ? (double)k / (n - 1) : 0.0, gap = slide_gap(s);
+        jt_quat q = jt_quat_mul(
+            jt_quat_from_axis_angle((jt_vec3){0, 0, 1}, -4.0 * JT_PI / 180 * s),
+            jt_quat_mul(jt_quat_from_axis_angle((jt_vec3){0, 1, 0}, 2.0 * JT_PI / 180 * s),
+                        jt_quat_from_axis_angle((jt_vec3){1, 0, 0}, 25.0 * JT_PI / 180 * s)));
+        p[k] = jt_pose_make((jt_vec3){2.6 + 3.0 * s, y, -0.1 + 0.1 * s}, q);
+        double d = slide_place(&p[k], gap);
+        if (k == 0) {
+            *d_first = d;
+        }
+        worst = fmax(worst, fabs(d - gap));
+        y = p[k].pos.y;
+    }
+    return worst;
+}
+
+/* Timing of one kind: the median of `repeats`, Jettison and FCL interleaved (FCL's exact
+ * distance stands for FCL in Q_HISTORY: the caller passes its time). */
+static void dense_time(qkind kind, const jt_pose *poses, int n, int repeats, answer *ja, answer *fa,
+                       double *med_j, double *med_f)
+{
+    double tj[REPEATS], tf[REPEATS], mn;
+    for (int r = 0; r < repeats; r++) {
+        tj[r] = run_jt(kind, poses, n, false, ja).secs;
+#ifdef JT_HAVE_FCL
+        tf[r] = kind == Q_HISTORY ? 0 : run_fcl(kind, poses, n, fa).secs;
+#else
+        (void)fa;
+        tf[r] = 0;
+#endif
+    }
+    bench_stats(tj, repeats, med_j, &mn);
+    if (kind != Q_HISTORY) {
+        bench_stats(tf, repeats, med_f, &mn);
+    }
+}
+
+typedef struct dense_geo {
+    const gmesh *h, *s;
+    const tri_grid *grid;
+    int *stamp, stamp_id;
+} dense_geo;
+
+static void dense_set(const char *set, const jt_pose *poses, int n, bool seeded, int repeats,
+                      dense_geo *geo)
+{
+    enum { NK = Q_HISTORY + 1 };
+    answer *ja[NK], *fa[NK];
+    double mj[NK] = {0}, mf[NK] = {0};
+    bool on[NK];
+    for (int k = 0; k < NK; k++) {
+        on[k] = k != Q_SEEDED || seeded;
+        ja[k] = calloc((size_t)n, sizeof *ja[k]);
+        fa[k] = calloc((size_t)n, sizeof *fa[k]);
+        if (ja[k] == NULL || fa[k] == NULL) {
+            exit(1);
+        }
+        if (on[k]) {
+            dense_time((qkind)k, poses, n, repeats, ja[k], fa[k], &mj[k], &mf[k]);
+        }
+    }
+    mf[Q_HISTORY] = mf[Q_DIST];
+    const answer *exact = ja[Q_DIST];
+    /* the subsample: up to N_SUB poses spread over those with 0 < d < SUB_MAX_D */
+    int *cand = malloc(sizeof *cand * (size_t)n), nc = 0, sub[N_SUB], ns = 0;
+    double dmin = INFINITY, dmax = 0;
+    int hits = 0;
+    for (int k = 0; k < n; k++) {
+        dmin = fmin(dmin, exact[k].distance);
+        dmax = fmax(dmax, exact[k].distance);
+        hits += exact[k].flag;
+        if (exact[k].distance > 0 && exact[k].distance < SUB_MAX_D) {
+            cand[nc++] = k;
+        }
+    }
+    for (ns = 0; ns < N_SUB && ns < nc; ns++) {
+        sub[ns] = cand[(long)ns * nc / (nc < N_SUB ? nc : N_SUB)];
+    }
+    double near = 0, grid_err = 0;
+    long near_min = 0, near_max = 0;
+    for (int i = 0; i < ns; i++) {
+        double gmin;
+        long c = grid_near_pairs(geo->grid, geo->h, geo->s, &poses[sub[i]], exact[sub[i]].distance,
+                                 geo->stamp, &geo->stamp_id, &gmin);
+        near += (double)c / ns;
+        near_min = i == 0 ? c : (c < near_min ? c : near_min);
+        near_max = c > near_max ? c : near_max;
+        grid_err = fmax(grid_err, fabs(gmin - exact[sub[i]].distance));
+    }
+    printf("  %-10s %d poses: distance %.4f .. %.3f m, %d colliding; subsample %d of the %d with "
+           "0 < d < %.2f m\n",
+           set, n, dmin, dmax, hits, ns, nc, SUB_MAX_D);
+    printf("  %-10s %-21s %11s %9s %6s %9s %9s | %11s %10s\n", set, "kind", "jettison us",
+           "fcl us", "ratio", "bv/query", "tri/query", "sub tri/q", "near pairs");
+    for (int k = 0; k < NK; k++) {
+        if (!on[k]) {
+            continue;
+        }
+        double bv = 0, tri = 0, stri = 0;
+        for (int i = 0; i < n; i++) {
+            bv += (double)ja[k][i].bv / n;
+            tri += (double)ja[k][i].tri / n;
+        }
+        for (int i = 0; i < ns; i++) {
+            stri += (double)ja[k][sub[i]].tri / ns;
+        }
+        printf("  %-10s %-21s %11.1f", set, kind_name[k], 1e6 * mj[k] / n);
+#ifdef JT_HAVE_FCL
+        printf(" %9.1f %6.2f", 1e6 * mf[k] / n, mf[k] / mj[k]);
+#else
+        printf(" %9s %6s", "-", "-");
+#endif
+        printf(" %9.0f %9.0f | %11.1f %10.1f\n", bv, tri, stri, near);
+    }
+    printf("  %-10s near pairs (pairs within 1 mm of the exact distance, hash grid + "
+           "jt_tri_tri_distance) on the %d poses: mean %.1f, min %ld, max %ld; grid's least "
+           "distance vs exact: max |diff| %.3g m\n",
+           set, ns, near, near_min, near_max, grid_err);
+#ifdef JT_HAVE_FCL
+    for (int k = Q_DIST; k <= Q_COLLIDE; k++) {
+        if (on[k]) {
+            compare(set, (qkind)k, ja[k], fa[k], n, exact);
+        }
+    }
+    /* history_tol against FCL's exact distance: within its tolerance above, never below */
+    double maxd = 0;
+    int outside = 0, flags = 0, count = 0;
+    for (int k = 0; k < n; k++) {
+        double dj = ja[Q_HISTORY][k].distance, df = fa[Q_DIST][k].distance;
+        maxd = fmax(maxd, fabs(dj - df));
+        outside += dj > df + fmax(HISTORY_TOL, HISTORY_REL_TOL * df) + 1e-9 || dj < df - 1e-9;
+        flags += ja[Q_HISTORY][k].flag != fa[Q_DIST][k].flag;
+        count += fa[Q_DIST][k].flag;
+    }
+    printf("  %-10s %-27s agree: max |d_jettison - d_fcl exact| %.3g m, %d outside "
+           "[d, d + max(%g, %g d)], flag mismatches %d (%d of %d colliding)\n",
+           set, kind_name[Q_HISTORY], maxd, outside, HISTORY_TOL, HISTORY_REL_TOL, flags, count,
+           n);
+#endif
+    for (int k = 0; k < NK; k++) {
+        free(ja[k]);
+        free(fa[k]);
+    }
+    free(cand);
+}
+
+/* "300k", "1M", "250000": a triangle count. */
+static int parse_count(const char *s)
+{
+    char *end;
+    double v = strtod(s, &end);
+    if (*end == 'k' || *end == 'K') {
+        v *= 1e3;
+        end++;
+    } else if (*end == 'm' || *end == 'M') {
+        v *= 1e6;
+        end++;
+    }
+    return *end == '\0' && v >= 1e4 && v <= 2e7 ? (int)v : 0;
+}
+
+static int dense_main(int target, bool quick)
+{
+    bench_print_machine();
+    int repeats = quick ? 1 : REPEATS, n_traj = quick ? 200 : N_DTRAJ,
+        n_rand = quick ? 100 : N_DRAND;
+    gmesh h = {0}, s = {0};
+    double t0 = bench_now(), a = dense_helicopter(&h, target), tgen = bench_now() - t0;
+    dense_tank(&s);
+    double emax, emean, smax, smean;
+    gm_edges(&h, &emax, &emean);
+    gm_edges(&s, &smax, &smean);
+    printf("dense helicopter (smooth: super-ellipse fuselage, tapered tail boom, skids on cross "
+           "tubes) for %d triangles: %d triangles, %d vertices, spacing %.4f m, max edge %.4f m, "
+           "mean edge %.4f m (generated in %.2f s)\n",
+           target, h.nt, h.nv, a, emax, emean, tgen);
+    printf("  parts:");
+    for (int p = 0; p < h.n_parts; p++) {
+        int c = 0;
+        for (int i = 0; i < h.nt; i++) {
+            c += h.part[i] == p;
+        }
+        printf("%s %s %d", p ? "," : "", h.names[p], c);
+    }
+    printf("\nstore (tank + fins) %d triangles, max edge %.4f m\n", s.nt, smax);
+    jt_error err;
+    double tb[REPEATS], med, mn;
+    long long bytes = 0;
+    for (int r = 0; r < repeats; r++) {
+        size_t m0 = heap_in_use();
+        double t1 = bench_now();
+        jt_mesh *m;
+        if (jt_mesh_from_arrays(h.xyz, h.nv, h.tri, h.nt, h.part, h.names, h.n_parts, NULL, &m,
+                                &err) != JT_OK) {
+            fprintf(stderr, "bench_clear: helicopter mesh: %s\n", err.message);
+            return 1;
+        }
+        tb[r] = bench_now() - t1;
+        bytes = (long long)heap_in_use() - (long long)m0;
+        if (r + 1 < repeats) {
+            jt_mesh_destroy(m);
+        } else {
+            jh = m;
+        }
+    }
+    bench_stats(tb, repeats, &med, &mn);
+    if (jt_mesh_from_arrays(s.xyz, s.nv, s.tri, s.nt, s.part, s.names, s.n_parts, NULL, &js,
+                            &err) != JT_OK) {
+        fprintf(stderr, "bench_clear: store mesh: %s\n", err.message);
+        return 1;
+    }
+    const jt_mesh_report *rh = jt_mesh_get_report(jh), *rs = jt_mesh_get_report(js);
+    printf("meshes: helicopter %d triangles kept, %d parts, %d open edges; store %d triangles, "
+           "%d parts\n",
+           rh->triangles, rh->parts, rh->open_edges, rs->triangles, rs->parts);
+    printf("%d repeat%s, median; us per query; ratio = fcl time / jettison time (history_tol: "
+           "against FCL's exact distance); jettison with containment off (as FCL)\n",
+           repeats, repeats > 1 ? "s" : "");
+    printf("  build helicopter  jettison %8.1f ms (%.2f s per 1M triangles), %.1f bytes per "
+           "triangle (mallinfo2, jt_mesh_from_arrays)\n",
+           1e3 * med, med * 1e6 / h.nt, (double)bytes / h.nt);
+#ifdef JT_HAVE_FCL
+    for (int r = 0; r < repeats; r++) {
+        size_t m0 = heap_in_use();
+        double t1 = bench_now();
+        fcl_ref_model *m = fcl_ref_model_new(h.xyz, h.nv, h.tri, h.nt);
+        tb[r] = bench_now() - t1;
+        bytes = (long long)heap_in_use() - (long long)m0;
+        if (m == NULL) {
+            fprintf(stderr, "bench_clear: FCL refused the helicopter\n");
+            return 1;
+        }
+        if (r + 1 < repeats) {
+            fcl_ref_model_free(m);
+        } else {
+            fh = m;
+        }
+    }
+    bench_stats(tb, repeats, &med, &mn);
+    printf("  build helicopter  fcl      %8.1f ms (%.2f s per 1M triangles), %.1f bytes per "
+           "triangle (mallinfo2, BVHModel<OBBRSS>)\n",
+           1e3 * med, med * 1e6 / h.nt, (double)bytes / h.nt);
+    fs = fcl_ref_model_new(s.xyz, s.nv, s.tri, s.nt);
+    printf("  FCL %s\n", fcl_ref_version());
+#else
+    printf("  FCL was not found at configure time: Jettison alone\n");
+#endif
+    jt_pose *traj = malloc(sizeof *traj * (size_t)n_traj), *rnd = malloc(sizeof *rnd * (size_t)n_rand);
+    if (traj == NULL || rnd == NULL) {
+        return 1;
+    }
+    double d_first, worst = make_slide(traj, n_traj, &d_first);
+    printf("  slide: %d poses along the fuselage's right side, first distance %.5f m (wanted "
+           "%.3f), gap growing to %.2f m, max |distance - wanted| %.2g m\n",
+           n_traj, d_first, DENSE_START_GAP, DENSE_END_GAP, worst);
+    make_random(&h, &s, rnd, n_rand);
+    tri_grid grid;
+    t0 = bench_now();
+    grid_build(&grid, &h, 0.04);
+    printf("  near-pair grid: 4 cm cells, %d entries, built in %.2f s\n",
+           grid.start[grid.mask + 1], bench_now() - t0);
+    dense_geo geo = {&h, &s, &grid, calloc((size_t)h.nt, sizeof(int)), 0};
+    if (geo.stamp == NULL) {
+        return 1;
+    }
+    dense_set("slide", traj, n_traj, true, repeats, &geo);
+    dense_set("random", rnd, n_rand, false, repeats, &geo);
+    free(geo.stamp);
+    grid_free(&grid);
+    free(traj);
+    free(rnd);
+    jt_mesh_destroy(jh);
+    jt_mesh_destroy(js);
+#ifdef JT_HAVE_FCL
+    fcl_ref_model_free(fh);
+    fcl_ref_model_free(fs);
+#endif
+    gm_free(&h);
+    gm_free(&s);
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    int target = 0;
+    bool quick = false;
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--dense") == 0 && i + 1 < argc && (target = parse_count(argv[i + 1])) > 0) {
+            i++;
+        } else if (strcmp(argv[i], "--quick") == 0) {
+            quick = true;
+        } else {
+            fprintf(stderr, "usage: bench_clear [--dense 300k|1M|COUNT] [--quick]\n");
+            return 2;
+        }
+    }
+    if (target > 0) {
+        return dense_main(target, quick);
+    }
+    if (quick) {
+        fprintf(stderr, "bench_clear: --quick goes with --dense\n");
+        return 2;
+    }
     bench_print_machine();
     gmesh h = {0}, s = {0};
     make_helicopter(&h);
