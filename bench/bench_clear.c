@@ -16,7 +16,23 @@
  * surface, random orientation). Timed, each the median of 3 repeats: distance (no seed), distance
  * seeded with the previous pose's triangle pair (the trajectory), within 0.1 m, collide; Jettison
  * with containment off (as FCL) unless said. Distances of the two are compared (max |difference|),
- * and the WITHIN and COLLIDE flags. */
+ * and the WITHIN and COLLIDE flags.
+ *
+ * bench_clear --dense 300k | 1M | COUNT [--quick]: the dense, smooth case instead (bench_dense.h).
+ * A helicopter of smooth parts (super-ellipse fuselage, tapered tail boom, skids on cross tubes)
+ * tessellated to nearly equilateral triangles at the spacing that gives about COUNT triangles
+ * (its count, parts and longest edge printed), and a 20k-triangle tank (make_tank's at 100
+ * stations of 85 points). Pose sets: 2000 poses of the tank sliding aft along the fuselage's
+ * right side, its gap growing smoothly from 3 mm to 1 m while it yaws, pitches and rolls slowly
+ * (each pose placed along y with jt_clear_query so that its distance is the gap wanted); 500
+ * random close poses (make_random). Kinds: distance, distance seeded (the slide), within 0.1 m,
+ * collide, and distance to history_tol (tolerance 1e-3 m, rel_tolerance 0.005; its FCL ratio
+ * against FCL's exact distance). Each: us per query, the FCL ratio (FCL time / Jettison time),
+ * bv and tri tests per query, and on up to 20 poses with 0 < d < 0.05 m the tri tests beside the
+ * near pairs (triangle pairs within 1 mm of the exact distance, counted by a hash grid and
+ * jt_tri_tri_distance, not by the engine). Build time per 1M triangles and heap bytes per
+ * triangle (mallinfo2) of the Jettison mesh and of the FCL model. --quick: 200 and 100 poses,
+ * 1 repeat (a smoke run). */
 #define _POSIX_C_SOURCE 200809L
 #include "bench_common.h"
 
@@ -667,8 +683,6 @@ static void pose_set(const char *set, const jt_pose *poses, int n, bool seeded)
 /* ---- the dense case (bench_dense.h) ---------------------------------------------------------- */
 
 enum { N_DTRAJ = 2000, N_DRAND = 500, N_SUB = 20 };
-#define DENSE_START_GAP 0.003 /* m, the slide's first closest-point distance */
-#define DENSE_END_GAP 1.0     /* m, and its last */
 #define SUB_MAX_D 0.05        /* m: near pairs are counted on poses closer than this */
 
 /* Bytes of the heap in use (glibc: small blocks and mmapped ones). */
@@ -676,62 +690,6 @@ static size_t heap_in_use(void)
 {
     struct mallinfo2 mi = mallinfo2();
     return mi.uordblks + mi.hblkhd;
-}
-
-/* The gap wanted at step s in [0, 1] of the slide: 3 mm growing smoothly to 1 m. */
-static double slide_gap(double s)
-{
-    return DENSE_START_GAP + (DENSE_END_GAP - DENSE_START_GAP) * s * s * (3.0 - 2.0 * s);
-}
-
-/* Moves the tank at *p along y (out from the fuselage's right side), its rotation, x and z
- * kept, until jt_clear_query measures `gap` (to 1e-4 of it); gives the last distance measured. */
-static double slide_place(jt_pose *p, double gap)
-{
-    jt_clear_opts o = jt_clear_opts_default();
-    o.no_containment = true;
-    jt_clear_result res;
-    jt_error err;
-    double d = 0;
-    for (int it = 0; it < 30; it++) {
-        if (jt_clear_query(jh, js, p, &o, &res, &err) != JT_OK) {
-            fprintf(stderr, "bench_clear: jt_clear_query failed: %s\n", err.message);
-            exit(1);
-        }
-        d = res.distance;
-        if (res.colliding) {
-            p->pos.y += 0.05;
-            continue;
-        }
-        if (fabs(gap - d) <= 1e-4 * gap) {
-            break;
-        }
-        p->pos.y += (gap - d) / fmax(res.normal.y, 0.3);
-    }
-    return d;
-}
-
-/* n poses of the tank sliding aft along the fuselage's right side, x 2.6 m to 5.6 m, slowly
- * yawing (4 deg), pitching (2 deg) and rolling (25 deg), its gap growing from 3 mm to 1 m
- * (each pose placed by slide_place). Gives the largest |distance - wanted gap|. */
-static double make_slide(jt_pose *p, int n, double *d_first)
-{
-    double y = DENSE_FUS_W + TANK_C + DENSE_START_GAP + 0.05, worst = 0;
-    for (int k = 0; k < n; k++) {
-        double s = n > 1 ? (double)k / (n - 1) : 0.0, gap = slide_gap(s);
-        jt_quat q = jt_quat_mul(
-            jt_quat_from_axis_angle((jt_vec3){0, 0, 1}, -4.0 * JT_PI / 180 * s),
-            jt_quat_mul(jt_quat_from_axis_angle((jt_vec3){0, 1, 0}, 2.0 * JT_PI / 180 * s),
-                        jt_quat_from_axis_angle((jt_vec3){1, 0, 0}, 25.0 * JT_PI / 180 * s)));
-        p[k] = jt_pose_make((jt_vec3){2.6 + 3.0 * s, y, -0.1 + 0.1 * s}, q);
-        double d = slide_place(&p[k], gap);
-        if (k == 0) {
-            *d_first = d;
-        }
-        worst = fmax(worst, fabs(d - gap));
-        y = p[k].pos.y;
-    }
-    return worst;
 }
 
 /* Timing of one kind: the median of `repeats`, Jettison and FCL interleaved (FCL's exact
@@ -864,21 +822,6 @@ static void dense_set(const char *set, const jt_pose *poses, int n, bool seeded,
     free(cand);
 }
 
-/* "300k", "1M", "250000": a triangle count. */
-static int parse_count(const char *s)
-{
-    char *end;
-    double v = strtod(s, &end);
-    if (*end == 'k' || *end == 'K') {
-        v *= 1e3;
-        end++;
-    } else if (*end == 'm' || *end == 'M') {
-        v *= 1e6;
-        end++;
-    }
-    return *end == '\0' && v >= 1e4 && v <= 2e7 ? (int)v : 0;
-}
-
 static int dense_main(int target, bool quick)
 {
     bench_print_machine();
@@ -969,7 +912,7 @@ static int dense_main(int target, bool quick)
     if (traj == NULL || rnd == NULL) {
         return 1;
     }
-    double d_first, worst = make_slide(traj, n_traj, &d_first);
+    double d_first, worst = make_slide(jh, js, traj, n_traj, &d_first);
     printf("  slide: %d poses along the fuselage's right side, first distance %.5f m (wanted "
            "%.3f), gap growing to %.2f m, max |distance - wanted| %.2g m\n",
            n_traj, d_first, DENSE_START_GAP, DENSE_END_GAP, worst);

@@ -1,7 +1,7 @@
 /* bench_clear's dense case (bench_clear --dense 300k | 1M): a smooth, multi-part helicopter
- * tessellated finely enough that its edges are a few centimetres, a 20k-triangle tank, and the
- * independent count of "near pairs" (triangle pairs within 1 mm of the exact distance) by a
- * uniform hash grid. Header-only, static functions, as bench_common.h; included by
+ * tessellated finely enough that its edges are a few centimetres, a 20k-triangle tank, the tank's
+ * slide along the fuselage (each pose placed with jt_clear_query), and the independent count of
+ * "near pairs" (triangle pairs within 1 mm of the exact distance) by a uniform hash grid. Header-only, static functions, as bench_common.h; included by
  * bench_clear.c after its gmesh helpers (gmesh, gm_part, gm_tube, ellipsoid_ring, fin), which it
  * uses.
  *
@@ -19,9 +19,11 @@
 #define JETTISON_BENCH_DENSE_H
 
 #include "clearance/tri_dist.h"
+#include "jettison/clearance.h"
 
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 /* ---- dense helicopter ------------------------------------------------------------------------ */
@@ -321,6 +323,82 @@ static void dense_tank(gmesh *g)
     for (int k = 0; k < 4; k++) {
         fin(g, 1.0, 1.45, 0.12, 0.38, 0.006, JT_PI / 4 + k * JT_PI / 2, 8);
     }
+}
+
+/* ---- the slide ------------------------------------------------------------------------------ */
+
+#define DENSE_START_GAP 0.003 /* m, the slide's first closest-point distance */
+#define DENSE_END_GAP 1.0     /* m, and its last */
+
+/* The gap wanted at step s in [0, 1] of the slide: 3 mm growing smoothly to 1 m. */
+static double slide_gap(double s)
+{
+    return DENSE_START_GAP + (DENSE_END_GAP - DENSE_START_GAP) * s * s * (3.0 - 2.0 * s);
+}
+
+/* Moves the store s at *p along y (out from the fuselage's right side), its rotation, x and z
+ * kept, until jt_clear_query measures `gap` (to 1e-4 of it); gives the last distance measured. */
+static double slide_place(const jt_mesh *h, const jt_mesh *s, jt_pose *p, double gap)
+{
+    jt_clear_opts o = jt_clear_opts_default();
+    o.no_containment = true;
+    jt_clear_result res;
+    jt_error err;
+    double d = 0;
+    for (int it = 0; it < 30; it++) {
+        if (jt_clear_query(h, s, p, &o, &res, &err) != JT_OK) {
+            fprintf(stderr, "bench_clear: jt_clear_query failed: %s\n", err.message);
+            exit(1);
+        }
+        d = res.distance;
+        if (res.colliding) {
+            p->pos.y += 0.05;
+            continue;
+        }
+        if (fabs(gap - d) <= 1e-4 * gap) {
+            break;
+        }
+        p->pos.y += (gap - d) / fmax(res.normal.y, 0.3);
+    }
+    return d;
+}
+
+/* n poses of the tank sliding aft along the fuselage's right side, x 2.6 m to 5.6 m, slowly
+ * yawing (4 deg), pitching (2 deg) and rolling (25 deg), its gap growing from 3 mm to 1 m
+ * (each pose placed by slide_place). Gives the largest |distance - wanted gap|. */
+static double make_slide(const jt_mesh *h, const jt_mesh *s, jt_pose *p, int n, double *d_first)
+{
+    double y = DENSE_FUS_W + TANK_C + DENSE_START_GAP + 0.05, worst = 0;
+    for (int k = 0; k < n; k++) {
+        double u = n > 1 ? (double)k / (n - 1) : 0.0, gap = slide_gap(u);
+        jt_quat q = jt_quat_mul(
+            jt_quat_from_axis_angle((jt_vec3){0, 0, 1}, -4.0 * JT_PI / 180 * u),
+            jt_quat_mul(jt_quat_from_axis_angle((jt_vec3){0, 1, 0}, 2.0 * JT_PI / 180 * u),
+                        jt_quat_from_axis_angle((jt_vec3){1, 0, 0}, 25.0 * JT_PI / 180 * u)));
+        p[k] = jt_pose_make((jt_vec3){2.6 + 3.0 * u, y, -0.1 + 0.1 * u}, q);
+        double d = slide_place(h, s, &p[k], gap);
+        if (k == 0) {
+            *d_first = d;
+        }
+        worst = fmax(worst, fabs(d - gap));
+        y = p[k].pos.y;
+    }
+    return worst;
+}
+
+/* "300k", "1M", "250000": a triangle count. */
+static int parse_count(const char *s)
+{
+    char *end;
+    double v = strtod(s, &end);
+    if (*end == 'k' || *end == 'K') {
+        v *= 1e3;
+        end++;
+    } else if (*end == 'm' || *end == 'M') {
+        v *= 1e6;
+        end++;
+    }
+    return *end == '\0' && v >= 1e4 && v <= 2e7 ? (int)v : 0;
 }
 
 /* ---- near pairs: a uniform hash grid over the helicopter's triangles ------------------------- */
