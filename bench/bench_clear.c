@@ -51,7 +51,7 @@ enum { N_TRAJ = 3000, N_RAND = 1000, REPEATS = 3 };
 #define MARGIN 0.1     /* m */
 #define SCALE 7.0      /* ROBIN's body is 2 units long: 14 m */
 #define START_GAP 0.03 /* m, tank top to store pylon bottom */
-#define HISTORY_TOL 1e-3     /* m, jt_clear_opts.tolerance of the history_tol kind */
+#define HISTORY_TOL 1e-3      /* m, jt_clear_opts.tolerance of the history_tol kind */
 #define HISTORY_REL_TOL 0.005 /* and its rel_tolerance */
 
 /* ---- a growing triangle mesh with parts ------------------------------------------------------ */
@@ -588,7 +588,7 @@ static run run_fcl(qkind kind, const jt_pose *poses, int n, answer *ans)
 #endif
 
 static const char *kind_name[] = {"distance", "distance seeded", "within 0.1 m", "collide",
-                                   "distance history_tol"};
+                                  "distance history_tol"};
 
 /* The median-time repeat of REPEATS, with Jettison and FCL interleaved (FCL not with
  * containment, which it does not test). */
@@ -683,7 +683,7 @@ static void pose_set(const char *set, const jt_pose *poses, int n, bool seeded)
 /* ---- the dense case (bench_dense.h) ---------------------------------------------------------- */
 
 enum { N_DTRAJ = 2000, N_DRAND = 500, N_SUB = 20 };
-#define SUB_MAX_D 0.05        /* m: near pairs are counted on poses closer than this */
+#define SUB_MAX_D 0.05 /* m: near pairs are counted on poses closer than this */
 
 /* Bytes of the heap in use (glibc: small blocks and mmapped ones). */
 static size_t heap_in_use(void)
@@ -768,8 +768,8 @@ static void dense_set(const char *set, const jt_pose *poses, int n, bool seeded,
     printf("  %-10s %d poses: distance %.4f .. %.3f m, %d colliding; subsample %d of the %d with "
            "0 < d < %.2f m\n",
            set, n, dmin, dmax, hits, ns, nc, SUB_MAX_D);
-    printf("  %-10s %-21s %11s %9s %6s %9s %9s | %11s %10s\n", set, "kind", "jettison us",
-           "fcl us", "ratio", "bv/query", "tri/query", "sub tri/q", "near pairs");
+    printf("  %-10s %-21s %11s %9s %6s %9s %9s | %11s %10s\n", set, "kind", "jettison us", "fcl us",
+           "ratio", "bv/query", "tri/query", "sub tri/q", "near pairs");
     for (int k = 0; k < NK; k++) {
         if (!on[k]) {
             continue;
@@ -812,8 +812,7 @@ static void dense_set(const char *set, const jt_pose *poses, int n, bool seeded,
     }
     printf("  %-10s %-27s agree: max |d_jettison - d_fcl exact| %.3g m, %d outside "
            "[d, d + max(%g, %g d)], flag mismatches %d (%d of %d colliding)\n",
-           set, kind_name[Q_HISTORY], maxd, outside, HISTORY_TOL, HISTORY_REL_TOL, flags, count,
-           n);
+           set, kind_name[Q_HISTORY], maxd, outside, HISTORY_TOL, HISTORY_REL_TOL, flags, count, n);
 #endif
     for (int k = 0; k < NK; k++) {
         free(ja[k]);
@@ -908,7 +907,8 @@ static int dense_main(int target, bool quick)
 #else
     printf("  FCL was not found at configure time: Jettison alone\n");
 #endif
-    jt_pose *traj = malloc(sizeof *traj * (size_t)n_traj), *rnd = malloc(sizeof *rnd * (size_t)n_rand);
+    jt_pose *traj = malloc(sizeof *traj * (size_t)n_traj),
+            *rnd = malloc(sizeof *rnd * (size_t)n_rand);
     if (traj == NULL || rnd == NULL) {
         return 1;
     }
@@ -920,8 +920,8 @@ static int dense_main(int target, bool quick)
     tri_grid grid;
     t0 = bench_now();
     grid_build(&grid, &h, 0.04);
-    printf("  near-pair grid: 4 cm cells, %d entries, built in %.2f s\n",
-           grid.start[grid.mask + 1], bench_now() - t0);
+    printf("  near-pair grid: 4 cm cells, %d entries, built in %.2f s\n", grid.start[grid.mask + 1],
+           bench_now() - t0);
     dense_geo geo = {&h, &s, &grid, calloc((size_t)h.nt, sizeof(int)), 0};
     if (geo.stamp == NULL) {
         return 1;
@@ -948,7 +948,8 @@ int main(int argc, char **argv)
     int target = 0;
     bool quick = false;
     for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--dense") == 0 && i + 1 < argc && (target = parse_count(argv[i + 1])) > 0) {
+        if (strcmp(argv[i], "--dense") == 0 && i + 1 < argc &&
+            (target = parse_count(argv[i + 1])) > 0) {
             i++;
         } else if (strcmp(argv[i], "--quick") == 0) {
             quick = true;

@@ -1,9 +1,9 @@
 /* bench_clear's dense case (bench_clear --dense 300k | 1M): a smooth, multi-part helicopter
  * tessellated finely enough that its edges are a few centimetres, a 20k-triangle tank, the tank's
  * slide along the fuselage (each pose placed with jt_clear_query), and the independent count of
- * "near pairs" (triangle pairs within 1 mm of the exact distance) by a uniform hash grid. Header-only, static functions, as bench_common.h; included by
- * bench_clear.c after its gmesh helpers (gmesh, gm_part, gm_tube, ellipsoid_ring, fin), which it
- * uses.
+ * "near pairs" (triangle pairs within 1 mm of the exact distance) by a uniform hash grid.
+ * Header-only, static functions, as bench_common.h; included by bench_clear.c after its gmesh
+ * helpers (gmesh, gm_part, gm_tube, ellipsoid_ring, fin), which it uses.
  *
  * The helicopter (x aft from the nose, y right, z up, metres): a fuselage of super-ellipse
  * sections varying smoothly along x (half-width and half-height sqrt(sin(pi u^0.7)) of the
@@ -104,7 +104,8 @@ static void dense_tube_mesh(gmesh *g, const double *xyz, int n_st, int n_ar, con
             int k1 = (k + 1) % n_ar;
             int a = base + s * n_ar + k, b = base + (s + 1) * n_ar + k;
             int c = base + (s + 1) * n_ar + k1, d = base + s * n_ar + k1;
-            if (dense_d3(g->xyz + 3 * a, g->xyz + 3 * c) <= dense_d3(g->xyz + 3 * b, g->xyz + 3 * d)) {
+            if (dense_d3(g->xyz + 3 * a, g->xyz + 3 * c) <=
+                dense_d3(g->xyz + 3 * b, g->xyz + 3 * d)) {
                 gm_t(g, a, b, c);
                 gm_t(g, a, c, d);
             } else {
@@ -252,15 +253,20 @@ static dense_body dense_tube(const char *name, const double p[3], const double q
 static void dense_helicopter_at(gmesh *g, double a)
 {
     static const double up[3] = {0, 0, 1}, fwd[3] = {-1, 0, 0};
-    dense_body fuse = {"fuselage",  DB_FUSELAGE, {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1},
-                      DENSE_FUS_LEN, 0, 0};
+    dense_body fuse = {.name = "fuselage",
+                       .kind = DB_FUSELAGE,
+                       .ex = {1, 0, 0},
+                       .e1 = {0, 1, 0},
+                       .e2 = {0, 0, 1},
+                       .len = DENSE_FUS_LEN};
     dense_build(g, &fuse, a);
     dense_body boom = dense_tube("tail boom", V3(7.6, 0, 0.35), V3(15.0, 0, 0.6), 0.28, 0.10, up);
     dense_build(g, &boom, a);
     for (int side = -1; side <= 1; side += 2) {
         double s = side;
-        dense_body skid = dense_tube(side > 0 ? "skid right" : "skid left", V3(1.8, 1.25 * s, -1.75),
-                                     V3(7.0, 1.25 * s, -1.75), 0.045, 0.045, up);
+        dense_body skid =
+            dense_tube(side > 0 ? "skid right" : "skid left", V3(1.8, 1.25 * s, -1.75),
+                       V3(7.0, 1.25 * s, -1.75), 0.045, 0.045, up);
         dense_build(g, &skid, a);
         for (int c = 0; c < 2; c++) {
             static const char *names[2][2] = {{"cross tube front left", "cross tube aft left"},
@@ -302,7 +308,8 @@ static void gm_edges(const gmesh *g, double *max_edge, double *mean_edge)
     double mx = 0, sum = 0;
     for (int i = 0; i < g->nt; i++) {
         for (int e = 0; e < 3; e++) {
-            double l = dense_d3(g->xyz + 3 * g->tri[3 * i + e], g->xyz + 3 * g->tri[3 * i + (e + 1) % 3]);
+            double l =
+                dense_d3(g->xyz + 3 * g->tri[3 * i + e], g->xyz + 3 * g->tri[3 * i + (e + 1) % 3]);
             mx = fmax(mx, l);
             sum += l;
         }
@@ -515,8 +522,10 @@ static long grid_near_pairs(const tri_grid *gr, const gmesh *h, const gmesh *s, 
         jt_tri_transform(p->rot, p->pos, tb, ta);
         double lo[3], hi[3];
         for (int c = 0; c < 3; c++) {
-            lo[c] = fmin(fmin(jt_vec3_get(ta[0], c), jt_vec3_get(ta[1], c)), jt_vec3_get(ta[2], c)) - r;
-            hi[c] = fmax(fmax(jt_vec3_get(ta[0], c), jt_vec3_get(ta[1], c)), jt_vec3_get(ta[2], c)) + r;
+            lo[c] =
+                fmin(fmin(jt_vec3_get(ta[0], c), jt_vec3_get(ta[1], c)), jt_vec3_get(ta[2], c)) - r;
+            hi[c] =
+                fmax(fmax(jt_vec3_get(ta[0], c), jt_vec3_get(ta[1], c)), jt_vec3_get(ta[2], c)) + r;
         }
         int id = ++*stamp_id;
         for (int64_t i = grid_cell(lo[0], gr->cell); i <= grid_cell(hi[0], gr->cell); i++) {
