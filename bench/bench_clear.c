@@ -16,12 +16,29 @@
  * surface, random orientation). Timed, each the median of 3 repeats: distance (no seed), distance
  * seeded with the previous pose's triangle pair (the trajectory), within 0.1 m, collide; Jettison
  * with containment off (as FCL) unless said. Distances of the two are compared (max |difference|),
- * and the WITHIN and COLLIDE flags. */
+ * and the WITHIN and COLLIDE flags.
+ *
+ * bench_clear --dense 300k | 1M | COUNT [--quick]: the dense, smooth case instead (bench_dense.h).
+ * A helicopter of smooth parts (super-ellipse fuselage, tapered tail boom, skids on cross tubes)
+ * tessellated to nearly equilateral triangles at the spacing that gives about COUNT triangles
+ * (its count, parts and longest edge printed), and a 20k-triangle tank (make_tank's at 100
+ * stations of 85 points). Pose sets: 2000 poses of the tank sliding aft along the fuselage's
+ * right side, its gap growing smoothly from 3 mm to 1 m while it yaws, pitches and rolls slowly
+ * (each pose placed along y with jt_clear_query so that its distance is the gap wanted); 500
+ * random close poses (make_random). Kinds: distance, distance seeded (the slide), within 0.1 m,
+ * collide, and distance to history_tol (tolerance 1e-3 m, rel_tolerance 0.005; its FCL ratio
+ * against FCL's exact distance). Each: us per query, the FCL ratio (FCL time / Jettison time),
+ * bv and tri tests per query, and on up to 20 poses with 0 < d < 0.05 m the tri tests beside the
+ * near pairs (triangle pairs within 1 mm of the exact distance, counted by a hash grid and
+ * jt_tri_tri_distance, not by the engine). Build time per 1M triangles and heap bytes per
+ * triangle (mallinfo2) of the Jettison mesh and of the FCL model. --quick: 200 and 100 poses,
+ * 1 repeat (a smoke run). */
 #define _POSIX_C_SOURCE 200809L
 #include "bench_common.h"
 
 #include "jettison/clearance.h"
 
+#include <malloc.h>
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
@@ -34,6 +51,8 @@ enum { N_TRAJ = 3000, N_RAND = 1000, REPEATS = 3 };
 #define MARGIN 0.1     /* m */
 #define SCALE 7.0      /* ROBIN's body is 2 units long: 14 m */
 #define START_GAP 0.03 /* m, tank top to store pylon bottom */
+#define HISTORY_TOL 1e-3      /* m, jt_clear_opts.tolerance of the history_tol kind */
+#define HISTORY_REL_TOL 0.005 /* and its rel_tolerance */
 
 /* ---- a growing triangle mesh with parts ------------------------------------------------------ */
 
@@ -389,6 +408,8 @@ static void make_tank(gmesh *g)
     }
 }
 
+#include "bench_dense.h" /* the dense case's geometry: uses the helpers above */
+
 /* ---- poses ----------------------------------------------------------------------------------- */
 
 static uint64_t rng_state = 0x9e3779b97f4a7c15u;
@@ -424,7 +445,7 @@ static void make_trajectory(jt_pose *p)
 
 /* The tank's support point towards the surface lands at `u` outside a random point of the
  * helicopter (area-weighted), along that triangle's outward normal. */
-static void make_random(const gmesh *h, const gmesh *s, jt_pose *p)
+static void make_random(const gmesh *h, const gmesh *s, jt_pose *p, int n_poses)
 {
     double *cum = malloc(sizeof *cum * (size_t)h->nt);
     double total = 0;
@@ -436,7 +457,7 @@ static void make_random(const gmesh *h, const gmesh *s, jt_pose *p)
         total += 0.5 * jt_vec3_norm(jt_vec3_cross(e1, e2));
         cum[i] = total;
     }
-    for (int k = 0; k < N_RAND; k++) {
+    for (int k = 0; k < n_poses; k++) {
         double x = rng_uniform() * total;
         int lo = 0, hi = h->nt - 1;
         while (lo < hi) {
@@ -481,11 +502,13 @@ static void make_random(const gmesh *h, const gmesh *s, jt_pose *p)
 
 /* ---- timing ---------------------------------------------------------------------------------- */
 
-typedef enum { Q_DIST, Q_SEEDED, Q_WITHIN, Q_COLLIDE } qkind;
+/* Q_HISTORY: a distance to jt_clear_traj_opts' history_tol (dense case only) */
+typedef enum { Q_DIST, Q_SEEDED, Q_WITHIN, Q_COLLIDE, Q_HISTORY } qkind;
 
 typedef struct answer {
     double distance;
     bool flag; /* within or colliding */
+    long bv, tri; /* Jettison's work on this pose */
 } answer;
 
 typedef struct run {
@@ -503,6 +526,10 @@ static run run_jt(qkind kind, const jt_pose *poses, int n, bool containment, ans
              : kind == Q_COLLIDE ? JT_QUERY_COLLIDE
                                  : JT_QUERY_DISTANCE;
     o.margin = MARGIN;
+    if (kind == Q_HISTORY) {
+        o.tolerance = HISTORY_TOL;
+        o.rel_tolerance = HISTORY_REL_TOL;
+    }
     run r = {0, 0, 0};
     jt_error err;
     jt_clear_result res;
@@ -518,6 +545,8 @@ static run run_jt(qkind kind, const jt_pose *poses, int n, bool containment, ans
         }
         ans[k].distance = res.distance;
         ans[k].flag = kind == Q_WITHIN ? res.within : res.colliding;
+        ans[k].bv = res.bv_tests;
+        ans[k].tri = res.tri_tests;
         r.bv += res.bv_tests;
         r.tri += res.tri_tests;
     }
@@ -540,7 +569,8 @@ static run run_fcl(qkind kind, const jt_pose *poses, int n, answer *ans)
             rot[i] = poses[k].rot.m[i / 3][i % 3];
         }
         switch (kind) {
-        case Q_DIST: fcl_ref_distance(fh, fs, rot, pos, &res); break;
+        case Q_DIST:
+        case Q_HISTORY: fcl_ref_distance(fh, fs, rot, pos, &res); break; /* FCL's exact */
         case Q_SEEDED:
             fcl_ref_distance_seeded(fh, fs, rot, pos, sa, sb, &res);
             sa = res.tri_a;
@@ -557,7 +587,8 @@ static run run_fcl(qkind kind, const jt_pose *poses, int n, answer *ans)
 }
 #endif
 
-static const char *kind_name[] = {"distance", "distance seeded", "within 0.1 m", "collide"};
+static const char *kind_name[] = {"distance", "distance seeded", "within 0.1 m", "collide",
+                                  "distance history_tol"};
 
 /* The median-time repeat of REPEATS, with Jettison and FCL interleaved (FCL not with
  * containment, which it does not test). */
@@ -649,8 +680,291 @@ static void pose_set(const char *set, const jt_pose *poses, int n, bool seeded)
     free(exact);
 }
 
-int main(void)
+/* ---- the dense case (bench_dense.h) ---------------------------------------------------------- */
+
+enum { N_DTRAJ = 2000, N_DRAND = 500, N_SUB = 20 };
+#define SUB_MAX_D 0.05 /* m: near pairs are counted on poses closer than this */
+
+/* Bytes of the heap in use (glibc: small blocks and mmapped ones). */
+static size_t heap_in_use(void)
 {
+    struct mallinfo2 mi = mallinfo2();
+    return mi.uordblks + mi.hblkhd;
+}
+
+/* Timing of one kind: the median of `repeats`, Jettison and FCL interleaved (FCL's exact
+ * distance stands for FCL in Q_HISTORY: the caller passes its time). */
+static void dense_time(qkind kind, const jt_pose *poses, int n, int repeats, answer *ja, answer *fa,
+                       double *med_j, double *med_f)
+{
+    double tj[REPEATS], tf[REPEATS], mn;
+    for (int r = 0; r < repeats; r++) {
+        tj[r] = run_jt(kind, poses, n, false, ja).secs;
+#ifdef JT_HAVE_FCL
+        tf[r] = kind == Q_HISTORY ? 0 : run_fcl(kind, poses, n, fa).secs;
+#else
+        (void)fa;
+        tf[r] = 0;
+#endif
+    }
+    bench_stats(tj, repeats, med_j, &mn);
+    if (kind != Q_HISTORY) {
+        bench_stats(tf, repeats, med_f, &mn);
+    }
+}
+
+typedef struct dense_geo {
+    const gmesh *h, *s;
+    const tri_grid *grid;
+    int *stamp, stamp_id;
+} dense_geo;
+
+static void dense_set(const char *set, const jt_pose *poses, int n, bool seeded, int repeats,
+                      dense_geo *geo)
+{
+    enum { NK = Q_HISTORY + 1 };
+    answer *ja[NK], *fa[NK];
+    double mj[NK] = {0}, mf[NK] = {0};
+    bool on[NK];
+    for (int k = 0; k < NK; k++) {
+        on[k] = k != Q_SEEDED || seeded;
+        ja[k] = calloc((size_t)n, sizeof *ja[k]);
+        fa[k] = calloc((size_t)n, sizeof *fa[k]);
+        if (ja[k] == NULL || fa[k] == NULL) {
+            exit(1);
+        }
+        if (on[k]) {
+            dense_time((qkind)k, poses, n, repeats, ja[k], fa[k], &mj[k], &mf[k]);
+        }
+    }
+    mf[Q_HISTORY] = mf[Q_DIST];
+    const answer *exact = ja[Q_DIST];
+    /* the subsample: up to N_SUB poses spread over those with 0 < d < SUB_MAX_D */
+    int *cand = malloc(sizeof *cand * (size_t)n), nc = 0, sub[N_SUB], ns = 0;
+    double dmin = INFINITY, dmax = 0;
+    int hits = 0;
+    for (int k = 0; k < n; k++) {
+        dmin = fmin(dmin, exact[k].distance);
+        dmax = fmax(dmax, exact[k].distance);
+        hits += exact[k].flag;
+        if (exact[k].distance > 0 && exact[k].distance < SUB_MAX_D) {
+            cand[nc++] = k;
+        }
+    }
+    for (ns = 0; ns < N_SUB && ns < nc; ns++) {
+        sub[ns] = cand[(long)ns * nc / (nc < N_SUB ? nc : N_SUB)];
+    }
+    double near = 0, grid_err = 0;
+    long near_min = 0, near_max = 0;
+    for (int i = 0; i < ns; i++) {
+        double gmin;
+        long c = grid_near_pairs(geo->grid, geo->h, geo->s, &poses[sub[i]], exact[sub[i]].distance,
+                                 geo->stamp, &geo->stamp_id, &gmin);
+        near += (double)c / ns;
+        near_min = i == 0 ? c : (c < near_min ? c : near_min);
+        near_max = c > near_max ? c : near_max;
+        grid_err = fmax(grid_err, fabs(gmin - exact[sub[i]].distance));
+    }
+    printf("  %-10s %d poses: distance %.4f .. %.3f m, %d colliding; subsample %d of the %d with "
+           "0 < d < %.2f m\n",
+           set, n, dmin, dmax, hits, ns, nc, SUB_MAX_D);
+    printf("  %-10s %-21s %11s %9s %6s %9s %9s | %11s %10s\n", set, "kind", "jettison us", "fcl us",
+           "ratio", "bv/query", "tri/query", "sub tri/q", "near pairs");
+    for (int k = 0; k < NK; k++) {
+        if (!on[k]) {
+            continue;
+        }
+        double bv = 0, tri = 0, stri = 0;
+        for (int i = 0; i < n; i++) {
+            bv += (double)ja[k][i].bv / n;
+            tri += (double)ja[k][i].tri / n;
+        }
+        for (int i = 0; i < ns; i++) {
+            stri += (double)ja[k][sub[i]].tri / ns;
+        }
+        printf("  %-10s %-21s %11.1f", set, kind_name[k], 1e6 * mj[k] / n);
+#ifdef JT_HAVE_FCL
+        printf(" %9.1f %6.2f", 1e6 * mf[k] / n, mf[k] / mj[k]);
+#else
+        printf(" %9s %6s", "-", "-");
+#endif
+        printf(" %9.0f %9.0f | %11.1f %10.1f\n", bv, tri, stri, near);
+    }
+    printf("  %-10s near pairs (pairs within 1 mm of the exact distance, hash grid + "
+           "jt_tri_tri_distance) on the %d poses: mean %.1f, min %ld, max %ld; grid's least "
+           "distance vs exact: max |diff| %.3g m\n",
+           set, ns, near, near_min, near_max, grid_err);
+#ifdef JT_HAVE_FCL
+    for (int k = Q_DIST; k <= Q_COLLIDE; k++) {
+        if (on[k]) {
+            compare(set, (qkind)k, ja[k], fa[k], n, exact);
+        }
+    }
+    /* history_tol against FCL's exact distance: within its tolerance above, never below */
+    double maxd = 0;
+    int outside = 0, flags = 0, count = 0;
+    for (int k = 0; k < n; k++) {
+        double dj = ja[Q_HISTORY][k].distance, df = fa[Q_DIST][k].distance;
+        maxd = fmax(maxd, fabs(dj - df));
+        outside += dj > df + fmax(HISTORY_TOL, HISTORY_REL_TOL * df) + 1e-9 || dj < df - 1e-9;
+        flags += ja[Q_HISTORY][k].flag != fa[Q_DIST][k].flag;
+        count += fa[Q_DIST][k].flag;
+    }
+    printf("  %-10s %-27s agree: max |d_jettison - d_fcl exact| %.3g m, %d outside "
+           "[d, d + max(%g, %g d)], flag mismatches %d (%d of %d colliding)\n",
+           set, kind_name[Q_HISTORY], maxd, outside, HISTORY_TOL, HISTORY_REL_TOL, flags, count, n);
+#endif
+    for (int k = 0; k < NK; k++) {
+        free(ja[k]);
+        free(fa[k]);
+    }
+    free(cand);
+}
+
+static int dense_main(int target, bool quick)
+{
+    bench_print_machine();
+    int repeats = quick ? 1 : REPEATS, n_traj = quick ? 200 : N_DTRAJ,
+        n_rand = quick ? 100 : N_DRAND;
+    gmesh h = {0}, s = {0};
+    double t0 = bench_now(), a = dense_helicopter(&h, target), tgen = bench_now() - t0;
+    dense_tank(&s);
+    double emax, emean, smax, smean;
+    gm_edges(&h, &emax, &emean);
+    gm_edges(&s, &smax, &smean);
+    printf("dense helicopter (smooth: super-ellipse fuselage, tapered tail boom, skids on cross "
+           "tubes) for %d triangles: %d triangles, %d vertices, spacing %.4f m, max edge %.4f m, "
+           "mean edge %.4f m (generated in %.2f s)\n",
+           target, h.nt, h.nv, a, emax, emean, tgen);
+    printf("  parts:");
+    for (int p = 0; p < h.n_parts; p++) {
+        int c = 0;
+        for (int i = 0; i < h.nt; i++) {
+            c += h.part[i] == p;
+        }
+        printf("%s %s %d", p ? "," : "", h.names[p], c);
+    }
+    printf("\nstore (tank + fins) %d triangles, max edge %.4f m\n", s.nt, smax);
+    jt_error err;
+    double tb[REPEATS], med, mn;
+    long long bytes = 0;
+    for (int r = 0; r < repeats; r++) {
+        size_t m0 = heap_in_use();
+        double t1 = bench_now();
+        jt_mesh *m;
+        if (jt_mesh_from_arrays(h.xyz, h.nv, h.tri, h.nt, h.part, h.names, h.n_parts, NULL, &m,
+                                &err) != JT_OK) {
+            fprintf(stderr, "bench_clear: helicopter mesh: %s\n", err.message);
+            return 1;
+        }
+        tb[r] = bench_now() - t1;
+        bytes = (long long)heap_in_use() - (long long)m0;
+        if (r + 1 < repeats) {
+            jt_mesh_destroy(m);
+        } else {
+            jh = m;
+        }
+    }
+    bench_stats(tb, repeats, &med, &mn);
+    if (jt_mesh_from_arrays(s.xyz, s.nv, s.tri, s.nt, s.part, s.names, s.n_parts, NULL, &js,
+                            &err) != JT_OK) {
+        fprintf(stderr, "bench_clear: store mesh: %s\n", err.message);
+        return 1;
+    }
+    const jt_mesh_report *rh = jt_mesh_get_report(jh), *rs = jt_mesh_get_report(js);
+    printf("meshes: helicopter %d triangles kept, %d parts, %d open edges; store %d triangles, "
+           "%d parts\n",
+           rh->triangles, rh->parts, rh->open_edges, rs->triangles, rs->parts);
+    printf("%d repeat%s, median; us per query; ratio = fcl time / jettison time (history_tol: "
+           "against FCL's exact distance); jettison with containment off (as FCL)\n",
+           repeats, repeats > 1 ? "s" : "");
+    printf("  build helicopter  jettison %8.1f ms (%.2f s per 1M triangles), %.1f bytes per "
+           "triangle (mallinfo2, jt_mesh_from_arrays)\n",
+           1e3 * med, med * 1e6 / h.nt, (double)bytes / h.nt);
+#ifdef JT_HAVE_FCL
+    for (int r = 0; r < repeats; r++) {
+        size_t m0 = heap_in_use();
+        double t1 = bench_now();
+        fcl_ref_model *m = fcl_ref_model_new(h.xyz, h.nv, h.tri, h.nt);
+        tb[r] = bench_now() - t1;
+        bytes = (long long)heap_in_use() - (long long)m0;
+        if (m == NULL) {
+            fprintf(stderr, "bench_clear: FCL refused the helicopter\n");
+            return 1;
+        }
+        if (r + 1 < repeats) {
+            fcl_ref_model_free(m);
+        } else {
+            fh = m;
+        }
+    }
+    bench_stats(tb, repeats, &med, &mn);
+    printf("  build helicopter  fcl      %8.1f ms (%.2f s per 1M triangles), %.1f bytes per "
+           "triangle (mallinfo2, BVHModel<OBBRSS>)\n",
+           1e3 * med, med * 1e6 / h.nt, (double)bytes / h.nt);
+    fs = fcl_ref_model_new(s.xyz, s.nv, s.tri, s.nt);
+    printf("  FCL %s\n", fcl_ref_version());
+#else
+    printf("  FCL was not found at configure time: Jettison alone\n");
+#endif
+    jt_pose *traj = malloc(sizeof *traj * (size_t)n_traj),
+            *rnd = malloc(sizeof *rnd * (size_t)n_rand);
+    if (traj == NULL || rnd == NULL) {
+        return 1;
+    }
+    double d_first, worst = make_slide(jh, js, traj, n_traj, &d_first);
+    printf("  slide: %d poses along the fuselage's right side, first distance %.5f m (wanted "
+           "%.3f), gap growing to %.2f m, max |distance - wanted| %.2g m\n",
+           n_traj, d_first, DENSE_START_GAP, DENSE_END_GAP, worst);
+    make_random(&h, &s, rnd, n_rand);
+    tri_grid grid;
+    t0 = bench_now();
+    grid_build(&grid, &h, 0.04);
+    printf("  near-pair grid: 4 cm cells, %d entries, built in %.2f s\n", grid.start[grid.mask + 1],
+           bench_now() - t0);
+    dense_geo geo = {&h, &s, &grid, calloc((size_t)h.nt, sizeof(int)), 0};
+    if (geo.stamp == NULL) {
+        return 1;
+    }
+    dense_set("slide", traj, n_traj, true, repeats, &geo);
+    dense_set("random", rnd, n_rand, false, repeats, &geo);
+    free(geo.stamp);
+    grid_free(&grid);
+    free(traj);
+    free(rnd);
+    jt_mesh_destroy(jh);
+    jt_mesh_destroy(js);
+#ifdef JT_HAVE_FCL
+    fcl_ref_model_free(fh);
+    fcl_ref_model_free(fs);
+#endif
+    gm_free(&h);
+    gm_free(&s);
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    int target = 0;
+    bool quick = false;
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--dense") == 0 && i + 1 < argc &&
+            (target = parse_count(argv[i + 1])) > 0) {
+            i++;
+        } else if (strcmp(argv[i], "--quick") == 0) {
+            quick = true;
+        } else {
+            fprintf(stderr, "usage: bench_clear [--dense 300k|1M|COUNT] [--quick]\n");
+            return 2;
+        }
+    }
+    if (target > 0) {
+        return dense_main(target, quick);
+    }
+    if (quick) {
+        fprintf(stderr, "bench_clear: --quick goes with --dense\n");
+        return 2;
+    }
     bench_print_machine();
     gmesh h = {0}, s = {0};
     make_helicopter(&h);
@@ -711,7 +1025,7 @@ int main(void)
 #endif
     jt_pose *traj = malloc(sizeof *traj * N_TRAJ), *rnd = malloc(sizeof *rnd * N_RAND);
     make_trajectory(traj);
-    make_random(&h, &s, rnd);
+    make_random(&h, &s, rnd, N_RAND);
     pose_set("trajectory", traj, N_TRAJ, true);
     /* the start of the drop alone, while the tank is within 0.5 m of the helicopter */
     int n_near = 0;
