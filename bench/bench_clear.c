@@ -37,6 +37,7 @@
 #include "bench_common.h"
 
 #include "jettison/clearance.h"
+#include "mesh/bvh.h"
 
 #include <malloc.h>
 #include <math.h>
@@ -881,6 +882,26 @@ static int dense_main(int target, bool quick)
     printf("  build helicopter  jettison %8.1f ms (%.2f s per 1M triangles), %.1f bytes per "
            "triangle (mallinfo2, jt_mesh_from_arrays)\n",
            1e3 * med, med * 1e6 / h.nt, (double)bytes / h.nt);
+    /* the trees alone (bvh_build, which jt_mesh_from_arrays runs after welding and checking) */
+    for (int r = 0; r < repeats; r++) {
+        bvh tree;
+        double t1 = bench_now();
+        if (bvh_build(h.xyz, h.tri, h.part, h.nt, h.n_parts, &tree, &err) != JT_OK) {
+            fprintf(stderr, "bench_clear: bvh_build: %s\n", err.message);
+            return 1;
+        }
+        tb[r] = bench_now() - t1;
+        bytes = (long long)tree.n_nodes * (long long)sizeof *tree.nodes +
+                (long long)h.nt * (long long)(sizeof *tree.tri + 2 * sizeof(int));
+        if (r + 1 == repeats) {
+            printf("  build trees       jettison %8.1f ms (%.2f s per 1M triangles), %.1f bytes "
+                   "per triangle (bvh_build alone: %d nodes of %zu bytes, triangles in leaf "
+                   "order and their indices), depth %d\n",
+                   1e3 * tb[r], tb[r] * 1e6 / h.nt, (double)bytes / h.nt, tree.n_nodes,
+                   sizeof *tree.nodes, tree.depth);
+        }
+        bvh_free(&tree);
+    }
 #ifdef JT_HAVE_FCL
     for (int r = 0; r < repeats; r++) {
         size_t m0 = heap_in_use();
