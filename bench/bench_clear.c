@@ -503,8 +503,24 @@ static void make_random(const gmesh *h, const gmesh *s, jt_pose *p, int n_poses)
 
 /* ---- timing ---------------------------------------------------------------------------------- */
 
-/* Q_HISTORY: a distance to jt_clear_traj_opts' history_tol (dense case only) */
-typedef enum { Q_DIST, Q_SEEDED, Q_WITHIN, Q_COLLIDE, Q_HISTORY } qkind;
+/* Q_HISTORY: a distance to jt_clear_traj_opts' history_tol (dense case only). Q_T*: the same
+ * queries through one jt_clear_tracker kept along the pose set (trajectories only); FCL's
+ * counterpart is its seeded distance for the distances (its coherence), its own query else. */
+typedef enum {
+    Q_DIST, Q_SEEDED, Q_WITHIN, Q_COLLIDE, Q_HISTORY, Q_TDIST, Q_TWITHIN, Q_TCOLLIDE, Q_THISTORY
+} qkind;
+
+/* The untracked kind a tracked one asks. */
+static qkind base_kind(qkind k)
+{
+    return k == Q_TDIST ? Q_DIST : k == Q_TWITHIN ? Q_WITHIN : k == Q_TCOLLIDE ? Q_COLLIDE
+                                                  : k == Q_THISTORY ? Q_HISTORY : k;
+}
+
+static bool tracked(qkind k)
+{
+    return k >= Q_TDIST;
+}
 
 typedef struct answer {
     double distance;
@@ -519,8 +535,15 @@ typedef struct run {
 
 static jt_mesh *jh, *js;
 
-static run run_jt(qkind kind, const jt_pose *poses, int n, bool containment, answer *ans)
+static run run_jt(qkind kind_asked, const jt_pose *poses, int n, bool containment, answer *ans)
 {
+    qkind kind = base_kind(kind_asked);
+    jt_clear_tracker *tr = NULL;
+    jt_error err;
+    if (tracked(kind_asked) && jt_clear_tracker_create(jh, js, &tr, &err) != JT_OK) {
+        fprintf(stderr, "bench_clear: jt_clear_tracker_create failed: %s\n", err.message);
+        exit(1);
+    }
     jt_clear_opts o = jt_clear_opts_default();
     o.no_containment = !containment;
     o.mode = kind == Q_WITHIN    ? JT_QUERY_WITHIN
@@ -532,11 +555,12 @@ static run run_jt(qkind kind, const jt_pose *poses, int n, bool containment, ans
         o.rel_tolerance = HISTORY_REL_TOL;
     }
     run r = {0, 0, 0};
-    jt_error err;
     jt_clear_result res;
     double t0 = bench_now();
     for (int k = 0; k < n; k++) {
-        if (jt_clear_query(jh, js, &poses[k], &o, &res, &err) != JT_OK) {
+        jt_status st = tr != NULL ? jt_clear_tracker_query(tr, &poses[k], &o, &res, &err)
+                                  : jt_clear_query(jh, js, &poses[k], &o, &res, &err);
+        if (st != JT_OK) {
             fprintf(stderr, "bench_clear: jt_clear_query failed: %s\n", err.message);
             exit(1);
         }
@@ -552,14 +576,17 @@ static run run_jt(qkind kind, const jt_pose *poses, int n, bool containment, ans
         r.tri += res.tri_tests;
     }
     r.secs = bench_now() - t0;
+    jt_clear_tracker_destroy(tr);
     return r;
 }
 
 #ifdef JT_HAVE_FCL
 static fcl_ref_model *fh, *fs;
 
-static run run_fcl(qkind kind, const jt_pose *poses, int n, answer *ans)
+static run run_fcl(qkind kind_asked, const jt_pose *poses, int n, answer *ans)
 {
+    qkind kind = kind_asked == Q_TDIST || kind_asked == Q_THISTORY ? Q_SEEDED
+                                                                   : base_kind(kind_asked);
     run r = {0, 0, 0};
     fcl_ref_result res;
     int sa = -1, sb = -1;
@@ -579,6 +606,7 @@ static run run_fcl(qkind kind, const jt_pose *poses, int n, answer *ans)
             break;
         case Q_WITHIN: fcl_ref_within(fh, fs, rot, pos, MARGIN, &res); break;
         case Q_COLLIDE: fcl_ref_collide(fh, fs, rot, pos, &res); break;
+        default: exit(1); /* base_kind leaves no other */
         }
         ans[k].distance = res.distance;
         ans[k].flag = kind == Q_WITHIN ? res.within : res.colliding;
@@ -588,8 +616,9 @@ static run run_fcl(qkind kind, const jt_pose *poses, int n, answer *ans)
 }
 #endif
 
-static const char *kind_name[] = {"distance", "distance seeded", "within 0.1 m", "collide",
-                                  "distance history_tol"};
+static const char *kind_name[] = {"distance",         "distance seeded",  "within 0.1 m",
+                                  "collide",          "distance history_tol", "distance tracked",
+                                  "within tracked",   "collide tracked",  "history_tol tracked"};
 
 /* The median-time repeat of REPEATS, with Jettison and FCL interleaved (FCL not with
  * containment, which it does not test). */
@@ -630,11 +659,13 @@ static void compare(const char *set, qkind kind, const answer *ja, const answer 
 {
     double maxd = 0;
     int flags = 0, count = 0;
+    bool exact_distance = kind == Q_DIST || kind == Q_SEEDED || kind == Q_TDIST;
+    bool within = base_kind(kind) == Q_WITHIN;
     for (int k = 0; k < n; k++) {
-        if (kind == Q_DIST || kind == Q_SEEDED) {
+        if (exact_distance) {
             maxd = fmax(maxd, fabs(ja[k].distance - fa[k].distance));
         }
-        if (kind == Q_WITHIN) {
+        if (within) {
             bool want = exact[k].distance < MARGIN;
             flags += (ja[k].flag != want) + (fa[k].flag != want);
         } else {
@@ -643,11 +674,11 @@ static void compare(const char *set, qkind kind, const answer *ja, const answer 
         count += fa[k].flag;
     }
     char dist[64] = "";
-    if (kind == Q_DIST || kind == Q_SEEDED) {
+    if (exact_distance) {
         snprintf(dist, sizeof dist, "max |d_jettison - d_fcl| %.3g m, ", maxd);
     }
     printf("  %-10s %-27s agree: %sflag mismatches %d (%d of %d %s)\n", set, kind_name[kind], dist,
-           flags, count, n, kind == Q_WITHIN ? "within" : "colliding");
+           flags, count, n, within ? "within" : "colliding");
 }
 #endif
 
@@ -657,9 +688,12 @@ static void pose_set(const char *set, const jt_pose *poses, int n, bool seeded)
     answer *exact = calloc((size_t)n, sizeof *exact);
     double dmin = INFINITY, dmax = 0;
     int hits = 0;
-    for (int kind = Q_DIST; kind <= Q_COLLIDE; kind++) {
-        if (kind == Q_SEEDED && !seeded) {
+    for (int kind = Q_DIST; kind <= Q_TCOLLIDE; kind++) {
+        if ((kind == Q_SEEDED || tracked((qkind)kind)) && !seeded) {
             continue;
+        }
+        if (kind == Q_HISTORY) {
+            continue; /* the dense case's */
         }
         measure(set, (qkind)kind, poses, n, ja, fa, false);
         if (kind == Q_DIST) {
@@ -723,12 +757,12 @@ typedef struct dense_geo {
 static void dense_set(const char *set, const jt_pose *poses, int n, bool seeded, int repeats,
                       dense_geo *geo)
 {
-    enum { NK = Q_HISTORY + 1 };
+    enum { NK = Q_THISTORY + 1 };
     answer *ja[NK], *fa[NK];
     double mj[NK] = {0}, mf[NK] = {0};
     bool on[NK];
     for (int k = 0; k < NK; k++) {
-        on[k] = k != Q_SEEDED || seeded;
+        on[k] = (k != Q_SEEDED && !tracked((qkind)k)) || seeded;
         ja[k] = calloc((size_t)n, sizeof *ja[k]);
         fa[k] = calloc((size_t)n, sizeof *fa[k]);
         if (ja[k] == NULL || fa[k] == NULL) {
@@ -791,29 +825,41 @@ static void dense_set(const char *set, const jt_pose *poses, int n, bool seeded,
 #endif
         printf(" %9.0f %9.0f | %11.1f %10.1f\n", bv, tri, stri, near);
     }
+#ifdef JT_HAVE_FCL
+    if (on[Q_THISTORY]) {
+        printf("  %-10s %-21s against FCL's exact (unseeded) distance, as the issue's target "
+               "reads: ratio %.2f\n",
+               set, kind_name[Q_THISTORY], mf[Q_DIST] / mj[Q_THISTORY]);
+    }
+#endif
     printf("  %-10s near pairs (pairs within 1 mm of the exact distance, hash grid + "
            "jt_tri_tri_distance) on the %d poses: mean %.1f, min %ld, max %ld; grid's least "
            "distance vs exact: max |diff| %.3g m\n",
            set, ns, near, near_min, near_max, grid_err);
 #ifdef JT_HAVE_FCL
-    for (int k = Q_DIST; k <= Q_COLLIDE; k++) {
-        if (on[k]) {
+    for (int k = Q_DIST; k <= Q_TCOLLIDE; k++) {
+        if (on[k] && k != Q_HISTORY) {
             compare(set, (qkind)k, ja[k], fa[k], n, exact);
         }
     }
     /* history_tol against FCL's exact distance: within its tolerance above, never below */
-    double maxd = 0;
-    int outside = 0, flags = 0, count = 0;
-    for (int k = 0; k < n; k++) {
-        double dj = ja[Q_HISTORY][k].distance, df = fa[Q_DIST][k].distance;
-        maxd = fmax(maxd, fabs(dj - df));
-        outside += dj > df + fmax(HISTORY_TOL, HISTORY_REL_TOL * df) + 1e-9 || dj < df - 1e-9;
-        flags += ja[Q_HISTORY][k].flag != fa[Q_DIST][k].flag;
-        count += fa[Q_DIST][k].flag;
+    for (int h = Q_HISTORY; h <= Q_THISTORY; h += Q_THISTORY - Q_HISTORY) {
+        if (!on[h]) {
+            continue;
+        }
+        double maxd = 0;
+        int outside = 0, flags = 0, count = 0;
+        for (int k = 0; k < n; k++) {
+            double dj = ja[h][k].distance, df = fa[Q_DIST][k].distance;
+            maxd = fmax(maxd, fabs(dj - df));
+            outside += dj > df + fmax(HISTORY_TOL, HISTORY_REL_TOL * df) + 1e-9 || dj < df - 1e-9;
+            flags += ja[h][k].flag != fa[Q_DIST][k].flag;
+            count += fa[Q_DIST][k].flag;
+        }
+        printf("  %-10s %-27s agree: max |d_jettison - d_fcl exact| %.3g m, %d outside "
+               "[d, d + max(%g, %g d)], flag mismatches %d (%d of %d colliding)\n",
+               set, kind_name[h], maxd, outside, HISTORY_TOL, HISTORY_REL_TOL, flags, count, n);
     }
-    printf("  %-10s %-27s agree: max |d_jettison - d_fcl exact| %.3g m, %d outside "
-           "[d, d + max(%g, %g d)], flag mismatches %d (%d of %d colliding)\n",
-           set, kind_name[Q_HISTORY], maxd, outside, HISTORY_TOL, HISTORY_REL_TOL, flags, count, n);
 #endif
     for (int k = 0; k < NK; k++) {
         free(ja[k]);

@@ -25,6 +25,7 @@
 #include "clearance/clear_query_impl.h"
 
 #include <float.h>
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -351,11 +352,12 @@ static void apply_seeds(const jt_clear_tracker *t, cq_query *q, const jt_clear_o
     }
 }
 
-/* Whether the next query starts afresh (see the header comment: coarsening). */
-static void plan_restart(jt_clear_tracker *t, bool fresh, long work)
+/* Whether the next query starts afresh (see the header comment: coarsening). A fresh walk that
+ * stopped at the first pair within (WITHIN, COLLIDE) says nothing of what a whole one costs. */
+static void plan_restart(jt_clear_tracker *t, bool fresh, bool stopped, long work)
 {
     if (fresh) {
-        t->fresh_work = work;
+        t->fresh_work = stopped ? LONG_MAX / 2 : work;
         t->fresh_size = t->heap.n;
         t->restart = false;
         t->since_fresh = 0;
@@ -400,13 +402,15 @@ jt_status jt_clear_tracker_query(jt_clear_tracker *t, const jt_pose *b_in_a,
         q.tol_abs = o->tolerance;
         q.tol_rel = o->rel_tolerance;
     }
-    apply_seeds(t, &q, o);
+    if (fresh) {
+        apply_seeds(t, &q, o);
+    }
     if (!walk_front(t, &q)) {
         t->started = false; /* the front lost pairs: never reuse it */
         t->settled.n = 0;
         return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for the tracker's front");
     }
-    plan_restart(t, fresh, q.bv_tests + q.tri_tests);
+    plan_restart(t, fresh, q.done && o->mode != JT_QUERY_DISTANCE, q.bv_tests + q.tri_tests);
     if (q.best_a >= 0) {
         t->seed_a = q.best_a, t->seed_b = q.best_b;
     }
