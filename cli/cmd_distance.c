@@ -4,7 +4,8 @@
  * The whole poses file is parsed and validated, and every query run, before anything is
  * printed: a bad line (or a failed query) leaves stdout empty, never half a table. Poses are
  * kept in memory (a few hundred bytes each), which bounds nothing a user would list by hand
- * or by script. */
+ * or by script. The queries go through one tracker in the file's order: the poses of a
+ * trajectory are each answered from the front the previous one left (the same answers). */
 #include "cli.h"
 
 #include "jettison/clearance.h"
@@ -124,18 +125,18 @@ static jt_status parse_margin(const jt_units *u, const char *text, double *out, 
 
 /* ---- queries and printing ---- */
 
-static jt_status query_pose(const jt_mesh *a, const jt_mesh *b, const jt_pose *p, out_kind kind,
-                            double margin, answer *ans, jt_error *err)
+static jt_status query_pose(jt_clear_tracker *t, const jt_pose *p, out_kind kind, double margin,
+                            answer *ans, jt_error *err)
 {
     jt_clear_opts o = jt_clear_opts_default();
     if (kind == OUT_COLLIDE) {
         o.mode = JT_QUERY_COLLIDE;
-        return jt_clear_query(a, b, p, &o, &ans->r, err);
+        return jt_clear_tracker_query(t, p, &o, &ans->r, err);
     }
     if (kind == OUT_WITHIN) {
         o.mode = JT_QUERY_WITHIN;
         o.margin = margin;
-        jt_status st = jt_clear_query(a, b, p, &o, &ans->r, err);
+        jt_status st = jt_clear_tracker_query(t, p, &o, &ans->r, err);
         ans->within = st == JT_OK && ans->r.within;
         if (st != JT_OK || !ans->within) {
             return st;
@@ -146,9 +147,9 @@ static jt_status query_pose(const jt_mesh *a, const jt_mesh *b, const jt_pose *p
             d.seed_tri_a = ans->r.tri_a;
             d.seed_tri_b = ans->r.tri_b;
         }
-        return jt_clear_query(a, b, p, &d, &ans->r, err);
+        return jt_clear_tracker_query(t, p, &d, &ans->r, err);
     }
-    return jt_clear_query(a, b, p, &o, &ans->r, err);
+    return jt_clear_tracker_query(t, p, &o, &ans->r, err);
 }
 
 /* %.17g, with NaN always "nan" (printf may say "-nan") and infinities "inf"/"-inf". */
@@ -196,6 +197,7 @@ static jt_status run_distance(const distance_args *d, jt_error *err)
     jt_units *u = NULL;
     jt_mesh *a = NULL, *b = NULL;
     jt_poses poses = {0};
+    jt_clear_tracker *tracker = NULL;
     answer *ans = NULL;
     jt_mesh_opts opts = jt_mesh_opts_default();
     opts.sink = cli_warning_sink();
@@ -221,13 +223,16 @@ static jt_status run_distance(const distance_args *d, jt_error *err)
         st = jt_mesh_load(d->b, &opts, &b, err);
     }
     if (st == JT_OK) {
+        st = jt_clear_tracker_create(a, b, &tracker, err);
+    }
+    if (st == JT_OK) {
         ans = calloc((size_t)poses.n, sizeof *ans);
         if (ans == NULL) {
             st = jt_fail(err, JT_ERR_NOMEM, "", 0, "", "out of memory for %d answers", poses.n);
         }
     }
     for (int i = 0; st == JT_OK && i < poses.n; i++) {
-        st = query_pose(a, b, &poses.p[i].pose, kind, margin, &ans[i], err);
+        st = query_pose(tracker, &poses.p[i].pose, kind, margin, &ans[i], err);
         if (st != JT_OK) {
             jt_error_locate(err, d->poses, poses.p[i].line, "pose");
         }
@@ -241,6 +246,7 @@ static jt_status run_distance(const distance_args *d, jt_error *err)
         }
     }
     free(ans);
+    jt_clear_tracker_destroy(tracker);
     jt_poses_free(&poses);
     jt_mesh_destroy(b);
     jt_mesh_destroy(a);

@@ -92,11 +92,10 @@ static jt_status sample(clear_walker *w, int part, const jt_clear_traj_result *r
 {
     int np = w->a->n_parts, sa = -1, sb = -1;
     bool *skip = malloc(sizeof *skip * (size_t)(np > 0 ? np : 1));
-    jt_clear_tracker *tracker = NULL; /* the series' queries, from sample to sample */
     if (skip == NULL) {
         return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory");
     }
-    jt_status st = jt_clear_tracker_create(w->a, w->b, &tracker, err);
+    jt_status st = JT_OK;
     for (int k = 0; k < s->n && st == JT_OK; k++) {
         bool any = false;
         for (int p = 0; p < np; p++) { /* each part from its start (the interface's: t_s) */
@@ -111,7 +110,7 @@ static jt_status sample(clear_walker *w, int part, const jt_clear_traj_result *r
         o.seed_tri_a = sa, o.seed_tri_b = sb;
         o.tolerance = w->o->history_tol;
         o.rel_tolerance = w->o->history_rel_tol;
-        st = any ? jt_clear_tracker_query(tracker, &pose, &o, &q, err) : JT_OK;
+        st = any ? jt_clear_query(w->a, w->b, &pose, &o, &q, err) : JT_OK;
         w->checks += any;
         if (st == JT_OK && any && q.tri_a >= 0) {
             sa = q.tri_a, sb = q.tri_b;
@@ -120,7 +119,6 @@ static jt_status sample(clear_walker *w, int part, const jt_clear_traj_result *r
         s->ev[k] = any ? clear_event_of(&q, s->t[k]) : (jt_clear_event){.part_a = -1};
     }
     free(skip);
-    jt_clear_tracker_destroy(tracker);
     return st;
 }
 

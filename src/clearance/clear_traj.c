@@ -310,13 +310,8 @@ void jt_clear_traj_result_free(jt_clear_traj_result *r)
 
 static jt_status walk(clear_walker *w, jt_clear_traj_result *r, jt_error *err)
 {
-    size_t n = (size_t)(w->a->n_parts > 0 ? w->a->n_parts : 1);
-    clear_part_walk *pw = calloc(n, sizeof *pw);
-    w->trackers = calloc(n, sizeof *w->trackers);
-    if (pw == NULL || w->trackers == NULL) {
-        free(pw);
-        free(w->trackers);
-        w->trackers = NULL;
+    clear_part_walk *pw = calloc((size_t)(w->a->n_parts > 0 ? w->a->n_parts : 1), sizeof *pw);
+    if (pw == NULL) {
         return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory");
     }
     jt_status st = carriage_distance(w, r, err);
@@ -330,11 +325,8 @@ static jt_status walk(clear_walker *w, jt_clear_traj_result *r, jt_error *err)
     st = st == JT_OK ? clear_find_passes(w, pw, r, err) : st;
     for (int p = 0; p < w->a->n_parts; p++) {
         free(pw[p].checks);
-        jt_clear_tracker_destroy(w->trackers[p]);
     }
     free(pw);
-    free(w->trackers);
-    w->trackers = NULL;
     return st;
 }
 

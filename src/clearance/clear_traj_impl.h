@@ -23,8 +23,6 @@ typedef struct clear_walker {
     double r_max;       /* m: B's farthest vertex from its c.g. */
     double *u_seg;      /* m/s: per sample interval, the speed bound of any point of B */
     bool *masks;        /* [n_parts][n_parts]: mask p skips every part but p */
-    jt_clear_tracker **trackers; /* [n_parts]: part p's queries, kept from check to check (made
-                                  * at its first) */
     double t_s;         /* s: the end of the constrained phase (INFINITY: a hang-up) */
     double t_end;       /* s: where the check ends (lowered to the first contact) */
     long checks;

@@ -44,13 +44,7 @@ jt_status clear_query_part(clear_walker *w, int p, double t, int *seed_a, int *s
     q.tolerance = tol_abs;
     q.rel_tolerance = tol_rel;
     w->checks++;
-    if (w->trackers[p] == NULL) {
-        jt_status st = jt_clear_tracker_create(w->a, w->b, &w->trackers[p], err);
-        if (st != JT_OK) {
-            return st;
-        }
-    }
-    jt_status st = jt_clear_tracker_query(w->trackers[p], &pose, &q, out, err);
+    jt_status st = jt_clear_query(w->a, w->b, &pose, &q, out, err);
     if (st == JT_OK && out->tri_a >= 0) {
         *seed_a = out->tri_a;
         *seed_b = out->tri_b;

@@ -1,6 +1,7 @@
-/* jettison distance, run as a user runs it. Oracle: jt_clear_query called in this process on the
- * same STL files at the same poses (the CLI's numbers must round-trip to its results bit for
- * bit), plus a few answers known in closed form (boxes face to face). Error cases: the exit codes
+/* jettison distance, run as a user runs it. Oracle: a jt_clear_tracker over the same STL files
+ * at the same poses in the same order, as the CLI runs its queries (the CLI's numbers must
+ * round-trip to its results bit for bit), whose distances and flags are jt_clear_query's,
+ * plus a few answers known in closed form (boxes face to face). Error cases: the exit codes
  * of docs/cli.md, the file:line in the message, and nothing on stdout. */
 #include "jt_test.h"
 
@@ -213,6 +214,27 @@ static jt_clear_result query(const jt_mesh *a, const jt_mesh *b, const jt_pose *
     return r;
 }
 
+/* The CLI's own sequence of queries: one tracker over the poses in the file's order. */
+static jt_clear_result tquery(jt_clear_tracker *t, const jt_pose *p, const jt_clear_opts *o)
+{
+    jt_clear_result r;
+    jt_error err = {0};
+    if (jt_clear_tracker_query(t, p, o, &r, &err) != JT_OK) {
+        fail_msg("jt_clear_tracker_query: %s", err.message);
+    }
+    return r;
+}
+
+static jt_clear_tracker *tracker(const jt_mesh *a, const jt_mesh *b)
+{
+    jt_clear_tracker *t = NULL;
+    jt_error err = {0};
+    if (jt_clear_tracker_create(a, b, &t, &err) != JT_OK) {
+        fail_msg("jt_clear_tracker_create: %s", err.message);
+    }
+    return t;
+}
+
 /* ---- tests ---- */
 
 static void test_distance_lines(void **state)
@@ -227,11 +249,15 @@ static void test_distance_lines(void **state)
     jt_mesh *a = load(a_path), *b = load(b_path);
     jt_pose p[N_POSES];
     expected_poses(p);
+    jt_clear_tracker *t = tracker(a, b);
     for (int i = 0; i < N_POSES; i++) {
         assert_int_equal(split_tokens(lines[i], tok, 32), 10);
-        jt_clear_result want = query(a, b, &p[i], NULL);
+        jt_clear_result want = tquery(t, &p[i], NULL), plain = query(a, b, &p[i], NULL);
         check_distance_tokens(tok, a, b, &want);
+        assert_true(want.distance == plain.distance && want.colliding == plain.colliding &&
+                    want.contained == plain.contained);
     }
+    jt_clear_tracker_destroy(t);
     /* closed-form answers: the first pose is 1.5 from A's +x face, the second 0.75 from +y */
     jt_clear_result r0 = query(a, b, &p[0], NULL), r1 = query(a, b, &p[1], NULL);
     assert_true(r0.distance == 1.5 && r0.point_a.x == 1 && r0.point_b.x == 2.5);
@@ -263,11 +289,13 @@ static void test_margin_lines(void **state)
     jt_pose p[N_POSES];
     expected_poses(p);
     int n_within = 0, n_beyond = 0;
+    jt_clear_tracker *t = tracker(a, b);
     for (int i = 0; i < N_POSES; i++) {
         jt_clear_opts o = jt_clear_opts_default();
         o.mode = JT_QUERY_WITHIN;
         o.margin = margin;
-        jt_clear_result w = query(a, b, &p[i], &o);
+        jt_clear_result w = tquery(t, &p[i], &o);
+        assert_int_equal(w.within, query(a, b, &p[i], &o).within);
         if (!w.within) {
             assert_string_equal(lines[i], "0 0 inf nan nan nan nan nan nan -1 -1");
             n_beyond++;
@@ -283,13 +311,14 @@ static void test_margin_lines(void **state)
             ds.seed_tri_a = w.tri_a;
             ds.seed_tri_b = w.tri_b;
         }
-        jt_clear_result d = query(a, b, &p[i], &ds);
+        jt_clear_result d = tquery(t, &p[i], &ds);
         check_distance_tokens(tok + 1, a, b, &d);
         assert_true(d.distance < margin);
         assert_true(d.distance == query(a, b, &p[i], NULL).distance);
     }
     /* 1.5 and 1e5 are beyond, 0.75 and the touching ones within */
     assert_true(n_within >= 4 && n_beyond >= 2);
+    jt_clear_tracker_destroy(t);
     assert_string_equal(lines[0], "0 0 inf nan nan nan nan nan nan -1 -1");
     jt_mesh_destroy(a);
     jt_mesh_destroy(b);
@@ -321,15 +350,18 @@ static void test_collide_only_lines(void **state)
     assert_string_equal(lines[3], "1 -1 -1");
     jt_pose p[N_POSES];
     expected_poses(p);
+    jt_clear_tracker *t = tracker(a, b);
     for (int i = 0; i < N_POSES; i++) {
         assert_int_equal(split_tokens(lines[i], tok, 32), 3);
         jt_clear_opts o = jt_clear_opts_default();
         o.mode = JT_QUERY_COLLIDE;
-        jt_clear_result c = query(a, b, &p[i], &o);
+        jt_clear_result c = tquery(t, &p[i], &o);
+        assert_int_equal(c.colliding, query(a, b, &p[i], &o).colliding);
         check_int(tok[0], c.colliding ? 1 : 0);
         check_int(tok[1], facet(a, c.tri_a));
         check_int(tok[2], facet(b, c.tri_b));
     }
+    jt_clear_tracker_destroy(t);
     jt_mesh_destroy(a);
     jt_mesh_destroy(b);
     jt_test_output_free(&r);
