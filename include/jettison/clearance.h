@@ -104,8 +104,9 @@ JT_API bool jt_mesh_point_inside(const jt_mesh *a, int part, jt_vec3 p);
  * motion bound of a pose change, so a bound less the motion since stays a bound, and a pair it
  * still prunes is not tested again. The answer does not depend on this history, except which of
  * two equally close pairs is reported and, with a tolerance, where in it the distance lands.
- * A tracker holds the meshes (not owned: they must outlive it) and is used by one thread at a
- * time; any pose may follow any other (a far jump costs a fresh walk). */
+ * WITHIN queries are answered from the roots (they cost less so). A tracker holds the meshes
+ * (not owned: they must outlive it) and is used by one thread at a time; any pose may follow
+ * any other (a far jump costs a fresh walk). */
 typedef struct jt_clear_tracker jt_clear_tracker;
 
 /* A tracker of mesh b against mesh a. JT_ERR_NOMEM on failure (then *out is NULL). */

@@ -376,6 +376,12 @@ jt_status jt_clear_tracker_query(jt_clear_tracker *t, const jt_pose *b_in_a,
     if (t == NULL) {
         return jt_fail(err, JT_ERR_USAGE, "", 0, "", "expected a tracker");
     }
+    if (o->mode == JT_QUERY_WITHIN) {
+        /* from the roots: depth first, it stops at the first pair within or proves the margin
+         * in a few dozen tests, fewer than the front's heap costs (bench_clear --dense: 2.4 us
+         * a query from the roots, 18 us kept); the front stays as it was */
+        return jt_clear_query(t->a, t->b, b_in_a, o, out, err);
+    }
     jt_status st = cq_check_query(t->a, t->b, b_in_a, o, err);
     if (st != JT_OK) {
         return st;
