@@ -40,8 +40,12 @@
 /* the stack lives on the C stack up to this many pairs */
 #define STACK_LOCAL 256
 /* a pair splits A's box when A's extent along the line of the centres is at least 1 / SPLIT_BIAS
- * times B's (0.35, 0.5, 0.7 and 1 measured on bench_clear and the envelope's queries: 0.5) */
-#define SPLIT_BIAS 0.5
+ * times B's (0.35, 0.5, 0.7 and 1 measured on bench_clear and the envelope's queries: 0.5; then
+ * with bench_clear --dense, box tests per exact query against 0.5's: 0.7 on the dense slide -5 %,
+ * its random poses -1 %, the ROBIN drop -4 % (its first 0.5 m +2.5 %), ROBIN's random poses
+ * -3.5 %, the envelope's phase B -1.5 % in time; 1 gave -9 % on the dense slide but +3 % near
+ * the ROBIN pylon and +3 % on the envelope: 0.7) */
+#define SPLIT_BIAS 0.7
 /* a leaf's triangles bound a pair when the leaf's sphere is at least this many times the other
  * box's (1, 1.5, 2, 3, 4 and 6 measured: 2; smaller costs fine meshes more than it saves) */
 #define LEAF_RATIO 2.0
