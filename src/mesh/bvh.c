@@ -29,6 +29,7 @@ typedef struct builder {
     const int *tris;
     item *items;
     bvh *out;
+    double pad; /* the part's: see fit_box */
 } builder;
 
 static jt_vec3 vertex(const builder *b, int tri, int k)
@@ -77,33 +78,48 @@ static jt_mat3 principal_axes(const builder *b, int lo, int hi)
     return axes;
 }
 
-/* The box of items[lo, hi) along axes, padded by rounding of the projections. */
-static void fit_box(const builder *b, int lo, int hi, bvh_node *node)
+/* The box of items[lo, hi) along axes, padded by rounding of the projections. Returns the
+ * node's axis along which the centroids spread the most, from the same pass over the items.
+ * Not the box's longest side: slivers spanning a fan or a wheel's cap all reach across the
+ * box's length, and split along it they pair the outer two of every four (0.1 m apart on the
+ * example's wheels, a box twice as wide and a bound a centimetre short). */
+static int fit_box(const builder *b, int lo, int hi, bvh_node *node)
 {
     jt_mat3 axes = principal_axes(b, lo, hi);
     double mn[3] = {INFINITY, INFINITY, INFINITY}, mx[3] = {-INFINITY, -INFINITY, -INFINITY};
-    double scale = 0.0;
+    double cmn[3] = {INFINITY, INFINITY, INFINITY}, cmx[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (int i = lo; i < hi; i++) {
         for (int k = 0; k < 3; k++) {
-            jt_vec3 p = vertex(b, b->items[i].tri, k);
-            jt_vec3 q = jt_mat3_apply(axes, p);
+            jt_vec3 q = jt_mat3_apply(axes, vertex(b, b->items[i].tri, k));
             double c[3] = {q.x, q.y, q.z};
             for (int r = 0; r < 3; r++) {
                 mn[r] = c[r] < mn[r] ? c[r] : mn[r];
                 mx[r] = c[r] > mx[r] ? c[r] : mx[r];
             }
-            scale = fmax(scale, fmax(fabs(p.x), fmax(fabs(p.y), fabs(p.z))));
+        }
+        jt_vec3 q = jt_mat3_apply(axes, b->items[i].centroid);
+        double c[3] = {q.x, q.y, q.z};
+        for (int r = 0; r < 3; r++) {
+            cmn[r] = c[r] < cmn[r] ? c[r] : cmn[r];
+            cmx[r] = c[r] > cmx[r] ? c[r] : cmx[r];
         }
     }
     /* axes orthonormal to ~1e-16 and projections rounded: a generous pad keeps every vertex
-     * inside the box as the queries compute it (it only loosens pruning, never a distance) */
-    double pad = 1e-13 * scale + 1e-300;
+     * inside the box as the queries compute it (it only loosens pruning, never a distance).
+     * 1e-13 of the part's largest |coordinate|, found once per part (group_by_part): at least
+     * the node's own, so at least as generous as a pad per node */
+    double pad = b->pad;
     jt_vec3 mid_local = {0.5 * (mn[0] + mx[0]), 0.5 * (mn[1] + mx[1]), 0.5 * (mn[2] + mx[2])};
     node->axes = axes;
     node->centre = jt_mat3_apply(jt_mat3_transpose(axes), mid_local);
     node->half = jt_vec3_make(0.5 * (mx[0] - mn[0]) + pad, 0.5 * (mx[1] - mn[1]) + pad,
                               0.5 * (mx[2] - mn[2]) + pad);
     node->radius = jt_vec3_norm(node->half) * (1.0 + 1e-15);
+    int ax = 0;
+    for (int r = 1; r < 3; r++) {
+        ax = cmx[r] - cmn[r] > cmx[ax] - cmn[ax] ? r : ax;
+    }
+    return ax;
 }
 
 static int by_key(const void *x, const void *y)
@@ -115,32 +131,10 @@ static int by_key(const void *x, const void *y)
     return (a->tri > b->tri) - (a->tri < b->tri);
 }
 
-/* The node's axis along which the centroids of items[lo, hi) spread the most. Not the box's
- * longest side: slivers spanning a fan or a wheel's cap all reach across the box's length, and
- * split along it they pair the outer two of every four (0.1 m apart on the example's wheels,
- * a box twice as wide and a bound a centimetre short). */
-static int split_axis(const builder *b, const bvh_node *node, int lo, int hi)
+/* Splits items[lo, hi) across the node's axis ax (fit_box's); returns the first index of the
+ * second half. */
+static int split(builder *b, const bvh_node *node, int ax, int lo, int hi, int depth)
 {
-    double mn[3] = {INFINITY, INFINITY, INFINITY}, mx[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (int i = lo; i < hi; i++) {
-        jt_vec3 c = jt_mat3_apply(node->axes, b->items[i].centroid);
-        double k[3] = {c.x, c.y, c.z};
-        for (int r = 0; r < 3; r++) {
-            mn[r] = k[r] < mn[r] ? k[r] : mn[r];
-            mx[r] = k[r] > mx[r] ? k[r] : mx[r];
-        }
-    }
-    int ax = 0;
-    for (int r = 1; r < 3; r++) {
-        ax = mx[r] - mn[r] > mx[ax] - mn[ax] ? r : ax;
-    }
-    return ax;
-}
-
-/* Splits items[lo, hi) across split_axis; returns the first index of the second half. */
-static int split(builder *b, const bvh_node *node, int lo, int hi, int depth)
-{
-    int ax = split_axis(b, node, lo, hi);
     jt_vec3 dir = {node->axes.m[ax][0], node->axes.m[ax][1], node->axes.m[ax][2]};
     double mean = 0.0;
     for (int i = lo; i < hi; i++) {
@@ -170,14 +164,14 @@ static int build_node(builder *b, int at, int lo, int hi, int depth)
 {
     bvh *t = b->out;
     bvh_node *node = &t->nodes[at];
-    fit_box(b, lo, hi, node);
+    int ax = fit_box(b, lo, hi, node);
     if (hi - lo <= BVH_LEAF_MAX) {
         node->child = -1;
         node->first = lo;
         node->count = hi - lo;
         return 1;
     }
-    int mid = split(b, node, lo, hi, depth);
+    int mid = split(b, node, ax, lo, hi, depth);
     int child = t->n_nodes;
     t->n_nodes += 2;
     node->child = child;
@@ -241,9 +235,26 @@ jt_status bvh_splice(const bvh *a, const bvh *b, int part, const int *keep, int 
     return JT_OK;
 }
 
-/* Items grouped by part (a counting sort: stable, so each part keeps the file's order). */
-static void group_by_part(const builder *b, const int *tri_part, int n, int n_parts, int *start)
+/* Items grouped by part (a counting sort: stable, so each part keeps the file's order); pad[p]
+ * 1e-13 of part p's largest |coordinate| (fit_box). */
+static void group_by_part(const builder *b, const int *tri_part, int n, int n_parts, int *start,
+                          double *pad)
 {
+    for (int p = 0; p < n_parts; p++) {
+        pad[p] = 0.0;
+    }
+    for (int i = 0; i < n; i++) {
+        double *s = &pad[tri_part[i]];
+        for (int k = 0; k < 3; k++) {
+            const double *v = b->xyz + 3 * b->tris[3 * i + k];
+            for (int r = 0; r < 3; r++) {
+                *s = fabs(v[r]) > *s ? fabs(v[r]) : *s;
+            }
+        }
+    }
+    for (int p = 0; p < n_parts; p++) {
+        pad[p] = 1e-13 * pad[p] + 1e-300;
+    }
     memset(start, 0, (size_t)(n_parts + 1) * sizeof *start);
     for (int i = 0; i < n; i++) {
         start[tri_part[i] + 1]++;
@@ -270,8 +281,9 @@ jt_status bvh_build(const double *xyz, const int *tris, const int *tri_part, int
 {
     memset(out, 0, sizeof *out);
     size_t n = (size_t)n_triangles;
-    builder b = {xyz, tris, calloc(n, sizeof(item)), out};
+    builder b = {xyz, tris, calloc(n, sizeof(item)), out, 0.0};
     int *start = malloc((size_t)(n_parts + 1) * sizeof *start);
+    double *pad = malloc((size_t)(n_parts + 1) * sizeof *pad);
     out->nodes = malloc(2 * n * sizeof *out->nodes);
     out->tri = malloc(n * sizeof *out->tri);
     out->tri_index = malloc(n * sizeof *out->tri_index);
@@ -279,14 +291,14 @@ jt_status bvh_build(const double *xyz, const int *tris, const int *tri_part, int
     out->root = malloc((size_t)n_parts * sizeof *out->root);
     out->n_parts = n_parts;
     jt_status st = JT_OK;
-    if (b.items == NULL || start == NULL || out->nodes == NULL || out->tri == NULL ||
+    if (b.items == NULL || start == NULL || pad == NULL || out->nodes == NULL || out->tri == NULL ||
         out->tri_index == NULL || out->tri_slot == NULL || out->root == NULL) {
         st = jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for the bounding volumes of %d "
                      "triangles", n_triangles);
     }
     if (st == JT_OK) {
         b.items[0].tri = -1;
-        group_by_part(&b, tri_part, n_triangles, n_parts, start);
+        group_by_part(&b, tri_part, n_triangles, n_parts, start, pad);
         if (b.items[0].tri < 0) {
             st = jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory to group %d parts", n_parts);
         }
@@ -295,6 +307,7 @@ jt_status bvh_build(const double *xyz, const int *tris, const int *tri_part, int
         out->root[p] = -1;
         if (start[p + 1] > start[p]) {
             out->root[p] = out->n_nodes++;
+            b.pad = pad[p];
             int d = build_node(&b, out->root[p], start[p], start[p + 1], 1);
             out->depth = d > out->depth ? d : out->depth;
         }
@@ -309,6 +322,7 @@ jt_status bvh_build(const double *xyz, const int *tris, const int *tri_part, int
     }
     free(b.items);
     free(start);
+    free(pad);
     if (st == JT_OK) { /* give back the nodes a tree of several triangles per leaf left unused */
         bvh_node *fit = realloc(out->nodes, (size_t)out->n_nodes * sizeof *fit);
         out->nodes = fit != NULL ? fit : out->nodes;
