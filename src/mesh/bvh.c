@@ -8,7 +8,13 @@
  * grows deeper than DEPTH_MEDIAN, at the median instead, so no tree is deeper than
  * DEPTH_MEDIAN + log2(n). Ties in the median sort break on the triangle's index: the tree does
  * not depend on qsort's order. Triangles are copied in leaf order next to each other, so a
- * leaf's triangles are one read. */
+ * leaf's triangles are one read.
+ *
+ * Threads. The parts' trees, and the two subtrees of a node of at least TASK_MIN triangles, are
+ * OpenMP tasks. The trees are bit-identical whatever the thread count and the scheduling: a
+ * subtree reads and reorders only its own items[lo, hi) and writes only the node range reserved
+ * for it by its size (build_node), so nothing it computes depends on another task; compact then
+ * numbers the nodes in the serial build's order (children pairs depth-first, left first). */
 #include "mesh/bvh.h"
 
 #include "mesh/mesh_internal.h"
@@ -17,6 +23,10 @@
 #include <string.h>
 
 #define DEPTH_MEDIAN 48
+/* Subtrees this large are tasks (about a millisecond of work against a microsecond's task). */
+#define TASK_MIN 1024
+/* Meshes this small are built on the calling thread alone. */
+#define PARALLEL_MIN 8192
 
 typedef struct item {
     jt_vec3 centroid;
@@ -30,6 +40,7 @@ typedef struct builder {
     item *items;
     bvh *out;
     double pad; /* the part's: see fit_box */
+    int depth;  /* the part's tree's */
 } builder;
 
 static jt_vec3 vertex(const builder *b, int tri, int k)
@@ -133,7 +144,7 @@ static int by_key(const void *x, const void *y)
 
 /* Splits items[lo, hi) across the node's axis ax (fit_box's); returns the first index of the
  * second half. */
-static int split(builder *b, const bvh_node *node, int ax, int lo, int hi, int depth)
+static int split(const builder *b, const bvh_node *node, int ax, int lo, int hi, int depth)
 {
     jt_vec3 dir = {node->axes.m[ax][0], node->axes.m[ax][1], node->axes.m[ax][2]};
     double mean = 0.0;
@@ -159,27 +170,68 @@ static int split(builder *b, const bvh_node *node, int ax, int lo, int hi, int d
     return mid;
 }
 
-/* Builds the subtree of items[lo, hi) into node index `at`; returns its depth. */
-static int build_node(builder *b, int at, int lo, int hi, int depth)
+/* Builds the subtree of items[lo, hi) into node index `at`, its descendants from *next on (the
+ * children, then the first child's subtree, then the second's); returns its depth. */
+static int build_serial(const builder *b, int at, int *next, int lo, int hi, int depth)
 {
-    bvh *t = b->out;
-    bvh_node *node = &t->nodes[at];
+    bvh_node *node = &b->out->nodes[at];
     int ax = fit_box(b, lo, hi, node);
+    node->first = lo;
+    node->count = hi - lo;
     if (hi - lo <= BVH_LEAF_MAX) {
         node->child = -1;
-        node->first = lo;
-        node->count = hi - lo;
         return 1;
     }
     int mid = split(b, node, ax, lo, hi, depth);
-    int child = t->n_nodes;
-    t->n_nodes += 2;
+    int child = *next;
+    *next += 2;
     node->child = child;
+    int d0 = build_serial(b, child, next, lo, mid, depth + 1);
+    int d1 = build_serial(b, child + 1, next, mid, hi, depth + 1);
+    return 1 + (d0 > d1 ? d0 : d1);
+}
+
+/* Builds the subtree of items[lo, hi) into node index `at` and its descendants into
+ * nodes[base, base + 2 (hi - lo) - 2): a binary tree of m triangles, each leaf holding at least
+ * one, has at most 2 m - 1 nodes, so the children take base and base + 1, the first child's
+ * subtree of mid - lo triangles the next 2 (mid - lo) - 2 and the second's the rest; below
+ * TASK_MIN, one thread fills its range from the front (build_serial), so the range's unused
+ * tail is never touched (no page faults for it). Returns its depth. */
+static int build_node(const builder *b, int at, int base, int lo, int hi, int depth)
+{
+    if (hi - lo < TASK_MIN) {
+        return build_serial(b, at, &base, lo, hi, depth);
+    }
+    bvh_node *node = &b->out->nodes[at];
+    int ax = fit_box(b, lo, hi, node);
     node->first = lo;
     node->count = hi - lo;
-    int d0 = build_node(b, child, lo, mid, depth + 1);
-    int d1 = build_node(b, child + 1, mid, hi, depth + 1);
+    int mid = split(b, node, ax, lo, hi, depth);
+    node->child = base;
+    int d0, d1;
+#pragma omp task default(none) shared(d0) firstprivate(b, base, lo, mid, depth)
+    d0 = build_node(b, base, base + 2, lo, mid, depth + 1);
+    d1 = build_node(b, base + 1, base + 2 * (mid - lo), mid, hi, depth + 1);
+#pragma omp taskwait
     return 1 + (d0 > d1 ? d0 : d1);
+}
+
+/* Moves the children of node `at` (already in place) to nodes[next], next + 1, then their
+ * subtrees after them, depth-first; returns the next free index. In place: both numberings
+ * list the nodes in the same order and this one has no gaps, so a node moves only down, onto
+ * a slot whose node has already moved. */
+static int compact(bvh_node *nodes, int at, int next)
+{
+    int c = nodes[at].child;
+    if (c < 0) {
+        return next;
+    }
+    nodes[next] = nodes[c];
+    nodes[next + 1] = nodes[c + 1];
+    nodes[at].child = next;
+    int first = next;
+    next = compact(nodes, first, next + 2);
+    return compact(nodes, first + 1, next);
 }
 
 void bvh_free(bvh *b)
@@ -281,7 +333,7 @@ jt_status bvh_build(const double *xyz, const int *tris, const int *tri_part, int
 {
     memset(out, 0, sizeof *out);
     size_t n = (size_t)n_triangles;
-    builder b = {xyz, tris, calloc(n, sizeof(item)), out, 0.0};
+    builder b = {xyz, tris, calloc(n, sizeof(item)), out, 0.0, 0};
     int *start = malloc((size_t)(n_parts + 1) * sizeof *start);
     double *pad = malloc((size_t)(n_parts + 1) * sizeof *pad);
     out->nodes = malloc(2 * n * sizeof *out->nodes);
@@ -303,15 +355,34 @@ jt_status bvh_build(const double *xyz, const int *tris, const int *tri_part, int
             st = jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory to group %d parts", n_parts);
         }
     }
-    for (int p = 0; st == JT_OK && p < n_parts; p++) {
-        out->root[p] = -1;
-        if (start[p + 1] > start[p]) {
-            out->root[p] = out->n_nodes++;
-            b.pad = pad[p];
-            int d = build_node(&b, out->root[p], start[p], start[p + 1], 1);
-            out->depth = d > out->depth ? d : out->depth;
+    builder *pb = st == JT_OK ? malloc((size_t)n_parts * sizeof *pb) : NULL;
+    if (st == JT_OK && pb == NULL) {
+        st = jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for %d parts' trees", n_parts);
+    }
+    if (st == JT_OK) { /* part p's tree in nodes[2 start[p], 2 start[p + 1] - 1) */
+#pragma omp parallel if (n_triangles >= PARALLEL_MIN) default(none) \
+    shared(b, pb, pad, start, n_parts)
+#pragma omp single
+        for (int p = 0; p < n_parts; p++) {
+            pb[p] = b;
+            pb[p].pad = pad[p];
+            if (start[p + 1] > start[p]) {
+#pragma omp task default(none) shared(pb, start) firstprivate(p)
+                pb[p].depth =
+                    build_node(&pb[p], 2 * start[p], 2 * start[p] + 1, start[p], start[p + 1], 1);
+            }
+        }
+        for (int p = 0; p < n_parts; p++) {
+            out->root[p] = -1;
+            if (start[p + 1] > start[p]) {
+                out->root[p] = out->n_nodes;
+                out->nodes[out->n_nodes] = out->nodes[2 * start[p]];
+                out->n_nodes = compact(out->nodes, out->n_nodes, out->n_nodes + 1);
+                out->depth = pb[p].depth > out->depth ? pb[p].depth : out->depth;
+            }
         }
     }
+    free(pb);
     for (int k = 0; st == JT_OK && k < n_triangles; k++) {
         int i = b.items[k].tri;
         out->tri_index[k] = i;

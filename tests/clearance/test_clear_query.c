@@ -16,6 +16,7 @@
 #include "jettison/clearance.h"
 
 #include <math.h>
+#include <omp.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -716,6 +717,50 @@ static void test_fan_leaves(void **state)
     }
     assert_true(pairs > N / 4);
     jt_mesh_destroy(m);
+    gfree(&g);
+}
+
+/* The trees of three parts (20k triangles, built by threads: bvh.c) 1e6 m from the origin:
+ * bit-identical whatever the thread count, and every vertex of a node's triangles inside its
+ * box as the queries compute it (clear_query.c: the axes times the vertex less the centre). */
+static void test_bvh_threads(void **state)
+{
+    (void)state;
+    geom g = {0};
+    jt_vec3 o = {1e6, -2e6, 5e5};
+    add_sphere(&g, o, 2.0, 64, 0);                                           /* 16128 */
+    add_sphere(&g, jt_vec3_add(o, (jt_vec3){3.0, 0, 0}), 0.5, 24, 1);        /* 2208 */
+    add_sphere(&g, jt_vec3_add(o, (jt_vec3){0, 2.5, 0.1}), 0.3, 20, 2);      /* 1520 */
+    int threads = omp_get_max_threads();
+    bvh t[3];
+    for (int k = 0; k < 3; k++) {
+        jt_error err = {0};
+        omp_set_num_threads(k + 1);
+        assert_int_equal(bvh_build(g.xyz, g.tri, g.part, g.nt, g.nparts, &t[k], &err), JT_OK);
+    }
+    omp_set_num_threads(threads);
+    for (int k = 1; k < 3; k++) {
+        assert_int_equal(t[k].n_nodes, t[0].n_nodes);
+        assert_int_equal(t[k].depth, t[0].depth);
+        assert_memory_equal(t[k].nodes, t[0].nodes, sizeof *t[0].nodes * (size_t)t[0].n_nodes);
+        assert_memory_equal(t[k].tri_index, t[0].tri_index, sizeof(int) * (size_t)g.nt);
+        assert_memory_equal(t[k].root, t[0].root, sizeof(int) * (size_t)g.nparts);
+    }
+    long outside = 0;
+    for (int k = 0; k < t[0].n_nodes; k++) {
+        const bvh_node *n = &t[0].nodes[k];
+        for (int i = n->first; i < n->first + n->count; i++) {
+            for (int c = 0; c < 3; c++) {
+                jt_vec3 q = jt_mat3_apply(n->axes, jt_vec3_sub(t[0].tri[i].v[c], n->centre));
+                outside += fabs(q.x) > n->half.x || fabs(q.y) > n->half.y ||
+                           fabs(q.z) > n->half.z;
+            }
+        }
+    }
+    assert_int_equal(outside, 0);
+    for (int k = 0; k < 3; k++) {
+        bvh_free(&t[k]);
+    }
     gfree(&g);
 }
 
@@ -1625,6 +1670,7 @@ int main(void)
         cmocka_unit_test(test_duplicates_and_slivers),
         cmocka_unit_test(test_large_brute),
         cmocka_unit_test(test_fan_leaves),
+        cmocka_unit_test(test_bvh_threads),
         cmocka_unit_test(test_large_faces_over_fine_mesh),
         cmocka_unit_test(test_track_bad_input),
         cmocka_unit_test(test_track_brute),
