@@ -15,12 +15,17 @@
  * subtree reads and reorders only its own items[lo, hi) and writes only the node range reserved
  * for it by its size (build_node), so nothing it computes depends on another task; compact then
  * numbers the nodes in the serial build's order (children pairs depth-first, left first). */
+#define _DEFAULT_SOURCE /* madvise */
 #include "mesh/bvh.h"
 
 #include "mesh/mesh_internal.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #define DEPTH_MEDIAN 48
 /* Subtrees this large are tasks (about a millisecond of work against a microsecond's task). */
@@ -42,6 +47,23 @@ typedef struct builder {
     double pad; /* the part's: see fit_box */
     int depth;  /* the part's tree's */
 } builder;
+
+/* malloc, asking for transparent huge pages on large arrays where the system offers them on
+ * request (Linux): the build writes every byte of its arrays once, and a page fault per 4 KiB
+ * cost a sixth of it. Only a hint: without it, or refused, the pages are small. */
+static void *big_alloc(size_t bytes)
+{
+    void *p = malloc(bytes);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    const uintptr_t huge = (uintptr_t)2 << 20;
+    if (p != NULL && bytes >= 2 * huge) {
+        uintptr_t a = ((uintptr_t)p + huge - 1) & ~(huge - 1);
+        uintptr_t e = ((uintptr_t)p + bytes) & ~(huge - 1);
+        (void)madvise((void *)a, e - a, MADV_HUGEPAGE);
+    }
+#endif
+    return p;
+}
 
 static jt_vec3 vertex(const builder *b, int tri, int k)
 {
@@ -333,11 +355,11 @@ jt_status bvh_build(const double *xyz, const int *tris, const int *tri_part, int
 {
     memset(out, 0, sizeof *out);
     size_t n = (size_t)n_triangles;
-    builder b = {xyz, tris, calloc(n, sizeof(item)), out, 0.0, 0};
+    builder b = {xyz, tris, big_alloc(n * sizeof(item)), out, 0.0, 0};
     int *start = malloc((size_t)(n_parts + 1) * sizeof *start);
     double *pad = malloc((size_t)(n_parts + 1) * sizeof *pad);
-    out->nodes = malloc(2 * n * sizeof *out->nodes);
-    out->tri = malloc(n * sizeof *out->tri);
+    out->nodes = big_alloc(2 * n * sizeof *out->nodes);
+    out->tri = big_alloc(n * sizeof *out->tri);
     out->tri_index = malloc(n * sizeof *out->tri_index);
     out->tri_slot = malloc(n * sizeof *out->tri_slot);
     out->root = malloc((size_t)n_parts * sizeof *out->root);
