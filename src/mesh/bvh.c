@@ -314,21 +314,6 @@ jt_status bvh_splice(const bvh *a, const bvh *b, int part, const int *keep, int 
 static void group_by_part(const builder *b, const int *tri_part, int n, int n_parts, int *start,
                           double *pad)
 {
-    for (int p = 0; p < n_parts; p++) {
-        pad[p] = 0.0;
-    }
-    for (int i = 0; i < n; i++) {
-        double *s = &pad[tri_part[i]];
-        for (int k = 0; k < 3; k++) {
-            const double *v = b->xyz + 3 * b->tris[3 * i + k];
-            for (int r = 0; r < 3; r++) {
-                *s = fabs(v[r]) > *s ? fabs(v[r]) : *s;
-            }
-        }
-    }
-    for (int p = 0; p < n_parts; p++) {
-        pad[p] = 1e-13 * pad[p] + 1e-300;
-    }
     memset(start, 0, (size_t)(n_parts + 1) * sizeof *start);
     for (int i = 0; i < n; i++) {
         start[tri_part[i] + 1]++;
@@ -341,11 +326,22 @@ static void group_by_part(const builder *b, const int *tri_part, int n, int n_pa
         return;
     }
     memcpy(fill, start, (size_t)n_parts * sizeof *fill);
+    for (int p = 0; p < n_parts; p++) {
+        pad[p] = 0.0;
+    }
     for (int i = 0; i < n; i++) {
         item *it = &b->items[fill[tri_part[i]]++];
+        jt_vec3 v0 = vertex(b, i, 0), v1 = vertex(b, i, 1), v2 = vertex(b, i, 2);
         it->tri = i;
-        it->centroid = jt_vec3_scale(
-            jt_vec3_add(jt_vec3_add(vertex(b, i, 0), vertex(b, i, 1)), vertex(b, i, 2)), 1.0 / 3);
+        it->centroid = jt_vec3_scale(jt_vec3_add(jt_vec3_add(v0, v1), v2), 1.0 / 3);
+        double c[9] = {v0.x, v0.y, v0.z, v1.x, v1.y, v1.z, v2.x, v2.y, v2.z};
+        double *s = &pad[tri_part[i]];
+        for (int r = 0; r < 9; r++) {
+            *s = fabs(c[r]) > *s ? fabs(c[r]) : *s;
+        }
+    }
+    for (int p = 0; p < n_parts; p++) {
+        pad[p] = 1e-13 * pad[p] + 1e-300;
     }
     free(fill);
 }
@@ -405,12 +401,16 @@ jt_status bvh_build(const double *xyz, const int *tris, const int *tri_part, int
         }
     }
     free(pb);
-    for (int k = 0; st == JT_OK && k < n_triangles; k++) {
-        int i = b.items[k].tri;
-        out->tri_index[k] = i;
-        out->tri_slot[i] = k;
-        for (int c = 0; c < 3; c++) {
-            out->tri[k].v[c] = vertex(&b, i, c);
+    if (st == JT_OK) { /* element by element: the same whatever the thread count */
+#pragma omp parallel for if (n_triangles >= PARALLEL_MIN) schedule(static) default(none) \
+    shared(b, out, n_triangles)
+        for (int k = 0; k < n_triangles; k++) {
+            int i = b.items[k].tri;
+            out->tri_index[k] = i;
+            out->tri_slot[i] = k;
+            for (int c = 0; c < 3; c++) {
+                out->tri[k].v[c] = vertex(&b, i, c);
+            }
         }
     }
     free(b.items);
