@@ -8,15 +8,30 @@
  * grows deeper than DEPTH_MEDIAN, at the median instead, so no tree is deeper than
  * DEPTH_MEDIAN + log2(n). Ties in the median sort break on the triangle's index: the tree does
  * not depend on qsort's order. Triangles are copied in leaf order next to each other, so a
- * leaf's triangles are one read. */
+ * leaf's triangles are one read.
+ *
+ * Threads. The parts' trees, and the two subtrees of a node of at least TASK_MIN triangles, are
+ * OpenMP tasks. The trees are bit-identical whatever the thread count and the scheduling: a
+ * subtree reads and reorders only its own items[lo, hi) and writes only the node range reserved
+ * for it by its size (build_node), so nothing it computes depends on another task; compact then
+ * numbers the nodes in the serial build's order (children pairs depth-first, left first). */
+#define _DEFAULT_SOURCE /* madvise */
 #include "mesh/bvh.h"
 
 #include "mesh/mesh_internal.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #define DEPTH_MEDIAN 48
+/* Subtrees this large are tasks (about a millisecond of work against a microsecond's task). */
+#define TASK_MIN 1024
+/* Meshes this small are built on the calling thread alone. */
+#define PARALLEL_MIN 8192
 
 typedef struct item {
     jt_vec3 centroid;
@@ -29,7 +44,26 @@ typedef struct builder {
     const int *tris;
     item *items;
     bvh *out;
+    double pad; /* the part's: see fit_box */
+    int depth;  /* the part's tree's */
 } builder;
+
+/* malloc, asking for transparent huge pages on large arrays where the system offers them on
+ * request (Linux): the build writes every byte of its arrays once, and a page fault per 4 KiB
+ * cost a sixth of it. Only a hint: without it, or refused, the pages are small. */
+static void *big_alloc(size_t bytes)
+{
+    void *p = malloc(bytes);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    const uintptr_t huge = (uintptr_t)2 << 20;
+    if (p != NULL && bytes >= 2 * huge) {
+        uintptr_t a = ((uintptr_t)p + huge - 1) & ~(huge - 1);
+        uintptr_t e = ((uintptr_t)p + bytes) & ~(huge - 1);
+        (void)madvise((void *)a, e - a, MADV_HUGEPAGE);
+    }
+#endif
+    return p;
+}
 
 static jt_vec3 vertex(const builder *b, int tri, int k)
 {
@@ -77,33 +111,48 @@ static jt_mat3 principal_axes(const builder *b, int lo, int hi)
     return axes;
 }
 
-/* The box of items[lo, hi) along axes, padded by rounding of the projections. */
-static void fit_box(const builder *b, int lo, int hi, bvh_node *node)
+/* The box of items[lo, hi) along axes, padded by rounding of the projections. Returns the
+ * node's axis along which the centroids spread the most, from the same pass over the items.
+ * Not the box's longest side: slivers spanning a fan or a wheel's cap all reach across the
+ * box's length, and split along it they pair the outer two of every four (0.1 m apart on the
+ * example's wheels, a box twice as wide and a bound a centimetre short). */
+static int fit_box(const builder *b, int lo, int hi, bvh_node *node)
 {
     jt_mat3 axes = principal_axes(b, lo, hi);
     double mn[3] = {INFINITY, INFINITY, INFINITY}, mx[3] = {-INFINITY, -INFINITY, -INFINITY};
-    double scale = 0.0;
+    double cmn[3] = {INFINITY, INFINITY, INFINITY}, cmx[3] = {-INFINITY, -INFINITY, -INFINITY};
     for (int i = lo; i < hi; i++) {
         for (int k = 0; k < 3; k++) {
-            jt_vec3 p = vertex(b, b->items[i].tri, k);
-            jt_vec3 q = jt_mat3_apply(axes, p);
+            jt_vec3 q = jt_mat3_apply(axes, vertex(b, b->items[i].tri, k));
             double c[3] = {q.x, q.y, q.z};
             for (int r = 0; r < 3; r++) {
                 mn[r] = c[r] < mn[r] ? c[r] : mn[r];
                 mx[r] = c[r] > mx[r] ? c[r] : mx[r];
             }
-            scale = fmax(scale, fmax(fabs(p.x), fmax(fabs(p.y), fabs(p.z))));
+        }
+        jt_vec3 q = jt_mat3_apply(axes, b->items[i].centroid);
+        double c[3] = {q.x, q.y, q.z};
+        for (int r = 0; r < 3; r++) {
+            cmn[r] = c[r] < cmn[r] ? c[r] : cmn[r];
+            cmx[r] = c[r] > cmx[r] ? c[r] : cmx[r];
         }
     }
     /* axes orthonormal to ~1e-16 and projections rounded: a generous pad keeps every vertex
-     * inside the box as the queries compute it (it only loosens pruning, never a distance) */
-    double pad = 1e-13 * scale + 1e-300;
+     * inside the box as the queries compute it (it only loosens pruning, never a distance).
+     * 1e-13 of the part's largest |coordinate|, found once per part (group_by_part): at least
+     * the node's own, so at least as generous as a pad per node */
+    double pad = b->pad;
     jt_vec3 mid_local = {0.5 * (mn[0] + mx[0]), 0.5 * (mn[1] + mx[1]), 0.5 * (mn[2] + mx[2])};
     node->axes = axes;
     node->centre = jt_mat3_apply(jt_mat3_transpose(axes), mid_local);
     node->half = jt_vec3_make(0.5 * (mx[0] - mn[0]) + pad, 0.5 * (mx[1] - mn[1]) + pad,
                               0.5 * (mx[2] - mn[2]) + pad);
     node->radius = jt_vec3_norm(node->half) * (1.0 + 1e-15);
+    int ax = 0;
+    for (int r = 1; r < 3; r++) {
+        ax = cmx[r] - cmn[r] > cmx[ax] - cmn[ax] ? r : ax;
+    }
+    return ax;
 }
 
 static int by_key(const void *x, const void *y)
@@ -115,32 +164,10 @@ static int by_key(const void *x, const void *y)
     return (a->tri > b->tri) - (a->tri < b->tri);
 }
 
-/* The node's axis along which the centroids of items[lo, hi) spread the most. Not the box's
- * longest side: slivers spanning a fan or a wheel's cap all reach across the box's length, and
- * split along it they pair the outer two of every four (0.1 m apart on the example's wheels,
- * a box twice as wide and a bound a centimetre short). */
-static int split_axis(const builder *b, const bvh_node *node, int lo, int hi)
+/* Splits items[lo, hi) across the node's axis ax (fit_box's); returns the first index of the
+ * second half. */
+static int split(const builder *b, const bvh_node *node, int ax, int lo, int hi, int depth)
 {
-    double mn[3] = {INFINITY, INFINITY, INFINITY}, mx[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (int i = lo; i < hi; i++) {
-        jt_vec3 c = jt_mat3_apply(node->axes, b->items[i].centroid);
-        double k[3] = {c.x, c.y, c.z};
-        for (int r = 0; r < 3; r++) {
-            mn[r] = k[r] < mn[r] ? k[r] : mn[r];
-            mx[r] = k[r] > mx[r] ? k[r] : mx[r];
-        }
-    }
-    int ax = 0;
-    for (int r = 1; r < 3; r++) {
-        ax = mx[r] - mn[r] > mx[ax] - mn[ax] ? r : ax;
-    }
-    return ax;
-}
-
-/* Splits items[lo, hi) across split_axis; returns the first index of the second half. */
-static int split(builder *b, const bvh_node *node, int lo, int hi, int depth)
-{
-    int ax = split_axis(b, node, lo, hi);
     jt_vec3 dir = {node->axes.m[ax][0], node->axes.m[ax][1], node->axes.m[ax][2]};
     double mean = 0.0;
     for (int i = lo; i < hi; i++) {
@@ -165,27 +192,68 @@ static int split(builder *b, const bvh_node *node, int lo, int hi, int depth)
     return mid;
 }
 
-/* Builds the subtree of items[lo, hi) into node index `at`; returns its depth. */
-static int build_node(builder *b, int at, int lo, int hi, int depth)
+/* Builds the subtree of items[lo, hi) into node index `at`, its descendants from *next on (the
+ * children, then the first child's subtree, then the second's); returns its depth. */
+static int build_serial(const builder *b, int at, int *next, int lo, int hi, int depth)
 {
-    bvh *t = b->out;
-    bvh_node *node = &t->nodes[at];
-    fit_box(b, lo, hi, node);
-    if (hi - lo <= BVH_LEAF_MAX) {
-        node->child = -1;
-        node->first = lo;
-        node->count = hi - lo;
-        return 1;
-    }
-    int mid = split(b, node, lo, hi, depth);
-    int child = t->n_nodes;
-    t->n_nodes += 2;
-    node->child = child;
+    bvh_node *node = &b->out->nodes[at];
+    int ax = fit_box(b, lo, hi, node);
     node->first = lo;
     node->count = hi - lo;
-    int d0 = build_node(b, child, lo, mid, depth + 1);
-    int d1 = build_node(b, child + 1, mid, hi, depth + 1);
+    if (hi - lo <= BVH_LEAF_MAX) {
+        node->child = -1;
+        return 1;
+    }
+    int mid = split(b, node, ax, lo, hi, depth);
+    int child = *next;
+    *next += 2;
+    node->child = child;
+    int d0 = build_serial(b, child, next, lo, mid, depth + 1);
+    int d1 = build_serial(b, child + 1, next, mid, hi, depth + 1);
     return 1 + (d0 > d1 ? d0 : d1);
+}
+
+/* Builds the subtree of items[lo, hi) into node index `at` and its descendants into
+ * nodes[base, base + 2 (hi - lo) - 2): a binary tree of m triangles, each leaf holding at least
+ * one, has at most 2 m - 1 nodes, so the children take base and base + 1, the first child's
+ * subtree of mid - lo triangles the next 2 (mid - lo) - 2 and the second's the rest; below
+ * TASK_MIN, one thread fills its range from the front (build_serial), so the range's unused
+ * tail is never touched (no page faults for it). Returns its depth. */
+static int build_node(const builder *b, int at, int base, int lo, int hi, int depth)
+{
+    if (hi - lo < TASK_MIN) {
+        return build_serial(b, at, &base, lo, hi, depth);
+    }
+    bvh_node *node = &b->out->nodes[at];
+    int ax = fit_box(b, lo, hi, node);
+    node->first = lo;
+    node->count = hi - lo;
+    int mid = split(b, node, ax, lo, hi, depth);
+    node->child = base;
+    int d0, d1;
+#pragma omp task default(none) shared(d0) firstprivate(b, base, lo, mid, depth)
+    d0 = build_node(b, base, base + 2, lo, mid, depth + 1);
+    d1 = build_node(b, base + 1, base + 2 * (mid - lo), mid, hi, depth + 1);
+#pragma omp taskwait
+    return 1 + (d0 > d1 ? d0 : d1);
+}
+
+/* Moves the children of node `at` (already in place) to nodes[next], next + 1, then their
+ * subtrees after them, depth-first; returns the next free index. In place: both numberings
+ * list the nodes in the same order and this one has no gaps, so a node moves only down, onto
+ * a slot whose node has already moved. */
+static int compact(bvh_node *nodes, int at, int next)
+{
+    int c = nodes[at].child;
+    if (c < 0) {
+        return next;
+    }
+    nodes[next] = nodes[c];
+    nodes[next + 1] = nodes[c + 1];
+    nodes[at].child = next;
+    int first = next;
+    next = compact(nodes, first, next + 2);
+    return compact(nodes, first + 1, next);
 }
 
 void bvh_free(bvh *b)
@@ -241,8 +309,10 @@ jt_status bvh_splice(const bvh *a, const bvh *b, int part, const int *keep, int 
     return JT_OK;
 }
 
-/* Items grouped by part (a counting sort: stable, so each part keeps the file's order). */
-static void group_by_part(const builder *b, const int *tri_part, int n, int n_parts, int *start)
+/* Items grouped by part (a counting sort: stable, so each part keeps the file's order); pad[p]
+ * 1e-13 of part p's largest |coordinate| (fit_box). */
+static void group_by_part(const builder *b, const int *tri_part, int n, int n_parts, int *start,
+                          double *pad)
 {
     memset(start, 0, (size_t)(n_parts + 1) * sizeof *start);
     for (int i = 0; i < n; i++) {
@@ -256,11 +326,22 @@ static void group_by_part(const builder *b, const int *tri_part, int n, int n_pa
         return;
     }
     memcpy(fill, start, (size_t)n_parts * sizeof *fill);
+    for (int p = 0; p < n_parts; p++) {
+        pad[p] = 0.0;
+    }
     for (int i = 0; i < n; i++) {
         item *it = &b->items[fill[tri_part[i]]++];
+        jt_vec3 v0 = vertex(b, i, 0), v1 = vertex(b, i, 1), v2 = vertex(b, i, 2);
         it->tri = i;
-        it->centroid = jt_vec3_scale(
-            jt_vec3_add(jt_vec3_add(vertex(b, i, 0), vertex(b, i, 1)), vertex(b, i, 2)), 1.0 / 3);
+        it->centroid = jt_vec3_scale(jt_vec3_add(jt_vec3_add(v0, v1), v2), 1.0 / 3);
+        double c[9] = {v0.x, v0.y, v0.z, v1.x, v1.y, v1.z, v2.x, v2.y, v2.z};
+        double *s = &pad[tri_part[i]];
+        for (int r = 0; r < 9; r++) {
+            *s = fabs(c[r]) > *s ? fabs(c[r]) : *s;
+        }
+    }
+    for (int p = 0; p < n_parts; p++) {
+        pad[p] = 1e-13 * pad[p] + 1e-300;
     }
     free(fill);
 }
@@ -270,45 +351,71 @@ jt_status bvh_build(const double *xyz, const int *tris, const int *tri_part, int
 {
     memset(out, 0, sizeof *out);
     size_t n = (size_t)n_triangles;
-    builder b = {xyz, tris, calloc(n, sizeof(item)), out};
+    builder b = {xyz, tris, big_alloc(n * sizeof(item)), out, 0.0, 0};
     int *start = malloc((size_t)(n_parts + 1) * sizeof *start);
-    out->nodes = malloc(2 * n * sizeof *out->nodes);
-    out->tri = malloc(n * sizeof *out->tri);
+    double *pad = malloc((size_t)(n_parts + 1) * sizeof *pad);
+    out->nodes = big_alloc(2 * n * sizeof *out->nodes);
+    out->tri = big_alloc(n * sizeof *out->tri);
     out->tri_index = malloc(n * sizeof *out->tri_index);
     out->tri_slot = malloc(n * sizeof *out->tri_slot);
     out->root = malloc((size_t)n_parts * sizeof *out->root);
     out->n_parts = n_parts;
     jt_status st = JT_OK;
-    if (b.items == NULL || start == NULL || out->nodes == NULL || out->tri == NULL ||
+    if (b.items == NULL || start == NULL || pad == NULL || out->nodes == NULL || out->tri == NULL ||
         out->tri_index == NULL || out->tri_slot == NULL || out->root == NULL) {
         st = jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for the bounding volumes of %d "
                      "triangles", n_triangles);
     }
     if (st == JT_OK) {
         b.items[0].tri = -1;
-        group_by_part(&b, tri_part, n_triangles, n_parts, start);
+        group_by_part(&b, tri_part, n_triangles, n_parts, start, pad);
         if (b.items[0].tri < 0) {
             st = jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory to group %d parts", n_parts);
         }
     }
-    for (int p = 0; st == JT_OK && p < n_parts; p++) {
-        out->root[p] = -1;
-        if (start[p + 1] > start[p]) {
-            out->root[p] = out->n_nodes++;
-            int d = build_node(&b, out->root[p], start[p], start[p + 1], 1);
-            out->depth = d > out->depth ? d : out->depth;
+    builder *pb = st == JT_OK ? malloc((size_t)n_parts * sizeof *pb) : NULL;
+    if (st == JT_OK && pb == NULL) {
+        st = jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for %d parts' trees", n_parts);
+    }
+    if (st == JT_OK) { /* part p's tree in nodes[2 start[p], 2 start[p + 1] - 1) */
+#pragma omp parallel if (n_triangles >= PARALLEL_MIN) default(none) \
+    shared(b, pb, pad, start, n_parts)
+#pragma omp single
+        for (int p = 0; p < n_parts; p++) {
+            pb[p] = b;
+            pb[p].pad = pad[p];
+            if (start[p + 1] > start[p]) {
+#pragma omp task default(none) shared(pb, start) firstprivate(p)
+                pb[p].depth =
+                    build_node(&pb[p], 2 * start[p], 2 * start[p] + 1, start[p], start[p + 1], 1);
+            }
+        }
+        for (int p = 0; p < n_parts; p++) {
+            out->root[p] = -1;
+            if (start[p + 1] > start[p]) {
+                out->root[p] = out->n_nodes;
+                out->nodes[out->n_nodes] = out->nodes[2 * start[p]];
+                out->n_nodes = compact(out->nodes, out->n_nodes, out->n_nodes + 1);
+                out->depth = pb[p].depth > out->depth ? pb[p].depth : out->depth;
+            }
         }
     }
-    for (int k = 0; st == JT_OK && k < n_triangles; k++) {
-        int i = b.items[k].tri;
-        out->tri_index[k] = i;
-        out->tri_slot[i] = k;
-        for (int c = 0; c < 3; c++) {
-            out->tri[k].v[c] = vertex(&b, i, c);
+    free(pb);
+    if (st == JT_OK) { /* element by element: the same whatever the thread count */
+#pragma omp parallel for if (n_triangles >= PARALLEL_MIN) schedule(static) default(none) \
+    shared(b, out, n_triangles)
+        for (int k = 0; k < n_triangles; k++) {
+            int i = b.items[k].tri;
+            out->tri_index[k] = i;
+            out->tri_slot[i] = k;
+            for (int c = 0; c < 3; c++) {
+                out->tri[k].v[c] = vertex(&b, i, c);
+            }
         }
     }
     free(b.items);
     free(start);
+    free(pad);
     if (st == JT_OK) { /* give back the nodes a tree of several triangles per leaf left unused */
         bvh_node *fit = realloc(out->nodes, (size_t)out->n_nodes * sizeof *fit);
         out->nodes = fit != NULL ? fit : out->nodes;
