@@ -121,6 +121,19 @@ static void gm_orient(gmesh *g, int first)
     }
 }
 
+/* Closes the tube of n_st stations of n_ar points from vertex `base` by fans to the points cap0
+ * (before its first station) and cap1 (after its last). */
+static void gm_caps(gmesh *g, int base, int n_st, int n_ar, const double cap0[3],
+                    const double cap1[3])
+{
+    int c0 = gm_v(g, cap0[0], cap0[1], cap0[2]), c1 = gm_v(g, cap1[0], cap1[1], cap1[2]);
+    for (int k = 0; k < n_ar; k++) {
+        int k1 = (k + 1) % n_ar;
+        gm_t(g, c0, base + k1, base + k);
+        gm_t(g, c1, base + (n_st - 1) * n_ar + k, base + (n_st - 1) * n_ar + k1);
+    }
+}
+
 /* A closed tube: n_st stations of n_ar points each (ring(ctx, st, k, p) gives point k of
  * station st), the first and last stations closed by fans to the points cap0 and cap1 (the
  * tips of a body whose end sections shrink to a point, or the centres of flat ends). */
@@ -147,12 +160,7 @@ static void gm_tube(gmesh *g, const void *ctx, ring_fn *ring, int n_st, int n_ar
             gm_t(g, a, c, d);
         }
     }
-    int c0 = gm_v(g, cap0[0], cap0[1], cap0[2]), c1 = gm_v(g, cap1[0], cap1[1], cap1[2]);
-    for (int k = 0; k < n_ar; k++) {
-        int k1 = (k + 1) % n_ar;
-        gm_t(g, c0, base + k1, base + k);
-        gm_t(g, c1, base + (n_st - 1) * n_ar + k, base + (n_st - 1) * n_ar + k1);
-    }
+    gm_caps(g, base, n_st, n_ar, cap0, cap1);
     gm_orient(g, first);
 }
 
@@ -397,9 +405,10 @@ static void make_helicopter(gmesh *g)
     }
 }
 
-static void make_tank(gmesh *g)
+/* The tank (2.8 m x 0.6 m ellipsoid) at n_st stations of n_ar points, with four fins in an X. */
+static void make_tank_at(gmesh *g, int n_st, int n_ar)
 {
-    ellipsoid_ctx e = {TANK_A, TANK_C, 50, 72};
+    ellipsoid_ctx e = {TANK_A, TANK_C, n_st, n_ar};
     gm_part(g, "tank");
     double cap0[3] = {-TANK_A, 0, 0}, cap1[3] = {TANK_A, 0, 0};
     gm_tube(g, &e, ellipsoid_ring, e.n_st, e.n_ar, cap0, cap1);
@@ -407,6 +416,11 @@ static void make_tank(gmesh *g)
     for (int k = 0; k < 4; k++) {
         fin(g, 1.0, 1.45, 0.12, 0.38, 0.006, JT_PI / 4 + k * JT_PI / 2, 8);
     }
+}
+
+static void make_tank(gmesh *g)
+{
+    make_tank_at(g, 50, 72);
 }
 
 #include "bench_dense.h" /* the dense case's geometry: uses the helpers above */
@@ -715,6 +729,19 @@ static void pose_set(const char *set, const jt_pose *poses, int n, bool seeded)
     free(exact);
 }
 
+/* Frees both meshes, their Jettison and FCL models and the generated arrays. */
+static void teardown(gmesh *h, gmesh *s)
+{
+    jt_mesh_destroy(jh);
+    jt_mesh_destroy(js);
+#ifdef JT_HAVE_FCL
+    fcl_ref_model_free(fh);
+    fcl_ref_model_free(fs);
+#endif
+    gm_free(h);
+    gm_free(s);
+}
+
 /* ---- the dense case (bench_dense.h) ---------------------------------------------------------- */
 
 enum { N_DTRAJ = 2000, N_DRAND = 500, N_SUB = 20 };
@@ -726,6 +753,53 @@ static size_t heap_in_use(void)
     struct mallinfo2 mi = mallinfo2();
     return mi.uordblks + mi.hblkhd;
 }
+
+/* jt_mesh_from_arrays on g `repeats` times: the last mesh, the median time (s) and the heap the
+ * last one keeps (bytes); exits on failure. */
+static jt_mesh *build_timed(const gmesh *g, const char *what, int repeats, double *secs,
+                            long long *bytes)
+{
+    double tb[REPEATS], mn;
+    jt_mesh *m = NULL;
+    for (int r = 0; r < repeats; r++) {
+        jt_mesh_destroy(m);
+        size_t m0 = heap_in_use();
+        double t1 = bench_now();
+        jt_error err;
+        if (jt_mesh_from_arrays(g->xyz, g->nv, g->tri, g->nt, g->part, g->names, g->n_parts, NULL,
+                                &m, &err) != JT_OK) {
+            fprintf(stderr, "bench_clear: %s mesh: %s\n", what, err.message);
+            exit(1);
+        }
+        tb[r] = bench_now() - t1;
+        *bytes = (long long)heap_in_use() - (long long)m0;
+    }
+    bench_stats(tb, repeats, secs, &mn);
+    return m;
+}
+
+#ifdef JT_HAVE_FCL
+/* FCL's model of g, built `repeats` times, as build_timed. */
+static fcl_ref_model *fcl_timed(const gmesh *g, int repeats, double *secs, long long *bytes)
+{
+    double tb[REPEATS], mn;
+    fcl_ref_model *m = NULL;
+    for (int r = 0; r < repeats; r++) {
+        fcl_ref_model_free(m);
+        size_t m0 = heap_in_use();
+        double t1 = bench_now();
+        m = fcl_ref_model_new(g->xyz, g->nv, g->tri, g->nt);
+        tb[r] = bench_now() - t1;
+        *bytes = (long long)heap_in_use() - (long long)m0;
+        if (m == NULL) {
+            fprintf(stderr, "bench_clear: FCL refused the helicopter\n");
+            exit(1);
+        }
+    }
+    bench_stats(tb, repeats, secs, &mn);
+    return m;
+}
+#endif
 
 /* Timing of one kind: the median of `repeats`, Jettison and FCL interleaved (FCL's exact
  * distance stands for FCL in Q_HISTORY: the caller passes its time). */
@@ -893,31 +967,11 @@ static int dense_main(int target, bool quick)
     }
     printf("\nstore (tank + fins) %d triangles, max edge %.4f m\n", s.nt, smax);
     jt_error err;
-    double tb[REPEATS], med, mn;
+    double tb[REPEATS], med, unused;
     long long bytes = 0;
-    for (int r = 0; r < repeats; r++) {
-        size_t m0 = heap_in_use();
-        double t1 = bench_now();
-        jt_mesh *m;
-        if (jt_mesh_from_arrays(h.xyz, h.nv, h.tri, h.nt, h.part, h.names, h.n_parts, NULL, &m,
-                                &err) != JT_OK) {
-            fprintf(stderr, "bench_clear: helicopter mesh: %s\n", err.message);
-            return 1;
-        }
-        tb[r] = bench_now() - t1;
-        bytes = (long long)heap_in_use() - (long long)m0;
-        if (r + 1 < repeats) {
-            jt_mesh_destroy(m);
-        } else {
-            jh = m;
-        }
-    }
-    bench_stats(tb, repeats, &med, &mn);
-    if (jt_mesh_from_arrays(s.xyz, s.nv, s.tri, s.nt, s.part, s.names, s.n_parts, NULL, &js,
-                            &err) != JT_OK) {
-        fprintf(stderr, "bench_clear: store mesh: %s\n", err.message);
-        return 1;
-    }
+    jh = build_timed(&h, "helicopter", repeats, &med, &bytes);
+    long long store_bytes;
+    js = build_timed(&s, "store", 1, &unused, &store_bytes);
     const jt_mesh_report *rh = jt_mesh_get_report(jh), *rs = jt_mesh_get_report(js);
     printf("meshes: helicopter %d triangles kept, %d parts, %d open edges; store %d triangles, "
            "%d parts\n",
@@ -949,23 +1003,7 @@ static int dense_main(int target, bool quick)
         bvh_free(&tree);
     }
 #ifdef JT_HAVE_FCL
-    for (int r = 0; r < repeats; r++) {
-        size_t m0 = heap_in_use();
-        double t1 = bench_now();
-        fcl_ref_model *m = fcl_ref_model_new(h.xyz, h.nv, h.tri, h.nt);
-        tb[r] = bench_now() - t1;
-        bytes = (long long)heap_in_use() - (long long)m0;
-        if (m == NULL) {
-            fprintf(stderr, "bench_clear: FCL refused the helicopter\n");
-            return 1;
-        }
-        if (r + 1 < repeats) {
-            fcl_ref_model_free(m);
-        } else {
-            fh = m;
-        }
-    }
-    bench_stats(tb, repeats, &med, &mn);
+    fh = fcl_timed(&h, repeats, &med, &bytes);
     printf("  build helicopter  fcl      %8.1f ms (%.2f s per 1M triangles), %.1f bytes per "
            "triangle (mallinfo2, BVHModel<OBBRSS>)\n",
            1e3 * med, med * 1e6 / h.nt, (double)bytes / h.nt);
@@ -999,14 +1037,7 @@ static int dense_main(int target, bool quick)
     grid_free(&grid);
     free(traj);
     free(rnd);
-    jt_mesh_destroy(jh);
-    jt_mesh_destroy(js);
-#ifdef JT_HAVE_FCL
-    fcl_ref_model_free(fh);
-    fcl_ref_model_free(fs);
-#endif
-    gm_free(&h);
-    gm_free(&s);
+    teardown(&h, &s);
     return 0;
 }
 
@@ -1037,28 +1068,10 @@ int main(int argc, char **argv)
     make_helicopter(&h);
     make_tank(&s);
     jt_error err;
-    double tb[REPEATS], med, mn;
-    for (int r = 0; r < REPEATS; r++) {
-        double t0 = bench_now();
-        jt_mesh *m;
-        if (jt_mesh_from_arrays(h.xyz, h.nv, h.tri, h.nt, h.part, h.names, h.n_parts, NULL, &m,
-                                &err) != JT_OK) {
-            fprintf(stderr, "bench_clear: helicopter mesh: %s\n", err.message);
-            return 1;
-        }
-        tb[r] = bench_now() - t0;
-        if (r + 1 < REPEATS) {
-            jt_mesh_destroy(m);
-        } else {
-            jh = m;
-        }
-    }
-    bench_stats(tb, REPEATS, &med, &mn);
-    if (jt_mesh_from_arrays(s.xyz, s.nv, s.tri, s.nt, s.part, s.names, s.n_parts, NULL, &js,
-                            &err) != JT_OK) {
-        fprintf(stderr, "bench_clear: store mesh: %s\n", err.message);
-        return 1;
-    }
+    double med, unused;
+    long long bytes;
+    jh = build_timed(&h, "helicopter", REPEATS, &med, &bytes);
+    js = build_timed(&s, "store", 1, &unused, &bytes);
     const jt_mesh_report *rh = jt_mesh_get_report(jh), *rs = jt_mesh_get_report(js);
     printf("helicopter (ROBIN x %.0f + pylons, wings, skids) %d triangles, %d parts, %d open "
            "edges; store (tank + fins) %d triangles, %d parts\n",
@@ -1069,21 +1082,7 @@ int main(int argc, char **argv)
     printf("  build helicopter          jettison %8.1f ms (jt_mesh_from_arrays: weld, checks, BVH)",
            1e3 * med);
 #ifdef JT_HAVE_FCL
-    for (int r = 0; r < REPEATS; r++) {
-        double t0 = bench_now();
-        fcl_ref_model *m = fcl_ref_model_new(h.xyz, h.nv, h.tri, h.nt);
-        tb[r] = bench_now() - t0;
-        if (m == NULL) {
-            fprintf(stderr, "bench_clear: FCL refused the helicopter\n");
-            return 1;
-        }
-        if (r + 1 < REPEATS) {
-            fcl_ref_model_free(m);
-        } else {
-            fh = m;
-        }
-    }
-    bench_stats(tb, REPEATS, &med, &mn);
+    fh = fcl_timed(&h, REPEATS, &med, &bytes);
     printf("  fcl %8.1f ms (BVHModel<OBBRSS>)", 1e3 * med);
     fs = fcl_ref_model_new(s.xyz, s.nv, s.tri, s.nt);
     printf("\n  FCL %s\n", fcl_ref_version());
@@ -1111,17 +1110,6 @@ int main(int argc, char **argv)
     pose_set("random", rnd, N_RAND, false);
     free(traj);
     free(rnd);
-    jt_mesh_destroy(jh);
-    jt_mesh_destroy(js);
-#ifdef JT_HAVE_FCL
-    fcl_ref_model_free(fh);
-    fcl_ref_model_free(fs);
-#endif
-    free(h.xyz);
-    free(h.tri);
-    free(h.part);
-    free(s.xyz);
-    free(s.tri);
-    free(s.part);
+    teardown(&h, &s);
     return 0;
 }

@@ -3,7 +3,7 @@
  * slide along the fuselage (each pose placed with jt_clear_query), and the independent count of
  * "near pairs" (triangle pairs within 1 mm of the exact distance) by a uniform hash grid.
  * Header-only, static functions, as bench_common.h; included by bench_clear.c after its gmesh
- * helpers (gmesh, gm_part, gm_tube, ellipsoid_ring, fin), which it uses.
+ * helpers (gmesh, gm_part, gm_tube, gm_caps, ellipsoid_ring, fin), which it uses.
  *
  * The helicopter (x aft from the nose, y right, z up, metres): a fuselage of super-ellipse
  * sections varying smoothly along x (half-width and half-height sqrt(sin(pi u^0.7)) of the
@@ -114,12 +114,7 @@ static void dense_tube_mesh(gmesh *g, const double *xyz, int n_st, int n_ar, con
             }
         }
     }
-    int c0 = gm_v(g, cap0[0], cap0[1], cap0[2]), c1 = gm_v(g, cap1[0], cap1[1], cap1[2]);
-    for (int k = 0; k < n_ar; k++) {
-        int k1 = (k + 1) % n_ar;
-        gm_t(g, c0, base + k1, base + k);
-        gm_t(g, c1, base + (n_st - 1) * n_ar + k, base + (n_st - 1) * n_ar + k1);
-    }
+    gm_caps(g, base, n_st, n_ar, cap0, cap1);
     gm_orient(g, first);
 }
 
@@ -322,14 +317,7 @@ static void gm_edges(const gmesh *g, double *max_edge, double *mean_edge)
  * its four fins at 8 x 8 per face. */
 static void dense_tank(gmesh *g)
 {
-    ellipsoid_ctx e = {TANK_A, TANK_C, 100, 85};
-    gm_part(g, "tank");
-    double cap0[3] = {-TANK_A, 0, 0}, cap1[3] = {TANK_A, 0, 0};
-    gm_tube(g, &e, ellipsoid_ring, e.n_st, e.n_ar, cap0, cap1);
-    gm_part(g, "fins");
-    for (int k = 0; k < 4; k++) {
-        fin(g, 1.0, 1.45, 0.12, 0.38, 0.006, JT_PI / 4 + k * JT_PI / 2, 8);
-    }
+    make_tank_at(g, 100, 85);
 }
 
 /* ---- the slide ------------------------------------------------------------------------------ */
