@@ -418,7 +418,9 @@ jt_status bvh_build(const double *xyz, const int *tris, const int *tri_part, int
     free(pad);
     if (st == JT_OK) { /* give back the nodes a tree of several triangles per leaf left unused */
         bvh_node *fit = realloc(out->nodes, (size_t)out->n_nodes * sizeof *fit);
-        out->nodes = fit != NULL ? fit : out->nodes;
+        if (fit != NULL) {
+            out->nodes = fit;
+        }
     }
     if (st != JT_OK) {
         bvh_free(out);
