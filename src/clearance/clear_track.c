@@ -17,8 +17,9 @@
  * Coarsening. The front only ever splits; once the store has moved on, the split pairs behind
  * it are tested more often than their parents would be. The tracker starts afresh (a walk from
  * the roots, which leaves a front just as fine as this pose needs) when a query costs more than
- * the last fresh walk did, when the front has grown to four times that walk's, or when the pose
- * jumps farther than B's radius.
+ * half the last fresh walk, every FRESH_EVERY queries, when the front has grown to four times
+ * that walk's, when the pose jumps farther than B's radius, or when the skip lists change.
+ * WITHIN queries are answered from the roots and leave the front as it was.
  *
  * Rounding. The travel is padded against the rounding of the motion bound, and a stale bound
  * against that of lb + T_at; a pair tested at this pose (T_at = T) keeps its own bound. */
