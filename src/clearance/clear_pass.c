@@ -145,38 +145,97 @@ static int candidate(const clear_walker *w, const series *s, int i0, double belo
     return best;
 }
 
-/* Golden-section search of part p's exact distance over [a, b], to time_tol. */
-static jt_status refine_pass(clear_walker *w, int p, double a, double b, jt_clear_event *best,
-                             jt_error *err)
+/* Brent's search for a minimum (R. P. Brent, Algorithms for Minimization without Derivatives,
+ * 1973, ch. 5): a parabola through the three best points so far where its step is trusted
+ * (inside the bracket, and less than half the step before last, so that it converges), a
+ * golden-section step into the larger side otherwise. A smooth minimum takes a few parabolic
+ * steps where golden sections alone take log(width / tol) / log(1.618). */
+typedef struct brent {
+    double a, b;      /* the bracket */
+    double x, w, v;   /* the best point, the second best, the one before it */
+    double fx, fw, fv;
+    double step, before; /* the last step, the one before */
+} brent;
+
+/* The next point to ask, at least tol from x; false once the minimum is within 2 tol of x. */
+static bool brent_next(brent *s, double tol, double *u)
 {
-    const double g = 0.5 * (sqrt(5.0) - 1.0);
-    int sa = -1, sb = -1;
-    double x[2] = {b - g * (b - a), a + g * (b - a)}, f[2];
+    const double c = 0.5 * (3.0 - sqrt(5.0));
+    double m = 0.5 * (s->a + s->b);
+    if (fabs(s->x - m) <= 2.0 * tol - 0.5 * (s->b - s->a)) {
+        return false;
+    }
+    double p = 0.0, q = 0.0, e = s->before;
+    if (fabs(e) > tol) { /* the parabola through (x, w, v): its vertex at x + p / q */
+        double r = (s->x - s->w) * (s->fx - s->fv);
+        q = (s->x - s->v) * (s->fx - s->fw);
+        p = (s->x - s->v) * q - (s->x - s->w) * r;
+        q = 2.0 * (q - r);
+        p = q > 0.0 ? -p : p;
+        q = fabs(q);
+        s->before = s->step;
+    }
+    if (fabs(p) < fabs(0.5 * q * e) && p > q * (s->a - s->x) && p < q * (s->b - s->x)) {
+        s->step = p / q;
+        double to = s->x + s->step;
+        if (to - s->a < 2.0 * tol || s->b - to < 2.0 * tol) { /* not onto the bracket's ends */
+            s->step = s->x < m ? tol : -tol;
+        }
+    } else {
+        s->before = (s->x < m ? s->b : s->a) - s->x;
+        s->step = c * s->before;
+    }
+    *u = s->x + (fabs(s->step) >= tol ? s->step : s->step > 0.0 ? tol : -tol);
+    return true;
+}
+
+/* The bracket and the three best points after f(u) = fu. */
+static void brent_take(brent *s, double u, double fu)
+{
+    if (fu <= s->fx) {
+        *(u < s->x ? &s->b : &s->a) = s->x;
+        s->v = s->w, s->fv = s->fw;
+        s->w = s->x, s->fw = s->fx;
+        s->x = u, s->fx = fu;
+        return;
+    }
+    *(u < s->x ? &s->a : &s->b) = u;
+    if (fu <= s->fw || s->w == s->x) {
+        s->v = s->w, s->fv = s->fw;
+        s->w = u, s->fw = fu;
+    } else if (fu <= s->fv || s->v == s->x || s->v == s->w) {
+        s->v = u, s->fv = fu;
+    }
+}
+
+/* Part p's exact distance at t into *f; *best kept the least. */
+static jt_status pass_distance(clear_walker *w, int p, double t, int *sa, int *sb, double *f,
+                               jt_clear_event *best, jt_error *err)
+{
     jt_clear_result q;
-    for (int i = 0; i < 2; i++) {
-        jt_status st = clear_query_part(w, p, x[i], &sa, &sb, 0, 0, &q, err);
-        if (st != JT_OK) {
-            return st;
-        }
-        f[i] = q.distance;
-        *best = q.distance < best->distance ? clear_event_of(&q, x[i]) : *best;
+    jt_status st = clear_query_part(w, p, t, sa, sb, 0, 0, &q, err);
+    if (st == JT_OK) {
+        *f = q.distance;
+        *best = q.distance < best->distance ? clear_event_of(&q, t) : *best;
     }
-    while (b - a > w->o->time_tol) {
-        int keep_left = f[0] <= f[1]; /* the minimum is in [a, x1], or in [x0, b] */
-        if (keep_left) {
-            b = x[1], x[1] = x[0], f[1] = f[0], x[0] = b - g * (b - a);
-        } else {
-            a = x[0], x[0] = x[1], f[0] = f[1], x[1] = a + g * (b - a);
-        }
-        int i = keep_left ? 0 : 1;
-        jt_status st = clear_query_part(w, p, x[i], &sa, &sb, 0, 0, &q, err);
-        if (st != JT_OK) {
-            return st;
-        }
-        f[i] = q.distance;
-        *best = q.distance < best->distance ? clear_event_of(&q, x[i]) : *best;
+    return st;
+}
+
+/* Part p's exact distance searched over [a, b] from t0 (its series' dip), to time_tol: the
+ * minimum ends within time_tol / 2 of the best time asked. */
+static jt_status refine_pass(clear_walker *w, int p, double a, double b, double t0,
+                             jt_clear_event *best, jt_error *err)
+{
+    int sa = -1, sb = -1;
+    brent s = {.a = a, .b = b, .x = t0, .w = t0, .v = t0};
+    jt_status st = pass_distance(w, p, t0, &sa, &sb, &s.fx, best, err);
+    s.fw = s.fv = s.fx;
+    double u = t0, fu = 0.0;
+    while (st == JT_OK && brent_next(&s, 0.25 * w->o->time_tol, &u)) {
+        st = pass_distance(w, p, u, &sa, &sb, &fu, best, err);
+        brent_take(&s, u, fu);
     }
-    return JT_OK;
+    return st;
 }
 
 /* A candidate at s's sample j of part p, refined; the part's and the overall pass updated. */
@@ -185,7 +244,7 @@ static jt_status take_candidate(clear_walker *w, int p, const series *s, int j,
 {
     jt_clear_part_result *q = &r->parts[p];
     jt_clear_event best = s->ev[j];
-    jt_status st = refine_pass(w, p, s->t[j - 1], s->t[j + 1], &best, err);
+    jt_status st = refine_pass(w, p, s->t[j - 1], s->t[j + 1], s->t[j], &best, err);
     if (st == JT_OK && (!q->passed || best.distance < q->pass.distance)) {
         q->passed = true;
         q->pass = best;

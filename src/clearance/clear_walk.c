@@ -150,8 +150,8 @@ static void hold_margin(clear_part_walk *pw, jt_clear_part_result *res, const jt
     }
 }
 
-/* A part's first check, at its start (exact): its distance then decides how its margin is
- * held. */
+/* A part's first check, at its start (exact within its margin, else to distance_tol): its
+ * distance then decides how its margin is held. */
 static void start_part(const clear_walker *w, clear_part_walk *pw, jt_clear_part_result *res,
                        double d)
 {
@@ -221,16 +221,25 @@ static jt_status keep_check(clear_part_walk *pw, clear_check c, jt_error *err)
     return JT_OK;
 }
 
-/* The query of a check: to a quarter of the last gap, exact at the start, again exactly when
- * the band leaves a contact or the margin rule undecided. */
+/* Does a part's first check, in [lo, hi], leave its start undecided? Within its margin it
+ * recedes from its exact start (less distance_tol); beyond it the mode is the exact one's. */
+static bool start_undecided(const jt_clear_part_result *res, double lo)
+{
+    return res->margin_distance > 0 && lo < res->margin_distance;
+}
+
+/* The query of a check: to a quarter of the last gap (the first to distance_tol), again
+ * exactly when the band leaves a contact, the start or the margin rule undecided. */
 static jt_status check_query(clear_walker *w, clear_part_walk *pw,
                              const jt_clear_part_result *res, double t, jt_clear_result *q,
                              double *lo, jt_error *err)
 {
-    double tol = pw->n_checks > 0 ? 0.25 * fmax(pw->lo - level_below(pw, res), 0.0) : 0.0;
+    bool first = pw->n_checks == 0;
+    double tol = first ? w->o->distance_tol : 0.25 * fmax(pw->lo - level_below(pw, res), 0.0);
     jt_status st = clear_query_part(w, pw->part, t, &pw->seed_a, &pw->seed_b, tol, 0, q, err);
     *lo = q->colliding ? 0.0 : q->distance - tol;
-    bool again = tol > 0 && !q->colliding && (*lo <= 0.0 || undecided(pw, res, *lo, q->distance));
+    bool open = first ? start_undecided(res, *lo) : undecided(pw, res, *lo, q->distance);
+    bool again = tol > 0 && !q->colliding && (*lo <= 0.0 || open);
     if (st == JT_OK && again) {
         st = clear_query_part(w, pw->part, t, &pw->seed_a, &pw->seed_b, 0, 0, q, err);
         *lo = q->colliding ? 0.0 : q->distance;

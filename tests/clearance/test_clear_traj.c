@@ -550,6 +550,19 @@ static void test_closest_pass(void **state)
     assert_close(res.pass.t, PASS_T, dt);
     printf("pass: %.6f m at %.5f s (analytic %.6f at %.5f; faceting %.2g m, time to %.2g s), "
            "%ld checks\n", res.pass.distance, res.pass.t, d, PASS_T, facet, dt, res.checks);
+    /* the search finds the plate's least exact distance over a grid of 2001 times around t*
+     * to its time_tol / 2 (d'' = v^2 / b there: 1.7e-8 m at 5e-5 s) */
+    jt_clear_opts plate_only = jt_clear_opts_default();
+    bool skip_pylon[2] = {false, true};
+    plate_only.skip_a = skip_pylon;
+    double grid_min = INFINITY;
+    for (int i = 0; i <= 2000; i++) {
+        jt_pose pose = jt_clear_motion_pose(&tr, o.store.cg_body, PASS_T - 0.01 + 1e-5 * i);
+        jt_clear_result q;
+        assert_int_equal(jt_clear_query(heli, store, &pose, &plate_only, &q, &err), JT_OK);
+        grid_min = fmin(grid_min, q.distance);
+    }
+    assert_true(res.pass.distance <= grid_min + 2e-8);
     /* the pylon, nearer then, has none; the history follows the nearest part */
     assert_false(res.parts[pylon].passed);
     int k = (int)lround(PASS_T / o.series_dt);
@@ -560,6 +573,62 @@ static void test_closest_pass(void **state)
     o.pass_range = 0.4;
     assert_int_equal(jt_clear_trajectory(heli, store, &tr, &o, &res, &err), JT_OK);
     assert_false(res.passed);
+    jt_clear_traj_result_free(&res);
+    jt_rel_motion_free(&tr);
+    jt_mesh_destroy(heli);
+    jt_mesh_destroy(store);
+}
+
+/* A part's first check is asked to distance_tol, but a part that starts within its margin
+ * recedes from its exact start: a start within 1 mm of the margin is asked again exactly. The
+ * sphere (64 bands) starts over a plate at an attitude where a query to distance_tol lands
+ * above the margin and the exact distance below it: the mode taken from the first answer
+ * would hold the margin (a violation at once, or none at all) instead of receding. */
+static void test_start_near_margin(void **state)
+{
+    (void)state;
+    static scene h, b;
+    scene_clear(&h);
+    scene_clear(&b);
+    const jt_vec3 plate[4] = {{-2, -2, 0}, {2, -2, 0}, {2, 2, 0}, {-2, 2, 0}};
+    scene_quad(&h, scene_part(&h, "plate"), plate);
+    scene_sphere(&b, scene_part(&b, "sphere"), 0.1, 64);
+    jt_mesh *heli = scene_mesh(&h), *store = scene_mesh(&b);
+    jt_rel_motion tr = straight(jt_vec3_make(0, 0, -0.2), jt_vec3_make(0, 0, -1), 0.5, 51);
+    jt_clear_traj_opts o = opts_for(5, 0.02, 0.02, 0.02);
+    jt_error err = {0};
+    double exact = 0, toleranced = 0;
+    for (int k = 0; k < 200 && !(toleranced > exact + 1e-5); k++) { /* an attitude that shows it */
+        double a = 0.0137 * k;
+        jt_quat q = {cos(a), sin(a) * 0.6, sin(a) * 0.8, 0};
+        for (int i = 0; i < tr.n; i++) {
+            tr.samples[i].q_heli_from_store = q;
+        }
+        jt_pose pose = jt_clear_motion_pose(&tr, o.store.cg_body, 0);
+        jt_clear_opts qo = jt_clear_opts_default();
+        jt_clear_result r;
+        assert_int_equal(jt_clear_query(heli, store, &pose, &qo, &r, &err), JT_OK);
+        exact = r.distance;
+        qo.tolerance = o.distance_tol;
+        assert_int_equal(jt_clear_query(heli, store, &pose, &qo, &r, &err), JT_OK);
+        toleranced = r.distance;
+    }
+    assert_true(toleranced > exact + 1e-5);
+    o.margin = 0.5 * (exact + toleranced);
+    jt_clear_traj_result res;
+    assert_int_equal(jt_clear_trajectory(heli, store, &tr, &o, &res, &err), JT_OK);
+    assert_true(res.parts[0].receding);
+    assert_true(res.parts[0].d_start == exact);
+    assert_int_equal(res.verdict, JT_CLEAR_CLEAR); /* it rises away: never below its floor */
+    assert_false(res.margin_violated);
+    jt_clear_traj_result_free(&res);
+    /* beyond the margin by more than distance_tol: held, d_start to distance_tol */
+    o.margin = exact - 2 * o.distance_tol;
+    assert_int_equal(jt_clear_trajectory(heli, store, &tr, &o, &res, &err), JT_OK);
+    assert_false(res.parts[0].receding);
+    assert_true(res.parts[0].d_start >= exact && res.parts[0].d_start <= exact + o.distance_tol);
+    printf("start %.9f m exact, %.9f to 1 mm; held from %.9f m\n", exact, toleranced,
+           res.parts[0].d_start);
     jt_clear_traj_result_free(&res);
     jt_rel_motion_free(&tr);
     jt_mesh_destroy(heli);
@@ -679,6 +748,7 @@ int main(void)
         cmocka_unit_test(test_hang_up_and_undetermined),
         cmocka_unit_test(test_recontact),
         cmocka_unit_test(test_closest_pass),
+        cmocka_unit_test(test_start_near_margin),
         cmocka_unit_test(test_part_margins),
         cmocka_unit_test(test_segment_bounds),
     };
