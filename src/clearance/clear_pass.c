@@ -209,11 +209,11 @@ static void brent_take(brent *s, double u, double fu)
 }
 
 /* Part p's exact distance at t into *f; *best kept the least. */
-static jt_status pass_distance(clear_walker *w, int p, double t, int *sa, int *sb, double *f,
-                               jt_clear_event *best, jt_error *err)
+static jt_status pass_distance(clear_walker *w, jt_clear_tracker *tracker, int p, double t,
+                               double *f, jt_clear_event *best, jt_error *err)
 {
     jt_clear_result q;
-    jt_status st = clear_query_part(w, p, t, sa, sb, 0, 0, &q, err);
+    jt_status st = clear_query_tracked(w, tracker, p, t, &q, err);
     if (st == JT_OK) {
         *f = q.distance;
         *best = q.distance < best->distance ? clear_event_of(&q, t) : *best;
@@ -222,19 +222,22 @@ static jt_status pass_distance(clear_walker *w, int p, double t, int *sa, int *s
 }
 
 /* Part p's exact distance searched over [a, b] from t0 (its series' dip), to time_tol: the
- * minimum ends within time_tol / 2 of the best time asked. */
+ * minimum ends within time_tol / 2 of the best time asked. One tracker follows the search
+ * (exact answers do not depend on it; on the example these queries take 10 % less). */
 static jt_status refine_pass(clear_walker *w, int p, double a, double b, double t0,
                              jt_clear_event *best, jt_error *err)
 {
-    int sa = -1, sb = -1;
+    jt_clear_tracker *tracker = NULL;
+    jt_status st = jt_clear_tracker_create(w->a, w->b, &tracker, err);
     brent s = {.a = a, .b = b, .x = t0, .w = t0, .v = t0};
-    jt_status st = pass_distance(w, p, t0, &sa, &sb, &s.fx, best, err);
+    st = st == JT_OK ? pass_distance(w, tracker, p, t0, &s.fx, best, err) : st;
     s.fw = s.fv = s.fx;
     double u = t0, fu = 0.0;
     while (st == JT_OK && brent_next(&s, 0.25 * w->o->time_tol, &u)) {
-        st = pass_distance(w, p, u, &sa, &sb, &fu, best, err);
+        st = pass_distance(w, tracker, p, u, &fu, best, err);
         brent_take(&s, u, fu);
     }
+    jt_clear_tracker_destroy(tracker);
     return st;
 }
 

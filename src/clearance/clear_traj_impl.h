@@ -41,6 +41,10 @@ typedef struct clear_part_walk {
     int n_checks, cap;
 } clear_part_walk;
 
+/* An exact distance query of part p at t through a tracker (the poses of a search, near one
+ * another: the pairs they pruned stay pruned). */
+jt_status clear_query_tracked(clear_walker *w, jt_clear_tracker *tracker, int p, double t,
+                              jt_clear_result *out, jt_error *err);
 /* One exact (tol 0, 0) or toleranced distance query of part p at t; seeds updated. */
 jt_status clear_query_part(clear_walker *w, int p, double t, int *seed_a, int *seed_b,
                            double tol_abs, double tol_rel, jt_clear_result *out, jt_error *err);

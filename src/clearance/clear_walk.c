@@ -52,6 +52,16 @@ jt_status clear_query_part(clear_walker *w, int p, double t, int *seed_a, int *s
     return st;
 }
 
+jt_status clear_query_tracked(clear_walker *w, jt_clear_tracker *tracker, int p, double t,
+                              jt_clear_result *out, jt_error *err)
+{
+    jt_pose pose = jt_clear_motion_pose(w->motion, w->o->store.cg_body, t);
+    jt_clear_opts q = jt_clear_opts_default();
+    q.skip_a = w->masks + (size_t)p * (size_t)w->a->n_parts;
+    w->checks++;
+    return jt_clear_tracker_query(tracker, &pose, &q, out, err);
+}
+
 /* The sample interval holding t: k with s[k].t <= t < s[k + 1].t (the last one at the end). */
 static int segment_of(const clear_walker *w, double t)
 {
