@@ -327,6 +327,79 @@ static double nearest_value(const series *all, double t, int p, jt_clear_event *
     return all->d[k];
 }
 
+/* ---- a part that surely only recedes or closes ------------------------------------------- */
+
+/* The coarse queries of a monotony proof: this many times the series' tolerance (bench_envelope's
+ * phase B per state with 2, 4 and 8: 22.8, 21.7 and 25.4 ms; looser bands prove less) */
+#define COARSE_FACTOR 4.0
+
+/* The most a series value can be, for a distance at most hi: a query to max(tol, rel s)
+ * answers s <= d + max(tol, rel s) (clear_query.c prunes below s - max(tol, rel s)). */
+static double series_high(const clear_walker *w, double hi)
+{
+    return fmax(hi + w->o->history_tol, hi / (1.0 - w->o->history_rel_tol));
+}
+
+/* Part p's distance at t in [*lo, *hi], to COARSE_FACTOR times the series' tolerance (or the
+ * history's own value, where p was the nearest part). */
+static jt_status coarse_band(clear_walker *w, int p, const series *all, double t, int *sa,
+                             int *sb, double *lo, double *hi, jt_error *err)
+{
+    jt_clear_event ev;
+    double d = nearest_value(all, t, p, &ev), tol = w->o->history_tol,
+           rel = w->o->history_rel_tol;
+    if (isnan(d)) {
+        jt_clear_result q;
+        tol *= COARSE_FACTOR, rel *= COARSE_FACTOR;
+        jt_status st = clear_query_part(w, p, t, sa, sb, tol, rel, &q, err);
+        if (st != JT_OK) {
+            return st;
+        }
+        d = q.colliding ? 0.0 : q.distance;
+    }
+    *hi = d;
+    *lo = d - fmax(tol, rel * d);
+    return JT_OK;
+}
+
+/* Is part p's distance on s's times surely strictly monotone, each sample beyond the most the
+ * one before can read in the series? Then its series there rises (or falls) at every interior
+ * sample, wherever its toleranced values land and whichever samples it skips, so it holds no
+ * dip and the window needs no series. Only interior samples can be dips: a rise need not be
+ * shown into the last sample (nor the last sample asked), a fall not out of the first; that
+ * matters, the window's edges being off the series' step. Told on bands from coarser queries,
+ * stopped once neither can hold (a part that may turn is then sampled as before). */
+static jt_status surely_monotone(clear_walker *w, int p, const series *all, const series *s,
+                                 bool *yes, jt_error *err)
+{
+    int sa = -1, sb = -1, n = s->n;
+    bool rises = true, falls = true;
+    double lo0 = 0.0, hi0 = 0.0;
+    *yes = n <= 2; /* no interior sample */
+    if (n <= 2 || COARSE_FACTOR * w->o->history_rel_tol >= 1.0) {
+        return JT_OK; /* (else the coarse tolerance would be no tolerance) */
+    }
+    for (int k = 0; k < n && (rises || falls); k++) {
+        double lo1, hi1;
+        jt_status st = coarse_band(w, p, all, s->t[k], &sa, &sb, &lo1, &hi1, err);
+        if (st != JT_OK) {
+            return st;
+        }
+        /* beyond the most the other sample reads, by more than the bounds' rounding too */
+        bool up = k > 0 && lo1 > series_high(w, hi0) * (1 + 1e-9);
+        bool down = k > 0 && lo0 > series_high(w, hi1) * (1 + 1e-9);
+        rises = rises && (k == 0 || up);
+        falls = falls && (k <= 1 || down);
+        if (rises && k == n - 2) {
+            *yes = true; /* rises up to the last interior sample */
+            return JT_OK;
+        }
+        lo0 = lo1, hi0 = hi1;
+    }
+    *yes = falls;
+    return JT_OK;
+}
+
 /* Part p's distances on s's times, but not where the speed bound keeps it above `below` from
  * the last sample: no pass below it can be there (a dip in [below - distance_tol, below) may be
  * missed: within the pass's tolerance). The sample that starts a skip stays, as the series' wall
@@ -417,10 +490,11 @@ static double pass_bound(const clear_walker *w, const jt_clear_traj_result *r)
     return fmin(r->passed ? r->pass.distance : INFINITY, w->o->pass_range);
 }
 
-/* Part p searched where it may pass below min(pass_bound, cap); *found when it did. */
+/* Part p searched where it may pass below min(pass_bound, cap); *found when it did. A part
+ * whose walk shows no dip (monotone) is first tried for a proof that a window holds none. */
 static jt_status search_part(clear_walker *w, const clear_part_walk *pw, const series *all,
-                             jt_clear_traj_result *r, int p, double cap, bool *found,
-                             jt_error *err)
+                             jt_clear_traj_result *r, int p, double cap, bool monotone,
+                             bool *found, jt_error *err)
 {
     enum { MAX_WINDOWS = 64 };
     double lo[MAX_WINDOWS], hi[MAX_WINDOWS], below = fmin(pass_bound(w, r), cap);
@@ -429,9 +503,11 @@ static jt_status search_part(clear_walker *w, const clear_part_walk *pw, const s
     *found = false;
     for (int k = 0; k < nw && st == JT_OK; k++) {
         series s = {0};
+        bool none = false;
         st = window_times(w, all, lo[k], hi[k], &s, err);
-        st = st == JT_OK ? sample_part(w, p, below, all, &s, err) : st;
-        int j = st == JT_OK ? candidate(w, &s, 0, below) : -1;
+        st = st == JT_OK && monotone ? surely_monotone(w, p, all, &s, &none, err) : st;
+        st = st == JT_OK && !none ? sample_part(w, p, below, all, &s, err) : st;
+        int j = st == JT_OK && !none ? candidate(w, &s, 0, below) : -1;
         st = j >= 0 ? take_candidate(w, p, &s, j, r, err) : st;
         *found = *found || j >= 0;
         below = fmin(pass_bound(w, r), cap);
@@ -456,9 +532,9 @@ static jt_status part_passes(clear_walker *w, const clear_part_walk *pw, const s
         if (!r->parts[p].checked) {
             continue;
         }
-        st = search_part(w, pw, all, r, p, cap, &found, err);
+        st = search_part(w, pw, all, r, p, cap, !isfinite(key[p]), &found, err);
         if (st == JT_OK && !found && cap < pass_bound(w, r)) {
-            st = search_part(w, pw, all, r, p, INFINITY, &found, err);
+            st = search_part(w, pw, all, r, p, INFINITY, false, &found, err);
         }
     }
     free(order);

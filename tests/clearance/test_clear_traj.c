@@ -579,6 +579,55 @@ static void test_closest_pass(void **state)
     jt_mesh_destroy(store);
 }
 
+/* Shallow passes, where a part's series is first tried for a proof that it only recedes or
+ * closes (clear_pass.c, surely_monotone): the sphere at v = 0.5 m/s past the plate's corner at
+ * b, the trajectory only as long as gives a dip `depth` deep on either side, the receding
+ * pylon nearer all along (so the history shows no dip). The plate's walk makes a check or two
+ * (its gap / speed is longer than the flight) and shows no dip, so the proof is tried, and near
+ * the corner the distance changes by less than the coarse bands: the proof must fail there and
+ * the series find the pass (the pylon's proof holds: it has none). */
+static void test_shallow_pass(void **state)
+{
+    (void)state;
+    static scene h, b;
+    const double v = 0.5, r = 0.1, depths[4] = {0.008, 0.012, 0.02, 0.05}, dists[2] = {0.4, 0.6};
+    for (int i = 0; i < 8; i++) {
+        double dist = dists[i / 4], depth = depths[i % 4];
+        double half = sqrt((dist + depth) * (dist + depth) - dist * dist) / v; /* s to t* */
+        scene_clear(&h);
+        scene_clear(&b);
+        int plate = scene_part(&h, "plate"), pylon = scene_part(&h, "pylon");
+        const jt_vec3 corners[4] = {{0, 0, 0}, {0.5, 0.5, 0}, {0, 1, 0}, {-0.5, 0.5, 0}};
+        scene_quad(&h, plate, corners);
+        double face = -v * half - r - 0.05; /* the pylon's +x face, 5 cm from the sphere */
+        scene_box(&h, pylon, jt_vec3_make(face - 0.1, -dist - 0.05, -0.05),
+                  jt_vec3_make(face, -dist + 0.05, 0.05));
+        scene_sphere(&b, scene_part(&b, "sphere"), r, 64);
+        jt_mesh *heli = scene_mesh(&h), *store = scene_mesh(&b);
+        int n = (int)ceil(2 * half / 0.01) + 1;
+        jt_rel_motion tr = straight(jt_vec3_make(-v * half, -dist, 0), jt_vec3_make(v, 0, 0),
+                                    2 * half, n);
+        jt_clear_traj_opts o = opts_for(5, 0.02, 0.02, 0.02);
+        o.history_tol = 1e-3;
+        o.history_rel_tol = 0.005;
+        jt_clear_traj_result res;
+        jt_error err = {0};
+        assert_int_equal(jt_clear_trajectory(heli, store, &tr, &o, &res, &err), JT_OK);
+        double facet = r * (1 - cos(JT_PI / 64)), d = dist - r;
+        assert_true(res.passed);
+        assert_int_equal(res.pass.part_a, plate);
+        assert_true(res.pass.distance >= d - 1e-12 &&
+                    res.pass.distance <= d + facet + o.distance_tol);
+        assert_false(res.parts[pylon].passed);
+        printf("pass %.3f m, %.0f mm deep: found %.6f m, %ld checks\n", d, 1e3 * depth,
+               res.pass.distance, res.checks);
+        jt_clear_traj_result_free(&res);
+        jt_rel_motion_free(&tr);
+        jt_mesh_destroy(heli);
+        jt_mesh_destroy(store);
+    }
+}
+
 /* A part's first check is asked to distance_tol, but a part that starts within its margin
  * recedes from its exact start: a start within 1 mm of the margin is asked again exactly. The
  * sphere (64 bands) starts over a plate at an attitude where a query to distance_tol lands
@@ -748,6 +797,7 @@ int main(void)
         cmocka_unit_test(test_hang_up_and_undetermined),
         cmocka_unit_test(test_recontact),
         cmocka_unit_test(test_closest_pass),
+        cmocka_unit_test(test_shallow_pass),
         cmocka_unit_test(test_start_near_margin),
         cmocka_unit_test(test_part_margins),
         cmocka_unit_test(test_segment_bounds),
