@@ -1,16 +1,16 @@
 /* The closest pass (docs/clearance.md, "The closest pass"): the smallest interior local minimum,
  * after t_s, of the distance to any one part, found on distance series every series_dt to the
- * history's tolerance and refined by a golden-section search on the exact distance.
+ * history's tolerance and refined by Brent's search on the exact distance.
  *
  * A dip counts when the distance rises on both sides of it by more than the series' own
  * tolerance and distance_tol (shallower dips are the series' noise). The search is cheap where
- * it can be: first the series of the distance held to (the nearest part at each time, what the
- * history is), whose every such dip is one of its nearest part's; that gives a best pass b.
- * Then each part is sampled on its own only where its walk's checks allow it below
- * min(b, pass_range) (their speed bound says where), so a far part, or one receding from the
- * start, costs nothing; parts that seem to pass something go first, and a part's series skips
- * what its speed bound keeps above the best pass. The series of the distance held to, from
- * t = 0, is the history. */
+ * it can be: each part is sampled on its own only where its walk's checks allow it below the
+ * best pass so far, within pass_range (their speed bound says where), so a far part, or one
+ * receding from the start, costs nothing; parts that seem to pass something go first, a part's
+ * series skips what its speed bound keeps above the best pass, and a window that coarser
+ * queries show to rise or fall throughout is not sampled. The search reads nothing of the
+ * history (the series of the distance held to, from t = 0, made only when it is kept), so a
+ * check finds the same pass with it and without it. */
 #include "clearance/clear_traj_impl.h"
 
 #include "core/util.h"
@@ -309,24 +309,6 @@ static jt_status window_times(const clear_walker *w, const series *all, double l
     return series_alloc(s, n, err);
 }
 
-/* The value of part p at all's sample k, when p was the nearest part there: that pair's
- * distance is within the series' tolerance of p's own (at or above it), so it is not asked
- * again. NAN otherwise. */
-static double nearest_value(const series *all, double t, int p, jt_clear_event *ev)
-{
-    int lo = 0, hi = all->n - 1;
-    while (hi - lo > 1) {
-        int mid = (lo + hi) / 2;
-        *(all->t[mid] <= t ? &lo : &hi) = mid;
-    }
-    int k = all->t[hi] == t ? hi : lo;
-    if (all->n == 0 || all->t[k] != t || all->ev[k].part_a != p) {
-        return NAN;
-    }
-    *ev = all->ev[k];
-    return all->d[k];
-}
-
 /* ---- a part that surely only recedes or closes ------------------------------------------- */
 
 /* The coarse queries of a monotony proof: this many times the series' tolerance (bench_envelope's
@@ -340,23 +322,17 @@ static double series_high(const clear_walker *w, double hi)
     return fmax(hi + w->o->history_tol, hi / (1.0 - w->o->history_rel_tol));
 }
 
-/* Part p's distance at t in [*lo, *hi], to COARSE_FACTOR times the series' tolerance (or the
- * history's own value, where p was the nearest part). */
-static jt_status coarse_band(clear_walker *w, int p, const series *all, double t, int *sa,
-                             int *sb, double *lo, double *hi, jt_error *err)
+/* Part p's distance at t in [*lo, *hi], to COARSE_FACTOR times the series' tolerance. */
+static jt_status coarse_band(clear_walker *w, int p, double t, int *sa, int *sb, double *lo,
+                             double *hi, jt_error *err)
 {
-    jt_clear_event ev;
-    double d = nearest_value(all, t, p, &ev), tol = w->o->history_tol,
-           rel = w->o->history_rel_tol;
-    if (isnan(d)) {
-        jt_clear_result q;
-        tol *= COARSE_FACTOR, rel *= COARSE_FACTOR;
-        jt_status st = clear_query_part(w, p, t, sa, sb, tol, rel, &q, err);
-        if (st != JT_OK) {
-            return st;
-        }
-        d = q.colliding ? 0.0 : q.distance;
+    double tol = COARSE_FACTOR * w->o->history_tol, rel = COARSE_FACTOR * w->o->history_rel_tol;
+    jt_clear_result q;
+    jt_status st = clear_query_part(w, p, t, sa, sb, tol, rel, &q, err);
+    if (st != JT_OK) {
+        return st;
     }
+    double d = q.colliding ? 0.0 : q.distance;
     *hi = d;
     *lo = d - fmax(tol, rel * d);
     return JT_OK;
@@ -369,8 +345,8 @@ static jt_status coarse_band(clear_walker *w, int p, const series *all, double t
  * shown into the last sample (nor the last sample asked), a fall not out of the first; that
  * matters, the window's edges being off the series' step. Told on bands from coarser queries,
  * stopped once neither can hold (a part that may turn is then sampled as before). */
-static jt_status surely_monotone(clear_walker *w, int p, const series *all, const series *s,
-                                 bool *yes, jt_error *err)
+static jt_status surely_monotone(clear_walker *w, int p, const series *s, bool *yes,
+                                 jt_error *err)
 {
     int sa = -1, sb = -1, n = s->n;
     bool rises = true, falls = true;
@@ -381,7 +357,7 @@ static jt_status surely_monotone(clear_walker *w, int p, const series *all, cons
     }
     for (int k = 0; k < n && (rises || falls); k++) {
         double lo1, hi1;
-        jt_status st = coarse_band(w, p, all, s->t[k], &sa, &sb, &lo1, &hi1, err);
+        jt_status st = coarse_band(w, p, s->t[k], &sa, &sb, &lo1, &hi1, err);
         if (st != JT_OK) {
             return st;
         }
@@ -404,8 +380,7 @@ static jt_status surely_monotone(clear_walker *w, int p, const series *all, cons
  * the last sample: no pass below it can be there (a dip in [below - distance_tol, below) may be
  * missed: within the pass's tolerance). The sample that starts a skip stays, as the series' wall
  * there; s is left with the sampled times only. */
-static jt_status sample_part(clear_walker *w, int p, double below, const series *all, series *s,
-                             jt_error *err)
+static jt_status sample_part(clear_walker *w, int p, double below, series *s, jt_error *err)
 {
     int sa = -1, sb = -1, n = 0;
     double skip_until = -INFINITY, t_last = s->t[s->n - 1];
@@ -414,19 +389,14 @@ static jt_status sample_part(clear_walker *w, int p, double below, const series 
         if (s->t[k] < skip_until) {
             continue;
         }
-        jt_clear_event ev;
-        double d = nearest_value(all, s->t[k], p, &ev);
-        if (isnan(d)) {
-            jt_clear_result q;
-            st = clear_query_part(w, p, s->t[k], &sa, &sb, w->o->history_tol,
-                                  w->o->history_rel_tol, &q, err);
-            d = q.colliding ? 0.0 : q.distance;
-            ev = clear_event_of(&q, s->t[k]);
-        }
+        jt_clear_result q;
+        st = clear_query_part(w, p, s->t[k], &sa, &sb, w->o->history_tol, w->o->history_rel_tol,
+                              &q, err);
+        double d = q.colliding ? 0.0 : q.distance;
         double lo = d - tol_at(w, d);
         s->t[n] = s->t[k];
         s->d[n] = d;
-        s->ev[n++] = ev;
+        s->ev[n++] = clear_event_of(&q, s->t[k]);
         double u = clear_speed_bound(w, s->t[k], t_last);
         skip_until = !(lo > below) ? -INFINITY : u > 0.0 ? s->t[k] + (lo - below) / u : INFINITY;
     }
@@ -505,8 +475,8 @@ static jt_status search_part(clear_walker *w, const clear_part_walk *pw, const s
         series s = {0};
         bool none = false;
         st = window_times(w, all, lo[k], hi[k], &s, err);
-        st = st == JT_OK && monotone ? surely_monotone(w, p, all, &s, &none, err) : st;
-        st = st == JT_OK && !none ? sample_part(w, p, below, all, &s, err) : st;
+        st = st == JT_OK && monotone ? surely_monotone(w, p, &s, &none, err) : st;
+        st = st == JT_OK && !none ? sample_part(w, p, below, &s, err) : st;
         int j = st == JT_OK && !none ? candidate(w, &s, 0, below) : -1;
         st = j >= 0 ? take_candidate(w, p, &s, j, r, err) : st;
         *found = *found || j >= 0;
@@ -589,19 +559,12 @@ jt_status clear_find_passes(clear_walker *w, const clear_part_walk *pw, jt_clear
     if (!search && !o->keep_history) {
         return JT_OK;
     }
+    /* the times: from 0 for the history, else from t_s (the same after t_s) */
     series all = {0};
     double from = o->keep_history ? 0.0 : fmin(w->t_s, r->t_end);
     jt_status st = series_times(w, from, r->t_end, &all.t, &all.n, err);
     st = st == JT_OK ? series_alloc(&all, all.n, err) : st;
-    st = st == JT_OK ? sample(w, -1, r, &all, err) : st;
-    int i0 = 0;
-    while (i0 < all.n && all.t[i0] < w->t_s) {
-        i0++;
-    }
-    int j = st == JT_OK && search ? candidate(w, &all, i0, o->pass_range) : -1;
-    if (j >= 0 && all.ev[j].part_a >= 0) {
-        st = take_candidate(w, all.ev[j].part_a, &all, j, r, err);
-    }
+    st = st == JT_OK && o->keep_history ? sample(w, -1, r, &all, err) : st;
     st = st == JT_OK && search ? part_passes(w, pw, &all, r, err) : st;
     if (st == JT_OK && r->passed && r->pass.distance < r->min.distance) {
         r->min = r->pass; /* an exact distance after t_s the minimum's walk did not meet */

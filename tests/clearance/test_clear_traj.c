@@ -563,6 +563,15 @@ static void test_closest_pass(void **state)
         grid_min = fmin(grid_min, q.distance);
     }
     assert_true(res.pass.distance <= grid_min + 2e-8);
+    /* without the history the same pass, to the bit (the search does not read it) */
+    o.keep_history = false;
+    jt_clear_traj_result bare;
+    assert_int_equal(jt_clear_trajectory(heli, store, &tr, &o, &bare, &err), JT_OK);
+    assert_true(bare.passed && bare.pass.distance == res.pass.distance &&
+                bare.pass.t == res.pass.t && bare.pass.part_a == res.pass.part_a);
+    assert_int_equal(bare.n_history, 0);
+    jt_clear_traj_result_free(&bare);
+    o.keep_history = true;
     /* the pylon, nearer then, has none; the history follows the nearest part */
     assert_false(res.parts[pylon].passed);
     int k = (int)lround(PASS_T / o.series_dt);
