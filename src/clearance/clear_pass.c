@@ -433,7 +433,8 @@ static jt_status part_order(const clear_walker *w, const clear_part_walk *pw, in
                             double **key, jt_error *err)
 {
     int np = w->a->n_parts;
-    int *o = malloc(sizeof *o * (size_t)(np > 0 ? np : 1));
+    /* zeroed: clang-tidy cannot follow the insertion below filling every slot */
+    int *o = calloc((size_t)(np > 0 ? np : 1), sizeof *o);
     double *k = malloc(sizeof *k * (size_t)(np > 0 ? np : 1));
     if (o == NULL || k == NULL) {
         free(o);
