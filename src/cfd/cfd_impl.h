@@ -8,8 +8,8 @@
 
 #include <stdio.h>
 
-enum { JT_CFD_MAX_PATCHES = 32, JT_CFD_MAX_PROBES = 256, JT_CFD_MAX_COMMANDS = 16,
-       JT_CFD_MAX_ARGS = 32, JT_CFD_MAX_ENV = 32 };
+enum { JT_CFD_MAX_PATCHES = 32, JT_CFD_MAX_FARFIELD = 8, JT_CFD_MAX_PROBES = 256,
+       JT_CFD_MAX_COMMANDS = 16, JT_CFD_MAX_ARGS = 32, JT_CFD_MAX_ENV = 32 };
 
 /* A program and its arguments, run in a case folder; never handed to a shell. */
 typedef struct jt_cfd_command {
@@ -44,7 +44,8 @@ struct jt_cfd_job {
     jt_cfd_commands commands; /* per case */
     char zero_dir[16];    /* "0" or "0.orig" in the template */
 
-    char farfield[128];
+    int n_farfield;       /* the far-field patches setup rewrites (default: one, "farfield") */
+    char farfield[JT_CFD_MAX_FARFIELD][128];
     int n_patches;
     char patches[JT_CFD_MAX_PATCHES][128];
     double speed, density;

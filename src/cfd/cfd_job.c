@@ -25,7 +25,8 @@ static jt_cfd_job *job_new(void)
     jt_cfd_job *job = calloc(1, sizeof *job);
     if (job != NULL) {
         job->body_from_cfd = jt_mat3_identity();
-        snprintf(job->farfield, sizeof job->farfield, "farfield");
+        snprintf(job->farfield[0], sizeof job->farfield[0], "farfield");
+        job->n_farfield = 1;
     }
     return job;
 }
@@ -427,15 +428,17 @@ static jt_status check_field(const jt_cfd_job *job, const char *field, jt_error 
     if (st != JT_OK) {
         return st;
     }
-    char key[200];
-    snprintf(key, sizeof key, "boundaryField/%s", job->farfield);
-    jt_foam_entry e;
-    st = jt_foam_find(path, t.data, t.len, key, &e, err);
-    if (st == JT_OK && !e.found) {
-        st = jt_fail(err, JT_ERR_INPUT, path, 0, "boundaryField",
-                     "no entry for the far-field patch '%s' (cfd.farfield); name it explicitly "
-                     "(regular expressions and groups are not followed)",
-                     job->farfield);
+    for (int k = 0; k < job->n_farfield && st == JT_OK; k++) {
+        char key[200];
+        snprintf(key, sizeof key, "boundaryField/%s", job->farfield[k]);
+        jt_foam_entry e;
+        st = jt_foam_find(path, t.data, t.len, key, &e, err);
+        if (st == JT_OK && !e.found) {
+            st = jt_fail(err, JT_ERR_INPUT, path, 0, "boundaryField",
+                         "no entry for the far-field patch '%s' (cfd.farfield); name it "
+                         "explicitly (regular expressions and groups are not followed)",
+                         job->farfield[k]);
+        }
     }
     jt_text_free(&t);
     return st;
@@ -526,13 +529,18 @@ static jt_status read_physics(jt_cfd_job *job, const jt_cfg_node *sec, const jt_
 
 static jt_status read_patches(jt_cfd_job *job, const jt_cfg_node *sec, jt_error *err)
 {
-    const char *ff = NULL;
-    jt_status st = jt_cfg_string(sec, "farfield", false, &ff, err);
-    if (st == JT_OK && ff != NULL) {
-        if (ff[0] == '\0' || strlen(ff) >= sizeof job->farfield || strpbrk(ff, " \t/\"") != NULL) {
-            return jt_cfg_fail(jt_cfg_get(sec, "farfield"), err, "expected a patch name");
+    const jt_cfg_node *f = jt_cfg_get(sec, "farfield");
+    jt_status st = JT_OK;
+    if (f != NULL && jt_cfg_node_kind(f) == JT_CFG_SEQ) { /* several: inlet and outlet */
+        st = read_names(f, job->farfield, JT_CFD_MAX_FARFIELD, &job->n_farfield, err);
+    } else if (f != NULL) {
+        const char *ff = jt_cfg_node_scalar(f);
+        if (ff == NULL || ff[0] == '\0' || strlen(ff) >= sizeof job->farfield[0] ||
+            strpbrk(ff, " \t/\"(){};") != NULL) {
+            return jt_cfg_fail(f, err, "expected a patch name or a list of 1 to %d of them",
+                               JT_CFD_MAX_FARFIELD);
         }
-        snprintf(job->farfield, sizeof job->farfield, "%s", ff);
+        snprintf(job->farfield[0], sizeof job->farfield[0], "%s", ff);
     }
     const jt_cfg_node *p = jt_cfg_get(sec, "patches");
     if (st == JT_OK) {

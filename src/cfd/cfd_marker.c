@@ -56,8 +56,12 @@ char *jt_cfd_case_marker(const jt_cfd_job *job, int i)
            c->alpha_deg, c->beta_deg);
     jt_cfd_append(m, TEXT_MAX, "u_cfd: %.17g %.17g %.17g\ndensity: %.17g\n", c->u_cfd.x, c->u_cfd.y,
            c->u_cfd.z, job->density);
-    jt_cfd_append(m, TEXT_MAX, "cofr: %.17g %.17g %.17g\nfarfield: %s\npatches:", job->cofr_cfd.x,
-           job->cofr_cfd.y, job->cofr_cfd.z, job->farfield);
+    jt_cfd_append(m, TEXT_MAX, "cofr: %.17g %.17g %.17g\nfarfield:", job->cofr_cfd.x,
+           job->cofr_cfd.y, job->cofr_cfd.z);
+    for (int k = 0; k < job->n_farfield; k++) { /* one patch: the marker as it always was */
+        jt_cfd_append(m, TEXT_MAX, " %s", job->farfield[k]);
+    }
+    jt_cfd_append(m, TEXT_MAX, "\npatches:");
     for (int k = 0; k < job->n_patches; k++) {
         jt_cfd_append(m, TEXT_MAX, " %s", job->patches[k]);
     }

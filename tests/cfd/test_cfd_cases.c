@@ -375,6 +375,92 @@ static void expect_config_error(const char *extra, const char *path_end, int lin
     jt_cfd_job_destroy(job);
 }
 
+/* A template as OpenFOAM's airFoil2D tutorial has it: two freestream patches, inlet and outlet,
+ * a wall and the 2D mesh's empty front and back; `outlet` is the text of the outlet's U entry. */
+static void write_two_patch_template(const char *outlet)
+{
+    char u[2048];
+    snprintf(u, sizeof u,
+             "FoamFile { version 2.0; format ascii; class volVectorField; object U; }\n"
+             "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (25.75 3.62 0);\n"
+             "boundaryField\n{\n"
+             "    inlet { type freestreamVelocity; freestreamValue $internalField; }\n"
+             "    %s\n    walls { type noSlip; }\n    frontAndBack { type empty; }\n}\n",
+             outlet);
+    write_at("template/0/U", u);
+    write_at("template/0/p",
+             "FoamFile { version 2.0; format ascii; class volScalarField; object p; }\n"
+             "dimensions [0 2 -2 0 0 0 0];\ninternalField uniform 0;\nboundaryField\n{\n"
+             "    inlet { type freestreamPressure; freestreamValue $internalField; }\n"
+             "    outlet { type freestreamPressure; freestreamValue $internalField; }\n"
+             "    walls { type zeroGradient; }\n    frontAndBack { type empty; }\n}\n");
+    write_at("template/constant/polyMesh/boundary",
+             "FoamFile { version 2.0; format ascii; class polyBoundaryMesh; object boundary; }\n"
+             "4\n(\n    inlet { type patch; nFaces 10; startFace 100; }\n"
+             "    outlet { type patch; nFaces 10; startFace 110; }\n"
+             "    walls { type wall; nFaces 4; startFace 120; }\n"
+             "    frontAndBack { type empty; nFaces 40; startFace 124; }\n)\n");
+}
+
+/* Several far-field patches are each rewritten; a patch setup does not rewrite must not hold
+ * the inflow to a velocity of its own. The trap: the tutorial saved by a GUI keeps the outlet's
+ * freestreamValue at its own 8 deg, so every case would have its own angle at the inlet and 8
+ * deg at the outlet, and the polar built from them would be wrong with nothing to show it. */
+static void test_farfield_patches(void **state)
+{
+    (void)state;
+    const char *follows = "outlet { type freestreamVelocity; freestreamValue $internalField; }";
+    write_two_patch_template(follows);
+    patches = "[walls]";
+    jt_cfd_job *job = setup_with("  farfield: [inlet, outlet]\n  commands: [[true]]\n");
+    jt_cfd_case c = jt_cfd_job_case(job, 0);
+    double a = 10 * M_PI / 180;
+    assert_velocity(c.dir, "boundaryField/inlet/freestreamValue", 40 * cos(a), 0, 40 * sin(a));
+    assert_velocity(c.dir, "boundaryField/outlet/freestreamValue", 40 * cos(a), 0, 40 * sin(a));
+    char v[256];
+    read_entry(c.dir, "0/p", "boundaryField/outlet/type", v, sizeof v);
+    assert_string_equal(v, "freestreamPressure");
+    jt_cfd_job_destroy(job);
+    /* the outlet not named but following internalField (as the tutorial ships): kept as it is */
+    job = setup_with("  farfield: inlet\n  commands: [[true]]\n");
+    c = jt_cfd_job_case(job, 0);
+    read_entry(c.dir, "0/U", "boundaryField/outlet/freestreamValue", v, sizeof v);
+    assert_string_equal(v, "$internalField");
+    assert_velocity(c.dir, "internalField", 40 * cos(a), 0, 40 * sin(a));
+    jt_cfd_job_destroy(job);
+    /* the trap, at the line of the value that holds the inflow (line 7 of 0/U) */
+    write_two_patch_template("outlet { type freestreamVelocity; "
+                             "freestreamValue uniform (25.75 3.62 0); }");
+    expect_config_error("  farfield: inlet\n", "template/0/U", 7,
+                        "patch 'outlet' keeps a 'freestreamVelocity' velocity with "
+                        "freestreamValue uniform (25.75 3.62 0)");
+    job = setup_with("  farfield: [inlet, outlet]\n  commands: [[true]]\n"); /* rewritten */
+    jt_cfd_job_destroy(job);
+    /* an outflow patch whose inflow value is zero is free; a non-zero one holds the inflow */
+    write_two_patch_template("outlet { type inletOutlet; inletValue uniform (0 0 0); "
+                             "value uniform (0 0 0); }");
+    jt_cfd_job_destroy(setup_with("  farfield: inlet\n  commands: [[true]]\n"));
+    write_two_patch_template("outlet { type inletOutlet; inletValue uniform (1 0 0); "
+                             "value $internalField; }");
+    expect_config_error("  farfield: inlet\n", "template/0/U", 7, "inletValue uniform (1 0 0)");
+    /* what cannot be checked is refused too: a type Jettison does not know, a patch reached
+     * only through a regular expression */
+    write_two_patch_template("outlet { type codedFixedValue; name jet; }");
+    expect_config_error("  farfield: inlet\n", "template/0/U", 7, "Jettison cannot check");
+    write_two_patch_template("\"(outlet|sides)\" { type zeroGradient; }");
+    expect_config_error("  farfield: inlet\n", "template/0/U", 0,
+                        "no entry of its own for the mesh's patch 'outlet'");
+    /* the list itself */
+    write_two_patch_template(follows);
+    expect_config_error("  farfield: []\n", "case.yaml", 12, "expected a list of 1 to 8");
+    expect_config_error("  farfield: [inlet, \"a b\"]\n", "case.yaml", 12,
+                        "expected a patch name");
+    expect_config_error("  farfield: [inlet, sides]\n", "template/0/U", 0,
+                        "no entry for the far-field patch 'sides'");
+    patches = "[body]";
+    make_template();
+}
+
 static void test_bad_configurations(void **state)
 {
     (void)state;
@@ -527,6 +613,7 @@ int main(void)
         cmocka_unit_test_setup(test_failures_are_reported, fresh_cases),
         cmocka_unit_test_setup(test_interrupted_case_is_rerun, fresh_cases),
         cmocka_unit_test_setup(test_bad_configurations, fresh_cases),
+        cmocka_unit_test_setup(test_farfield_patches, fresh_cases),
         cmocka_unit_test_setup(test_full_disk_leaves_nothing_half_written, fresh_cases),
     };
     return cmocka_run_group_tests(tests, group_setup, group_teardown);
