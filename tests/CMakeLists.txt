@@ -22,7 +22,7 @@ set(JT_MEMCHECK_CLI test_cli_smoke test_bad_inputs)
 # timing), together three quarters of the suite's CPU time. `ctest -LE slow` is the quick loop
 # without them (README); the full suite, as CI runs it, keeps them. The valgrind pass leaves them
 # out (tools/test.sh): the Release and ASan + UBSan passes run them.
-set(JT_SLOW_TESTS test_env_cli test_cfd_openfoam test_bad_inputs test_example_case test_env_kill
+set(JT_SLOW_TESTS test_env_cli test_cfd_openfoam test_cfd_tutorial test_bad_inputs test_example_case test_env_kill
     test_panel test_env_run test_env_faults test_env_plot test_panel_field)
 
 file(GLOB JT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.c)

@@ -11,6 +11,7 @@ PACKAGES=(
   libcmocka-dev python3 python3-numpy python3-scipy python3-h5py valgrind  # tests: cmocka, SciPy, h5py, memcheck
   g++ libfcl-dev  # tests and bench only: the FCL cross-check (C++), never linked into libjettison
   openfoam  # jettison cfd runs it; its test runs a real case (~66 MB download)
+  openfoam-examples  # tests: OpenFOAM's airFoil2D tutorial as a template (~36 MB)
   clang libclang-rt-14-dev libomp-14-dev llvm-14 clang-tidy cppcheck  # analysis, fuzzing: tools/analyse.sh, tools/fuzz.sh
 )
 # Node.js runs the Khronos glTF validator in the tests of jettison view; a node and npm of
