@@ -4,7 +4,9 @@
  * control) and collect. Checked: the 8 deg case's freestream on both patches is the tutorial's
  * own (25.75 3.62 0); the tutorial as a GUI saves it (the outlet's freestreamValue written out)
  * is refused with `farfield: inlet`, at the value's line, before anything is written; the lift
- * grows linearly with the angle (the two slopes within 5 %) and the drag is positive.
+ * grows linearly with the angle (the two slopes within 5 %) and the drag is positive; the
+ * polar built from them gives, at each case's angles, the forces OpenFOAM wrote, turned into
+ * store axes, to 1e-6.
  * The tutorials are looked for in JT_OPENFOAM_TUTORIALS, else where the package puts them.
  * Skipped, with a message, when the tutorial or simpleFoam is absent and JT_REQUIRE_OPENFOAM is
  * unset; CI sets it. Not yet here (issue 24): OpenFOAM's forceCoeffs against the polar. */
@@ -97,7 +99,8 @@ static void freestream_of(const char *case_name, const char *patch, double u[3])
     free(text);
 }
 
-/* The last row's total force (the first vector) of a case's jettisonForces, in CFD axes. */
+/* The mean total force (the first vector) of the last two rows of a case's jettisonForces, as
+ * OpenFOAM wrote it, in CFD axes: what the polar's `average: {last: 2}` takes. */
 static void last_force(const char *case_name, double f[3])
 {
     char path[1024];
@@ -105,20 +108,40 @@ static void last_force(const char *case_name, double f[3])
              case_name);
     char *text = jt_test_read_file(path);
     assert_non_null(text);
-    char *last = NULL;
+    char *rows[2] = {NULL, NULL};
     for (char *line = strtok(text, "\n"); line != NULL; line = strtok(NULL, "\n")) {
-        last = line[0] != '#' ? line : last;
+        if (line[0] != '#') {
+            rows[0] = rows[1], rows[1] = line;
+        }
     }
-    assert_non_null(last);
-    for (char *p = last; *p != '\0'; p++) {
-        *p = *p == '(' || *p == ')' ? ' ' : *p;
-    }
-    char *p = last;
-    strtod(p, &p); /* the iteration */
-    for (int k = 0; k < 3; k++) {
-        f[k] = strtod(p, &p);
+    assert_non_null(rows[0]);
+    f[0] = f[1] = f[2] = 0.0;
+    for (int r = 0; r < 2; r++) {
+        for (char *p = rows[r]; *p != '\0'; p++) {
+            *p = *p == '(' || *p == ')' ? ' ' : *p;
+        }
+        char *p = rows[r];
+        strtod(p, &p); /* the iteration */
+        for (int k = 0; k < 3; k++) {
+            f[k] += 0.5 * strtod(p, &p);
+        }
     }
     free(text);
+}
+
+/* The polar's model (jettison polar eval) at (alpha, 0) against the case's forces turned into
+ * store axes: CFD x aft, y up, z left, so CX = -Fx / qS, CZ = -Fy / qS, CY = -Fz / qS. */
+static void assert_polar_at(const char *cfg, int alpha_deg, const double f[3])
+{
+    const double qs = 0.5 * 1.225 * 26 * 26 * 1.0;
+    char at[32];
+    snprintf(at, sizeof at, "%d,0", alpha_deg);
+    jt_test_output r = jt_test_cli("polar", "eval", cfg, "--at", at, "--json", NULL);
+    assert_int_equal(r.code, 0);
+    assert_close(jt_test_json_number(r.out, "CX"), -f[0] / qs, 1e-6);
+    assert_close(jt_test_json_number(r.out, "CZ"), -f[1] / qs, 1e-6);
+    assert_close(jt_test_json_number(r.out, "CY"), -f[2] / qs, 1e-6);
+    jt_test_output_free(&r);
 }
 
 static void test_gui_saved_tutorial_refused(void **state)
@@ -182,6 +205,7 @@ static void test_tutorial_runs(void **state)
     for (int i = 0; i < 3; i++) {
         double f[3], al = 4.0 * i * JT_PI / 180;
         last_force(names[i], f);
+        assert_polar_at(cfg, 4 * i, f);
         lift[i] = f[1] * cos(al) - f[0] * sin(al);
         drag[i] = f[0] * cos(al) + f[1] * sin(al);
         assert_true(drag[i] > 0);
