@@ -25,6 +25,8 @@ typedef struct jt_cfd_commands {
 typedef struct jt_cfd_case_def {
     char name[64];
     char dir[768];
+    char where[512];  /* the file and line that list its angles */
+    int line;
     double alpha_deg, beta_deg;
     jt_vec3 u_cfd;
 } jt_cfd_case_def;
@@ -101,6 +103,11 @@ jt_status jt_cfd_run_commands(const jt_cfd_job *job, const char *dir, const jt_c
 jt_status jt_cfd_make_mesh(const jt_cfd_job *job, jt_error *err);
 /* Checks that the mesh exists and has the far-field and force patches. */
 jt_status jt_cfd_check_mesh(const jt_cfd_job *job, jt_error *err);
+/* A mesh with empty patches (2D): every case's freestream in its plane (cfd_plane.c). p: the
+ * mesh's n patches. */
+struct jt_foam_patch;
+jt_status jt_cfd_check_plane(const jt_cfd_job *job, const struct jt_foam_patch *p, int n,
+                             jt_error *err);
 /* (Re)writes case i from the template. */
 jt_status jt_cfd_write_case(const jt_cfd_job *job, int i, jt_error *err);
 

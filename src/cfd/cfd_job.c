@@ -302,6 +302,8 @@ static jt_status push_case(jt_cfd_job *job, int *cap, double a, double b, const 
     memset(c, 0, sizeof *c);
     c->alpha_deg = a;
     c->beta_deg = b;
+    snprintf(c->where, sizeof c->where, "%s", where != NULL ? where : "");
+    c->line = line;
     snprintf(c->name, sizeof c->name, "a%.10g_b%.10g", a, b);
     for (int i = 0; i < job->n_cases; i++) {
         if (strcmp(job->cases[i].name, c->name) == 0) {

@@ -707,6 +707,7 @@ jt_status jt_cfd_check_mesh(const jt_cfd_job *job, jt_error *err)
         st = has_patch(p, n, job->patches[k], path, "cfd.patches", err);
     }
     st = st == JT_OK ? check_inflow(job, p, n, err) : st;
+    st = st == JT_OK ? jt_cfd_check_plane(job, p, n, err) : st;
     free(p);
     return st;
 }

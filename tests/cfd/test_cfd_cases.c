@@ -376,7 +376,8 @@ static void expect_config_error(const char *extra, const char *path_end, int lin
 }
 
 /* A template as OpenFOAM's airFoil2D tutorial has it: two freestream patches, inlet and outlet,
- * a wall and the 2D mesh's empty front and back; `outlet` is the text of the outlet's U entry. */
+ * a wall, and front and back (symmetry planes here: test_2d_mesh has the empty ones); `outlet`
+ * is the text of the outlet's U entry. */
 static void write_two_patch_template(const char *outlet)
 {
     char u[2048];
@@ -385,7 +386,7 @@ static void write_two_patch_template(const char *outlet)
              "dimensions [0 1 -1 0 0 0 0];\ninternalField uniform (25.75 3.62 0);\n"
              "boundaryField\n{\n"
              "    inlet { type freestreamVelocity; freestreamValue $internalField; }\n"
-             "    %s\n    walls { type noSlip; }\n    frontAndBack { type empty; }\n}\n",
+             "    %s\n    walls { type noSlip; }\n    frontAndBack { type symmetryPlane; }\n}\n",
              outlet);
     write_at("template/0/U", u);
     write_at("template/0/p",
@@ -393,13 +394,13 @@ static void write_two_patch_template(const char *outlet)
              "dimensions [0 2 -2 0 0 0 0];\ninternalField uniform 0;\nboundaryField\n{\n"
              "    inlet { type freestreamPressure; freestreamValue $internalField; }\n"
              "    outlet { type freestreamPressure; freestreamValue $internalField; }\n"
-             "    walls { type zeroGradient; }\n    frontAndBack { type empty; }\n}\n");
+             "    walls { type zeroGradient; }\n    frontAndBack { type symmetryPlane; }\n}\n");
     write_at("template/constant/polyMesh/boundary",
              "FoamFile { version 2.0; format ascii; class polyBoundaryMesh; object boundary; }\n"
              "4\n(\n    inlet { type patch; nFaces 10; startFace 100; }\n"
              "    outlet { type patch; nFaces 10; startFace 110; }\n"
              "    walls { type wall; nFaces 4; startFace 120; }\n"
-             "    frontAndBack { type empty; nFaces 40; startFace 124; }\n)\n");
+             "    frontAndBack { type symmetryPlane; nFaces 40; startFace 124; }\n)\n");
 }
 
 /* Several far-field patches are each rewritten; a patch setup does not rewrite must not hold
@@ -458,6 +459,106 @@ static void test_farfield_patches(void **state)
     expect_config_error("  farfield: [inlet, sides]\n", "template/0/U", 0,
                         "no entry for the far-field patch 'sides'");
     patches = "[body]";
+    make_template();
+}
+
+/* The points of a stand-in 2D mesh: on the planes y = 0 and y = 0.1 (normal to CFD y), spread
+ * in x and z; ASCII, or binary (the machine's doubles, as OpenFOAM writes them). */
+static void write_points_2d(const char *rel, bool binary)
+{
+    double xyz[18][3];
+    int n = 0;
+    for (int i = 0; i < 3; i++) {
+        for (int k = 0; k < 3; k++) {
+            for (int j = 0; j < 2; j++) {
+                xyz[n][0] = -1 + 0.9 * i, xyz[n][1] = 0.1 * j, xyz[n][2] = -1 + 0.7 * k;
+                n++;
+            }
+        }
+    }
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s", root, rel);
+    FILE *f = fopen(path, "wb");
+    assert_non_null(f);
+    fprintf(f, "FoamFile { version 2.0; format %s; class vectorField; object points; }\n"
+               "// the points\n%d\n(", binary ? "binary" : "ascii", n);
+    for (int i = 0; i < n; i++) {
+        if (binary) {
+            assert_int_equal(fwrite(xyz[i], sizeof xyz[i], 1, f), 1);
+        } else {
+            fprintf(f, "\n(%.6g %.6g %.6g)", xyz[i][0], xyz[i][1], xyz[i][2]);
+        }
+    }
+    fprintf(f, ")\n");
+    assert_int_equal(fclose(f), 0);
+}
+
+static void expect_2d(const char *angles, int line, const char *what)
+{
+    char text[2048];
+    snprintf(text, sizeof text,
+             "cfd:\n  template: template\n  work_dir: cases\n  angles:\n%s  speed: 40 m/s\n"
+             "  density: 1.225 kg/m3\n  cfd_axes: [aft, right, up]\n  patches: [body]\n"
+             "  commands: [[true]]\n", angles);
+    write_at("case.yaml", text);
+    jt_cfd_job *job = NULL;
+    jt_error err = {0};
+    jt_status st = load(&job, &err);
+    st = st == JT_OK ? jt_cfd_setup(job, NULL, NULL, &err) : st;
+    if (what == NULL) {
+        assert_int_equal(st, JT_OK);
+    } else if (st != JT_ERR_INPUT || !ends_with(err.path, "case.yaml") || err.line != line ||
+               strstr(err.message, what) == NULL) {
+        fail_msg("got %d %s:%d: %s (wanted case.yaml:%d, '%s')", st, err.path, err.line,
+                 err.message, line, what);
+    }
+    jt_cfd_job_destroy(job);
+}
+
+/* A 2D mesh (empty front and back, here normal to CFD y): an angle pair whose freestream has a
+ * y component is refused at its line, before anything is written; the points are read as
+ * OpenFOAM writes them, ASCII, gzip-compressed or binary. */
+static void test_2d_mesh(void **state)
+{
+    (void)state;
+    write_at("template/0/U", "FoamFile { version 2.0; format ascii; class volVectorField; object "
+                             "U; }\ninternalField uniform (0 0 0);\nboundaryField\n{\n"
+                             "    farfield { type freestreamVelocity; freestreamValue "
+                             "$internalField; }\n    body { type noSlip; }\n"
+                             "    frontAndBack { type empty; }\n}\n");
+    write_at("template/0/p", "FoamFile { version 2.0; format ascii; class volScalarField; "
+                             "object p; }\ninternalField uniform 0;\nboundaryField\n{\n"
+                             "    farfield { type zeroGradient; }\n    body { type zeroGradient; }"
+                             "\n    frontAndBack { type empty; }\n}\n");
+    write_at("template/constant/polyMesh/boundary",
+             "FoamFile { version 2.0; format ascii; class polyBoundaryMesh; object boundary; }\n"
+             "3\n(\n    farfield { type patch; nFaces 10; startFace 100; }\n"
+             "    body { type wall; nFaces 4; startFace 110; }\n"
+             "    frontAndBack { type empty; nFaces 40; startFace 114; }\n)\n");
+    const char *in_plane = "    - [0, 0]\n    - [10, 0]\n    - [-90, 0]\n";
+    const char *off_plane = "    - [0, 0]\n    - [10, 0]\n    - [0, 30]\n";
+    const char *what = "alpha 0, beta 30 deg gives the freestream a component along CFD y";
+    for (int form = 0; form < 3; form++) { /* ASCII, gzip, binary */
+        char gz[1100];
+        snprintf(gz, sizeof gz, "%s/template/constant/polyMesh/points.gz", root);
+        unlink(gz);
+        write_points_2d("template/constant/polyMesh/points", form == 2);
+        if (form == 1) {
+            char plain[1100];
+            snprintf(plain, sizeof plain, "%s/template/constant/polyMesh/points", root);
+            const char *zip[] = {"/bin/gzip", "-f", plain, NULL};
+            assert_int_equal(jt_test_run(zip, NULL, NULL), 0);
+        }
+        expect_2d(off_plane, 7, what);
+        char cases[1100];
+        snprintf(cases, sizeof cases, "%s/cases", root);
+        assert_int_not_equal(access(cases, F_OK), 0); /* nothing written */
+        expect_2d(in_plane, 0, NULL);
+        jt_test_rmtree(cases);
+    }
+    char path[1100];
+    snprintf(path, sizeof path, "%s/template/constant/polyMesh/points", root);
+    unlink(path);
     make_template();
 }
 
@@ -614,6 +715,7 @@ int main(void)
         cmocka_unit_test_setup(test_interrupted_case_is_rerun, fresh_cases),
         cmocka_unit_test_setup(test_bad_configurations, fresh_cases),
         cmocka_unit_test_setup(test_farfield_patches, fresh_cases),
+        cmocka_unit_test_setup(test_2d_mesh, fresh_cases),
         cmocka_unit_test_setup(test_full_disk_leaves_nothing_half_written, fresh_cases),
     };
     return cmocka_run_group_tests(tests, group_setup, group_teardown);

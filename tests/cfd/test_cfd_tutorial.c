@@ -3,7 +3,8 @@
  * in `farfield`, three angles through setup, run (simpleFoam to the tutorial's residual
  * control) and collect. Checked: the 8 deg case's freestream on both patches is the tutorial's
  * own (25.75 3.62 0); the tutorial as a GUI saves it (the outlet's freestreamValue written out)
- * is refused with `farfield: inlet`, at the value's line, before anything is written; the lift
+ * is refused with `farfield: inlet`, at the value's line, before anything is written, and so is
+ * a sideslip, which would blow through the 2D mesh; the lift
  * grows linearly with the angle (the two slopes within 5 %) and the drag is positive; the
  * polar built from them gives, at each case's angles, the forces OpenFOAM wrote, turned into
  * store axes, to 1e-6.
@@ -24,7 +25,7 @@ static char root[512], tutorial[1024];
 static const char config[] = "cfd:\n"
                              "  template: %s\n"
                              "  work_dir: cases\n"
-                             "  angles: [[0, 0], [4, 0], [8, 0]]\n"
+                             "  angles: %s\n"
                              "  speed: 26 m/s\n"
                              "  density: 1.225 kg/m3\n"
                              "  cfd_axes: [aft, up, left]\n"
@@ -47,7 +48,9 @@ static void write_config(const char *name, const char *template_dir, const char 
 {
     char path[1024], text[2048];
     snprintf(path, sizeof path, "%s/%s", root, name);
-    snprintf(text, sizeof text, config, template_dir, farfield);
+    bool off_plane = strcmp(name, "sideslip.yaml") == 0; /* the one case with a sideslip */
+    snprintf(text, sizeof text, config, template_dir,
+             off_plane ? "[[0, 0], [0, 5]]" : "[[0, 0], [4, 0], [8, 0]]", farfield);
     jt_test_write_file(path, text);
 }
 
@@ -175,6 +178,23 @@ static void test_gui_saved_tutorial_refused(void **state)
     assert_int_not_equal(access(path, F_OK), 0); /* nothing written */
 }
 
+/* The tutorial's mesh is 2D (empty front and back, normal to CFD z = left): a sideslip would
+ * blow through it, and is refused at its line before anything is written. */
+static void test_sideslip_refused(void **state)
+{
+    (void)state;
+    write_config("sideslip.yaml", "template", "[inlet, outlet]");
+    char path[1100];
+    snprintf(path, sizeof path, "%s/sideslip.yaml", root);
+    jt_test_output r = jt_test_cli("cfd", "setup", path, NULL);
+    assert_int_equal(r.code, 4);
+    assert_non_null(strstr(r.err, "sideslip.yaml:4: cfd.angles: alpha 0, beta 5 deg gives the "
+                                  "freestream a component along CFD z"));
+    jt_test_output_free(&r);
+    snprintf(path, sizeof path, "%s/cases", root);
+    assert_int_not_equal(access(path, F_OK), 0);
+}
+
 static void test_tutorial_runs(void **state)
 {
     (void)state;
@@ -236,6 +256,7 @@ int main(void)
     }
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_gui_saved_tutorial_refused),
+        cmocka_unit_test(test_sideslip_refused),
         cmocka_unit_test(test_tutorial_runs),
     };
     return cmocka_run_group_tests(tests, group_setup, group_teardown);
