@@ -16,20 +16,6 @@
 static char root[512];
 static const char *cli = JT_CLI_PATH;
 
-static bool on_path(const char *prog)
-{
-    const char *path = getenv("PATH");
-    char buf[4096], full[4200];
-    snprintf(buf, sizeof buf, "%s", path != NULL ? path : "/usr/bin:/bin");
-    for (char *dir = strtok(buf, ":"); dir != NULL; dir = strtok(NULL, ":")) {
-        snprintf(full, sizeof full, "%s/%s", dir, prog);
-        if (access(full, X_OK) == 0) {
-            return true;
-        }
-    }
-    return false;
-}
-
 static const char config[] =
     "cfd:\n"
     "  template: template\n"
@@ -272,7 +258,8 @@ static void test_bad_polar_inputs(void **state)
 
 int main(void)
 {
-    bool have = on_path("blockMesh") && on_path("simpleFoam") && on_path("potentialFoam");
+    bool have = jt_test_on_path("blockMesh") && jt_test_on_path("simpleFoam") &&
+                jt_test_on_path("potentialFoam");
     if (!have) {
         if (getenv("JT_REQUIRE_OPENFOAM") != NULL) {
             fprintf(stderr, "OpenFOAM is required here (JT_REQUIRE_OPENFOAM is set) but "

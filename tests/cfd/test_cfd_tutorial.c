@@ -54,20 +54,6 @@ static void write_config(const char *name, const char *template_dir, const char 
     jt_test_write_file(path, text);
 }
 
-static bool on_path(const char *prog)
-{
-    const char *path = getenv("PATH");
-    char buf[4096], full[4200];
-    snprintf(buf, sizeof buf, "%s", path != NULL ? path : "/usr/bin:/bin");
-    for (char *dir = strtok(buf, ":"); dir != NULL; dir = strtok(NULL, ":")) {
-        snprintf(full, sizeof full, "%s/%s", dir, prog);
-        if (access(full, X_OK) == 0) {
-            return true;
-        }
-    }
-    return false;
-}
-
 static int group_setup(void **state)
 {
     (void)state;
@@ -242,7 +228,7 @@ int main(void)
     const char *dir = getenv("JT_OPENFOAM_TUTORIALS");
     snprintf(tutorial, sizeof tutorial, "%s/incompressible/simpleFoam/airFoil2D",
              dir != NULL ? dir : "/usr/share/doc/openfoam-examples/examples");
-    bool have = access(tutorial, F_OK) == 0 && on_path("simpleFoam");
+    bool have = access(tutorial, F_OK) == 0 && jt_test_on_path("simpleFoam");
     if (!have) {
         if (getenv("JT_REQUIRE_OPENFOAM") != NULL) {
             fprintf(stderr, "OpenFOAM's airFoil2D tutorial is required here (JT_REQUIRE_OPENFOAM "

@@ -643,3 +643,18 @@ jt_trim jt_test_trim(const jt_heli *h, double V, double R, double S, double rho,
     }
     return t;
 }
+
+bool jt_test_on_path(const char *prog)
+{
+    const char *path = getenv("PATH");
+    char buf[4096], full[4200];
+    snprintf(buf, sizeof buf, "%s", path != NULL ? path : "/usr/bin:/bin");
+    char *save = NULL;
+    for (char *dir = strtok_r(buf, ":", &save); dir != NULL; dir = strtok_r(NULL, ":", &save)) {
+        snprintf(full, sizeof full, "%s/%s", dir, prog);
+        if (access(full, X_OK) == 0) {
+            return true;
+        }
+    }
+    return false;
+}

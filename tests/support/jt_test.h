@@ -132,6 +132,8 @@ typedef struct jt_test_output {
     char *out, *err;
 } jt_test_output;
 jt_test_output jt_test_run_output(const char *const *argv);
+/* Is prog an executable in a folder of PATH (the tests of external tools skip without one)? */
+bool jt_test_on_path(const char *prog);
 /* The jettison program (JT_CLI_PATH) run with the arguments, a list ended by NULL, as
  * jt_test_run_output: jt_test_cli("polar", "lookup", path, "--json", NULL). At most
  * JT_TEST_CLI_ARGS arguments. */
