@@ -174,6 +174,13 @@ static jt_status default_commands(jt_cfd_job *job, jt_error *err)
     return st;
 }
 
+/* A patch name as OpenFOAM's words are (no blanks, no '/' of a key path, no punctuation of its
+ * dictionaries), that fits. */
+static bool patch_name_ok(const char *w)
+{
+    return w != NULL && w[0] != '\0' && strlen(w) < 128 && strpbrk(w, " \t/(){};\"") == NULL;
+}
+
 static jt_status read_names(const jt_cfg_node *n, char (*names)[128], int max, int *count,
                             jt_error *err)
 {
@@ -182,7 +189,7 @@ static jt_status read_names(const jt_cfg_node *n, char (*names)[128], int max, i
     }
     for (int i = 0; i < jt_cfg_size(n); i++) {
         const char *w = jt_cfg_node_scalar(jt_cfg_at(n, i));
-        if (w == NULL || w[0] == '\0' || strlen(w) >= 128 || strpbrk(w, " \t(){};\"") != NULL) {
+        if (!patch_name_ok(w)) {
             return jt_cfg_fail(jt_cfg_at(n, i), err, "expected a patch name");
         }
         snprintf(names[i], 128, "%s", w);
@@ -537,8 +544,7 @@ static jt_status read_patches(jt_cfd_job *job, const jt_cfg_node *sec, jt_error 
         st = read_names(f, job->farfield, JT_CFD_MAX_FARFIELD, &job->n_farfield, err);
     } else if (f != NULL) {
         const char *ff = jt_cfg_node_scalar(f);
-        if (ff == NULL || ff[0] == '\0' || strlen(ff) >= sizeof job->farfield[0] ||
-            strpbrk(ff, " \t/\"(){};") != NULL) {
+        if (!patch_name_ok(ff)) {
             return jt_cfg_fail(f, err, "expected a patch name or a list of 1 to %d of them",
                                JT_CFD_MAX_FARFIELD);
         }

@@ -847,10 +847,11 @@ jt_status jt_cfd_setup(const jt_cfd_job *job, const jt_cfd_setup_opts *opts, con
     jt_cfd_setup_opts o = opts != NULL ? *opts : (jt_cfd_setup_opts){0};
     char probe[PATH_MAX];
     jt_pathf(probe, sizeof probe, "%s/x", job->work_dir);
-    /* a mesh that is there already is checked before anything is written */
+    /* a mesh that is there already is checked before anything is written; one to be made is
+     * checked once made (jt_cfd_make_mesh) */
     jt_status st = job->make_mesh ? JT_OK : jt_cfd_check_mesh(job, err);
     st = st == JT_OK ? make_dirs_for(probe, err) : st;
-    if (st == JT_OK) {
+    if (st == JT_OK && job->make_mesh) {
         st = jt_cfd_make_mesh(job, err);
     }
     for (int i = 0; st == JT_OK && i < job->n_cases; i++) {

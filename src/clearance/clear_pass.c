@@ -564,7 +564,7 @@ jt_status clear_find_passes(clear_walker *w, const clear_part_walk *pw, jt_clear
     series all = {0};
     double from = o->keep_history ? 0.0 : fmin(w->t_s, r->t_end);
     jt_status st = series_times(w, from, r->t_end, &all.t, &all.n, err);
-    st = st == JT_OK ? series_alloc(&all, all.n, err) : st;
+    st = st == JT_OK && o->keep_history ? series_alloc(&all, all.n, err) : st;
     st = st == JT_OK && o->keep_history ? sample(w, -1, r, &all, err) : st;
     st = st == JT_OK && search ? part_passes(w, pw, &all, r, err) : st;
     if (st == JT_OK && r->passed && r->pass.distance < r->min.distance) {

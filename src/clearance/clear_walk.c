@@ -33,17 +33,24 @@ jt_clear_event clear_event_of(const jt_clear_result *r, double t)
                             r->part_a, r->part_b, r->tri_a, r->tri_b};
 }
 
+/* The options of a query of part p alone (w->checks counts it). */
+static jt_clear_opts part_opts(clear_walker *w, int p)
+{
+    jt_clear_opts q = jt_clear_opts_default();
+    q.skip_a = w->masks + (size_t)p * (size_t)w->a->n_parts;
+    w->checks++;
+    return q;
+}
+
 jt_status clear_query_part(clear_walker *w, int p, double t, int *seed_a, int *seed_b,
                            double tol_abs, double tol_rel, jt_clear_result *out, jt_error *err)
 {
     jt_pose pose = jt_clear_motion_pose(w->motion, w->o->store.cg_body, t);
-    jt_clear_opts q = jt_clear_opts_default();
-    q.skip_a = w->masks + (size_t)p * (size_t)w->a->n_parts;
+    jt_clear_opts q = part_opts(w, p);
     q.seed_tri_a = *seed_a;
     q.seed_tri_b = *seed_b;
     q.tolerance = tol_abs;
     q.rel_tolerance = tol_rel;
-    w->checks++;
     jt_status st = jt_clear_query(w->a, w->b, &pose, &q, out, err);
     if (st == JT_OK && out->tri_a >= 0) {
         *seed_a = out->tri_a;
@@ -56,9 +63,7 @@ jt_status clear_query_tracked(clear_walker *w, jt_clear_tracker *tracker, int p,
                               jt_clear_result *out, jt_error *err)
 {
     jt_pose pose = jt_clear_motion_pose(w->motion, w->o->store.cg_body, t);
-    jt_clear_opts q = jt_clear_opts_default();
-    q.skip_a = w->masks + (size_t)p * (size_t)w->a->n_parts;
-    w->checks++;
+    jt_clear_opts q = part_opts(w, p);
     return jt_clear_tracker_query(tracker, &pose, &q, out, err);
 }
 
