@@ -192,6 +192,7 @@ jt_status env_db_open(env_db *d, const char *dir, const char *case_path, jt_erro
     if (st == JT_OK && !jt_pathf(d->path, sizeof d->path, "%s/jettison.db", dir)) {
         st = jt_fail(err, JT_ERR_USAGE, dir, 0, "", "run folder path too long");
     }
+    st = st == JT_OK ? env_lock_take(d, dir, err) : st;
     if (st != JT_OK) {
         return st;
     }
@@ -298,6 +299,7 @@ void env_db_close(env_db *d)
         sqlite3_close(d->db);
         d->db = NULL;
     }
+    env_lock_drop(d);
 }
 
 jt_status env_db_prepare(env_db *d, const char *sql, sqlite3_stmt **q, jt_error *err)

@@ -9,6 +9,8 @@
 typedef struct env_db {
     char path[4096];
     sqlite3 *db;
+    int lock_fd; /* the writer's lock (env_lock.c), held while locked */
+    bool locked;
 } env_db;
 
 /* Creates dir (and parents) and opens dir/jettison.db, creating the schema in a new one; an
@@ -18,6 +20,10 @@ jt_status env_db_open(env_db *d, const char *dir, const char *case_path, jt_erro
  * it is a run database of this format. Errors name the folder or the file and say what it is. */
 jt_status env_db_open_readonly(env_db *d, const char *dir, jt_error *err);
 void env_db_close(env_db *d);
+/* Takes dir's writer's lock for a database opened for writing (JT_ERR_USAGE when another
+ * process holds it), and drops it (env_db_close does). */
+jt_status env_lock_take(env_db *d, const char *dir, jt_error *err);
+void env_lock_drop(env_db *d);
 jt_status env_db_exec(env_db *d, const char *sql, jt_error *err);
 jt_status env_db_prepare(env_db *d, const char *sql, sqlite3_stmt **q, jt_error *err);
 /* Steps a write statement to its end and resets it for the next bindings. */
