@@ -22,12 +22,19 @@
  * contact point is the same query at t_contact, where the bodies touch.
  *
  * All geometry is converted to glTF's axes once, here and in decimate.c (gltf_impl.h): the file
- * has no root rotation node, so its coordinates read directly as glTF's. */
+ * has no root rotation node, so its coordinates read directly as glTF's.
+ *
+ * Rotor parts are translucent (BLEND): seen from above, an opaque main-rotor disc hides the
+ * store. A file may also hold one body only (jt_gltf_content): a report shows many states of a
+ * series over one helicopter file, each state's store file loaded beside it. Both are in the
+ * helicopter frame, where the helicopter node has the identity transform, so the markers, the
+ * helicopter's children in a whole file, sit at the store file's root at the same coordinates. */
 #include "output/gltf_impl.h"
 
 #include "core/util.h"
 
 #include <assert.h>
+#include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -41,6 +48,8 @@ enum { N_PALETTE = sizeof HELI_PALETTE / sizeof HELI_PALETTE[0] };
 static const float STORE_RGB[3] = {1.0f, 0.42f, 0.0f};
 static const float SEGMENT_RGB[3] = {0.95f, 0.05f, 0.05f};
 static const float CONTACT_RGB[3] = {1.0f, 0.0f, 0.85f};
+/* a rotor's opacity: enough to see the disc, little enough to see the store through it */
+static const float ROTOR_ALPHA = 0.3f;
 
 /* An octahedron of 6 vertices and 8 outward triangles (a marker that needs no normals). */
 enum { OCT_V = 6, OCT_T = 8 };
@@ -54,6 +63,8 @@ typedef struct view {
     jt_state_record rec;
     jt_run_traj tr;
     jt_mesh *own_heli; /* the state's helicopter when its rotor is flapped (owned), else NULL */
+    int main_rotor;    /* the helicopter's part of clearance.main_rotor; -1: none */
+    /* empty (no parts) for a body the content leaves out */
     jt_gltf_shape heli, store;
     int n;                    /* samples */
     float *times;             /* n */
@@ -77,9 +88,20 @@ typedef struct view {
 jt_gltf_opts jt_gltf_opts_default(void)
 {
     return (jt_gltf_opts){.frame = JT_GLTF_FRAME_HELICOPTER,
+                          .content = JT_GLTF_CONTENT_ALL,
                           .max_triangles_heli = 60000,
                           .max_triangles_store = 8000,
                           .sample = -1};
+}
+
+static bool has_heli(const view *v)
+{
+    return v->o.content != JT_GLTF_CONTENT_STORE;
+}
+
+static bool has_store(const view *v)
+{
+    return v->o.content != JT_GLTF_CONTENT_HELICOPTER;
 }
 
 /* ---- the animation tracks -------------------------------------------------------------------- */
@@ -290,22 +312,24 @@ static jt_status alloc_accessors(view *v, jt_error *err)
 
 /* ---- the JSON document ----------------------------------------------------------------------- */
 
-/* Node and mesh numbering, fixed by the order below. */
+/* Node and mesh numbering, fixed by the order below; a body left out has no parts. */
 typedef struct layout {
     int heli_node, store_node, closest_node, contact_node; /* -1: none */
-    int closest_mesh, contact_mesh;
+    int store_mesh, closest_mesh, contact_mesh;
     int store_material, segment_material, contact_material;
 } layout;
 
 static layout make_layout(const view *v)
 {
     layout l;
-    int ph = v->heli.n_parts, ps = v->store.n_parts;
-    l.heli_node = 0;
-    l.store_node = 1 + ph;
-    int next = l.store_node + 1 + ps;
+    int ph = v->heli.n_parts, ps = v->store.n_parts, next = 0;
+    l.heli_node = has_heli(v) ? next : -1;
+    next += has_heli(v) ? 1 + ph : 0;
+    l.store_node = has_store(v) ? next : -1;
+    next += has_store(v) ? 1 + ps : 0;
     l.closest_node = v->closest ? next++ : -1;
     l.contact_node = v->contact ? next : -1;
+    l.store_mesh = ph;
     l.closest_mesh = ph + ps;
     l.contact_mesh = l.closest_mesh + (v->closest ? 1 : 0);
     l.store_material = ph;
@@ -331,24 +355,11 @@ static void json_finite(jt_gltf_json *j, const char *key, double x)
     }
 }
 
-static void json_scene(view *v, const layout *l)
+/* The state's figures from the summary, for the scene's extras (JSON has no NaN: a figure
+ * that does not exist is left out). */
+static void json_figures(view *v)
 {
     jt_gltf_json *j = &v->js;
-    const jt_envelope *e = jt_run_data_envelope(v->d);
-    jt_gltf_json_printf(j, "\"asset\":{\"version\":\"2.0\",\"generator\":");
-    char gen[160];
-    snprintf(gen, sizeof gen, "jettison %s (jettison view)", jt_version());
-    jt_gltf_json_string(j, gen);
-    jt_gltf_json_printf(j, "},\"scene\":0,\"scenes\":[{\"name\":");
-    char name[200];
-    snprintf(name, sizeof name, "%s state %d", jt_envelope_series_name(e, v->series), v->state);
-    jt_gltf_json_string(j, name);
-    jt_gltf_json_printf(j, ",\"nodes\":[%d,%d],\"extras\":{\"series\":", l->heli_node,
-                        l->store_node);
-    jt_gltf_json_string(j, jt_envelope_series_name(e, v->series));
-    jt_gltf_json_printf(j, ",\"state\":%d,\"verdict\":\"%s\",\"frame\":\"%s\"", v->state,
-                        jt_verdict_name(v->rec.verdict),
-                        v->o.frame == JT_GLTF_FRAME_GROUND ? "ground" : "helicopter");
     json_finite(j, "t_separation_s", v->rec.t_separation);
     json_finite(j, "d_pass_m", v->rec.d_pass);
     json_finite(j, "t_pass_s", v->rec.t_pass);
@@ -371,6 +382,53 @@ static void json_scene(view *v, const layout *l)
     if (v->rec.min_part_heli[0] != '\0') {
         jt_gltf_json_printf(j, ",\"min_part_helicopter\":");
         jt_gltf_json_string(j, v->rec.min_part_heli);
+    }
+}
+
+/* The scene's root nodes: the bodies written, and in a store file the markers too (a whole
+ * file has them under the helicopter). */
+static void json_roots(view *v, const layout *l)
+{
+    int roots[4] = {l->heli_node, l->store_node, -1, -1}, n = 0;
+    if (l->heli_node < 0) {
+        roots[2] = l->closest_node;
+        roots[3] = l->contact_node;
+    }
+    jt_gltf_json_printf(&v->js, ",\"nodes\":[");
+    for (int k = 0; k < 4; k++) {
+        if (roots[k] >= 0) {
+            jt_gltf_json_printf(&v->js, "%s%d", n++ > 0 ? "," : "", roots[k]);
+        }
+    }
+    jt_gltf_json_printf(&v->js, "]");
+}
+
+/* A helicopter file is shared by the states of its series: it holds no state's verdict or
+ * figures, only where it comes from. */
+static void json_scene(view *v, const layout *l)
+{
+    jt_gltf_json *j = &v->js;
+    const jt_envelope *e = jt_run_data_envelope(v->d);
+    jt_gltf_json_printf(j, "\"asset\":{\"version\":\"2.0\",\"generator\":");
+    char gen[160];
+    snprintf(gen, sizeof gen, "jettison %s (jettison view)", jt_version());
+    jt_gltf_json_string(j, gen);
+    jt_gltf_json_printf(j, "},\"scene\":0,\"scenes\":[{\"name\":");
+    char name[200];
+    snprintf(name, sizeof name, "%s %s %d", jt_envelope_series_name(e, v->series),
+             has_store(v) ? "state" : "helicopter of state", v->state);
+    jt_gltf_json_string(j, name);
+    json_roots(v, l);
+    jt_gltf_json_printf(j, ",\"extras\":{\"series\":");
+    jt_gltf_json_string(j, jt_envelope_series_name(e, v->series));
+    jt_gltf_json_printf(j, ",\"state\":%d", v->state);
+    if (has_store(v)) {
+        jt_gltf_json_printf(j, ",\"verdict\":\"%s\"", jt_verdict_name(v->rec.verdict));
+    }
+    jt_gltf_json_printf(j, ",\"frame\":\"%s\"",
+                        v->o.frame == JT_GLTF_FRAME_GROUND ? "ground" : "helicopter");
+    if (has_store(v)) {
+        json_figures(v);
     }
     jt_gltf_json_printf(j, "}}]");
 }
@@ -420,12 +478,18 @@ static void json_nodes(view *v, const layout *l)
 {
     bool ground = v->o.frame == JT_GLTF_FRAME_GROUND;
     jt_gltf_json_printf(&v->js, ",\"nodes\":[");
-    json_body_node(v, "helicopter", &v->heli, 1, ground ? v->heli_t : NULL,
-                   ground ? v->heli_r : NULL, l->closest_node, l->contact_node);
-    json_part_nodes(v, &v->heli, 0);
-    jt_gltf_json_printf(&v->js, ",");
-    json_body_node(v, "store", &v->store, l->store_node + 1, v->store_t, v->store_r, -1, -1);
-    json_part_nodes(v, &v->store, v->heli.n_parts);
+    if (has_heli(v)) { /* in a whole file the markers are the helicopter's children */
+        bool markers = has_store(v);
+        json_body_node(v, "helicopter", &v->heli, l->heli_node + 1, ground ? v->heli_t : NULL,
+                       ground ? v->heli_r : NULL, markers ? l->closest_node : -1,
+                       markers ? l->contact_node : -1);
+        json_part_nodes(v, &v->heli, 0);
+    }
+    if (has_store(v)) {
+        jt_gltf_json_printf(&v->js, "%s", has_heli(v) ? "," : "");
+        json_body_node(v, "store", &v->store, l->store_node + 1, v->store_t, v->store_r, -1, -1);
+        json_part_nodes(v, &v->store, l->store_mesh);
+    }
     if (v->closest) {
         json_marker_node(v, "closest-points", l->closest_mesh, v->closest_a, v->closest_scale);
     }
@@ -467,7 +531,7 @@ static void json_meshes(view *v, const layout *l)
     bool first = true;
     jt_gltf_json_printf(&v->js, ",\"meshes\":[");
     json_part_meshes(v, &v->heli, 0, false, &first);
-    json_part_meshes(v, &v->store, l->store_material, true, &first);
+    json_part_meshes(v, &v->store, l->store_material, true, &first); /* none: no store */
     if (v->closest) {
         int seg = add_array(v, 3, v->seg_xyz, NULL, 2, JT_GLTF_ARRAY_BUFFER, true);
         int ends = add_array(v, 3, v->ends_xyz, NULL, 2 * OCT_V, JT_GLTF_ARRAY_BUFFER, true);
@@ -489,30 +553,67 @@ static void json_meshes(view *v, const layout *l)
     jt_gltf_json_printf(&v->js, "]");
 }
 
-static void json_material(view *v, const char *name, const float rgb[3], bool first)
+typedef enum material_kind {
+    MATERIAL_OPAQUE,
+    MATERIAL_ROTOR, /* translucent: the store shows through the disc */
+    MATERIAL_MARKER /* emissive in its own colour: bright in any lighting */
+} material_kind;
+
+static void json_material(view *v, const char *name, const float rgb[3], material_kind kind,
+                          bool first)
 {
     jt_gltf_json_printf(&v->js, "%s{\"name\":", first ? "" : ",");
     jt_gltf_json_string(&v->js, name);
-    float c[4] = {rgb[0], rgb[1], rgb[2], 1.0f};
+    float c[4] = {rgb[0], rgb[1], rgb[2], kind == MATERIAL_ROTOR ? ROTOR_ALPHA : 1.0f};
+    if (kind == MATERIAL_ROTOR) {
+        jt_gltf_json_printf(&v->js, ",\"alphaMode\":\"BLEND\"");
+    }
     /* doubleSided: the meshes need not be closed, and clustering can turn a thin wall over */
     jt_gltf_json_printf(&v->js, ",\"doubleSided\":true,\"pbrMetallicRoughness\":{"
                                 "\"metallicFactor\":0,\"roughnessFactor\":0.8");
     json_floats(&v->js, "baseColorFactor", c, 4);
-    jt_gltf_json_printf(&v->js, "}}");
+    jt_gltf_json_printf(&v->js, "}");
+    if (kind == MATERIAL_MARKER) {
+        json_floats(&v->js, "emissiveFactor", rgb, 3);
+    }
+    jt_gltf_json_printf(&v->js, "}");
+}
+
+/* The series' main rotor, and any part whose name holds "rotor" in any case (main_rotor,
+ * "Tail Rotor"): a mesh's rotor parts need not be the one clearance.main_rotor flaps. */
+static bool is_rotor(const view *v, int part)
+{
+    static const char word[] = "rotor";
+    if (part == v->main_rotor) {
+        return true;
+    }
+    for (const char *p = v->heli.parts[part].name; *p != '\0'; p++) {
+        size_t k = 0;
+        while (word[k] != '\0' && tolower((unsigned char)p[k]) == word[k]) {
+            k++;
+        }
+        if (word[k] == '\0') {
+            return true;
+        }
+    }
+    return false;
 }
 
 static void json_materials(view *v)
 {
     jt_gltf_json_printf(&v->js, ",\"materials\":[");
     for (int p = 0; p < v->heli.n_parts; p++) {
-        json_material(v, v->heli.parts[p].name, HELI_PALETTE[p % N_PALETTE], p == 0);
+        json_material(v, v->heli.parts[p].name, HELI_PALETTE[p % N_PALETTE],
+                      is_rotor(v, p) ? MATERIAL_ROTOR : MATERIAL_OPAQUE, p == 0);
     }
-    json_material(v, "store", STORE_RGB, v->heli.n_parts == 0);
+    if (has_store(v)) {
+        json_material(v, "store", STORE_RGB, MATERIAL_OPAQUE, v->heli.n_parts == 0);
+    }
     if (v->closest) {
-        json_material(v, "closest-points", SEGMENT_RGB, false);
+        json_material(v, "closest-points", SEGMENT_RGB, MATERIAL_MARKER, false);
     }
     if (v->contact) {
-        json_material(v, "contact", CONTACT_RGB, false);
+        json_material(v, "contact", CONTACT_RGB, MATERIAL_MARKER, false);
     }
     jt_gltf_json_printf(&v->js, "]");
 }
@@ -586,6 +687,18 @@ static jt_status check_inputs(const view *v, const char *path, jt_error *err)
                        "ground",
                        (int)v->o.frame);
     }
+    if (v->o.content != JT_GLTF_CONTENT_ALL && v->o.content != JT_GLTF_CONTENT_HELICOPTER &&
+        v->o.content != JT_GLTF_CONTENT_STORE) {
+        return jt_fail(err, JT_ERR_USAGE, "", 0, "content",
+                       "content %d: expected all, helicopter or store", (int)v->o.content);
+    }
+    /* over the ground both bodies move: a helicopter file could not serve the store files */
+    if (v->o.content != JT_GLTF_CONTENT_ALL && v->o.frame == JT_GLTF_FRAME_GROUND) {
+        return jt_fail(err, JT_ERR_USAGE, "", 0, "content",
+                       "a %s-only file needs the helicopter frame, where the helicopter stands "
+                       "still: the ground frame writes only whole files",
+                       v->o.content == JT_GLTF_CONTENT_STORE ? "store" : "helicopter");
+    }
     if (v->o.max_triangles_heli < 0 || v->o.max_triangles_store < 0) {
         return jt_fail(err, JT_ERR_USAGE, "", 0, "max_triangles",
                        "a negative triangle budget (%d, %d): 0 keeps every triangle",
@@ -599,17 +712,27 @@ static jt_status check_inputs(const view *v, const char *path, jt_error *err)
     return JT_OK;
 }
 
-static jt_status decimate_both(view *v, jt_error *err)
+/* The bodies the content holds; the helicopter as the state's check saw it (its main rotor
+ * flapped by the state's flapping, jt_run_data_state_helicopter). */
+static jt_status decimate_bodies(view *v, jt_error *err)
 {
-    jt_status st = jt_run_data_state_helicopter(v->d, v->series, &v->tr, &v->own_heli, err);
-    const jt_mesh *h = v->own_heli != NULL ? v->own_heli : jt_run_data_helicopter(v->d, v->series);
-    st = st == JT_OK ? jt_gltf_decimate(h, v->o.max_triangles_heli, "max_triangles_heli",
-                                        &v->heli, err)
-                     : st;
-    return st == JT_OK
-               ? jt_gltf_decimate(jt_run_data_store(v->d, v->series), v->o.max_triangles_store,
-                                  "max_triangles_store", &v->store, err)
-               : st;
+    jt_status st = JT_OK;
+    if (has_heli(v)) {
+        const jt_clear_case *cc = jt_envelope_clear_case(jt_run_data_envelope(v->d), v->series);
+        const jt_clear_rotor *cr = jt_clear_case_rotor(cc);
+        v->main_rotor = cr != NULL ? cr->part : -1; /* a flapped part keeps its place */
+        st = jt_run_data_state_helicopter(v->d, v->series, &v->tr, &v->own_heli, err);
+        const jt_mesh *h =
+            v->own_heli != NULL ? v->own_heli : jt_run_data_helicopter(v->d, v->series);
+        st = st == JT_OK
+                 ? jt_gltf_decimate(h, v->o.max_triangles_heli, "max_triangles_heli", &v->heli, err)
+                 : st;
+    }
+    if (st == JT_OK && has_store(v)) {
+        st = jt_gltf_decimate(jt_run_data_store(v->d, v->series), v->o.max_triangles_store,
+                              "max_triangles_store", &v->store, err);
+    }
+    return st;
 }
 
 static double largest_cell(const jt_gltf_shape *s)
@@ -667,14 +790,16 @@ static jt_status compose_and_write(view *v, const char *path, jt_error *err)
     json_nodes(v, &l);
     json_meshes(v, &l);
     json_materials(v);
-    json_animation(v, &l);
+    if (has_store(v)) {
+        json_animation(v, &l);
+    }
     return jt_gltf_write_glb(path, &v->js, v->acc, v->n_acc, &v->bytes, err);
 }
 
 jt_status jt_view_gltf(const jt_run_data *d, int series, int state, const char *path,
                        const jt_gltf_opts *opts, jt_gltf_info *info, jt_error *err)
 {
-    view v = {.d = d, .series = series, .state = state};
+    view v = {.d = d, .series = series, .state = state, .main_rotor = -1};
     v.o = opts != NULL ? *opts : jt_gltf_opts_default();
     jt_status st = JT_OK;
     if (d == NULL || series < 0 || series >= jt_envelope_series_count(jt_run_data_envelope(d))) {
@@ -685,9 +810,10 @@ jt_status jt_view_gltf(const jt_run_data *d, int series, int state, const char *
     st = st == JT_OK ? jt_run_data_sample_state(d, series, state, v.o.sample, &v.rec, err) : st;
     st = st == JT_OK ? jt_run_data_sample_trajectory(d, series, state, v.o.sample, &v.tr, err)
                      : st;
-    st = st == JT_OK ? make_tracks(&v, err) : st;
-    st = st == JT_OK ? decimate_both(&v, err) : st;
-    st = st == JT_OK ? find_markers(&v, err) : st;
+    /* a helicopter file needs the trajectory only for its rotor's flapping */
+    st = st == JT_OK && has_store(&v) ? make_tracks(&v, err) : st;
+    st = st == JT_OK ? decimate_bodies(&v, err) : st;
+    st = st == JT_OK && has_store(&v) ? find_markers(&v, err) : st;
     st = st == JT_OK ? compose_and_write(&v, path, err) : st;
     if (info != NULL) {
         fill_info(&v, info);

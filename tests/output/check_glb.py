@@ -7,17 +7,26 @@ export RUN --format csv --series S --state N` writes from the run database. The 
 is applied here on its own: (X, Y, Z)_gltf = (-y, -z, x) of helicopter (or ground) axes, and
 the store's translation is its mesh origin, r_cg - R(q) cg_store.
 
-usage: check_glb.py FILE.glb EXPORT.csv --frame helicopter|ground --cg X,Y,Z
+usage: check_glb.py FILE.glb [EXPORT.csv] --frame helicopter|ground --cg X,Y,Z
+         [--content all|helicopter|store]
          [--min-distance D --distance-tol T --t-min T] [--t-contact T]
-         [--max-heli N] [--max-store N] [--dump FILE]
+         [--max-heli N] [--max-store N] [--dump FILE] [--describe]
 
 Checks the container (header, chunk types and lengths, 4-byte alignment of every view and
 accessor), each accessor's min/max against its data, the store's (and in the ground frame the
 helicopter's) LINEAR tracks at the stored times and poses, the closest-point segment's length
-and STEP key, the contact marker's key, the triangle budgets. Prints "ok ..." and exits 0, or
-prints what failed and exits 1. --dump writes the store track (t x y z qx qy qz qw, glTF axes)
-for the C test to compare with the library's own pose function.
+and STEP key, the contact marker's key, the triangle budgets. --content helicopter: the
+helicopter's node and parts alone, at the origin, no animation, no store, no markers
+(EXPORT.csv not needed); store: no helicopter node, the store's tracks as above, the markers at
+the scene's root.
+Prints "ok ..." and exits 0, or prints what failed and exits 1. --dump writes the store track
+(t x y z qx qy qz qw, glTF axes) for the C test to compare with the library's own pose
+function. --describe prints after the "ok" line one tab-separated line per fact the C test
+asserts on: the scene's roots and extras, each node (its parent and translation), each mesh
+node's first primitive (material, alphaMode, alpha, emissive, SHA-256 of its POSITION data),
+each animation channel (SHA-256 of its sampler's input and output data).
 """
+import hashlib
 import argparse
 import csv
 import json
@@ -85,8 +94,9 @@ def check_container(doc, binary):
     for m in doc["meshes"]:
         for p in m["primitives"]:
             need("min" in doc["accessors"][p["attributes"]["POSITION"]], "POSITION without min")
-    for s in doc["animations"][0]["samplers"]:
-        need("min" in doc["accessors"][s["input"]], "animation input without min/max")
+    for anim in doc.get("animations", []):
+        for s in anim["samplers"]:
+            need("min" in doc["accessors"][s["input"]], "animation input without min/max")
 
 
 def node_index(doc, name):
@@ -95,6 +105,8 @@ def node_index(doc, name):
 
 
 def channels(doc):
+    if "animations" not in doc:
+        return {}
     anim = doc["animations"][0]
     out = {}
     for c in anim["channels"]:
@@ -180,29 +192,36 @@ def step_key(doc, binary, chan, node, t_expect, t0, what):
         need(len(keys) == 1, f"{what}: shown from the start needs one key")
 
 
-def check(args):
-    doc, binary = read_glb(args.glb)
-    check_container(doc, binary)
-    cols = read_csv(args.csv)
-    chan = channels(doc)
-    heli, store = node_index(doc, "helicopter"), node_index(doc, "store")
-    need(heli is not None and store is not None, "no helicopter or store node")
-    cg = np.array([float(x) for x in args.cg.split(",")])
-    t = cols["t_s"]
-    if args.frame == "helicopter":
-        pos, q = columns(cols, ["rel_x_heli_m", "rel_y_heli_m", "rel_z_heli_m"]), \
-            columns(cols, ["rel_q_w", "rel_q_x", "rel_q_y", "rel_q_z"])
-        need(not any(k[0] == heli for k in chan), "the helicopter moves in the helicopter frame")
-        need("translation" not in doc["nodes"][heli], "the helicopter is not at the origin")
-    else:
-        pos, q = columns(cols, ["store_x_ned_m", "store_y_ned_m", "store_z_ned_m"]), \
-            columns(cols, ["store_q_w", "store_q_x", "store_q_y", "store_q_z"])
-        hp = columns(cols, ["heli_x_ned_m", "heli_y_ned_m", "heli_z_ned_m"])
-        hq = columns(cols, ["heli_q_w", "heli_q_x", "heli_q_y", "heli_q_z"])
-        expect_track(doc, binary, chan, heli, t, hp, hq, "helicopter")
-    origin = pos - quat_rotate(q, np.tile(cg, (len(t), 1)))
-    tr, rq = expect_track(doc, binary, chan, store, t, origin, q, "store")
-    report = [f"samples={len(t)}"]
+def roots(doc):
+    return doc["scenes"][doc.get("scene", 0)]["nodes"]
+
+
+def parent_of(doc, node):
+    found = [i for i, n in enumerate(doc["nodes"]) if node in n.get("children", [])]
+    return found[0] if found else None
+
+
+def check_helicopter_only(doc, binary, heli, store, args):
+    need(heli is not None and store is None, "a helicopter file: the helicopter node alone")
+    need("animations" not in doc, "an animation in a helicopter file")
+    need(node_index(doc, "closest-points") is None and node_index(doc, "contact") is None,
+         "markers in a helicopter file")
+    need(roots(doc) == [heli], "the helicopter is not the scene's only root")
+    need("translation" not in doc["nodes"][heli], "the helicopter is not at the origin")
+    th = triangles_under(doc, binary, heli)
+    need(th > 0, "no helicopter triangles")
+    need(args.max_heli is None or th <= args.max_heli, f"{th} helicopter triangles")
+    return [f"content=helicopter", f"heli_triangles={th}"]
+
+
+def check_markers(doc, binary, chan, heli, t, args):
+    """The markers' keys; in a store file at the scene's root, else the helicopter's children"""
+    report = []
+    for name in ("closest-points", "contact"):
+        k = node_index(doc, name)
+        if k is not None:
+            where = k in roots(doc) if heli is None else parent_of(doc, k) == heli
+            need(where, f"{name}: not at the {'root' if heli is None else 'helicopter'}")
     seg = node_index(doc, "closest-points")
     if args.min_distance is not None:
         need(seg is not None, "no closest-points node")
@@ -225,21 +244,112 @@ def check(args):
         report.append("contact=1")
     else:
         need(con is None, "a contact marker where none was expected")
-    th, ts = triangles_under(doc, binary, heli), triangles_under(doc, binary, store)
-    need(args.max_heli is None or th <= args.max_heli, f"{th} helicopter triangles")
-    need(args.max_store is None or ts <= args.max_store, f"{ts} store triangles")
-    report += [f"heli_triangles={th}", f"store_triangles={ts}"]
+    return report
+
+
+def check_tracks(doc, binary, chan, heli, store, args):
+    need(args.csv is not None, "EXPORT.csv is needed for a file with the store")
+    cols = read_csv(args.csv)
+    cg = np.array([float(x) for x in args.cg.split(",")])
+    t = cols["t_s"]
+    if args.frame == "helicopter":
+        pos, q = columns(cols, ["rel_x_heli_m", "rel_y_heli_m", "rel_z_heli_m"]), \
+            columns(cols, ["rel_q_w", "rel_q_x", "rel_q_y", "rel_q_z"])
+        need(heli is None or not any(k[0] == heli for k in chan),
+             "the helicopter moves in the helicopter frame")
+        need(heli is None or "translation" not in doc["nodes"][heli],
+             "the helicopter is not at the origin")
+    else:
+        pos, q = columns(cols, ["store_x_ned_m", "store_y_ned_m", "store_z_ned_m"]), \
+            columns(cols, ["store_q_w", "store_q_x", "store_q_y", "store_q_z"])
+        hp = columns(cols, ["heli_x_ned_m", "heli_y_ned_m", "heli_z_ned_m"])
+        hq = columns(cols, ["heli_q_w", "heli_q_x", "heli_q_y", "heli_q_z"])
+        expect_track(doc, binary, chan, heli, t, hp, hq, "helicopter")
+    origin = pos - quat_rotate(q, np.tile(cg, (len(t), 1)))
+    tr, rq = expect_track(doc, binary, chan, store, t, origin, q, "store")
     if args.dump:
         with open(args.dump, "w") as f:
             for k in range(len(t)):
                 f.write(" ".join(repr(float(x)) for x in [t[k], *tr[k], *rq[k]]) + "\n")
-    print("ok " + " ".join(report))
+    return t
+
+
+def check(args):
+    doc, binary = read_glb(args.glb)
+    check_container(doc, binary)
+    chan = channels(doc)
+    heli, store = node_index(doc, "helicopter"), node_index(doc, "store")
+    if args.content == "helicopter":
+        return check_helicopter_only(doc, binary, heli, store, args), doc, binary
+    if args.content == "store":
+        need(heli is None and store is not None, "a store file: a store node, no helicopter")
+        need(store in roots(doc), "the store is not at the scene's root")
+    else:
+        need(heli is not None and store is not None, "no helicopter or store node")
+    t = check_tracks(doc, binary, chan, heli, store, args)
+    report = [f"samples={len(t)}"] + check_markers(doc, binary, chan, heli, t, args)
+    th = triangles_under(doc, binary, heli) if heli is not None else 0
+    ts = triangles_under(doc, binary, store)
+    need(args.max_heli is None or th <= args.max_heli, f"{th} helicopter triangles")
+    need(args.max_store is None or ts <= args.max_store, f"{ts} store triangles")
+    report += [f"heli_triangles={th}", f"store_triangles={ts}"]
+    return report, doc, binary
+
+
+def floats(v):
+    return ",".join(f"{float(x):.9g}" for x in np.asarray(v, dtype=np.float32))
+
+
+def digest(doc, binary, k):
+    _, x = accessor(doc, binary, k)
+    return hashlib.sha256(x.astype(x.dtype.newbyteorder("<")).tobytes()).hexdigest()
+
+
+def describe_mesh(doc, binary, i, n):
+    p = doc["meshes"][n["mesh"]]["primitives"][0]
+    mat = doc["materials"][p["material"]]
+    pbr = mat.get("pbrMetallicRoughness", {})
+    base = pbr.get("baseColorFactor", [1, 1, 1, 1])
+    em = mat.get("emissiveFactor")
+    return "\t".join(["mesh", n.get("name", str(i)), "material=" + mat.get("name", "-"),
+                      "alpha_mode=" + mat.get("alphaMode", "-"), f"alpha={base[3]:.9g}",
+                      "base=" + floats(base[:3]),
+                      f"double_sided={int(mat.get('doubleSided', False))}",
+                      "emissive=" + (floats(em) if em is not None else "-"),
+                      "positions=" + digest(doc, binary, p["attributes"]["POSITION"])])
+
+
+def describe(doc, binary):
+    nodes = doc["nodes"]
+    name = [n.get("name", str(i)) for i, n in enumerate(nodes)]
+    scene = doc["scenes"][doc.get("scene", 0)]
+    out = ["\t".join(["roots"] + [name[i] for i in scene["nodes"]]),
+           "extras\t" + json.dumps(scene.get("extras", {}), sort_keys=True,
+                                   separators=(",", ":"))]
+    for i, n in enumerate(nodes):
+        par = parent_of(doc, i)
+        out.append("\t".join(["node", name[i], "parent=" + (name[par] if par is not None else "-"),
+                              "translation=" + floats(n.get("translation", [0, 0, 0]))]))
+        if "mesh" in n:
+            out.append(describe_mesh(doc, binary, i, n))
+    anims = doc.get("animations", [])
+    out.append(f"animations\t{len(anims)}")
+    for a in anims:
+        for c in a["channels"]:
+            s = a["samplers"][c["sampler"]]
+            out.append("\t".join(["channel", name[c["target"]["node"]], c["target"]["path"],
+                                  s.get("interpolation", "LINEAR"),
+                                  f"count={doc['accessors'][s['input']]['count']}",
+                                  "input=" + digest(doc, binary, s["input"]),
+                                  "output=" + digest(doc, binary, s["output"]),
+                                  "animation=" + a.get("name", "-")]))
+    return out
 
 
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("glb")
-    p.add_argument("csv")
+    p.add_argument("csv", nargs="?")
     p.add_argument("--frame", choices=["helicopter", "ground"], default="helicopter")
     p.add_argument("--cg", default="0,0,0")
     p.add_argument("--min-distance", type=float)
@@ -248,13 +358,17 @@ def main():
     p.add_argument("--t-contact", type=float)
     p.add_argument("--max-heli", type=int)
     p.add_argument("--max-store", type=int)
+    p.add_argument("--content", choices=["all", "helicopter", "store"], default="all")
     p.add_argument("--dump")
+    p.add_argument("--describe", action="store_true")
     args = p.parse_args()
     try:
-        check(args)
+        report, doc, binary = check(args)
+        lines = describe(doc, binary) if args.describe else []
     except Failed as e:
         print(f"check_glb: {args.glb}: {e}")
         return 1
+    print("\n".join(["ok " + " ".join(report)] + lines))
     return 0
 
 

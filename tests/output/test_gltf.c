@@ -8,8 +8,11 @@
  *
  * A small run of the example tank drop (1.5 s flights): series "full" at 0, 100 and 300 kt
  * (300 kt has no trim: failed) with 0 and 20 deg of sideslip, and series "up" whose ejector
- * pushes the store up into the stub wing: a collision. Without the validator the program skips
- * (77), unless JT_REQUIRE_GLTF_VALIDATOR=1 (CI), where it fails. */
+ * pushes the store up into the stub wing: a collision. The rotors' materials are checked on a
+ * run of the built-in example (`jettison example`, one state), whose helicopter has a main and a
+ * tail rotor, renamed so that each rule is met on its own: the main rotor is "blades"
+ * (clearance.main_rotor names it), the tail rotor "Tail ROTOR". Without the validator the
+ * program skips (77), unless JT_REQUIRE_GLTF_VALIDATOR=1 (CI), where it fails. */
 #define _POSIX_C_SOURCE 200809L
 #include "jt_common.h"
 #include "jt_test.h"
@@ -107,11 +110,12 @@ static void export_csv(const char *series, int state, const char *csv)
                                          series, "--state", n, "-o", csv, NULL});
 }
 
-/* check_glb.py with extra arguments (NULL-terminated); asserts it says ok; returns its stdout */
+/* check_glb.py with extra arguments (NULL-terminated); asserts it says ok; returns its stdout.
+ * csv may be NULL (a helicopter file). */
 static char *check_glb(const char *glb, const char *csv, const char *const *extra)
 {
     const char *argv[40] = {JT_PYTHON, check_script, glb, csv};
-    int n = 4;
+    int n = csv != NULL ? 4 : 3;
     for (int k = 0; extra[k] != NULL && n < 38; k++) {
         argv[n++] = extra[k];
     }
@@ -709,6 +713,420 @@ static void test_view_budget_options(void **state)
     jt_test_output_free(&o);
 }
 
+/* ---- partial files and materials: check_glb.py --describe ------------------------------------ */
+
+/* The line of a --describe listing that starts with kind, a tab and name (and a tab or the line's
+ * end), or NULL. */
+static const char *desc_line(const char *out, const char *kind, const char *name)
+{
+    char head[300];
+    snprintf(head, sizeof head, "\n%s%s%s", kind, name[0] != '\0' ? "\t" : "", name);
+    size_t n = strlen(head);
+    for (const char *p = strstr(out, head); p != NULL; p = strstr(p + 1, head)) {
+        if (p[n] == '\t' || p[n] == '\n' || p[n] == '\0') {
+            return p + 1;
+        }
+    }
+    return NULL;
+}
+
+/* A line of the listing, which must be there, as a string (freed by the caller). */
+static char *desc_copy(const char *out, const char *kind, const char *name)
+{
+    const char *l = desc_line(out, kind, name);
+    if (l == NULL) {
+        fail_msg("no line '%s %s' in\n%s", kind, name, out);
+    }
+    size_t n = strcspn(l, "\n");
+    char *c = malloc(n + 1);
+    assert_non_null(c);
+    memcpy(c, l, n);
+    c[n] = '\0';
+    return c;
+}
+
+/* The value of key= on a line of the listing that must be there. */
+static void desc_field(const char *out, const char *kind, const char *name, const char *key,
+                       char *buf, size_t size)
+{
+    char *l = desc_copy(out, kind, name), want[64];
+    snprintf(want, sizeof want, "\t%s=", key);
+    const char *at = strstr(l, want);
+    if (at == NULL) {
+        fail_msg("no %s= in: %s", key, l);
+    }
+    at += strlen(want);
+    snprintf(buf, size, "%.*s", (int)strcspn(at, "\t"), at);
+    free(l);
+}
+
+/* The same line in two listings (mesh, marker or channel: its data's SHA-256 included). */
+static void assert_same_line(const char *a, const char *b, const char *kind, const char *name)
+{
+    char *la = desc_copy(a, kind, name), *lb = desc_copy(b, kind, name);
+    assert_string_equal(la, lb);
+    free(la);
+    free(lb);
+}
+
+static void write_content(const jt_run_data *d, int series, int state, jt_gltf_content content,
+                          const char *glb, jt_gltf_info *info)
+{
+    jt_gltf_opts o = jt_gltf_opts_default();
+    o.content = content;
+    jt_error err = {0};
+    if (jt_view_gltf(d, series, state, glb, &o, info, &err) != JT_OK) {
+        fail_msg("jt_view_gltf content %d: %s", (int)content, err.message);
+    }
+    validate(glb);
+}
+
+/* check_glb.py's arguments for a state of run d: its c.g., the marker it must find, and
+ * --describe, then --content content unless NULL. */
+typedef struct glb_args {
+    char cg[128], d[32], tol[32], t[32];
+    const char *argv[16];
+} glb_args;
+
+static const char *const *marker_args(const jt_run_data *d, int series, int state,
+                                      const char *content, glb_args *a)
+{
+    jt_state_record r;
+    jt_error err = {0};
+    assert_int_equal(jt_run_data_state(d, series, state, &r, &err), JT_OK);
+    jt_vec3 c = jt_run_data_store_cg(d, series);
+    snprintf(a->cg, sizeof a->cg, "%.17g,%.17g,%.17g", c.x, c.y, c.z);
+    const jt_envelope *e = jt_run_data_envelope(d);
+    jt_mass_props m = jt_drop_store_mass(jt_envelope_drop_case(e, series));
+    fmt(a->tol, sizeof a->tol,
+        jt_clear_case_opts(jt_envelope_clear_case(e, series), &m, 0.0, INFINITY).distance_tol);
+    fmt(a->d, sizeof a->d, marked_distance(&r));
+    bool contact = r.verdict == JT_VERDICT_COLLISION;
+    fmt(a->t, sizeof a->t, contact ? r.t_contact : marked_time(&r));
+    int n = 0;
+    a->argv[n++] = "--cg";
+    a->argv[n++] = a->cg;
+    if (contact) {
+        a->argv[n++] = "--t-contact";
+        a->argv[n++] = a->t;
+    } else {
+        a->argv[n++] = "--min-distance";
+        a->argv[n++] = a->d;
+        a->argv[n++] = "--distance-tol";
+        a->argv[n++] = a->tol;
+        a->argv[n++] = "--t-min";
+        a->argv[n++] = a->t;
+    }
+    a->argv[n++] = "--describe";
+    if (content != NULL) {
+        a->argv[n++] = "--content";
+        a->argv[n++] = content;
+    }
+    a->argv[n] = NULL;
+    return a->argv;
+}
+
+/* A whole file's and a store file's listings of one state: check_glb.py checks both against
+ * `jettison export` (tracks, segment or contact); returns them in *whole and *store. */
+static void describe_whole_and_store(const char *series, int state, char **whole, char **store)
+{
+    int s = find_series(series);
+    char all[512], part[512], csv[512], name[64];
+    snprintf(name, sizeof name, "%s-%d-all.glb", series, state);
+    path_in(all, sizeof all, name);
+    snprintf(name, sizeof name, "%s-%d-store.glb", series, state);
+    path_in(part, sizeof part, name);
+    snprintf(name, sizeof name, "%s-%d.csv", series, state);
+    path_in(csv, sizeof csv, name);
+    jt_gltf_info ia, is;
+    write_content(data, s, state, JT_GLTF_CONTENT_ALL, all, &ia);
+    write_content(data, s, state, JT_GLTF_CONTENT_STORE, part, &is);
+    assert_int_equal(is.samples, ia.samples);
+    assert_int_equal(is.triangles_heli, 0);
+    assert_int_equal(is.triangles_store, ia.triangles_store);
+    assert_true(is.closest == ia.closest && is.contact == ia.contact);
+    export_csv(series, state, csv);
+    glb_args a;
+    *whole = check_glb(all, csv, marker_args(data, s, state, NULL, &a));
+    *store = check_glb(part, csv, marker_args(data, s, state, "store", &a));
+}
+
+/* A store file: no helicopter; the store and its animation as in the whole file, byte for
+ * byte; the markers at the scene's root where the whole file has them under the helicopter, at
+ * the same coordinates; the same extras. */
+static void assert_store_file(const char *series, int state, const char *marker)
+{
+    char *all = NULL, *part = NULL, buf[64];
+    describe_whole_and_store(series, state, &all, &part);
+    const jt_mesh *h = jt_run_data_helicopter(data, find_series(series));
+    assert_null(desc_line(part, "node", "helicopter"));
+    for (int p = 0; p < jt_mesh_part_count(h); p++) {
+        const char *name = jt_mesh_get_part(h, p)->name;
+        assert_non_null(desc_line(all, "node", name));
+        assert_null(desc_line(part, "node", name));
+    }
+    desc_field(part, "node", "store", "parent", buf, sizeof buf);
+    assert_string_equal(buf, "-");
+    assert_same_line(all, part, "node", "store"); /* its first pose */
+    assert_same_line(all, part, "channel", "store\ttranslation");
+    assert_same_line(all, part, "channel", "store\trotation");
+    jt_run_traj tr;
+    jt_error err = {0};
+    assert_int_equal(jt_run_data_trajectory(data, find_series(series), state, &tr, &err), JT_OK);
+    desc_field(part, "channel", "store\ttranslation", "count", buf, sizeof buf);
+    assert_int_equal(atoi(buf), tr.n);
+    jt_run_traj_free(&tr);
+    desc_field(part, "channel", "store\trotation", "animation", buf, sizeof buf);
+    assert_string_equal(buf, "release");
+    char roots[128];
+    snprintf(roots, sizeof roots, "\nroots\tstore\t%s\n", marker);
+    assert_contains(part, roots);
+    desc_field(all, "node", marker, "parent", buf, sizeof buf);
+    assert_string_equal(buf, "helicopter");
+    desc_field(part, "node", marker, "parent", buf, sizeof buf);
+    assert_string_equal(buf, "-");
+    char ta[128], tp[128];
+    desc_field(all, "node", marker, "translation", ta, sizeof ta);
+    desc_field(part, "node", marker, "translation", tp, sizeof tp);
+    assert_string_equal(ta, tp);
+    assert_same_line(all, part, "mesh", marker);
+    desc_field(part, "mesh", marker, "base", ta, sizeof ta);
+    desc_field(part, "mesh", marker, "emissive", tp, sizeof tp);
+    assert_string_equal(ta, tp); /* emissive in its own colour */
+    assert_same_line(all, part, "channel", marker);
+    assert_same_line(all, part, "extras", "");
+    free(all);
+    free(part);
+}
+
+static void test_view_store_file(void **state)
+{
+    (void)state;
+    assert_store_file("full", 3, "closest-points");
+    assert_store_file("up", 0, "contact");
+}
+
+/* A helicopter file: the helicopter's parts as in the whole file (the same vertices and
+ * materials), no store, no markers, no animation; extras naming the series and the frame. */
+static void test_view_helicopter_file(void **state)
+{
+    (void)state;
+    int s = find_series("full");
+    char all[512], heli[512], csv[512], buf[64];
+    path_in(all, sizeof all, "full-3-all.glb");
+    path_in(heli, sizeof heli, "full-3-heli.glb");
+    path_in(csv, sizeof csv, "full-3.csv");
+    jt_gltf_info ia, ih;
+    write_content(data, s, 3, JT_GLTF_CONTENT_ALL, all, &ia);
+    write_content(data, s, 3, JT_GLTF_CONTENT_HELICOPTER, heli, &ih);
+    assert_int_equal(ih.samples, 0);
+    assert_int_equal(ih.triangles_store, 0);
+    assert_int_equal(ih.triangles_heli, ia.triangles_heli);
+    assert_false(ih.closest || ih.contact);
+    export_csv("full", 3, csv);
+    glb_args a;
+    char *da = check_glb(all, csv, marker_args(data, s, 3, NULL, &a));
+    char *dh =
+        check_glb(heli, NULL, (const char *const[]){"--content", "helicopter", "--describe", NULL});
+    assert_contains(dh, "\nroots\thelicopter\n");
+    assert_contains(dh, "\nanimations\t0\n");
+    assert_null(desc_line(dh, "channel", "store"));
+    assert_null(desc_line(dh, "node", "store"));
+    assert_null(desc_line(dh, "node", "closest-points"));
+    const jt_mesh *h = jt_run_data_helicopter(data, s);
+    for (int p = 0; p < jt_mesh_part_count(h); p++) {
+        const char *name = jt_mesh_get_part(h, p)->name;
+        desc_field(dh, "node", name, "parent", buf, sizeof buf);
+        assert_string_equal(buf, "helicopter");
+        assert_same_line(da, dh, "mesh", name);
+        /* the example tank drop's helicopter has no rotor part: all opaque */
+        desc_field(dh, "mesh", name, "alpha_mode", buf, sizeof buf);
+        assert_string_equal(buf, "-");
+        desc_field(dh, "mesh", name, "alpha", buf, sizeof buf);
+        assert_true(strtod(buf, NULL) == 1.0);
+    }
+    char *extras = desc_copy(dh, "extras", "");
+    assert_contains(extras, "\"series\":\"full\"");
+    assert_contains(extras, "\"frame\":\"helicopter\"");
+    assert_contains(extras, "\"state\":3");
+    assert_null(strstr(extras, "verdict")); /* shared by the series' states: none of theirs */
+    free(extras);
+    free(da);
+    free(dh);
+    /* it still needs the state's trajectory (the rotor's flapping): a failed state has none */
+    jt_gltf_opts o = jt_gltf_opts_default();
+    o.content = JT_GLTF_CONTENT_HELICOPTER;
+    jt_error err = {0};
+    assert_int_equal(jt_view_gltf(data, s, FAILED_STATE, heli, &o, NULL, &err), JT_ERR_INPUT);
+}
+
+static void test_view_partial_needs_helicopter_frame(void **state)
+{
+    (void)state;
+    char glb[512];
+    path_in(glb, sizeof glb, "partial-ground.glb");
+    const jt_gltf_content partial[] = {JT_GLTF_CONTENT_HELICOPTER, JT_GLTF_CONTENT_STORE};
+    for (int k = 0; k < 2; k++) {
+        jt_gltf_opts o = jt_gltf_opts_default();
+        o.frame = JT_GLTF_FRAME_GROUND;
+        o.content = partial[k];
+        jt_error err = {0};
+        assert_int_equal(jt_view_gltf(data, 0, 0, glb, &o, NULL, &err), JT_ERR_USAGE);
+        assert_string_equal(err.field, "content");
+        assert_contains(err.message, "helicopter frame");
+        assert_false(exists(glb));
+    }
+    jt_gltf_opts o = jt_gltf_opts_default();
+    o.content = (jt_gltf_content)7;
+    jt_error err = {0};
+    assert_int_equal(jt_view_gltf(data, 0, 0, glb, &o, NULL, &err), JT_ERR_USAGE);
+    assert_false(exists(glb));
+}
+
+/* ---- rotors: the built-in example's helicopter ----------------------------------------------- */
+
+static const char ROTOR_ENVELOPE[] = "envelope:\n"
+                                     "  series:\n"
+                                     "    - name: rotor\n"
+                                     "      V: [60 kt]\n";
+
+/* text with from replaced by to, which must be there; text is freed */
+static char *replace_once(char *text, const char *from, const char *to)
+{
+    if (strstr(text, from) == NULL) {
+        fail_msg("the example's case.yaml has no '%s'", from);
+    }
+    char *out = jt_test_replace_all(text, from, to);
+    free(text);
+    return out;
+}
+
+/* `jettison example`, its main rotor renamed "blades" and its tail rotor "Tail ROTOR", run for
+ * one state into run. */
+static void make_rotor_run(char *run, size_t size)
+{
+    char dir[512], case_file[600];
+    path_in(dir, sizeof dir, "demo");
+    jt_test_run_ok((const char *const[]){cli, "example", dir, NULL});
+    snprintf(case_file, sizeof case_file, "%s/case.yaml", dir);
+    char *text = jt_test_read_file(case_file);
+    assert_non_null(text);
+    text = replace_once(text, "main_rotor: {part: main_rotor}", "main_rotor: {part: blades}");
+    text = replace_once(text, "name: main_rotor}", "name: blades}");
+    text = replace_once(text, "name: tail_rotor}", "name: Tail ROTOR}");
+    text = replace_once(text, "margins: {main_rotor: 0.5 m, tail_rotor: 0.5 m}",
+                        "margins: {blades: 0.5 m, Tail ROTOR: 0.5 m}");
+    jt_test_strip_envelope(text);
+    jt_test_write_concat(case_file, text, "\n", ROTOR_ENVELOPE);
+    free(text);
+    path_in(run, size, "demo-run");
+    jt_test_run_ok((const char *const[]){cli, "run", case_file, "-o", run, "-q", NULL});
+}
+
+/* SHA-256 of a part's vertices as the file stores them (little-endian floats) */
+static void part_digest(const jt_gltf_part *p, char hex[65])
+{
+    size_t n = 3 * (size_t)p->n_vertices;
+    unsigned char *b = malloc(4 * n);
+    assert_non_null(b);
+    for (size_t i = 0; i < n; i++) {
+        uint32_t w;
+        memcpy(&w, &p->xyz[i], 4);
+        for (int k = 0; k < 4; k++) {
+            b[4 * i + (size_t)k] = (unsigned char)(w >> (8 * k));
+        }
+    }
+    jt_sha256_hex(b, 4 * n, hex);
+    free(b);
+}
+
+/* The decimated vertices of part of mesh m at the default budget, as a digest. */
+static void decimated_digest(const jt_mesh *m, int part, char hex[65])
+{
+    jt_gltf_shape sh;
+    jt_error err = {0};
+    assert_int_equal(jt_gltf_decimate(m, jt_gltf_opts_default().max_triangles_heli, "b", &sh, &err),
+                     JT_OK);
+    part_digest(&sh.parts[part], hex);
+    jt_gltf_shape_free(&sh);
+}
+
+static bool is_rotor_name(const char *name)
+{
+    return strcmp(name, "blades") == 0 || strcmp(name, "Tail ROTOR") == 0;
+}
+
+/* Each helicopter part's material in a listing: the rotors translucent, the others opaque. */
+static void assert_rotor_materials(const char *desc, const jt_mesh *h)
+{
+    char mode[32], alpha[32], sided[8];
+    for (int p = 0; p < jt_mesh_part_count(h); p++) {
+        const char *name = jt_mesh_get_part(h, p)->name;
+        desc_field(desc, "mesh", name, "alpha_mode", mode, sizeof mode);
+        desc_field(desc, "mesh", name, "alpha", alpha, sizeof alpha);
+        desc_field(desc, "mesh", name, "double_sided", sided, sizeof sided);
+        assert_string_equal(sided, "1");
+        bool rotor = is_rotor_name(name);
+        assert_string_equal(mode, rotor ? "BLEND" : "-"); /* "-": no alphaMode, OPAQUE */
+        assert_true((float)strtod(alpha, NULL) == (rotor ? 0.3f : 1.0f));
+    }
+}
+
+/* The rotors are BLEND at alpha 0.3 (one by clearance.main_rotor, one by its name), the other
+ * parts and the store opaque, the markers emissive in their colour; a helicopter file has the
+ * state's own flapped main rotor. */
+static void test_view_rotor_materials(void **state)
+{
+    (void)state;
+    char run[512], all[512], heli[512], csv[512], base[64], em[64];
+    make_rotor_run(run, sizeof run);
+    jt_run_data *rd = jt_test_open_run(run, true);
+    const jt_mesh *h = jt_run_data_helicopter(rd, 0);
+    int blades = -1;
+    for (int p = 0; p < jt_mesh_part_count(h); p++) {
+        blades = strcmp(jt_mesh_get_part(h, p)->name, "blades") == 0 ? p : blades;
+    }
+    assert_true(blades >= 0 && jt_mesh_part_count(h) == 9);
+    path_in(all, sizeof all, "rotor-all.glb");
+    path_in(heli, sizeof heli, "rotor-heli.glb");
+    path_in(csv, sizeof csv, "rotor.csv");
+    write_content(rd, 0, 0, JT_GLTF_CONTENT_ALL, all, NULL);
+    write_content(rd, 0, 0, JT_GLTF_CONTENT_HELICOPTER, heli, NULL);
+    jt_test_run_ok((const char *const[]){cli, "export", run, "--format", "csv", "--state", "0",
+                                         "-o", csv, NULL});
+    glb_args a;
+    char *da = check_glb(all, csv, marker_args(rd, 0, 0, NULL, &a));
+    char *dh =
+        check_glb(heli, NULL, (const char *const[]){"--content", "helicopter", "--describe", NULL});
+    assert_rotor_materials(da, h);
+    assert_rotor_materials(dh, h);
+    desc_field(da, "mesh", "tank.stl", "alpha_mode", em, sizeof em);
+    assert_string_equal(em, "-");
+    const char *marker = desc_line(da, "node", "contact") != NULL ? "contact" : "closest-points";
+    desc_field(da, "mesh", marker, "base", base, sizeof base);
+    desc_field(da, "mesh", marker, "emissive", em, sizeof em);
+    assert_string_equal(em, base);
+    /* the helicopter file's main rotor is the state's flapped one, not the series' mesh */
+    jt_run_traj tr;
+    jt_mesh *flapped = NULL;
+    jt_error err = {0};
+    assert_int_equal(jt_run_data_trajectory(rd, 0, 0, &tr, &err), JT_OK);
+    assert_int_equal(jt_run_data_state_helicopter(rd, 0, &tr, &flapped, &err), JT_OK);
+    assert_non_null(flapped);
+    char want[65], unflapped[65], got[80];
+    decimated_digest(flapped, blades, want);
+    decimated_digest(h, blades, unflapped);
+    desc_field(dh, "mesh", "blades", "positions", got, sizeof got);
+    assert_string_equal(got, want);
+    assert_string_not_equal(got, unflapped);
+    assert_same_line(da, dh, "mesh", "blades");
+    jt_mesh_destroy(flapped);
+    jt_run_traj_free(&tr);
+    free(da);
+    free(dh);
+    jt_run_data_close(rd);
+}
+
 /* ---- the command line: default path, series, errors ------------------------------------------ */
 
 static void test_cli_default_path_and_series(void **state)
@@ -821,6 +1239,10 @@ int main(void)
         cmocka_unit_test(test_view_segment_is_the_exact_minimum),
         cmocka_unit_test(test_view_deterministic),
         cmocka_unit_test(test_view_budget_options),
+        cmocka_unit_test(test_view_store_file),
+        cmocka_unit_test(test_view_helicopter_file),
+        cmocka_unit_test(test_view_partial_needs_helicopter_frame),
+        cmocka_unit_test(test_view_rotor_materials),
         cmocka_unit_test(test_cli_default_path_and_series),
         cmocka_unit_test(test_cli_errors),
     };
