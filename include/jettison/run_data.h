@@ -147,6 +147,11 @@ JT_API jt_vec3 jt_run_data_store_cg(const jt_run_data *d, int series);
 JT_API jt_status jt_run_data_state_helicopter(const jt_run_data *d, int series,
                                               const jt_run_traj *tr, jt_mesh **out,
                                               jt_error *err);
+/* The same mesh borrowed from d (the series' own mesh without clearance.main_rotor): valid
+ * until the next call for another state, or jt_run_data_close. d keeps the last one built, so
+ * a view that asks several times for one state builds it once. */
+JT_API jt_status jt_run_data_state_mesh(const jt_run_data *d, int series, const jt_run_traj *tr,
+                                        const jt_mesh **out, jt_error *err);
 /* The store mesh's pose in helicopter axes at time t of a trajectory. */
 JT_API jt_pose jt_run_data_store_pose(const jt_run_data *d, int series, const jt_run_traj *tr,
                                       double t);
@@ -157,5 +162,12 @@ JT_API jt_pose jt_run_data_store_pose(const jt_run_data *d, int series, const jt
 JT_API jt_status jt_run_data_closest(const jt_run_data *d, int series, const jt_run_traj *tr,
                                      double t, const char *heli_part, jt_clear_result *out,
                                      jt_error *err);
+/* The distance between the store and each part of the state's helicopter (its rotor flapped)
+ * at n times t (s), each to `tolerance` (m; 0: exact): out[part * n + k], for every part, the
+ * exempt ones and the interface included (what the check did with each is the clearance
+ * case's business). What the report's distance plot draws. */
+JT_API jt_status jt_run_data_part_distances(const jt_run_data *d, int series, const jt_run_traj *tr,
+                                            const double *t, int n, double tolerance,
+                                            double *out, jt_error *err);
 
 #endif

@@ -27,6 +27,14 @@ struct jt_run_data {
     env_db db;
     jt_units *units;
     jt_envelope *e;
+    /* The last state's helicopter with its rotor flapped, by series and flapping: building it
+     * (a mesh and its trees) costs far more than the queries a view asks of it. A cache, not
+     * state a caller sees: a jt_run_data is used by one thread at a time. */
+    struct {
+        int series, n;
+        double (*flapping)[3];
+        jt_mesh *mesh;
+    } heli_cache;
 };
 
 static const char *const VERDICT_NAMES[] = {"pending", "unchecked", "failed",  "clear",
@@ -155,6 +163,8 @@ void jt_run_data_close(jt_run_data *d)
     jt_envelope_destroy(d->e);
     jt_units_destroy(d->units);
     env_db_close(&d->db);
+    jt_mesh_destroy(d->heli_cache.mesh);
+    free(d->heli_cache.flapping);
     free(d);
 }
 
@@ -693,6 +703,40 @@ jt_status jt_run_data_state_helicopter(const jt_run_data *d, int series, const j
     return st;
 }
 
+jt_status jt_run_data_state_mesh(const jt_run_data *cd, int series, const jt_run_traj *tr,
+                                 const jt_mesh **out, jt_error *err)
+{
+    jt_run_data *d = (jt_run_data *)cd; /* its cache only (see struct jt_run_data) */
+    *out = jt_run_data_helicopter(d, series);
+    const jt_clear_case *cc = jt_envelope_clear_case(d->e, series);
+    if (*out == NULL || cc == NULL || jt_clear_case_rotor(cc) == NULL) {
+        return JT_OK; /* the series' mesh is the state's (or the error comes from the caller) */
+    }
+    size_t bytes = (size_t)tr->n * sizeof *tr->flapping;
+    if (d->heli_cache.mesh != NULL && d->heli_cache.series == series &&
+        d->heli_cache.n == tr->n && memcmp(d->heli_cache.flapping, tr->flapping, bytes) == 0) {
+        *out = d->heli_cache.mesh;
+        return JT_OK;
+    }
+    jt_mesh *m = NULL;
+    double(*copy)[3] = malloc(bytes > 0 ? bytes : 1);
+    jt_status st = copy != NULL ? jt_run_data_state_helicopter(d, series, tr, &m, err)
+                                : jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory");
+    if (st != JT_OK) {
+        free(copy);
+        return st;
+    }
+    memcpy(copy, tr->flapping, bytes);
+    jt_mesh_destroy(d->heli_cache.mesh);
+    free(d->heli_cache.flapping);
+    d->heli_cache.series = series;
+    d->heli_cache.n = tr->n;
+    d->heli_cache.flapping = copy;
+    d->heli_cache.mesh = m;
+    *out = m != NULL ? m : jt_run_data_helicopter(d, series);
+    return JT_OK;
+}
+
 /* jt_run_data_closest against the helicopter's mesh h. */
 static jt_status closest_on(const jt_run_data *d, int series, const jt_mesh *h,
                             const jt_run_traj *tr, double t, const char *heli_part,
@@ -730,14 +774,56 @@ static jt_status closest_on(const jt_run_data *d, int series, const jt_mesh *h,
 jt_status jt_run_data_closest(const jt_run_data *d, int series, const jt_run_traj *tr, double t,
                               const char *heli_part, jt_clear_result *out, jt_error *err)
 {
-    jt_mesh *flapped = NULL;
-    jt_status st0 = jt_run_data_state_helicopter(d, series, tr, &flapped, err);
-    if (st0 != JT_OK) {
-        return st0;
+    const jt_mesh *h = NULL;
+    jt_status st = jt_run_data_state_mesh(d, series, tr, &h, err);
+    return st == JT_OK ? closest_on(d, series, h, tr, t, heli_part, out, err) : st;
+}
+
+
+/* One part's distances at n times, each query seeded with the pair the previous one found
+ * (the poses are close, so the seed bounds the search from the start). */
+static jt_status part_series(const jt_run_data *d, int series, const jt_mesh *h, int part,
+                             const jt_run_traj *tr, const double *t, int n, double tol,
+                             double *out, jt_error *err)
+{
+    int np = jt_mesh_part_count(h);
+    bool *skip = malloc((size_t)np * sizeof *skip);
+    if (skip == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for %d parts", np);
     }
-    const jt_mesh *h = flapped != NULL ? flapped : jt_run_data_helicopter(d, series);
-    jt_status st = closest_on(d, series, h, tr, t, heli_part, out, err);
-    jt_mesh_destroy(flapped);
+    for (int i = 0; i < np; i++) {
+        skip[i] = i != part;
+    }
+    jt_clear_opts o = jt_clear_opts_default();
+    o.skip_a = skip;
+    o.tolerance = tol;
+    jt_status st = JT_OK;
+    for (int k = 0; k < n && st == JT_OK; k++) {
+        jt_pose pose = jt_run_data_store_pose(d, series, tr, t[k]);
+        jt_clear_result r;
+        st = jt_clear_query(h, jt_run_data_store(d, series), &pose, &o, &r, err);
+        out[k] = r.distance;
+        bool seed = st == JT_OK && r.tri_a >= 0 && r.tri_b >= 0;
+        o.seed_tri_a = seed ? r.tri_a : -1;
+        o.seed_tri_b = seed ? r.tri_b : -1;
+    }
+    free(skip);
     return st;
 }
 
+jt_status jt_run_data_part_distances(const jt_run_data *d, int series, const jt_run_traj *tr,
+                                     const double *t, int n, double tolerance, double *out,
+                                     jt_error *err)
+{
+    if (jt_run_data_helicopter(d, series) == NULL || jt_run_data_store(d, series) == NULL) {
+        return jt_fail(err, JT_ERR_USAGE, d->dir, 0, "",
+                       "the run folder was opened without its meshes (load_meshes)");
+    }
+    const jt_mesh *h = NULL;
+    jt_status st = jt_run_data_state_mesh(d, series, tr, &h, err);
+    for (int p = 0; st == JT_OK && p < jt_mesh_part_count(h); p++) {
+        st = part_series(d, series, h, p, tr, t, n, tolerance, out + (size_t)p * (size_t)n,
+                         err);
+    }
+    return st;
+}

@@ -381,8 +381,7 @@ jt_status jt_plot_state_load(const jt_run_data *d, int series, int state, jt_plo
     s->heli = jt_run_data_helicopter(d, series);
     s->store = jt_run_data_store(d, series);
     if (s->heli != NULL) { /* as the check saw it: the rotor flapped */
-        st = jt_run_data_state_helicopter(d, series, tr, &s->own_heli, err);
-        s->heli = s->own_heli != NULL ? s->own_heli : s->heli;
+        st = jt_run_data_state_mesh(d, series, tr, &s->heli, err);
     }
     if (st != JT_OK) {
         jt_plot_state_free(s);
