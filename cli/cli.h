@@ -84,6 +84,7 @@ int cmd_example(int argc, char **argv);
 int cmd_view(int argc, char **argv);   /* cmd_view.c */
 int cmd_plot(int argc, char **argv);   /* cmd_plot.c */
 int cmd_render(int argc, char **argv); /* cmd_render.c */
+int cmd_report(int argc, char **argv); /* cmd_report.c */
 /* run, simulate, plan and clear CASE.yaml (without trajectory files): the envelope. */
 int cmd_envelope(int argc, char **argv, const char *verb);
 int cmd_run_export(int argc, char **argv); /* `export` (cmd_polar.c has a static cmd_export) */

@@ -28,6 +28,7 @@ static const command commands[] = {
     {"export", "write a run folder's stored trajectories as CSV or HDF5", cmd_run_export},
     {"view", "one flight state of a run as an animated 3D file (glTF binary)", cmd_view},
     {"plot", "envelope maps of a run, and a state's distance and trajectory plots", cmd_plot},
+    {"report", "a run's clearance report: one static HTML folder", cmd_report},
     {"render", "wireframe images of a state from a camera, over a photograph", cmd_render},
     {"example", "write a complete example case folder (Puma, drop tank, envelope)", cmd_example},
 };
@@ -97,7 +98,7 @@ int main(int argc, char **argv)
         return EXIT_OK;
     }
     if (strcmp(cmd, "--version") == 0 || strcmp(cmd, "version") == 0) {
-        printf("jettison %s\n", jt_version());
+        printf("jettison %s (commit %s)\n", jt_version(), jt_version_commit());
         return EXIT_OK;
     }
     const command *c = find_command(cmd);

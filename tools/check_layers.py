@@ -54,6 +54,7 @@ OWNER = {
     "envelope.h": "envelope", "run.h": "envelope", "run_data.h": "envelope",
     "uncertainty.h": "envelope",
     "output.h": "output", "plots.h": "output", "gltf.h": "output", "render.h": "output",
+    "report.h": "output",
     "example.h": "example",
     "jettison.h": None,  # the umbrella: for programs over the library, never inside it
 }

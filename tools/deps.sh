@@ -13,6 +13,8 @@ PACKAGES=(
   openfoam  # jettison cfd runs it; its test runs a real case (~66 MB download)
   openfoam-examples  # tests: OpenFOAM's airFoil2D tutorial as a template (~36 MB)
   clang libclang-rt-14-dev libomp-14-dev llvm-14 clang-tidy cppcheck  # analysis, fuzzing: tools/analyse.sh, tools/fuzz.sh
+  libjs-three  # jettison report: three.js r111, copied into each report for its 3D view
+  chromium chromium-driver python3-selenium  # tests: the report opened in a real browser
 )
 # Node.js runs the Khronos glTF validator in the tests of jettison view; a node and npm of
 # another origin (nodesource, nvm) on the PATH are used as they are.

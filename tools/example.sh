@@ -66,6 +66,8 @@ demo="$out/demo/results"
 ./build/jettison plot "$demo" --series empty --state 72 > /dev/null
 ./build/jettison view "$demo" --series empty --state 72
 ./build/jettison render "$demo" --series empty --state 72 --camera "$out/demo/camera.yaml"
+echo "--- the clearance report (docs/report.md): one static HTML folder, opens from disk:"
+./build/jettison report "$demo"
 echo "--- the probability of a collision (docs/uncertainty.md): the same case at no sideslip,"
 echo "    each state flown again with 20 samples of the tank's mass, c.g., release delay, lift"
 echo "    and the fuselage's gust:"
@@ -100,6 +102,8 @@ echo "  contact, energies): $demo/summary-part-full.csv, $demo/summary-empty.csv
 echo "The plots: $demo/plots/ (<series>_vr_S.._T.._A...png: one V-R map per slice;"
 echo "  empty_state72_{distance,side,top}.png); the 3D file (glTF, opens in Blender or any"
 echo "  glTF viewer): $demo/views/empty-state-72.glb; the camera frames: $demo/renders/"
+echo "The report: $demo/report/index.html (front page, every state, a page per critical state"
+echo "  with its 3D view)"
 echo "With the uncertainty: $uq/summary-*.csv (p_collision and its bounds, the d_pass quantiles,"
 echo "  the worst sample), $uq/uncertainty/ (a samples file per state, the parameters ranked),"
 echo "  $uq/plots/*_vr_p_*.png (the probability maps)"

@@ -180,5 +180,8 @@ JT_API void jt_warn(const jt_sink *sink, const char *path, int line, const char 
 
 /* ---- version ------------------------------------------------------------------------------- */
 JT_API const char *jt_version(void);
+/* The git commit the library was built from (12 hex digits, "-dirty" with uncommitted changes
+ * to tracked files; "unknown" outside a git work tree). */
+JT_API const char *jt_version_commit(void);
 
 #endif

@@ -28,6 +28,7 @@
 #include "jettison/plots.h"  /* polar plots, envelope maps and state plots */
 #include "jettison/gltf.h"   /* one state of a run as an animated glTF file */
 #include "jettison/render.h" /* camera-matched renders of a run's state */
+#include "jettison/report.h" /* the clearance report: one static HTML folder per run */
 #include "jettison/example.h" /* the built-in example's geometry and case */
 
 #endif

@@ -136,3 +136,6 @@ void jt_warn(const jt_sink *sink, const char *path, int line, const char *field,
 }
 
 const char *jt_version(void) { return JT_VERSION_STRING; }
+
+extern const char jt_commit_text[]; /* generated/jt_commit.c */
+const char *jt_version_commit(void) { return jt_commit_text; }

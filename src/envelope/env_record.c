@@ -116,6 +116,8 @@ static jt_status write_json(const jt_run *r, const jt_run_stats *stats, const en
     }
     fprintf(f.fp, "{\n  \"program\": \"jettison\", \"version\": ");
     json_string(f.fp, jt_version());
+    fprintf(f.fp, ", \"commit\": ");
+    json_string(f.fp, jt_version_commit());
     fprintf(f.fp, ",\n  \"case\": ");
     json_string(f.fp, r->e->real_path);
     fprintf(f.fp, ",\n  \"result_set\": ");
