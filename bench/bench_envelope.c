@@ -23,6 +23,7 @@
 #include "jettison/envelope.h"
 #include "jettison/mesh.h"
 #include "jettison/polar_job.h"
+#include "jettison/report.h"
 #include "jettison/run.h"
 #include "jettison/units.h"
 
@@ -466,6 +467,24 @@ static int samples_arg(int argc, char **argv)
 }
 
 /* The database's size on disk (with SQLite's write-ahead log). */
+/* Issue 23: the report of the whole envelope with its default pages in <= 60 s, <= 100 MB. */
+static void print_report(const char *run_dir, long n_states)
+{
+    jt_report_opts o = jt_report_opts_default();
+    jt_report_info info;
+    jt_error err = {0};
+    double t0 = bench_now();
+    if (jt_report_write(run_dir, &o, &info, &err) != JT_OK) {
+        fail("jettison report", &err);
+    }
+    double t = bench_now() - t0;
+    double mb = (double)info.bytes / 1e6;
+    printf("report:    %.2f s for %ld states, %d state pages (worst:10 and every state not "
+           "clear)%s, %.1f MB; target <= 60 s and <= 100 MB: %s\n",
+           t, n_states, info.pages, info.viewer_3d ? " with 3D views" : "", mb,
+           t <= 60.0 && mb <= 100.0 ? "met" : "NOT met");
+}
+
 static double db_megabytes(const char *run_dir)
 {
     const char *ext[] = {"", "-wal"};
@@ -623,6 +642,9 @@ int main(int argc, char **argv)
                wall[n_threads - 1], threads[n_threads - 1]);
     }
 
+    if (n_threads > 0) {
+        print_report(run_dir, n_states);
+    }
     jt_envelope_destroy(e);
     jt_units_destroy(u);
     if (getenv("JT_KEEP") != NULL) {

@@ -3,6 +3,7 @@
 #include "cli.h"
 
 #include "jettison/report.h"
+#include "jettison/units.h"
 
 #include <errno.h>
 #include <limits.h>
@@ -11,6 +12,7 @@
 
 static const char report_help[] =
     "Usage: jettison report RUN [-o DIR] [--states worst:N|all|LIST] [--title TEXT]\n"
+    "                       [--camera CAMERA.yaml]\n"
     "\n"
     "The clearance report of the run folder RUN (by `jettison run`; docs/report.md): a static\n"
     "HTML folder that opens from disk with no server and no network. Its front page holds the\n"
@@ -25,11 +27,13 @@ static const char report_help[] =
     "            closest pass over all series, and every state that is not clear; all; or a\n"
     "            list SERIES:N,SERIES:N (N,N with one series)\n"
     "  --title   the front page's title (default: the case file's name)\n"
+    "  --camera  a camera fixed on the helicopter (docs/render.md): each state page gets its\n"
+    "            wireframe frames at five times\n"
     "\n"
     "Refused while the run is still running. Prints the folder, its pages and its size.\n";
 
 typedef struct report_args {
-    const char *run, *output, *states, *title;
+    const char *run, *output, *states, *title, *camera;
 } report_args;
 
 static int parse_args(int argc, char **argv, report_args *c)
@@ -45,6 +49,7 @@ static int parse_args(int argc, char **argv, report_args *c)
         int r = cli_option(&a, arg, "-o", &c->output);
         r = r == 0 ? cli_option(&a, arg, "--states", &c->states) : r;
         r = r == 0 ? cli_option(&a, arg, "--title", &c->title) : r;
+        r = r == 0 ? cli_option(&a, arg, "--camera", &c->camera) : r;
         if (r == -1) {
             return cli_usage_error("report", "option %s needs a value", arg);
         }
@@ -86,6 +91,17 @@ static int parse_states(const char *s, jt_report_opts *o)
     return EXIT_OK;
 }
 
+/* --camera's file into *cam (its units as every case file's). */
+static int load_camera(const char *path, jt_camera *cam)
+{
+    jt_units *u = NULL;
+    jt_error err = {0};
+    jt_status st = jt_units_create(&u, &err);
+    st = st == JT_OK ? jt_camera_load(path, u, cam, &err) : st;
+    jt_units_destroy(u);
+    return st == JT_OK ? EXIT_OK : cli_report(&err);
+}
+
 int cmd_report(int argc, char **argv)
 {
     report_args c;
@@ -97,6 +113,14 @@ int cmd_report(int argc, char **argv)
     rc = parse_states(c.states, &o);
     if (rc != EXIT_OK) {
         return rc;
+    }
+    jt_camera cam;
+    if (c.camera != NULL) {
+        rc = load_camera(c.camera, &cam);
+        if (rc != EXIT_OK) {
+            return rc;
+        }
+        o.camera = &cam;
     }
     jt_sink sink = cli_warning_sink();
     o.output = c.output;

@@ -67,7 +67,7 @@ demo="$out/demo/results"
 ./build/jettison view "$demo" --series empty --state 72
 ./build/jettison render "$demo" --series empty --state 72 --camera "$out/demo/camera.yaml"
 echo "--- the clearance report (docs/report.md): one static HTML folder, opens from disk:"
-./build/jettison report "$demo"
+./build/jettison report "$demo" --camera "$out/demo/camera.yaml"
 echo "--- the probability of a collision (docs/uncertainty.md): the same case at no sideslip,"
 echo "    each state flown again with 20 samples of the tank's mass, c.g., release delay, lift"
 echo "    and the fuselage's gust:"
@@ -95,6 +95,7 @@ PY
 uq="$out/demo/results-uncertainty"
 ./build/jettison run "$out/demo/uncertainty.yaml" -o "$uq"
 ./build/jettison plot "$uq" > /dev/null
+./build/jettison report "$uq" --states worst:3
 ./build/jettison view "$uq" --series empty --state 14 --sample worst
 head -3 "$uq/uncertainty/sensitivity-empty.csv"
 echo "The summaries (one row per flight state: verdict, separation, closest pass, minimum distance,"

@@ -5,6 +5,7 @@
 #define JETTISON_REPORT_H
 
 #include "jettison/core.h"
+#include "jettison/render.h"
 
 /* Which states get a page of their own. */
 typedef enum jt_report_pick {
@@ -24,6 +25,8 @@ typedef struct jt_report_opts {
     const char *three_dir;  /* three.js (Debian's libjs-three); NULL: the build's (JT_THREE_DIR).
                                Without it the state pages have no 3D view, and say so */
     int max_triangles_heli; /* the 3D view's shared helicopter mesh (default 60000) */
+    const jt_camera *camera; /* NULL, or a camera fixed on the helicopter: each state page gets
+                                its wireframe frames at five times (jt_render_state) */
     const jt_sink *sink;    /* warnings (may be NULL) */
 } jt_report_opts;
 JT_API jt_report_opts jt_report_opts_default(void);

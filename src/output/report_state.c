@@ -284,6 +284,39 @@ static jt_status write_views(FILE *fp, const rp_ctx *c, jt_run_data *d_run, cons
     return JT_OK;
 }
 
+/* The camera's frames at five times from the release to the flight's end (whole ms, within
+ * it), as jt_render_state names them. */
+static jt_status write_renders(FILE *fp, const rp_ctx *c, jt_run_data *d_run, const rp_row *r,
+                               const jt_run_traj *tr, jt_error *err)
+{
+    enum { N_RENDERS = 5 };
+    double times[N_RENDERS];
+    double t_end = floor(1e3 * tr->t[tr->n - 1]) / 1e3;
+    for (int k = 0; k < N_RENDERS; k++) {
+        times[k] = floor(1e3 * t_end * k / (N_RENDERS - 1)) / 1e3;
+    }
+    char pattern[4096];
+    if (!jt_pathf(pattern, sizeof pattern, "%s/states/%s/render-t{t}.png", c->tmp, r->name)) {
+        return jt_fail(err, JT_ERR_USAGE, c->tmp, 0, "", "report path too long");
+    }
+    jt_status st = jt_render_state(d_run, r->series, r->index, c->o->camera, times, N_RENDERS, NULL,
+                                   pattern, err);
+    if (st != JT_OK) {
+        return st;
+    }
+    fputs("<section id=\"renders\"><h2>Camera frames</h2>\n<p>The case's camera, fixed on the "
+          "helicopter: feature edges and silhouettes, hidden lines removed (docs/render.md).</p>\n",
+          fp);
+    for (int k = 0; k < N_RENDERS; k++) {
+        fprintf(fp,
+                "<figure><img src=\"%s/render-t%.6g.png\" alt=\"camera frame at %.3f s\">"
+                "<figcaption>t = %.3f s</figcaption></figure>\n",
+                r->name, times[k], times[k], times[k]);
+    }
+    fputs("</section>\n", fp);
+    return JT_OK;
+}
+
 static void write_3d(FILE *fp, const rp_ctx *c, const rp_row *r)
 {
     fputs("<section id=\"view\"><h2>3D view</h2>\n", fp);
@@ -346,6 +379,9 @@ jt_status rp_write_state(const rp_ctx *c, jt_run_data *d_run, const rp_row *r, j
         st = write_distance(f.fp, c, d_run, r, &tr, err);
     }
     st = st == JT_OK ? write_views(f.fp, c, d_run, r, err) : st;
+    if (st == JT_OK && c->o->camera != NULL) {
+        st = write_renders(f.fp, c, d_run, r, &tr, err);
+    }
     if (st == JT_OK) {
         snprintf(rel, sizeof rel, "states/%s", r->name);
         st = c->three ? rp_write_state_glb(c, d_run, r, rel, err) : JT_OK;

@@ -10,6 +10,7 @@
 #include "jettison/report.h"
 #include "jettison/run.h"
 #include "jettison/run_data.h"
+#include "jettison/units.h"
 
 #include <dirent.h>
 #include <fcntl.h>
@@ -300,6 +301,32 @@ static void test_part_distances(void **state)
     jt_run_data_close(d);
 }
 
+/* With a camera each page gets its five frames, and they resolve. */
+static void test_camera_frames(void **state)
+{
+    (void)state;
+    char out[1024], cam_path[1024];
+    jt_test_tmpdir_path(out, sizeof out, "rep-camera");
+    jt_test_tmpdir_path(cam_path, sizeof cam_path, "camera.yaml");
+    jt_test_write_file(cam_path, "position: [3 m, 2.5 m, 0.5 m]\nlook_at: [0 m, 1 m, 1 m]\n"
+                                 "roll: 0 deg\nfov: 70 deg\nwidth: 640\nheight: 360\n");
+    jt_units *u = NULL;
+    jt_camera cam;
+    jt_error err = {0};
+    assert_int_equal(jt_units_create(&u, &err), JT_OK);
+    assert_int_equal(jt_camera_load(cam_path, u, &cam, &err), JT_OK);
+    jt_units_destroy(u);
+    jt_report_opts o = quiet_opts(out);
+    o.pick = JT_REPORT_LIST;
+    o.list = "full:0";
+    o.camera = &cam;
+    assert_int_equal(jt_report_write(run_dir, &o, NULL, &err), JT_OK);
+    char *page = read_in(out, "states/full-0.html");
+    assert_int_equal(count_of(page, "src=\"full-0/render-t"), 5);
+    assert_links_resolve(out, "states/", page);
+    free(page);
+}
+
 /* A second report replaces the first one whole; the same run gives the same bytes. */
 static void test_replace_and_determinism(void **state)
 {
@@ -411,9 +438,13 @@ static void test_running_run(void **state)
 int main(void)
 {
     const struct CMUnitTest tests[] = {
-        cmocka_unit_test(test_front_page),     cmocka_unit_test(test_table_values),
-        cmocka_unit_test(test_part_distances), cmocka_unit_test(test_replace_and_determinism),
-        cmocka_unit_test(test_refusals),       cmocka_unit_test(test_running_run),
+        cmocka_unit_test(test_front_page),
+        cmocka_unit_test(test_table_values),
+        cmocka_unit_test(test_part_distances),
+        cmocka_unit_test(test_replace_and_determinism),
+        cmocka_unit_test(test_camera_frames),
+        cmocka_unit_test(test_refusals),
+        cmocka_unit_test(test_running_run),
     };
     return cmocka_run_group_tests_name("output.report", tests, group_setup,
                                        jt_test_tmpdir_teardown);
