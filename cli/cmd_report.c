@@ -12,7 +12,7 @@
 
 static const char report_help[] =
     "Usage: jettison report RUN [-o DIR] [--states worst:N|all|LIST] [--title TEXT]\n"
-    "                       [--camera CAMERA.yaml]\n"
+    "                       [--camera CAMERA.yaml] [--pdf]\n"
     "\n"
     "The clearance report of the run folder RUN (by `jettison run`; docs/report.md): a static\n"
     "HTML folder that opens from disk with no server and no network. Its front page holds the\n"
@@ -29,11 +29,14 @@ static const char report_help[] =
     "  --title   the front page's title (default: the case file's name)\n"
     "  --camera  a camera fixed on the helicopter (docs/render.md): each state page gets its\n"
     "            wireframe frames at five times\n"
+    "  --pdf     also print the report (print.html: the front page and every state page) to\n"
+    "            DIR/report.pdf with headless Chromium (JETTISON_CHROMIUM, default chromium)\n"
     "\n"
     "Refused while the run is still running. Prints the folder, its pages and its size.\n";
 
 typedef struct report_args {
     const char *run, *output, *states, *title, *camera;
+    bool pdf;
 } report_args;
 
 static int parse_args(int argc, char **argv, report_args *c)
@@ -45,6 +48,10 @@ static int parse_args(int argc, char **argv, report_args *c)
         if (cli_is_help(arg)) {
             fputs(report_help, stdout);
             return -1;
+        }
+        if (strcmp(arg, "--pdf") == 0) {
+            c->pdf = true;
+            continue;
         }
         int r = cli_option(&a, arg, "-o", &c->output);
         r = r == 0 ? cli_option(&a, arg, "--states", &c->states) : r;
@@ -134,5 +141,11 @@ int cmd_report(int argc, char **argv)
     }
     printf("wrote %s/index.html: %d states, %d state pages%s, %.1f MB\n", info.dir, info.states,
            info.pages, info.viewer_3d ? " with 3D views" : "", (double)info.bytes / 1e6);
+    if (c.pdf) {
+        if (jt_report_print_pdf(info.dir, getenv("JETTISON_CHROMIUM"), 600.0, &err) != JT_OK) {
+            return cli_report(&err);
+        }
+        printf("wrote %s/report.pdf\n", info.dir);
+    }
     return EXIT_OK;
 }

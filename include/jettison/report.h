@@ -49,4 +49,11 @@ typedef struct jt_report_info {
 JT_API jt_status jt_report_write(const char *run, const jt_report_opts *opts, jt_report_info *info,
                                  jt_error *err);
 
+/* Prints the report folder dir's print.html (the front page and every state page, as one A4
+ * document) to dir/report.pdf with a headless Chromium: browser is its program (NULL:
+ * "chromium" on the PATH), stopped after timeout seconds. JT_ERR_IO when it is not found, fails
+ * or times out (no PDF is left then; the report itself is untouched). */
+JT_API jt_status jt_report_print_pdf(const char *dir, const char *browser, double timeout,
+                                     jt_error *err);
+
 #endif

@@ -167,6 +167,7 @@ static jt_status write_all(rp_ctx *c, jt_error *err)
     st = st == JT_OK ? rp_write_front(c, err) : st;
     st = st == JT_OK ? rp_mkdir(c, "states", err) : st;
     st = st == JT_OK ? write_pages(c, err) : st;
+    st = st == JT_OK ? rp_write_print(c, err) : st;
     return st == JT_OK ? write_marker(c, err) : st;
 }
 

@@ -210,7 +210,7 @@ static void write_validity(FILE *fp, const rp_ctx *c)
         char buf[256];
         snprintf(buf, sizeof buf, "%s", c->rows[i].rec.validity);
         for (char *t = buf, *next; t != NULL && *t != '\0'; t = next) {
-            next = strchr(t, ';');
+            next = strpbrk(t, ",;"); /* jt_validity_format's "a, b" */
             if (next != NULL) {
                 *next++ = '\0';
             }

@@ -39,6 +39,19 @@ typedef struct rp_ctx {
     int n_maps;
 } rp_ctx;
 
+/* A state page's body is written once and given twice (report_print.c): as its own page, and
+ * as its part of print.html, the whole report as one document for printing. These bytes mark
+ * what differs: the way to the report's root and to the states/ folder, and what is for the
+ * screen only (the 3D view, the way back). */
+#define RP_ROOT "\x01"       /* "../" on a state page, "" in print.html */
+#define RP_HERE "\x02"       /* "" on a state page, "states/" in print.html */
+#define RP_SCREEN "\x03"     /* from here to RP_SCREEN_END: not in print.html */
+#define RP_SCREEN_END "\x04"
+/* body with the markers resolved for a page (print false) or for print.html (true) */
+void rp_expand(FILE *fp, const char *body, bool print);
+/* print.html from index.html's main part and every page's part, in the table's order */
+jt_status rp_write_print(rp_ctx *c, jt_error *err);
+
 /* report_rows.c */
 jt_status rp_read_rows(rp_ctx *c, jt_error *err);
 jt_status rp_pick_pages(rp_ctx *c, jt_error *err);

@@ -1,6 +1,7 @@
 /* A state's page: its inputs and figures, the distance to each part over time (an inline SVG
  * drawn here from exact-mesh queries), the side and top views (plots.h), and the 3D view
  * (report_view.c). */
+#define _POSIX_C_SOURCE 200809L /* open_memstream */
 #include "output/report_impl.h"
 
 #include "jettison/envelope.h"
@@ -273,7 +274,7 @@ static jt_status write_views(FILE *fp, const rp_ctx *c, jt_run_data *d_run, cons
     fputs("<section><h2>Side and top views</h2>\n", fp);
     static const char *views[2] = {"side", "top"};
     for (int k = 0; k < 2; k++) {
-        fprintf(fp, "<figure><img src=\"%s/", r->name);
+        fprintf(fp, "<figure><img src=\"" RP_HERE "%s/", r->name);
         rp_text(fp, safe);
         fprintf(fp,
                 "_state%d_%s.png\" alt=\"%s view\"><figcaption>The store's path seen from "
@@ -282,6 +283,42 @@ static jt_status write_views(FILE *fp, const rp_ctx *c, jt_run_data *d_run, cons
     }
     fputs("</section>\n", fp);
     return JT_OK;
+}
+
+static void write_3d_section(FILE *fp, const rp_ctx *c, const rp_row *r)
+{
+    fputs("<section id=\"view\"><h2>3D view</h2>\n", fp);
+    if (!c->three) {
+        fputs("<p class=\"banner\">No 3D view: this jettison found no three.js (Debian's "
+              "libjs-three) when it wrote the report.</p></section>\n",
+              fp);
+        return;
+    }
+    fputs("<div class=\"viewer\" id=\"viewer\"><canvas id=\"view3d\" width=\"960\" "
+          "height=\"540\"></canvas>\n<div class=\"controls\">"
+          "<button id=\"play\" type=\"button\">Play</button>"
+          "<input id=\"scrub\" type=\"range\" min=\"0\" max=\"1000\" value=\"0\" "
+          "aria-label=\"time\">"
+          "<span id=\"time\">0.000 s</span>"
+          "<label>speed <select id=\"speed\"><option value=\"0.1\">0.1x</option>"
+          "<option value=\"0.25\" selected>0.25x</option><option value=\"1\">1x</option>"
+          "</select></label>"
+          "<label>camera <select id=\"camera\"><option value=\"helicopter\">on the helicopter"
+          "</option><option value=\"store\">on the store</option></select></label>"
+          "</div></div>\n<p>The helicopter stands still and the store moves relative to it, as "
+          "the check saw it. Rotor discs are translucent; the closest points (red) and the "
+          "contact (magenta) are drawn over everything.</p>\n",
+          fp);
+    fputs("<script src=\"" RP_ROOT "assets/three.min.js\"></script>\n"
+          "<script src=\"" RP_ROOT "assets/GLTFLoader.js\"></script>\n"
+          "<script src=\"" RP_ROOT "assets/OrbitControls.js\"></script>\n",
+          fp);
+    fprintf(fp, "<script src=\"" RP_ROOT "assets/helicopter-%d.js\"></script>\n",
+            c->heli_asset[r->series]);
+    fprintf(fp,
+            "<script src=\"" RP_HERE "%s/store.js\"></script>\n"
+            "<script src=\"" RP_ROOT "assets/viewer.js\"></script>\n</section>\n",
+            r->name);
 }
 
 /* The camera's frames at five times from the release to the flight's end (whole ms, within
@@ -309,7 +346,7 @@ static jt_status write_renders(FILE *fp, const rp_ctx *c, jt_run_data *d_run, co
           fp);
     for (int k = 0; k < N_RENDERS; k++) {
         fprintf(fp,
-                "<figure><img src=\"%s/render-t%.6g.png\" alt=\"camera frame at %.3f s\">"
+                "<figure><img src=\"" RP_HERE "%s/render-t%.6g.png\" alt=\"camera frame at %.3f s\">"
                 "<figcaption>t = %.3f s</figcaption></figure>\n",
                 r->name, times[k], times[k], times[k]);
     }
@@ -317,79 +354,95 @@ static jt_status write_renders(FILE *fp, const rp_ctx *c, jt_run_data *d_run, co
     return JT_OK;
 }
 
+/* The 3D view: on screen only (RP_SCREEN ... RP_SCREEN_END), not in the printed document. */
 static void write_3d(FILE *fp, const rp_ctx *c, const rp_row *r)
 {
-    fputs("<section id=\"view\"><h2>3D view</h2>\n", fp);
-    if (!c->three) {
-        fputs("<p class=\"banner\">No 3D view: this jettison found no three.js (Debian's "
-              "libjs-three) when it wrote the report.</p></section>\n",
-              fp);
-        return;
-    }
-    fputs("<div class=\"viewer\" id=\"viewer\"><canvas id=\"view3d\" width=\"960\" "
-          "height=\"540\"></canvas>\n<div class=\"controls\">"
-          "<button id=\"play\" type=\"button\">Play</button>"
-          "<input id=\"scrub\" type=\"range\" min=\"0\" max=\"1000\" value=\"0\" "
-          "aria-label=\"time\">"
-          "<span id=\"time\">0.000 s</span>"
-          "<label>speed <select id=\"speed\"><option value=\"0.1\">0.1x</option>"
-          "<option value=\"0.25\" selected>0.25x</option><option value=\"1\">1x</option>"
-          "</select></label>"
-          "<label>camera <select id=\"camera\"><option value=\"helicopter\">on the helicopter"
-          "</option><option value=\"store\">on the store</option></select></label>"
-          "</div></div>\n<p>The helicopter stands still and the store moves relative to it, as "
-          "the check saw it. Rotor discs are translucent; the closest points (red) and the "
-          "contact (magenta) are drawn over everything.</p>\n",
-          fp);
-    fputs("<script src=\"../assets/three.min.js\"></script>\n"
-          "<script src=\"../assets/GLTFLoader.js\"></script>\n"
-          "<script src=\"../assets/OrbitControls.js\"></script>\n",
-          fp);
-    fprintf(fp, "<script src=\"../assets/helicopter-%d.js\"></script>\n", c->heli_asset[r->series]);
-    fprintf(fp,
-            "<script src=\"%s/store.js\"></script>\n"
-            "<script src=\"../assets/viewer.js\"></script>\n</section>\n",
-            r->name);
+    fputs(RP_SCREEN, fp);
+    write_3d_section(fp, c, r);
+    fputs(RP_SCREEN_END, fp);
 }
 
 static void write_header(FILE *fp, const rp_ctx *c, const rp_row *r, char *title, size_t size)
 {
     snprintf(title, size, "%s state %d: %s", jt_envelope_series_name(c->e, r->series), r->index,
              jt_verdict_name(r->rec.verdict));
-    rp_head(fp, title, "../");
-    fputs("<header><p><a href=\"../index.html\">Back to the report</a></p><h1>", fp);
+    fputs("<header>" RP_SCREEN "<p><a href=\"" RP_ROOT "index.html\">Back to the report</a></p>"
+          RP_SCREEN_END "<h1>",
+          fp);
     rp_text(fp, title);
     fprintf(fp, " <span class=\"verdict %s\">%s</span></h1></header>\n<main>\n",
             rp_verdict_class(r->rec.verdict), jt_verdict_name(r->rec.verdict));
 }
 
-jt_status rp_write_state(const rp_ctx *c, jt_run_data *d_run, const rp_row *r, jt_error *err)
+/* The page, and its part of the printed document (report_print.c), from one body text. */
+static jt_status write_variants(const rp_ctx *c, const rp_row *r, const char *title,
+                                const char *body, jt_error *err)
 {
-    char rel[512], title[512];
+    char rel[512];
+    rp_file f;
     snprintf(rel, sizeof rel, "states/%s.html", r->name);
-    jt_run_traj tr = {0};
-    rp_file f = {0};
-    jt_status st = jt_run_data_trajectory(d_run, r->series, r->index, &tr, err);
-    st = st == JT_OK ? rp_open(&f, c, rel, err) : st;
+    jt_status st = rp_open(&f, c, rel, err);
     if (st == JT_OK) {
-        write_header(f.fp, c, r, title, sizeof title);
-        write_inputs(f.fp, c, r);
-        write_figures(f.fp, r);
-        write_contact(f.fp, r);
-        st = write_distance(f.fp, c, d_run, r, &tr, err);
-    }
-    st = st == JT_OK ? write_views(f.fp, c, d_run, r, err) : st;
-    if (st == JT_OK && c->o->camera != NULL) {
-        st = write_renders(f.fp, c, d_run, r, &tr, err);
-    }
-    if (st == JT_OK) {
-        snprintf(rel, sizeof rel, "states/%s", r->name);
-        st = c->three ? rp_write_state_glb(c, d_run, r, rel, err) : JT_OK;
-        write_3d(f.fp, c, r);
-        fputs("</main>\n", f.fp);
+        rp_head(f.fp, title, "../");
+        rp_expand(f.fp, body, false);
         rp_foot(f.fp);
     }
-    jt_run_traj_free(&tr);
     jt_status cl = rp_close(&f, err);
-    return st != JT_OK ? st : cl;
+    snprintf(rel, sizeof rel, "states/%s.print", r->name);
+    st = st == JT_OK ? cl : st;
+    st = st == JT_OK ? rp_open(&f, c, rel, err) : st;
+    if (st == JT_OK) {
+        fputs("<article class=\"state-page\">\n", f.fp);
+        rp_expand(f.fp, body, true);
+        fputs("</article>\n", f.fp);
+    }
+    cl = rp_close(&f, err);
+    return st == JT_OK ? cl : st;
+}
+
+/* The page's body (header to </main>) into fp, with the markers of report_impl.h. */
+static jt_status write_body(FILE *fp, const rp_ctx *c, jt_run_data *d_run, const rp_row *r,
+                            char *title, size_t size, jt_error *err)
+{
+    jt_run_traj tr = {0};
+    jt_status st = jt_run_data_trajectory(d_run, r->series, r->index, &tr, err);
+    if (st == JT_OK) {
+        write_header(fp, c, r, title, size);
+        write_inputs(fp, c, r);
+        write_figures(fp, r);
+        write_contact(fp, r);
+        st = write_distance(fp, c, d_run, r, &tr, err);
+    }
+    st = st == JT_OK ? write_views(fp, c, d_run, r, err) : st;
+    if (st == JT_OK && c->o->camera != NULL) {
+        st = write_renders(fp, c, d_run, r, &tr, err);
+    }
+    if (st == JT_OK) {
+        char rel[512];
+        snprintf(rel, sizeof rel, "states/%s", r->name);
+        st = c->three ? rp_write_state_glb(c, d_run, r, rel, err) : JT_OK;
+        write_3d(fp, c, r);
+        fputs("</main>\n", fp);
+    }
+    jt_run_traj_free(&tr);
+    return st;
+}
+
+jt_status rp_write_state(const rp_ctx *c, jt_run_data *d_run, const rp_row *r, jt_error *err)
+{
+    char title[512] = "";
+    char *body = NULL;
+    size_t len = 0;
+    FILE *fp = open_memstream(&body, &len);
+    if (fp == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for a state page");
+    }
+    jt_status st = write_body(fp, c, d_run, r, title, sizeof title, err);
+    bool bad = fclose(fp) != 0;
+    if (st == JT_OK && bad) {
+        st = jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for a state page");
+    }
+    st = st == JT_OK ? write_variants(c, r, title, body, err) : st;
+    free(body);
+    return st;
 }

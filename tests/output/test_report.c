@@ -327,6 +327,58 @@ static void test_camera_frames(void **state)
     free(page);
 }
 
+/* print.html holds the front page and every page, without the 3D view; --pdf prints it on A4
+ * (with Chromium; skipped without it unless JT_REQUIRE_BROWSER=1). */
+static void test_print_document(void **state)
+{
+    (void)state;
+    char out[1024];
+    jt_test_tmpdir_path(out, sizeof out, "rep-print");
+    jt_report_opts o = quiet_opts(out);
+    o.pick = JT_REPORT_LIST;
+    o.list = "up:0,full:1";
+    jt_error err = {0};
+    assert_int_equal(jt_report_write(run_dir, &o, NULL, &err), JT_OK);
+    char *doc = read_in(out, "print.html");
+    assert_int_equal(count_of(doc, "<article class=\"state-page\">"), 2);
+    assert_int_equal(count_of(doc, "<tr data-verdict="), N_FULL + N_UP);
+    assert_null(strstr(doc, "<script"));  /* for paper: no scripts, no 3D view */
+    assert_null(strstr(doc, "\x01"));     /* every marker resolved */
+    assert_non_null(strstr(doc, "src=\"states/up-0/")); /* a page's pictures from the root */
+    assert_links_resolve(out, "", doc);
+    free(doc);
+    char *page = read_in(out, "states/up-0.html");
+    assert_non_null(strstr(page, "href=\"../index.html\""));
+    free(page);
+    if (!jt_test_on_path("chromium")) {
+        if (getenv("JT_REQUIRE_BROWSER") != NULL) {
+            fail_msg("chromium is not on the PATH and JT_REQUIRE_BROWSER is set");
+        }
+        return;
+    }
+    assert_int_equal(jt_report_print_pdf(out, NULL, 300.0, &err), JT_OK);
+    char pdf[1100];
+    snprintf(pdf, sizeof pdf, "%s/report.pdf", out);
+    size_t len = 0;
+    unsigned char *bytes = jt_test_read_bytes(pdf, &len);
+    assert_true(len > 1000 && memcmp(bytes, "%PDF-", 5) == 0);
+    /* A4 is 595.28 x 841.89 pt; Chromium rounds it to whole device pixels */
+    char *text = malloc(len + 1);
+    memcpy(text, bytes, len);
+    text[len] = '\0';
+    for (size_t k = 0; k < len; k++) {
+        text[k] = text[k] == '\0' ? ' ' : text[k];
+    }
+    const char *box = strstr(text, "/MediaBox [0 0 ");
+    assert_non_null(box);
+    char *end = NULL;
+    double w = strtod(box + 15, &end), h = strtod(end, NULL);
+    assert_float_equal(w, 595.28, 0.5);
+    assert_float_equal(h, 841.89, 0.5);
+    free(text);
+    free(bytes);
+}
+
 /* A second report replaces the first one whole; the same run gives the same bytes. */
 static void test_replace_and_determinism(void **state)
 {
@@ -443,6 +495,7 @@ int main(void)
         cmocka_unit_test(test_part_distances),
         cmocka_unit_test(test_replace_and_determinism),
         cmocka_unit_test(test_camera_frames),
+        cmocka_unit_test(test_print_document),
         cmocka_unit_test(test_refusals),
         cmocka_unit_test(test_running_run),
     };
