@@ -12,7 +12,7 @@ set(JT_MEMCHECK_NATIVE test_clear_query test_fcl_cross test_clear_case test_heli
     test_polar_plot test_interp test_trim test_tri_dist test_vector_polar test_env_run
     test_env_cli test_example test_panel test_example_case test_render test_gltf test_env_plot
     test_env_kill test_env_faults test_rotor_sections test_panel_field test_drop_panel
-    test_uq_run)
+    test_uq_run test_report)
 
 # The CLI smoke tests: in the valgrind pass each jettison they start runs under memcheck
 # (jt_test_spawn), the test program itself natively.
@@ -120,3 +120,14 @@ add_test(NAME core.test_layers
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/core/test_layers.py
                  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(core.test_layers PROPERTIES LABELS "unit;core")
+# The report in a real browser (tests/report/test_report_browser.py): Debian's headless Chromium
+# through python3-selenium opens a report of the built-in example from disk and checks its pages,
+# its table's sorting, its reading without scripts and its 3D view's pose of the store against
+# the stored trajectory. About 30 s (the example's run is a third of it), so labelled slow. It
+# skips (77) without python3-selenium, chromium, chromium-driver or libjs-three, and fails
+# instead when JT_REQUIRE_BROWSER=1.
+add_test(NAME report.test_report_browser
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report_browser.py
+                 $<TARGET_FILE:jettison_cli> ${CMAKE_CURRENT_BINARY_DIR}/report-browser)
+set_tests_properties(report.test_report_browser PROPERTIES LABELS "unit;report;browser;slow"
+                     SKIP_RETURN_CODE 77 TIMEOUT 900)

@@ -279,6 +279,33 @@ static void draw_cell(cairo_t *cr, const jt_plot_vr_map *m, const jt_plot_frame 
     cairo_set_font_size(cr, page_font);
 }
 
+/* The boundary between verdicts: a black bar in the gap between two neighbouring cells (in V
+ * or in R) of different verdicts, so the envelope's edge reads at a glance. The bar fills the
+ * gap exactly and no cell pixel. */
+static void draw_boundaries(cairo_t *cr, const jt_plot_vr_map *m, const jt_plot_frame *f)
+{
+    int nv = m->nv > 0 ? m->nv : 1, nr = m->nr > 0 ? m->nr : 1;
+    int cw = f->w / nv, ch = f->h / nr;
+    const jt_plot_rgb black = {0.0, 0.0, 0.0};
+    for (int a = 0; a < m->n; a++) {
+        int va = index_of(m->vs, m->nv, m->cells[a].v), ra = index_of(m->rs, m->nr, m->cells[a].r);
+        for (int b = 0; b < m->n; b++) {
+            int vb = index_of(m->vs, m->nv, m->cells[b].v);
+            int rb = index_of(m->rs, m->nr, m->cells[b].r);
+            if (m->cells[a].verdict == m->cells[b].verdict) {
+                continue;
+            }
+            int x = f->x0 + va * cw, y = f->y0 + (m->nr - 1 - ra) * ch; /* a's cell corner */
+            if (vb == va + 1 && rb == ra) { /* b right of a */
+                /* the gap's pixels, and its junctions above and below: corners close */
+                fill_rect(cr, x + cw - 1, y - 1, VR_GAP, ch + VR_GAP, black);
+            } else if (rb == ra + 1 && vb == va) { /* b above a */
+                fill_rect(cr, x, y - 1, cw, VR_GAP, black);
+            }
+        }
+    }
+}
+
 static void fmt_value(char *buf, size_t size, double v)
 {
     snprintf(buf, size, "%.4g", fabs(v) < 1e-9 ? 0.0 : v);
@@ -335,6 +362,9 @@ static void verdict_legend(cairo_t *cr, double x, double y, double font)
     validity_mark(cr, x + s, y - 0.5 * s, 2.0 * s);
     jt_plot_set_rgb(cr, (jt_plot_rgb){0.0, 0.0, 0.0});
     jt_plot_text_at(cr, x + s + 8.0, y, 0.0, 0.5, "outside a model");
+    y += 1.6 * font;
+    fill_rect(cr, x, y - 1.5, s, 3.0, (jt_plot_rgb){0.0, 0.0, 0.0});
+    jt_plot_text_at(cr, x + s + 8.0, y, 0.0, 0.5, "verdict boundary");
 }
 
 /* The distance colour bar, the margin marked on it, and the verdict legend below it. */
@@ -410,6 +440,7 @@ void jt_plot_vr_draw(cairo_t *cr, const jt_plot_vr_map *m, int width, int height
     for (int k = 0; k < m->n; k++) {
         draw_cell(cr, m, &f, k, font);
     }
+    draw_boundaries(cr, m, &f);
     cairo_restore(cr);
     vr_axes(cr, m, &f, font);
     vr_legend(cr, m, width, height, font);

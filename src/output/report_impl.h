@@ -52,6 +52,8 @@ void rp_expand(FILE *fp, const char *body, bool print);
 /* print.html from index.html's main part and every page's part, in the table's order */
 jt_status rp_write_print(rp_ctx *c, jt_error *err);
 
+enum { RP_OWN_HELI = -2 }; /* the rotor flaps with the state: no helicopter is shared */
+
 /* report_rows.c */
 jt_status rp_read_rows(rp_ctx *c, jt_error *err);
 jt_status rp_pick_pages(rp_ctx *c, jt_error *err);

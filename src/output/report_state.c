@@ -313,8 +313,12 @@ static void write_3d_section(FILE *fp, const rp_ctx *c, const rp_row *r)
           "<script src=\"" RP_ROOT "assets/GLTFLoader.js\"></script>\n"
           "<script src=\"" RP_ROOT "assets/OrbitControls.js\"></script>\n",
           fp);
-    fprintf(fp, "<script src=\"" RP_ROOT "assets/helicopter-%d.js\"></script>\n",
-            c->heli_asset[r->series]);
+    if (c->heli_asset[r->series] == RP_OWN_HELI) {
+        fprintf(fp, "<script src=\"" RP_HERE "%s/helicopter.js\"></script>\n", r->name);
+    } else {
+        fprintf(fp, "<script src=\"" RP_ROOT "assets/helicopter-%d.js\"></script>\n",
+                c->heli_asset[r->series]);
+    }
     fprintf(fp,
             "<script src=\"" RP_HERE "%s/store.js\"></script>\n"
             "<script src=\"" RP_ROOT "assets/viewer.js\"></script>\n</section>\n",

@@ -65,8 +65,15 @@ static jt_status glb_script(const rp_ctx *c, jt_run_data *d, const rp_row *r,
     return st;
 }
 
-/* One helicopter per clearance case among the series with pages, from its first page's
- * state. */
+static bool flaps(const rp_ctx *c, int series)
+{
+    return jt_clear_case_rotor(jt_envelope_clear_case(c->e, series)) != NULL;
+}
+
+/* One helicopter per clearance case among the series with pages, from its first page's state;
+ * none for a case whose main rotor flaps with the state (clearance.main_rotor): each page then
+ * gets its own (RP_OWN_HELI), since a shared one would show another state's rotor disc, off by
+ * up to the rotor's margin. */
 static jt_status write_helicopters(rp_ctx *c, jt_error *err)
 {
     int ns = jt_envelope_series_count(c->e), next = 0;
@@ -75,16 +82,12 @@ static jt_status write_helicopters(rp_ctx *c, jt_error *err)
         return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory");
     }
     for (int s = 0; s < ns; s++) {
-        c->heli_asset[s] = -1;
-        for (int q = 0; q < s && c->heli_asset[s] < 0; q++) {
-            bool same = jt_envelope_clear_case(c->e, q) == jt_envelope_clear_case(c->e, s);
-            c->heli_asset[s] = same ? c->heli_asset[q] : -1;
-        }
+        c->heli_asset[s] = flaps(c, s) ? RP_OWN_HELI : -1;
     }
     jt_status st = JT_OK;
     for (int k = 0; k < c->n_rows && st == JT_OK; k++) {
         const rp_row *r = &c->rows[k];
-        if (!r->page || c->heli_asset[r->series] >= 0) {
+        if (!r->page || c->heli_asset[r->series] != -1) {
             continue;
         }
         char rel[64];
@@ -129,5 +132,11 @@ jt_status rp_write_state_glb(const rp_ctx *c, jt_run_data *d, const rp_row *r, c
 {
     char rel[512];
     snprintf(rel, sizeof rel, "%s/store.js", dir);
-    return glb_script(c, d, r, JT_GLTF_CONTENT_STORE, 0, "store", rel, err);
+    jt_status st = glb_script(c, d, r, JT_GLTF_CONTENT_STORE, 0, "store", rel, err);
+    if (st == JT_OK && c->heli_asset[r->series] == RP_OWN_HELI) {
+        snprintf(rel, sizeof rel, "%s/helicopter.js", dir);
+        st = glb_script(c, d, r, JT_GLTF_CONTENT_HELICOPTER, c->o->max_triangles_heli,
+                        "helicopter", rel, err);
+    }
+    return st;
 }

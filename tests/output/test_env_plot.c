@@ -221,8 +221,40 @@ static int count_files(const char *dir, const char *needle)
 /* ---- the V-R maps ------------------------------------------------------------------------- */
 
 /* Every state's cell shows its summary row: the verdict in the ring, the distance in the fill. */
+/* The gap between two side-by-side cells (by their pixels) is black where the summary's
+ * verdicts differ, the page's white where they agree: the verdict boundary. */
+static void check_boundaries(const jt_plot_vr_map *m, const jt_plot_image *im, const row *rows,
+                             const jt_plot_frame *f, int *black, int *white)
+{
+    for (int a = 0; a < m->n; a++) {
+        jt_plot_frame ca = jt_plot_vr_cell(m, f, a);
+        for (int b = 0; b < m->n; b++) {
+            jt_plot_frame cb = jt_plot_vr_cell(m, f, b);
+            bool right = cb.y0 == ca.y0 && cb.x0 == ca.x0 + ca.w + 3; /* VR_GAP */
+            bool above = cb.x0 == ca.x0 && cb.y0 + cb.h + 3 == ca.y0;
+            if (!right && !above) {
+                continue;
+            }
+            bool differ = strcmp(rows[m->cells[a].state].result,
+                                 rows[m->cells[b].state].result) != 0;
+            jt_plot_rgb got = right ? jt_plot_image_at(im, ca.x0 + ca.w + 1, ca.y0 + ca.h / 2)
+                                    : jt_plot_image_at(im, ca.x0 + ca.w / 2, ca.y0 - 2);
+            jt_plot_rgb want = differ ? (jt_plot_rgb){0, 0, 0} : (jt_plot_rgb){1, 1, 1};
+            if (colour_diff(got, want) > 0.01) {
+                fail_msg("%s %s: the gap between states %d and %d is (%.3f %.3f %.3f): expected "
+                         "%s (%s, %s)",
+                         m->series, m->tag, m->cells[a].state, m->cells[b].state, got.r, got.g,
+                         got.b, differ ? "black" : "white", rows[m->cells[a].state].result,
+                         rows[m->cells[b].state].result);
+            }
+            *black += differ;
+            *white += !differ;
+        }
+    }
+}
+
 static int check_map_cells(const jt_plot_vr_map *m, const jt_plot_image *im, const row *rows,
-                           int *verdicts)
+                           int *verdicts, int *gaps)
 {
     jt_plot_frame f = jt_plot_vr_frame(m, im->w, im->h);
     for (int k = 0; k < m->n; k++) {
@@ -250,6 +282,7 @@ static int check_map_cells(const jt_plot_vr_map *m, const jt_plot_image *im, con
                      want.b, r->d_pass);
         }
     }
+    check_boundaries(m, im, rows, &f, &gaps[0], &gaps[1]);
     return m->n;
 }
 
@@ -264,7 +297,7 @@ static void test_envelope_maps(void **state)
     jt_error err = {0};
     jt_plot_opts o = jt_plot_opts_default();
     assert_int_equal(jt_plot_envelope(d, -1, dir, &o, on_file, &w, &err), JT_OK);
-    int verdicts[JT_VERDICT_UNDETERMINED + 1] = {0}, slices = 0;
+    int verdicts[JT_VERDICT_UNDETERMINED + 1] = {0}, slices = 0, gaps[2] = {0, 0};
     for (int s = 0; s < N_SERIES; s++) {
         row rows[32];
         int n_rows = read_summary(SERIES[s], rows, 32);
@@ -277,7 +310,7 @@ static void test_envelope_maps(void **state)
             snprintf(path, sizeof path, "%s/%s_vr_%s.png", dir, SERIES[s], maps.maps[i].tag);
             jt_plot_image im;
             read_png(path, &im, o.width, o.height);
-            cells += check_map_cells(&maps.maps[i], &im, rows, verdicts);
+            cells += check_map_cells(&maps.maps[i], &im, rows, verdicts, gaps);
             jt_plot_image_free(&im);
         }
         assert_int_equal(cells, n_rows); /* every state on exactly one map */
@@ -371,6 +404,42 @@ static void check_validity_mark(const jt_plot_vr_map *m, const jt_plot_frame *f)
 }
 
 /* An explicit list's cells sit on its distinct values, never on top of each other. */
+/* A 3 x 2 grid drawn and read back: a black bar exactly between the neighbours whose
+ * verdicts differ (4 of the 7 pairs), white between the others. */
+static void test_verdict_boundary(void **state)
+{
+    (void)state;
+    const jt_verdict v[6] = {JT_VERDICT_CLEAR, JT_VERDICT_CLEAR,  JT_VERDICT_COLLISION,
+                             JT_VERDICT_CLEAR, JT_VERDICT_MARGIN, JT_VERDICT_COLLISION};
+    jt_plot_cell cells[6];
+    row rows[6];
+    for (int k = 0; k < 6; k++) {
+        cells[k] = (jt_plot_cell){k, 30.0 * (k % 3), k < 3 ? 0.0 : 500.0, v[k], 0.3, false, NAN};
+        snprintf(rows[k].result, sizeof rows[k].result, "%s", jt_verdict_name(v[k]));
+        rows[k].d_pass = 0.3;
+    }
+    jt_plot_vr_map m = {0};
+    assert_int_equal(jt_plot_vr_map_init(&m, cells, 6, NULL), JT_OK);
+    m.dist = jt_plot_distance_range(cells, 6, 0.15);
+    char path[1024];
+    jt_test_tmpdir_path(path, sizeof path, "boundary.png");
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 960, 540);
+    cairo_t *cr = cairo_create(s);
+    jt_plot_vr_draw(cr, &m, 960, 540);
+    cairo_destroy(cr);
+    assert_int_equal(cairo_surface_write_to_png(s, path), CAIRO_STATUS_SUCCESS);
+    cairo_surface_destroy(s);
+    jt_plot_image im;
+    read_png(path, &im, 960, 540);
+    jt_plot_frame f = jt_plot_vr_frame(&m, 960, 540);
+    int black = 0, white = 0;
+    check_boundaries(&m, &im, rows, &f, &black, &white);
+    assert_int_equal(black, 4);
+    assert_int_equal(white, 3);
+    jt_plot_image_free(&im);
+    jt_plot_vr_map_free(&m);
+}
+
 static void test_cells_of_a_list(void **state)
 {
     (void)state;
@@ -632,6 +701,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_cells_of_a_list),
+        cmocka_unit_test(test_verdict_boundary),
         cmocka_unit_test(test_envelope_maps),
         cmocka_unit_test(test_unchecked_maps),
         cmocka_unit_test(test_state_plots),

@@ -17,7 +17,8 @@
   scene.add(sun);
   var camera = new THREE.PerspectiveCamera(35, canvas.width / canvas.height, 0.05, 2000);
   var controls = new THREE.OrbitControls(camera, canvas);
-  var mixer = null, store = null, heli = null, follow = false, playing = false, speed = 0.25;
+  var mixer = null, action = null, store = null, heli = null;
+  var follow = false, playing = false, speed = 0.25;
   var last = 0, offset = new THREE.Vector3();
 
   function buffer(b64) {
@@ -58,7 +59,7 @@
 
   function show(t) {
     api.time = Math.max(0, Math.min(api.duration, t));
-    if (mixer) mixer.setTime(api.time);
+    if (mixer) { action.paused = false; mixer.setTime(api.time); }
     scene.updateMatrixWorld(true);
     document.getElementById("time").textContent = api.time.toFixed(3) + " s";
     document.getElementById("scrub").value = String(Math.round(1000 * api.time /
@@ -140,13 +141,22 @@
   wire();
   Promise.all([load("helicopter"), load("store")]).then(function (g) {
     heli = g[0].scene;
+    /* translucent discs must not hide what lies behind them from the depth test */
+    heli.traverse(function (o) {
+      if (o.material && o.material.transparent) o.material.depthWrite = false;
+    });
     scene.add(heli);
     scene.add(g[1].scene);
     onTop(g[1].scene);
     store = g[1].scene.getObjectByName("store");
     var clip = g[1].animations[0];
     mixer = new THREE.AnimationMixer(g[1].scene);
-    mixer.clipAction(clip).play();
+    /* once, held at the end: the flight's last sample shows at the slider's end, not the
+     * release again */
+    action = mixer.clipAction(clip);
+    action.setLoop(THREE.LoopOnce, 1);
+    action.clampWhenFinished = true;
+    action.play();
     api.duration = clip.duration;
     home();
     show(0);
