@@ -42,9 +42,9 @@ typedef struct jt_report_info {
 /* Writes the report of the run folder run. It is made in a temporary folder beside its target
  * and renamed into place, so a failure leaves no partial folder and an earlier report stays as
  * it was; an existing target must be an earlier report (its marker file .jettison-report).
- * Errors: JT_ERR_IO for no run folder, or a target that exists and is not a report;
- * JT_ERR_USAGE while the run is still running (jt_run_check_idle), for a state of `list` that
- * is not in the run, or bad options; the run's own errors (jt_run_data_open). info may be
+ * Errors: JT_ERR_IO for no run folder, a target that exists and is not a report, or while the
+ * run is still running (jt_run_check_idle); JT_ERR_USAGE for a state of `list` that is not in
+ * the run, or bad options; the run's own errors (jt_run_data_open). info may be
  * NULL. The same run and options give the same files, byte for byte. */
 JT_API jt_status jt_report_write(const char *run, const jt_report_opts *opts, jt_report_info *info,
                                  jt_error *err);

@@ -20,7 +20,7 @@ jt_status env_db_open(env_db *d, const char *dir, const char *case_path, jt_erro
  * it is a run database of this format. Errors name the folder or the file and say what it is. */
 jt_status env_db_open_readonly(env_db *d, const char *dir, jt_error *err);
 void env_db_close(env_db *d);
-/* Takes dir's writer's lock for a database opened for writing (JT_ERR_USAGE when another
+/* Takes dir's writer's lock for a database opened for writing (JT_ERR_IO when another
  * process holds it), and drops it (env_db_close does). */
 jt_status env_lock_take(env_db *d, const char *dir, jt_error *err);
 void env_lock_drop(env_db *d);

@@ -36,7 +36,7 @@ jt_status env_lock_take(env_db *d, const char *dir, jt_error *err)
         struct flock who = {.l_type = F_WRLCK, .l_whence = SEEK_SET};
         long pid = fcntl(fd, F_GETLK, &who) == 0 ? (long)who.l_pid : 0;
         (void)close(fd);
-        return jt_fail(err, JT_ERR_USAGE, dir, 0, "",
+        return jt_fail(err, JT_ERR_IO, dir, 0, "",
                        "another run (process %ld) is writing this run folder: wait for it to "
                        "end, or give another folder",
                        pid);
@@ -74,7 +74,7 @@ jt_status jt_run_check_idle(const char *dir, jt_error *err)
                        jt_errno_text(saved, buf, sizeof buf));
     }
     if (who.l_type != F_UNLCK) {
-        return jt_fail(err, JT_ERR_USAGE, dir, 0, "",
+        return jt_fail(err, JT_ERR_IO, dir, 0, "",
                        "the run is still running (process %ld holds %s): its results may "
                        "still change; wait for it to end",
                        (long)who.l_pid, path);

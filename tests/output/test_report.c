@@ -476,7 +476,7 @@ static void test_running_run(void **state)
     assert_int_equal(ok, 'y');
     jt_report_opts o = quiet_opts(out);
     o.worst = 0;
-    assert_refused(run_dir, &o, JT_ERR_USAGE, "still running");
+    assert_refused(run_dir, &o, JT_ERR_IO, "still running");
     assert_nothing_left(jt_test_tmpdir(), "rep-running");
     kill(child, SIGKILL); /* killed, as a crashed run would be */
     int status;
