@@ -58,7 +58,7 @@ typedef struct jt_run jt_run; /* an open run folder: its database; one thread at
  * file, or by an incompatible version, is refused with a message that says which. */
 JT_API jt_status jt_run_open(const jt_envelope *e, const char *dir, jt_run **out, jt_error *err);
 JT_API void jt_run_close(jt_run *r);
-/* A run holds its folder's writer's lock (dir/jettison.lock) from jt_run_open to jt_run_close;
+/* A run holds its folder's writer's lock (an flock of dir) from jt_run_open to jt_run_close;
  * the system drops it when the process ends, however it ends. JT_ERR_IO, naming the process,
  * while some process holds it: its results may still change. JT_OK when none does. */
 JT_API jt_status jt_run_check_idle(const char *dir, jt_error *err);

@@ -4,7 +4,7 @@
  * by a refusal), and the exact clearance figures of the run (the distance plot's per-part
  * distances meet the summary's closest pass at its time). The browser test
  * (tests/report/test_report_browser.py) opens the same kind of report in Chromium. */
-#define _POSIX_C_SOURCE 200809L /* fork, opendir */
+#define _DEFAULT_SOURCE /* fork, opendir, flock */
 #include "jt_test.h"
 
 #include "jettison/report.h"
@@ -18,6 +18,7 @@
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -451,22 +452,21 @@ static void test_refusals(void **state)
     assert_nothing_left(jt_test_tmpdir(), "mine.");
 }
 
-/* A run still running (another process holds its writer's lock) is refused: its results may
- * still change. Once that process is gone, however it ended, the lock is gone with it. */
+/* A run still running (another process holds its writer's lock, as jt_run_open does: a run of
+ * the same folder is refused) is refused: its results may still change. Once that process is
+ * gone, however it ended, the lock is gone with it. */
 static void test_running_run(void **state)
 {
     (void)state;
-    char lock[1100], out[1024];
-    snprintf(lock, sizeof lock, "%s/jettison.lock", run_dir);
+    char out[1024];
     jt_test_tmpdir_path(out, sizeof out, "rep-running");
     int ready[2];
     assert_int_equal(pipe(ready), 0);
     pid_t child = fork();
     assert_true(child >= 0);
-    if (child == 0) { /* the "run": holds the lock as jt_run_open does */
-        int fd = open(lock, O_RDWR | O_CREAT, 0666);
-        struct flock fl = {.l_type = F_WRLCK, .l_whence = SEEK_SET};
-        char ok = fd >= 0 && fcntl(fd, F_SETLK, &fl) == 0 ? 'y' : 'n';
+    if (child == 0) { /* the "run": holds the folder's lock */
+        int fd = open(run_dir, O_RDONLY | O_DIRECTORY);
+        char ok = fd >= 0 && flock(fd, LOCK_EX | LOCK_NB) == 0 ? 'y' : 'n';
         (void)write(ready[1], &ok, 1);
         pause();
         _exit(0);
@@ -478,6 +478,11 @@ static void test_running_run(void **state)
     o.worst = 0;
     assert_refused(run_dir, &o, JT_ERR_IO, "still running");
     assert_nothing_left(jt_test_tmpdir(), "rep-running");
+    /* and a second run of the folder: refused, naming the lock */
+    jt_test_output r = jt_test_cli("run", case_path, "-o", run_dir, "-q", NULL);
+    assert_int_equal(r.code, 3);
+    assert_non_null(strstr(r.err, "another run is writing this run folder"));
+    jt_test_output_free(&r);
     kill(child, SIGKILL); /* killed, as a crashed run would be */
     int status;
     waitpid(child, &status, 0);
