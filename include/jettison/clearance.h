@@ -49,7 +49,8 @@ typedef struct jt_clear_result {
     bool colliding;    /* the surfaces touch or cross, or one body is inside a closed part of
                           the other (contained) */
     bool contained;    /* colliding without touching triangles: a closed part holds the other
-                          body (its first vertex, then the mesh: docs/clearance.md) */
+                          body (its first vertex, then the mesh: docs/clearance.md); a thin
+                          shell (open or flat) never holds anything */
     bool within;       /* distance < margin (JT_QUERY_WITHIN; colliding counts as within) */
     double distance;   /* m; 0 when colliding. DISTANCE: exact. WITHIN: the distance of a pair
                           closer than the margin (not always the closest), INFINITY if none.
@@ -90,9 +91,9 @@ JT_API jt_clear_opts jt_clear_opts_default(void);
 JT_API jt_status jt_clear_query(const jt_mesh *a, const jt_mesh *b, const jt_pose *b_in_a,
                                 const jt_clear_opts *opts, jt_clear_result *out, jt_error *err);
 
-/* Is point p (A's frame) inside closed part `part` of A (the solid it bounds)? Parts with open
- * edges bound no solid: false. Decided by ray parity, the ray retried along another direction
- * when it grazes an edge or a vertex. */
+/* Is point p (A's frame) inside closed part `part` of A (the solid it bounds)? Thin shells
+ * (jt_mesh_part.thin_shell: open edges, or flat) bound no solid: false. Decided by ray
+ * parity, the ray retried along another direction when it grazes an edge or a vertex. */
 JT_API bool jt_mesh_point_inside(const jt_mesh *a, int part, jt_vec3 p);
 
 /* ---- queries kept from pose to pose ------------------------------------------------------ */

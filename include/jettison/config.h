@@ -105,9 +105,23 @@ JT_API jt_status jt_cfg_quantity_array(const jt_cfg_node *map, const char *key, 
 JT_API jt_status jt_cfg_fail(const jt_cfg_node *n, jt_error *err, const char *fmt, ...)
     JT_PRINTF(3, 4);
 
+/* An error about the file that node n names (a polar, a data set, a mesh: it cannot be opened
+ * or read) placed at n, as jt_error_nest. Returns err->status. */
+JT_API jt_status jt_cfg_nest(const jt_cfg_node *n, jt_error *err);
+/* The same when the caller has only the document: the entry of cfg whose value, relative to
+ * the folder of cfg's file, is err->path (the file a lower loader could not read) takes the
+ * error; an error about another file, or at a line of its file, is left as it is. */
+JT_API jt_status jt_cfg_locate_file(const jt_cfg *cfg, jt_error *err);
+
 /* A CFD mesh's axes on the body it is of (docs/frames.md): the list [aft, right, up] names where
  * CFD x, y, z point (forward, aft, right, left, down, up), or {matrix: [[...], [...], [...]]}
  * gives body_from_cfd row by row. Anything but a proper rotation fails. */
 JT_API jt_status jt_cfg_axes(const jt_cfg_node *n, jt_mat3 *body_from_cfd, jt_error *err);
+/* A mesh file's axes (docs/clearance.md, "Axes and units"): the same words or matrix, naming
+ * where file x, y, z point in the mesh's frame (helicopter or store axes), but a reflection is
+ * allowed (det -1, such as [forward, left, down]: the part mirrored), *reflect set. Two words
+ * along one line (a set that is not a permutation with signs) fail at the second word. */
+JT_API jt_status jt_cfg_mesh_axes(const jt_cfg_node *n, jt_mat3 *frame_from_file, bool *reflect,
+                                  jt_error *err);
 
 #endif

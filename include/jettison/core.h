@@ -158,6 +158,15 @@ JT_API jt_status jt_fail_at(jt_error *err, const char *origin, jt_status st, con
  * field only where they are still empty or zero. Returns err->status. */
 JT_API jt_status jt_error_locate(jt_error *err, const char *path, int line, const char *field);
 
+/* Places an error about a whole file that an input names (it cannot be opened or read, or is not
+ * the kind of file expected: no line of its own) at the entry that names it, so the message
+ * says where the name was written: path, line, column and field become the entry's, and the
+ * file's name, its field and the message become the message ("case.yaml:12:5: store.polar:
+ * pods.h5: cannot read a polar file: No such file or directory"). An error at a line of the
+ * named file is left as it is: that line is what to fix. Returns err->status. */
+JT_API jt_status jt_error_nest(jt_error *err, const char *path, int line, int column,
+                               const char *field);
+
 /* "path:line:col: field: message" (parts that are unknown are left out). Returns buf. */
 JT_API char *jt_error_format(const jt_error *err, char *buf, size_t size);
 

@@ -19,9 +19,36 @@ typedef struct jt_mesh_source {
                          groups' names when it holds several; NULL: the file's own names */
     double scale;     /* metres per file unit (0.001 for mm); 0 means opts->scale */
     bool transform;   /* apply frame_from_file and origin below (else identity) */
-    jt_mat3 frame_from_file; /* proper rotation into the mesh's frame */
+    jt_mat3 frame_from_file; /* orthonormal, into the mesh's frame: column j is file axis j. A
+                                reflection (det -1, a mirrored part) has each triangle's
+                                winding reversed, so that its normal still points out */
     jt_vec3 origin;          /* m, where the file's origin lands, in the mesh's frame */
+    /* Which of the file's parts are loaded (docs/clearance.md, "Selecting parts"): fnmatch(3)
+     * patterns, case-sensitive, on the names the file gives its parts (those `jettison mesh
+     * info FILE` prints: no "name/" prefix). No include patterns: every part; else the parts one
+     * of them matches. A part an exclude pattern matches is left out whatever the includes.
+     * The load fails (JT_ERR_INPUT, field "FIELD.include[k]" or "FIELD.exclude[k]", the k-th
+     * pattern) on an exclude pattern that matches none of the file's parts, or an include
+     * pattern that selects none (no match, or only excluded parts): a typo would otherwise drop
+     * a part unseen. */
+    const char *const *include;
+    int n_include;
+    const char *const *exclude;
+    int n_exclude;
+    const char *field; /* FIELD above: where the caller read the source (a case file's key,
+                          "clearance.helicopter[2]"), so that it can place the error; NULL: "" */
 } jt_mesh_source;
+
+/* Whether src's patterns select the part the file names `name` (as above). *include gets the
+ * index of the first include pattern that matches it (-1: none, or no include patterns),
+ * *exclude that of the first exclude pattern (-1: none); either may be NULL. */
+JT_API bool jt_mesh_source_selects(const jt_mesh_source *src, const char *name, int *include,
+                                   int *exclude);
+/* Fails as jt_mesh_load_sources would on src's patterns, given m: src's file loaded with no
+ * patterns and no name (so that m's part names are the file's). For a listing of every part
+ * with what the patterns make of it (`jettison mesh info --parts`). */
+JT_API jt_status jt_mesh_check_patterns(const jt_mesh_source *src, const jt_mesh *m,
+                                        jt_error *err);
 
 typedef struct jt_mesh_opts {
     double scale;   /* metres per file unit for sources that do not set theirs; default 1 */
@@ -42,6 +69,12 @@ typedef struct jt_mesh_part {
     int nonmanifold_edges; /* edges shared by more than two triangles */
     int misoriented_edges; /* edges two triangles run the same way (inconsistent normals) */
     jt_vec3 bbox_min, bbox_max; /* m */
+    double thickness;  /* m: the spread of its vertices across the plane they spread least
+                          from (0 for a flat part, up to rounding) */
+    bool flat;         /* thickness within 1e-6 of the larger of its size and its distance from
+                          the origin (a shadow plane, a rotor disc drawn as one polygon) */
+    bool thin_shell;   /* open or flat: it has no inside, so it never contains anything (the
+                          queries' containment test); distances to it are exact all the same */
 } jt_mesh_part;
 
 /* The whole mesh: the parts' counts summed, and the overall box. */

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #define MAX_SOURCES 64
+#define MAX_PATTERNS 512 /* over all the sources of one list */
 
 struct jt_clear_case {
     char path[512];
@@ -27,48 +28,195 @@ struct jt_clear_case {
     jt_sink sink;  /* warnings while loading */
 };
 
-/* The path strings live in the jt_cfg; names are copied. */
+/* The path strings and patterns live in the jt_cfg; names are copied. */
 typedef struct source_list {
     jt_mesh_source src[MAX_SOURCES];
+    const jt_cfg_node *entry[MAX_SOURCES]; /* where each was read: its errors are placed there */
     char paths[MAX_SOURCES][512];
-    int n;
+    const char *patterns[MAX_PATTERNS];
+    int n, n_patterns;
 } source_list;
 
-static jt_status read_source(const jt_cfg_node *n, const char *dir, const jt_units *u,
-                             source_list *l, jt_error *err)
+/* scale: 1 mm (a length per file unit), or units: mm (the unit's name); not both. */
+static jt_status read_scale(const jt_cfg_node *n, const jt_units *u, jt_mesh_source *s,
+                            jt_error *err)
 {
-    static const char *const keys[] = {"file", "name", "scale", "origin", "attitude", NULL};
+    const jt_cfg_node *un = jt_cfg_get(n, "units");
+    jt_status st = jt_cfg_quantity(n, "scale", false, u, "m", "m", &s->scale, err);
+    if (st == JT_OK && !(s->scale > 0)) {
+        st = jt_cfg_fail(jt_cfg_get(n, "scale"), err, "expected a length > 0 per file unit");
+    }
+    if (st != JT_OK || un == NULL) {
+        return st;
+    }
+    const char *text = jt_cfg_node_scalar(un);
+    if (jt_cfg_get(n, "scale") != NULL) {
+        return jt_cfg_fail(un, err, "give scale (a length per file unit) or units (its name), "
+                           "not both");
+    }
+    jt_error local = {0};
+    /* a name, not a quantity: "2 mm" per unit is a scale, said as one */
+    if (text == NULL || text[0] == '\0' || strchr("0123456789+-.", text[0]) != NULL ||
+        jt_units_convert(u, 1.0, text, "m", &s->scale, &local) != JT_OK || !(s->scale > 0)) {
+        return jt_cfg_fail(un, err, "expected the name of the file's length unit (mm, cm, m, "
+                           "in, ft), found '%s'%s%s", text != NULL ? text : "a list or map",
+                           local.message[0] ? ": " : "", local.message);
+    }
+    return JT_OK;
+}
+
+/* Where the words say a right-handed file's third axis points, for the reflection's warning. */
+static const char *third_axis(jt_mat3 m)
+{
+    static const char *const words[] = {"forward", "aft", "right", "left", "down", "up"};
+    jt_vec3 x = {m.m[0][0], m.m[1][0], m.m[2][0]}, y = {m.m[0][1], m.m[1][1], m.m[2][1]};
+    jt_vec3 z = jt_vec3_cross(x, y);
+    double c[3] = {z.x, z.y, z.z};
+    for (int k = 0; k < 3; k++) {
+        if (fabs(c[k]) > 0.5) {
+            return words[2 * k + (c[k] < 0)];
+        }
+    }
+    return "along x cross y";
+}
+
+/* attitude: [roll, pitch, yaw] of the file's axes, or axes: [aft, up, left] (the cfd_axes
+ * words), not both; origin. A reflection is allowed and said: mirroring a part is a choice (a
+ * left pylon from a right one), but the same words written for a right-handed file by mistake
+ * would mirror the whole helicopter without a sign. */
+static jt_status read_frame(const jt_cfg_node *n, const jt_units *u, const jt_sink *sink,
+                            jt_mesh_source *s, jt_error *err)
+{
+    double att[3] = {0, 0, 0}, org[3] = {0, 0, 0};
+    const jt_cfg_node *ax = jt_cfg_get(n, "axes");
+    jt_status st = jt_cfg_quantity_array(n, "origin", false, u, "m", "m", org, 3, err);
+    st = st == JT_OK ? jt_cfg_quantity_array(n, "attitude", false, u, "rad", "deg", att, 3, err)
+                     : st;
+    s->transform = true;
+    s->origin = jt_vec3_make(org[0], org[1], org[2]);
+    s->frame_from_file = jt_quat_to_mat3(jt_quat_from_euler321(att[2], att[1], att[0]));
+    if (st != JT_OK || ax == NULL) {
+        return st;
+    }
+    if (jt_cfg_get(n, "attitude") != NULL) {
+        return jt_cfg_fail(ax, err, "give attitude (the file's axes turned) or axes (where they "
+                           "point), not both");
+    }
+    bool reflect = false;
+    st = jt_cfg_mesh_axes(ax, &s->frame_from_file, &reflect, err);
+    if (st == JT_OK && reflect) {
+        jt_warn(sink, jt_cfg_node_file(ax), jt_cfg_node_line(ax), jt_cfg_node_field(ax),
+                "the axes are a reflection (det -1): the mesh is loaded mirrored, its winding "
+                "reversed; a right-handed file (as OBJ, glTF and AC3D are) with these x and y "
+                "has z %s", third_axis(s->frame_from_file));
+    }
+    return st;
+}
+
+/* include: / exclude: [glob, ...]: a list of non-empty patterns, borrowed from the cfg. */
+static jt_status read_patterns(const jt_cfg_node *n, const char *key, source_list *l,
+                               const char *const **out, int *count, jt_error *err)
+{
+    const jt_cfg_node *v = jt_cfg_get(n, key);
+    if (v == NULL) {
+        return JT_OK;
+    }
+    if (jt_cfg_node_kind(v) != JT_CFG_SEQ || jt_cfg_size(v) == 0) {
+        return jt_cfg_fail(v, err, "expected a list of part-name patterns, e.g. [\"fuselage*\", "
+                           "\"*_door\"] (quoted: YAML reads a leading * as an alias)%s",
+                           jt_cfg_node_kind(v) == JT_CFG_SEQ ? "; leave the key out for every "
+                                                               "part" : "");
+    }
+    if (l->n_patterns + jt_cfg_size(v) > MAX_PATTERNS) {
+        return jt_cfg_fail(v, err, "more than %d patterns in all", MAX_PATTERNS);
+    }
+    *out = l->patterns + l->n_patterns;
+    *count = jt_cfg_size(v);
+    for (int i = 0; i < *count; i++) {
+        const char *p = jt_cfg_node_scalar(jt_cfg_at(v, i));
+        if (p == NULL || p[0] == '\0') {
+            return jt_cfg_fail(jt_cfg_at(v, i), err, "expected a pattern (fnmatch: *, ?, [...]) "
+                               "of part names");
+        }
+        l->patterns[l->n_patterns++] = p;
+    }
+    return JT_OK;
+}
+
+static jt_status read_source(const jt_cfg_node *n, const char *dir, const jt_units *u,
+                             const jt_sink *sink, source_list *l, jt_error *err)
+{
+    static const char *const keys[] = {"file",     "name", "scale",   "units",   "origin",
+                                       "attitude", "axes", "include", "exclude", NULL};
     if (l->n == MAX_SOURCES) {
         return jt_cfg_fail(n, err, "more than %d mesh files", MAX_SOURCES);
     }
     jt_mesh_source *s = &l->src[l->n];
     const char *file = NULL;
-    *s = (jt_mesh_source){.scale = 1.0, .frame_from_file = jt_mat3_identity()};
+    *s = (jt_mesh_source){.scale = 1.0, .frame_from_file = jt_mat3_identity(),
+                          .field = jt_cfg_node_field(n)};
+    l->entry[l->n] = n;
     jt_status st = JT_OK;
     if (jt_cfg_node_kind(n) == JT_CFG_SCALAR) {
         file = jt_cfg_node_scalar(n);
     } else {
-        double att[3] = {0, 0, 0}, org[3] = {0, 0, 0};
         st = jt_cfg_check_keys(n, keys, err);
         st = st == JT_OK ? jt_cfg_string(n, "file", true, &file, err) : st;
         st = st == JT_OK ? jt_cfg_string(n, "name", false, &s->name, err) : st;
-        st = st == JT_OK ? jt_cfg_quantity(n, "scale", false, u, "m", "m", &s->scale, err) : st;
-        st = st == JT_OK ? jt_cfg_quantity_array(n, "origin", false, u, "m", "m", org, 3, err)
-                         : st;
-        st = st == JT_OK ? jt_cfg_quantity_array(n, "attitude", false, u, "rad", "deg", att, 3,
-                                                 err)
-                         : st;
-        if (st == JT_OK && !(s->scale > 0)) {
-            st = jt_cfg_fail(jt_cfg_get(n, "scale"), err, "expected a length > 0 per file unit");
-        }
-        s->transform = true;
-        s->origin = jt_vec3_make(org[0], org[1], org[2]);
-        s->frame_from_file = jt_quat_to_mat3(jt_quat_from_euler321(att[2], att[1], att[0]));
+        st = st == JT_OK ? read_scale(n, u, s, err) : st;
+        st = st == JT_OK ? read_frame(n, u, sink, s, err) : st;
+        st = st == JT_OK ? read_patterns(n, "include", l, &s->include, &s->n_include, err) : st;
+        st = st == JT_OK ? read_patterns(n, "exclude", l, &s->exclude, &s->n_exclude, err) : st;
     }
     st = st == JT_OK ? jt_path_join(dir, file, l->paths[l->n], sizeof l->paths[0], err) : st;
     s->path = l->paths[l->n];
     l->n += st == JT_OK;
     return st;
+}
+
+/* A pattern the mesh refused (field "ENTRY.include[k]"): placed at the pattern's own line, the
+ * mesh file named in the message, since the case file is now the one at fault. */
+static void place_pattern_error(const source_list *l, jt_error *err)
+{
+    for (int i = 0; i < l->n; i++) {
+        const char *f = l->src[i].field;
+        size_t len = strlen(f);
+        const char *rest = err->field + len;
+        if (strncmp(err->field, f, len) != 0 || rest[0] != '.' ||
+            (strncmp(rest + 1, "include", 7) != 0 && strncmp(rest + 1, "exclude", 7) != 0)) {
+            continue;
+        }
+        char key[8] = {0}, message[sizeof err->message];
+        memcpy(key, rest + 1, 7);
+        const jt_cfg_node *list = jt_cfg_get(l->entry[i], key), *at = list;
+        if (rest[8] == '[') {
+            at = jt_cfg_at(list, atoi(rest + 9));
+        }
+        snprintf(message, sizeof message, "%s", err->message);
+        jt_cfg_fail(at != NULL ? at : l->entry[i], err, "%s: %s", l->src[i].path, message);
+        return;
+    }
+}
+
+/* The parts that have no inside, said once each as the case loads them: a flat or open part is
+ * checked for distance and contact but holds nothing (docs/clearance.md, "Thin shells"). */
+static void warn_thin_shells(const jt_mesh *m, const jt_sink *sink)
+{
+    for (int i = 0; i < jt_mesh_part_count(m); i++) {
+        const jt_mesh_part *p = jt_mesh_get_part(m, i);
+        if (!p->thin_shell) {
+            continue;
+        }
+        char why[96];
+        if (p->flat) {
+            snprintf(why, sizeof why, "flat (its vertices within %.3g m of a plane)",
+                     p->thickness);
+        } else {
+            snprintf(why, sizeof why, "open (%d open edges)", p->open_edges);
+        }
+        jt_warn(sink, p->path, 0, p->name, "a thin shell, %s: it has no inside, so it is "
+                "checked for distance and contact but never contains anything", why);
+    }
 }
 
 /* A mesh from one entry (a file name or a map) or a list of them. */
@@ -82,19 +230,27 @@ static jt_status load_meshes(const jt_cfg_node *n, const char *dir, const jt_uni
     jt_status st = JT_OK;
     if (jt_cfg_node_kind(n) == JT_CFG_SEQ) {
         for (int i = 0; st == JT_OK && i < jt_cfg_size(n); i++) {
-            st = read_source(jt_cfg_at(n, i), dir, u, l, err);
+            st = read_source(jt_cfg_at(n, i), dir, u, sink, l, err);
         }
         if (st == JT_OK && l->n == 0) {
             st = jt_cfg_fail(n, err, "an empty list: expected at least one mesh file");
         }
     } else {
-        st = read_source(n, dir, u, l, err);
+        st = read_source(n, dir, u, sink, l, err);
     }
     jt_mesh_opts o = jt_mesh_opts_default();
     if (sink != NULL) {
         o.sink = *sink;
     }
-    st = st == JT_OK ? jt_mesh_load_sources(l->src, l->n, &o, out, err) : st;
+    if (st == JT_OK) {
+        st = jt_mesh_load_sources(l->src, l->n, &o, out, err);
+        if (st == JT_ERR_INPUT && err != NULL) {
+            place_pattern_error(l, err);
+        }
+    }
+    if (st == JT_OK) {
+        warn_thin_shells(*out, sink);
+    }
     free(l);
     return st;
 }
@@ -297,7 +453,11 @@ static jt_status load_helicopter(jt_clear_case *c, const jt_cfg_node *sec, const
         if (sink != NULL) {
             o.sink = *sink;
         }
-        return jt_mesh_load(override, &o, &c->helicopter, err);
+        jt_status st = jt_mesh_load(override, &o, &c->helicopter, err);
+        if (st == JT_OK) {
+            warn_thin_shells(c->helicopter, sink);
+        }
+        return st;
     }
     jt_cfg *other = NULL;
     jt_status st = jt_cfg_load(override, &other, err);

@@ -618,7 +618,9 @@ static bool point_inside(const jt_mesh *m, int part, jt_vec3 p)
                                      {0.6983, 0.1517, -0.6995}, {-0.9017, 0.2743, 0.3343},
                                      {0.1213, -0.9402, -0.3183}, {0.3907, 0.4451, -0.8057}};
     const jt_mesh_part *mp = &m->parts[part];
-    if (mp->open_edges > 0 || m->tree.root[part] < 0 || p.x < mp->bbox_min.x ||
+    /* a thin shell (open, or flat) has no inside: a point near a shadow plane or a rotor disc
+     * drawn as one polygon is never in it, whatever the rays' parity says */
+    if (mp->thin_shell || m->tree.root[part] < 0 || p.x < mp->bbox_min.x ||
         p.y < mp->bbox_min.y || p.z < mp->bbox_min.z || p.x > mp->bbox_max.x ||
         p.y > mp->bbox_max.y || p.z > mp->bbox_max.z) {
         return false;

@@ -914,25 +914,45 @@ static bool axis_word(const char *w, jt_vec3 *out)
     return false;
 }
 
-jt_status jt_cfg_axes(const jt_cfg_node *n, jt_mat3 *body_from_cfd, jt_error *err)
+/* [w0, w1, w2]: column j of *m is where axis j points. A word along the line of an earlier one
+ * fails at its own line: the set is no frame, and the message can say which two collide. */
+static jt_status axes_words(const jt_cfg_node *n, const char *what, jt_mat3 *m, jt_error *err)
+{
+    if (jt_cfg_size(n) != 3) {
+        return jt_cfg_fail(n, err, "expected three words (where %s x, y, z point), e.g. [aft, "
+                                   "right, up]", what);
+    }
+    jt_vec3 col[3];
+    for (int j = 0; j < 3; j++) {
+        const jt_cfg_node *item = jt_cfg_at(n, j);
+        const char *w = jt_cfg_node_scalar(item);
+        if (w == NULL || !axis_word(w, &col[j])) {
+            return jt_cfg_fail(item, err, "expected one of forward, aft, right, left, down, "
+                                          "up, found '%s'", w != NULL ? w : "a list or map");
+        }
+        for (int i = 0; i < j; i++) {
+            if (fabs(jt_vec3_dot(col[i], col[j])) > 0.5) {
+                return jt_cfg_fail(item, err, "%s %c ('%s') lies along %c ('%s'): name each "
+                                   "line (forward/aft, right/left, down/up) once",
+                                   what, "xyz"[j], w, "xyz"[i],
+                                   jt_cfg_node_scalar(jt_cfg_at(n, i)));
+            }
+        }
+        m->m[0][j] = col[j].x;
+        m->m[1][j] = col[j].y;
+        m->m[2][j] = col[j].z;
+    }
+    return JT_OK;
+}
+
+/* The words or {matrix: rows}, into *out; any orthonormal set, the caller judges its sign. */
+static jt_status read_axes(const jt_cfg_node *n, const char *what, jt_mat3 *out, jt_error *err)
 {
     jt_mat3 m = jt_mat3_identity();
     if (jt_cfg_node_kind(n) == JT_CFG_SEQ) {
-        if (jt_cfg_size(n) != 3) {
-            return jt_cfg_fail(n, err, "expected three words (where CFD x, y, z point on the "
-                                       "store), e.g. [aft, right, up]");
-        }
-        for (int j = 0; j < 3; j++) {
-            const jt_cfg_node *item = jt_cfg_at(n, j);
-            const char *w = jt_cfg_node_scalar(item);
-            jt_vec3 col;
-            if (w == NULL || !axis_word(w, &col)) {
-                return jt_cfg_fail(item, err, "expected one of forward, aft, right, left, down, "
-                                              "up, found '%s'", w != NULL ? w : "a list or map");
-            }
-            m.m[0][j] = col.x;
-            m.m[1][j] = col.y;
-            m.m[2][j] = col.z;
+        jt_status st = axes_words(n, what, &m, err);
+        if (st != JT_OK) {
+            return st;
         }
     } else {
         static const char *const keys[] = {"matrix", NULL};
@@ -958,12 +978,47 @@ jt_status jt_cfg_axes(const jt_cfg_node *n, jt_mat3 *body_from_cfd, jt_error *er
             }
         }
     }
+    *out = m;
+    return JT_OK;
+}
+
+jt_status jt_cfg_axes(const jt_cfg_node *n, jt_mat3 *body_from_cfd, jt_error *err)
+{
+    jt_mat3 m;
+    jt_status st = read_axes(n, "CFD", &m, err);
+    if (st != JT_OK) {
+        return st;
+    }
     if (!jt_mat3_is_rotation(m, 1e-6)) {
         return jt_cfg_fail(n, err, "the CFD axes do not form a right-handed orthonormal set "
                                    "(det = %.6g); check the signs",
                            jt_mat3_det(m));
     }
     *body_from_cfd = m;
+    return JT_OK;
+}
+
+jt_status jt_cfg_mesh_axes(const jt_cfg_node *n, jt_mat3 *frame_from_file, bool *reflect,
+                           jt_error *err)
+{
+    jt_mat3 m;
+    jt_status st = read_axes(n, "file", &m, err);
+    if (st != JT_OK) {
+        return st;
+    }
+    jt_mat3 turned = m; /* a reflection is a rotation once one axis is turned */
+    bool mirror = jt_mat3_det(m) < 0;
+    for (int i = 0; i < 3 && mirror; i++) {
+        turned.m[i][2] = -turned.m[i][2];
+    }
+    /* to the mesh loader's 1e-9, so that what passes here loads: a turn that is not a quarter
+     * is attitude's business, not a matrix's of rounded entries */
+    if (!jt_mat3_is_rotation(turned, 1e-9)) {
+        return jt_cfg_fail(n, err, "the file's axes are not orthonormal to 1e-9 (det = %.6g): "
+                                   "expected a rotation or a reflection", jt_mat3_det(m));
+    }
+    *frame_from_file = m;
+    *reflect = mirror;
     return JT_OK;
 }
 

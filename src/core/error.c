@@ -70,6 +70,28 @@ jt_status jt_error_locate(jt_error *err, const char *path, int line, const char 
     return err->status;
 }
 
+jt_status jt_error_nest(jt_error *err, const char *path, int line, int column, const char *field)
+{
+    if (err == NULL) {
+        return JT_ERR_INTERNAL;
+    }
+    if (err->line > 0) {
+        return err->status; /* a place inside the named file: that line is the one to fix */
+    }
+    if (err->path[0] == '\0') {
+        err->column = line > 0 ? column : 0; /* err->line is 0: the place is all the entry's */
+        return jt_error_locate(err, path, line, field);
+    }
+    char inner[sizeof err->message];
+    (void)jt_error_format(err, inner, sizeof inner);
+    snprintf(err->message, sizeof err->message, "%s", inner);
+    copy_string(err->path, sizeof err->path, path);
+    copy_string(err->field, sizeof err->field, field);
+    err->line = line > 0 ? line : 0;
+    err->column = line > 0 && column > 0 ? column : 0;
+    return err->status;
+}
+
 /* Appends to buf (of size bytes, used so far *used), truncating quietly. */
 static void append(char *buf, size_t size, size_t *used, const char *fmt, ...) JT_PRINTF(4, 5);
 static void append(char *buf, size_t size, size_t *used, const char *fmt, ...)

@@ -154,6 +154,114 @@ static void grow_box(jt_vec3 *lo, jt_vec3 *hi, const double *p)
     *hi = (jt_vec3){fmax(hi->x, p[0]), fmax(hi->y, p[1]), fmax(hi->z, p[2])};
 }
 
+/* ---- thin shells ---- */
+
+typedef struct plane_fit {
+    double c[3];     /* the surface's first moments, about the part's box centre */
+    double s[3][3];  /* its second moments */
+    double n[3];     /* the direction it spreads least along */
+    double lo, hi;   /* its extent along n */
+    double area;
+} plane_fit;
+
+static const double *corner(const jt_mesh *m, int t, int k)
+{
+    return m->vertices + 3 * m->triangles[3 * t + k];
+}
+
+static jt_vec3 box_centre(const jt_mesh_part *p)
+{
+    return jt_vec3_scale(jt_vec3_add(p->bbox_min, p->bbox_max), 0.5);
+}
+
+/* The first pass: moments of each part's surface (area-weighted, so that neither the
+ * tessellation nor a vertex's count of triangles tilts the fit) about its box centre (no
+ * cancellation): int x dA = A s / 3, int x x^T dA = A / 12 (sum_k v_k v_k^T + s s^T), s the
+ * corners' sum. */
+static void fit_moments(const jt_mesh *m, plane_fit *f)
+{
+    for (int t = 0; t < m->n_triangles; t++) {
+        plane_fit *pf = &f[m->tri_part[t]];
+        jt_vec3 o = box_centre(&m->parts[m->tri_part[t]]);
+        double v[3][3], s[3] = {0, 0, 0};
+        for (int k = 0; k < 3; k++) {
+            const double *p = corner(m, t, k);
+            v[k][0] = p[0] - o.x;
+            v[k][1] = p[1] - o.y;
+            v[k][2] = p[2] - o.z;
+            for (int i = 0; i < 3; i++) {
+                s[i] += v[k][i];
+            }
+        }
+        jt_vec3 e1 = {v[1][0] - v[0][0], v[1][1] - v[0][1], v[1][2] - v[0][2]};
+        jt_vec3 e2 = {v[2][0] - v[0][0], v[2][1] - v[0][1], v[2][2] - v[0][2]};
+        double area = 0.5 * jt_vec3_norm(jt_vec3_cross(e1, e2));
+        pf->area += area;
+        for (int i = 0; i < 3; i++) {
+            pf->c[i] += area * s[i] / 3.0;
+            for (int j = 0; j < 3; j++) {
+                double q = v[0][i] * v[0][j] + v[1][i] * v[1][j] + v[2][i] * v[2][j];
+                pf->s[i][j] += area * (q + s[i] * s[j]) / 12.0;
+            }
+        }
+    }
+}
+
+/* The least-spread direction: the covariance's eigenvector of the smallest eigenvalue. */
+static void fit_normals(int n_parts, plane_fit *f)
+{
+    for (int p = 0; p < n_parts; p++) {
+        double cov[3][3], eval[3], evec[3][3];
+        double w = f[p].area > 0 ? 1.0 / f[p].area : 0.0;
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++) {
+                cov[i][j] = f[p].s[i][j] * w - f[p].c[i] * w * f[p].c[j] * w;
+            }
+        }
+        mesh_sym3_eigen(cov, eval, evec);
+        for (int i = 0; i < 3; i++) {
+            f[p].n[i] = evec[i][0];
+        }
+        f[p].lo = INFINITY;
+        f[p].hi = -INFINITY;
+    }
+}
+
+/* Each part's thickness, and whether it is flat: within 1e-6 of the larger of its size and its
+ * distance from the origin of a plane. The floor is float rounding (assimp reads coordinates as
+ * float: 6e-8 of their size) with room for node transforms; no solid a clearance check meets is
+ * a millionth as thick as it is long (a 10 m helicopter: 10 um). An open part is a thin shell
+ * whatever its shape: it bounds no volume. */
+static jt_status mark_thin_shells(jt_mesh *m)
+{
+    plane_fit *f = calloc((size_t)m->n_parts, sizeof *f);
+    if (f == NULL) {
+        return JT_ERR_NOMEM;
+    }
+    fit_moments(m, f);
+    fit_normals(m->n_parts, f);
+    for (int t = 0; t < m->n_triangles; t++) {
+        plane_fit *pf = &f[m->tri_part[t]];
+        for (int k = 0; k < 3; k++) {
+            const double *v = corner(m, t, k);
+            double h = pf->n[0] * v[0] + pf->n[1] * v[1] + pf->n[2] * v[2];
+            pf->lo = fmin(pf->lo, h);
+            pf->hi = fmax(pf->hi, h);
+        }
+    }
+    for (int p = 0; p < m->n_parts; p++) {
+        jt_mesh_part *mp = &m->parts[p];
+        jt_vec3 d = jt_vec3_sub(mp->bbox_max, mp->bbox_min);
+        double size = fmax(d.x, fmax(d.y, d.z));
+        double far = fmax(jt_vec3_norm(mp->bbox_min), jt_vec3_norm(mp->bbox_max));
+        mp->thickness = mp->triangles > 0 ? fmax(f[p].hi - f[p].lo, 0.0) : 0.0;
+        mp->flat = mp->triangles > 0 && mp->thickness <= 1e-6 * fmax(size, far);
+        mp->thin_shell = mp->flat || mp->open_edges > 0;
+    }
+    free(f);
+    return JT_OK;
+}
+
 void mesh_fill_report(jt_mesh *m, const jt_mesh_opts *opts)
 {
     jt_mesh_report *r = &m->report;
@@ -249,11 +357,15 @@ jt_status mesh_from_soup(mesh_soup *s, const jt_mesh_opts *opts, jt_mesh **out, 
         st = bvh_build(m->vertices, m->triangles, m->tri_part, m->n_triangles, m->n_parts,
                        &m->tree, err);
     }
+    if (st == JT_OK) {
+        mesh_fill_report(m, opts);
+        st = mark_thin_shells(m) == JT_OK ? JT_OK : jt_fail(err, JT_ERR_NOMEM, "", 0, "",
+                                                            "no memory for %d parts", m->n_parts);
+    }
     if (st != JT_OK) {
         jt_mesh_destroy(m);
         return st;
     }
-    mesh_fill_report(m, opts);
     *out = m;
     return JT_OK;
 }
@@ -421,7 +533,8 @@ jt_status jt_mesh_replace_part(const jt_mesh *base, int part, const jt_mesh *pie
         jt_mesh_destroy(m);
         return st;
     }
-    jt_mesh_opts quiet = jt_mesh_opts_default(); /* base's and piece's warnings were given */
+    /* base's and piece's warnings were given; the parts' shells are theirs, copied */
+    jt_mesh_opts quiet = jt_mesh_opts_default();
     mesh_fill_report(m, &quiet);
     *out = m;
     return JT_OK;

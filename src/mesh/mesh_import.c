@@ -7,7 +7,13 @@
  * across them). Polygons (OBJ, PLY) are split here as fans from their first vertex, every
  * triangle keeping the polygon's facet index; a concave polygon, whose fan would overlap, is an
  * error. Points and lines are not facets: they are counted and skipped. For formats with
- * several meshes (OBJ groups, glTF) the index runs over assimp's meshes in its order.
+ * several meshes (OBJ groups, glTF) the index runs over assimp's meshes in its order, counting
+ * the meshes of parts the source's patterns leave out, so a facet keeps its number whatever is
+ * selected; those parts are not read at all (a fault in a shadow plane left out is no fault).
+ *
+ * Mirrors. A source whose frame is a reflection (det -1) turns every triangle inside out; its
+ * winding is reversed as it is read, so normals keep pointing out of a closed part (its signed
+ * volume stays positive) and the mirror image is the part, not its inverse.
  *
  * Precision. Debian's assimp stores coordinates as float (ai_real): a file's coordinates reach
  * Jettison rounded to 24 bits (about 1 um on a 15 m helicopter); exact queries are exact on the
@@ -41,6 +47,8 @@ typedef struct import_ctx {
     const unsigned *facet_base; /* first facet index of each assimp mesh */
     mesh_soup *soup;
     int n_groups;
+    bool reflect;     /* the source's frame is a reflection: winding reversed */
+    mesh_tally tally; /* what the source's patterns selected */
     jt_error *err;
 } import_ctx;
 
@@ -104,6 +112,10 @@ static jt_status add_face(const import_ctx *c, int part, unsigned facet, const j
             return jt_fail(c->err, JT_ERR_INPUT, c->src->path, 0, "", "facet %u: a concave "
                            "polygon of %u vertices; export it triangulated", facet, n);
         }
+        if (c->reflect) { /* a mirror turns the winding: turned back */
+            t[1] = p[i + 1];
+            t[2] = p[i];
+        }
         jt_status st = mesh_soup_add(c->soup, part, (int)facet, t, c->err);
         if (st != JT_OK) {
             return st;
@@ -112,19 +124,30 @@ static jt_status add_face(const import_ctx *c, int part, unsigned facet, const j
     return JT_OK;
 }
 
-/* The part a node's mesh belongs to: the node's name, else the mesh's, else the file's. */
-static int part_of(import_ctx *c, const struct aiNode *node, const struct aiMesh *mesh)
+/* The group a node's mesh belongs to: the node's name, else the mesh's, else "". */
+static const char *group_of(const import_ctx *c, const struct aiNode *node,
+                            const struct aiMesh *mesh)
 {
-    const char *group = node != c->scene->mRootNode && node->mName.length > 0 ? node->mName.data
-                        : mesh->mName.length > 0                               ? mesh->mName.data
-                                                                               : "";
+    return node != c->scene->mRootNode && node->mName.length > 0 ? node->mName.data
+           : mesh->mName.length > 0                               ? mesh->mName.data
+                                                                  : "";
+}
+
+/* The name the file gives a group: its own, else the file's (what the patterns match). */
+static const char *file_name_of(const import_ctx *c, const char *group)
+{
+    const char *base = strrchr(c->src->path, '/');
+    return group[0] ? group : base ? base + 1 : c->src->path;
+}
+
+/* The part a group belongs to: named by the source, the group or the file (docs/clearance.md,
+ * "Parts"). */
+static int part_of(import_ctx *c, const char *group)
+{
     char name[128];
     if (c->n_groups <= 1 || group[0] == '\0') {
-        const char *base = strrchr(c->src->path, '/');
         snprintf(name, sizeof name, "%.127s", c->src->name ? c->src->name
-                                          : group[0]   ? group
-                                          : base       ? base + 1
-                                                       : c->src->path);
+                                                           : file_name_of(c, group));
     } else if (c->src->name != NULL) {
         snprintf(name, sizeof name, "%.63s/%.63s", c->src->name, group);
     } else {
@@ -137,7 +160,11 @@ static jt_status add_mesh(import_ctx *c, const struct aiNode *node, unsigned mi,
                           const struct aiMatrix4x4 *t)
 {
     const struct aiMesh *mesh = c->scene->mMeshes[mi];
-    int part = part_of(c, node, mesh);
+    const char *group = group_of(c, node, mesh);
+    if (!mesh_tally_part(&c->tally, c->src, file_name_of(c, group))) {
+        return JT_OK; /* left out by the source's patterns: not read */
+    }
+    int part = part_of(c, group);
     if (part < 0) {
         return jt_fail(c->err, JT_ERR_NOMEM, c->src->path, 0, "", "no memory for a part");
     }
@@ -199,6 +226,41 @@ static int count_groups(const struct aiNode *node, const struct aiNode *root)
     return n;
 }
 
+/* Up to a few of the file's part names, comma-separated, for a message. */
+static void list_names(const import_ctx *c, const struct aiNode *node, char *buf, size_t size,
+                       int *listed)
+{
+    enum { MAX_LISTED = 8 };
+    for (unsigned i = 0; i < node->mNumMeshes && *listed <= MAX_LISTED; i++) {
+        const char *name = file_name_of(c, group_of(c, node, c->scene->mMeshes[node->mMeshes[i]]));
+        size_t len = strlen(buf), n = strlen(name);
+        bool seen = false; /* among those listed: quoted and comma-separated */
+        for (const char *at = strstr(buf, name); at != NULL && !seen; at = strstr(at + 1, name)) {
+            seen = at > buf && at[-1] == '\'' && at[n] == '\'';
+        }
+        if (!seen && *listed == MAX_LISTED) {
+            snprintf(buf + len, size - len, ", ...");
+        } else if (!seen) {
+            snprintf(buf + len, size - len, "%s'%.60s'", *listed ? ", " : "", name);
+        }
+        *listed += !seen;
+    }
+    for (unsigned i = 0; i < node->mNumChildren && *listed <= MAX_LISTED; i++) {
+        list_names(c, node->mChildren[i], buf, size, listed);
+    }
+}
+
+static jt_status check_patterns(import_ctx *c)
+{
+    if (c->src->n_include == 0 && c->src->n_exclude == 0) {
+        return JT_OK;
+    }
+    char names[320] = "";
+    int listed = 0;
+    list_names(c, c->scene->mRootNode, names, sizeof names, &listed);
+    return mesh_tally_check(&c->tally, c->src, names, c->err);
+}
+
 static jt_status convert(import_ctx *c)
 {
     const struct aiScene *s = c->scene;
@@ -216,9 +278,22 @@ static jt_status convert(import_ctx *c)
     c->facet_base = base;
     c->n_groups = count_groups(s->mRootNode, s->mRootNode);
     struct aiMatrix4x4 id = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
-    jt_status st = walk(c, s->mRootNode, id);
+    jt_status st = mesh_tally_init(&c->tally, c->src, c->err);
+    st = st == JT_OK ? walk(c, s->mRootNode, id) : st;
+    st = st == JT_OK ? check_patterns(c) : st;
+    mesh_tally_free(&c->tally);
     free(base);
     return st;
+}
+
+/* A rotation, or a reflection (*reflect): a rotation once its third axis is turned. */
+static bool orthonormal(jt_mat3 m, bool *reflect)
+{
+    *reflect = jt_mat3_det(m) < 0;
+    for (int i = 0; i < 3 && *reflect; i++) {
+        m.m[i][2] = -m.m[i][2];
+    }
+    return jt_mat3_is_rotation(m, 1e-9);
 }
 
 jt_status mesh_import(const jt_mesh_source *src, double scale, mesh_soup *s, jt_error *err)
@@ -234,9 +309,10 @@ jt_status mesh_import(const jt_mesh_source *src, double scale, mesh_soup *s, jt_
     if (empty) {
         return jt_fail(err, JT_ERR_INPUT, path, 0, "", "the mesh file is empty");
     }
-    if (src->transform && !jt_mat3_is_rotation(src->frame_from_file, 1e-9)) {
-        return jt_fail(err, JT_ERR_INPUT, path, 0, "", "the mesh's rotation is not a proper "
-                       "rotation");
+    bool reflect = false;
+    if (src->transform && !orthonormal(src->frame_from_file, &reflect)) {
+        return jt_fail(err, JT_ERR_INPUT, path, 0, "", "the mesh's frame is neither a rotation "
+                       "nor a reflection (expected orthonormal axes, det +-1)");
     }
     pthread_mutex_lock(&assimp_lock);
     const struct aiScene *scene = aiImportFile(path, aiProcess_ValidateDataStructure);
@@ -245,7 +321,8 @@ jt_status mesh_import(const jt_mesh_source *src, double scale, mesh_soup *s, jt_
         st = jt_fail(err, JT_ERR_FORMAT, path, 0, "", "not a readable mesh: assimp says: %s",
                      aiGetErrorString());
     } else {
-        import_ctx c = {.src = src, .scale = scale, .scene = scene, .soup = s, .err = err};
+        import_ctx c = {.src = src, .scale = scale, .scene = scene, .soup = s,
+                        .reflect = reflect, .err = err};
         st = convert(&c);
     }
     aiReleaseImport(scene);

@@ -44,6 +44,22 @@ void mesh_fill_report(jt_mesh *m, const jt_mesh_opts *opts);
  * deterministic. */
 void mesh_sym3_eigen(double a[3][3], double eval[3], double evec[3][3]);
 
+/* What a source's patterns did over one file (mesh_select.c): per include pattern the parts it
+ * matched and those it selected, per exclude pattern the parts it matched; parts selected. */
+typedef struct mesh_tally {
+    int *counts; /* include matched [n_include], selected [n_include], exclude matched */
+    int selected;
+} mesh_tally;
+
+jt_status mesh_tally_init(mesh_tally *t, const jt_mesh_source *src, jt_error *err);
+/* Whether src selects the part the file names `name`, counted on the patterns. */
+bool mesh_tally_part(mesh_tally *t, const jt_mesh_source *src, const char *name);
+/* Fails (field "include[k]" or "exclude[k]") on the first pattern that selected nothing, and
+ * when nothing is selected; names: a few of the file's part names, for the message. */
+jt_status mesh_tally_check(const mesh_tally *t, const jt_mesh_source *src, const char *names,
+                           jt_error *err);
+void mesh_tally_free(mesh_tally *t);
+
 /* Reads one source's triangles into the soup (assimp, serialised). */
 jt_status mesh_import(const jt_mesh_source *src, double scale, mesh_soup *s, jt_error *err);
 
