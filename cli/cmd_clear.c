@@ -3,6 +3,7 @@
 #include "cli.h"
 
 #include "jettison/clearance.h"
+#include "jettison/config.h"
 #include "jettison/drop.h"
 #include "jettison/envelope.h"
 #include "jettison/units.h"
@@ -281,6 +282,18 @@ static jt_status check_one(const clear_args *c, const jt_drop_case *dc, const jt
     return st;
 }
 
+/* The case's clearance section; a mesh that cannot be read is said at the entry naming it. */
+static jt_status load_clearance(const clear_args *c, const jt_units *u, const jt_sink *sink,
+                                jt_clear_case **cc, jt_error *err)
+{
+    jt_cfg *cfg = NULL;
+    jt_status st = jt_cfg_load(c->case_path, &cfg, err);
+    st = st == JT_OK ? jt_clear_case_load_cfg(cfg, c->helicopter, u, sink, cc, err) : st;
+    st = st == JT_OK || cfg == NULL ? st : jt_cfg_locate_file(cfg, err);
+    jt_cfg_destroy(cfg);
+    return st;
+}
+
 /* Loads the inputs and checks every trajectory; results[k] for trajectories[k]. */
 static jt_status run(const clear_args *c, jt_units *u, jt_clear_traj_result *results,
                      jt_error *err)
@@ -289,7 +302,7 @@ static jt_status run(const clear_args *c, jt_units *u, jt_clear_traj_result *res
     jt_clear_case *cc = NULL;
     jt_sink sink = cli_warning_sink();
     jt_status st = jt_drop_case_load(c->case_path, u, &dc, err);
-    st = st == JT_OK ? jt_clear_case_load(c->case_path, c->helicopter, u, &sink, &cc, err) : st;
+    st = st == JT_OK ? load_clearance(c, u, &sink, &cc, err) : st;
     if (st == JT_OK) {
         cli_warn_outside(c->case_path);
     }

@@ -99,6 +99,15 @@ static void print_separation(const jt_drop_result *r)
            s->omega_store.y * deg, s->omega_store.z * deg);
 }
 
+/* "0.54 m ahead", "0.54 m behind": the distance with the word of its sign, so that no printed
+ * figure is negative and no word contradicts its number. */
+static const char *sided(char *buf, size_t size, double v, const char *plus, const char *minus)
+{
+    bool neg = v <= -0.005; /* what %.2f prints as negative */
+    snprintf(buf, size, "%.2f m %s", neg ? -v : fabs(v), neg ? minus : plus);
+    return buf;
+}
+
 static void print_summary(const drop_args *c, const jt_drop_case *dc, const jt_drop_result *r)
 {
     const double deg = 180.0 / 3.14159265358979323846;
@@ -111,14 +120,20 @@ static void print_summary(const drop_args *c, const jt_drop_case *dc, const jt_d
     jt_quat q_heli;
     jt_drop_heli_pose(dc, r, last->t, &heli_ned, &q_heli);
     jt_vec3 rel = jt_vec3_sub(last->pos_ned, heli_ned);
-    printf("store after %.2f s%s: %.2f m below, %.2f m behind, %.2f m beside the helicopter's "
-           "c.g. (NED); %ld steps, %ld rejected, %ld evaluations\n",
-           last->t, r->left ? " (it had left the danger volume)" : "", rel.z, -rel.x, rel.y,
-           r->store.steps, r->store.rejected, r->store.evals);
+    char x[48], y[48], z[48];
+    /* ground axes (docs/frames.md): x along the helicopter's track, y to its right, z down */
+    printf("store after %.2f s%s: %s, %s, %s of the helicopter's c.g. (ground axes, x along its "
+           "track); %ld steps, %ld rejected, %ld evaluations\n",
+           last->t, r->left ? " (it had left the danger volume)" : "",
+           sided(z, sizeof z, rel.z, "below", "above"),
+           sided(x, sizeof x, rel.x, "ahead", "behind"),
+           sided(y, sizeof y, rel.y, "right", "left"), r->store.steps, r->store.rejected,
+           r->store.evals);
     if (r->landed) {
-        printf("landed %.3f s after the release command, %.2f m ahead and %.2f m right of the "
-               "release point, %.2f m below it\n",
-               r->t_ground, r->ground_pos_ned.x, r->ground_pos_ned.y, r->ground_z_ned);
+        printf("landed %.3f s after the release command, %s and %s of the release point, %s it\n",
+               r->t_ground, sided(x, sizeof x, r->ground_pos_ned.x, "ahead", "behind"),
+               sided(y, sizeof y, r->ground_pos_ned.y, "right", "left"),
+               sided(z, sizeof z, r->ground_z_ned, "below", "above"));
     }
     print_separation(r);
 }
@@ -171,6 +186,7 @@ static jt_status horizon(const char *path, const jt_units *u, const jt_drop_case
     jt_clear_case *cc = NULL;
     jt_sink sink = cli_warning_sink();
     st = jt_clear_case_load_cfg(cfg, NULL, u, &sink, &cc, err);
+    st = st == JT_OK ? st : jt_cfg_locate_file(cfg, err); /* where an unreadable mesh is named */
     st = st == JT_OK ? cli_check_carriage(dc, cc, err) : st;
     if (st == JT_OK) {
         jt_mass_props m = jt_drop_store_mass(dc);

@@ -85,7 +85,8 @@ static void print_summary(const store_args *c, const jt_store_estimate *r, int n
     jt_store_damping dmp = jt_estimate_store_damping(r);
     printf("  damping (slender body, for store.damping): clp %.6g, cmq %.6g, cnr %.6g per rad "
            "of rate l_r / 2V%s\n",
-           dmp.clp, dmp.cmq, dmp.cnr, b->base_area > 0 ? "" : " (a pointed body: none)");
+           dmp.clp + 0.0, dmp.cmq + 0.0, dmp.cnr + 0.0, /* + 0.0: never "-0" */
+           b->base_area > 0 ? "" : " (a closed body: none; docs/case.md, store.damping)");
     printf("wrote %d directions (%s deg grid) to %s\n", n, c->step, c->output);
 }
 
@@ -107,7 +108,8 @@ static int cmd_store(int argc, char **argv)
     jt_store_estimate e, r = {0};
     double(*dirs)[2] = NULL, (*coef)[6] = NULL;
     int n = 0;
-    jt_status st = jt_store_estimate_load(c.config, &e, &err);
+    jt_sink sink = cli_warning_sink();
+    jt_status st = jt_store_estimate_read(c.config, &sink, &e, &err);
     if (st == JT_OK) {
         cli_warn_outside(c.config);
     }

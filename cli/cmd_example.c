@@ -77,7 +77,8 @@ int cmd_example(int argc, char **argv)
            "  %s/mount.h5        the fuselage's difference vector at the mount (panel method)\n"
            "  %s/meshes/*.stl    9 helicopter parts and the tank\n"
            "  %s/camera.yaml     a camera on the airframe, for jettison render\n"
-           "next: jettison run %s/case.yaml   (jettison plan %s/case.yaml lists its states)\n",
+           "next: jettison run %s/case.yaml   (jettison plan %s/case.yaml --states lists its "
+           "states)\n",
            e.full ? "full, 1300-state" : "quick, 240-state", e.dir, e.dir, e.dir, e.dir, e.dir,
            e.dir, e.dir, e.dir, e.dir);
     return EXIT_OK;

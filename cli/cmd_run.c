@@ -19,7 +19,7 @@ static const char run_help[] =
     "       jettison simulate CASE.yaml [-o RUNDIR] [-j N] [-q] [--batch N]\n"
     "       jettison clear    CASE.yaml [-o RUNDIR] [-j N] [-q] [--batch N]\n"
     "                                   [--helicopter MESH|CASE.yaml [--name SET]]\n"
-    "       jettison plan     CASE.yaml [--helicopter MESH|CASE.yaml]\n"
+    "       jettison plan     CASE.yaml [--states] [--helicopter MESH|CASE.yaml]\n"
     "\n"
     "The whole envelope of the case file's envelope: section (docs/envelope.md). simulate\n"
     "trims and flies every flight state and stores the trajectories (phase A); clear checks\n"
@@ -27,13 +27,17 @@ static const char run_help[] =
     "crash-safe database in RUNDIR (default: results/ beside the case file): a run that was\n"
     "stopped or killed continues where it stopped, and a changed input recomputes exactly\n"
     "what depends on it. Then RUNDIR gets summary-<series>.csv per series and run.json.\n"
-    "plan lists the series and their states, loads and checks every input and flies the\n"
-    "corners of each series' envelope, without writing anything.\n"
+    "plan prints the envelope's units (envelope.units: the summaries' and those of bare\n"
+    "numbers in envelope:), each series' state count and the store's inertia when it is\n"
+    "from_mesh, loads and checks every input and flies the corners of each series'\n"
+    "envelope, without writing anything; with --states it lists every state (its index,\n"
+    "V, R, S, T, A in those units).\n"
     "\n"
     "  -o            the run folder\n"
     "  -j            threads (default: all cores; under MPI: per rank, default 1)\n"
     "  -q            no progress line (it is shown only on a terminal anyway)\n"
     "  --batch       states per database transaction (default 32)\n"
+    "  --states      plan: list every state of every series\n"
     "  --helicopter  clear against another helicopter geometry (a mesh file, or a case file\n"
     "                whose clearance.helicopter is used): the same trajectories, a separate\n"
     "                result set in RUNDIR/SET/ (SET: --name, default the file's base name)\n"
@@ -45,7 +49,7 @@ static const char run_help[] =
 typedef struct run_args {
     const char *verb, *case_path, *dir, *helicopter, *name;
     int threads, batch;
-    bool quiet;
+    bool quiet, states;
 } run_args;
 
 static int parse_int_option(const char *verb, const char *name, const char *v, int *out)
@@ -91,6 +95,8 @@ static int parse_args(int argc, char **argv, run_args *c)
         }
         if (strcmp(arg, "-q") == 0 || strcmp(arg, "--quiet") == 0) {
             c->quiet = true;
+        } else if (strcmp(arg, "--states") == 0) {
+            c->states = true;
         } else {
             rc = parse_option(&a, arg, c);
         }
@@ -105,6 +111,10 @@ static int parse_args(int argc, char **argv, run_args *c)
     if (c->helicopter != NULL && !clear && !plan) {
         return cli_usage_error(c->verb, "--helicopter is for clear (and plan): the trajectories "
                                         "do not depend on the helicopter's geometry");
+    }
+    if (c->states && !plan) {
+        return cli_usage_error(c->verb, "--states is for plan: it lists the states without "
+                                        "running them");
     }
     if (c->name != NULL && c->helicopter == NULL) {
         return cli_usage_error(c->verb, "--name names another helicopter's result set: give "
@@ -260,6 +270,99 @@ static int run_envelope(const run_args *c, jt_units *u)
     return rc;
 }
 
+/* The units every state below, the summaries and the bare numbers of envelope: are in. */
+static void print_units(const jt_envelope *e)
+{
+    printf("envelope units (the states, the summaries' columns and bare numbers in envelope:): "
+           "V %s, R %s (+ down), S %s, T %s%s, A %s, turn_rate %s, H %s\n",
+           jt_envelope_unit(e, 0), jt_envelope_unit(e, 1), jt_envelope_unit(e, 2),
+           jt_envelope_unit(e, 3),
+           strcmp(jt_envelope_unit(e, 3), "ISA") == 0 ? " (the offset, K; a bare number is degC)"
+                                                      : " (a bare number is degC)",
+           jt_envelope_unit(e, 4), jt_envelope_unit(e, 5), jt_envelope_unit(e, 6));
+}
+
+/* x, or 0 when it is rounding next to scale (a symmetric mesh's product of inertia, its
+ * centroid's offset): printed as 0, never as 1e-17 or -0. */
+static double shown(double x, double scale)
+{
+    return fabs(x) <= 1e-12 * scale ? 0.0 : x;
+}
+
+/* store.inertia: from_mesh: what it derived, since no number in the case shows it. */
+static void print_inertia(const jt_envelope *e, int i)
+{
+    const jt_drop_case *dc = jt_envelope_drop_case(e, i);
+    jt_drop_inertia_source src = jt_drop_store_inertia_source(dc);
+    if (!src.from_mesh) {
+        return;
+    }
+    jt_mass_props m = jt_drop_store_mass(dc);
+    double (*I)[3] = m.inertia_body.m;
+    double tr = I[0][0] + I[1][1] + I[2][2], size = cbrt(src.volume);
+    printf("  store.inertia from_mesh: %.6g kg over the mesh's %.6g m3, a uniform %.6g kg/m3: "
+           "ixx %.6g, iyy %.6g, izz %.6g, ixy %.6g, ixz %.6g, iyz %.6g kg m2 (store axes, about "
+           "the mesh's centroid (%.4g, %.4g, %.4g) m from its origin)\n",
+           m.mass, src.volume, src.density, I[0][0], I[1][1], I[2][2], shown(-I[0][1], tr),
+           shown(-I[0][2], tr), shown(-I[1][2], tr), shown(src.centroid.x, size),
+           shown(src.centroid.y, size), shown(src.centroid.z, size));
+}
+
+/* Which optional dimensions a series has: a turn, a load factor, a ground. */
+static void series_dims(const jt_envelope *e, int i, bool *turn, bool *n, bool *ground)
+{
+    *turn = *n = *ground = false;
+    for (int k = 0; k < jt_envelope_state_count(e, i); k++) {
+        jt_env_state s = jt_envelope_state(e, i, k);
+        *turn = *turn || s.q.turn_rate != 0;
+        *n = *n || s.q.delta_n != 0;
+        *ground = *ground || s.q.ground;
+    }
+}
+
+/* plan --states: one row per state, in the envelope's units; the turn rate, the load factor
+ * and the height above the ground only for a series that has them. */
+static void print_states(const jt_envelope *e, int i)
+{
+    enum { N_COL = 7 }; /* jt_envelope_display_value's axes 0-6, and the load factor as 7 */
+    static const char *const names[N_COL + 1] = {"V", "R", "S", "T", "A", "turn_rate", "H", "n"};
+    bool turn, n, ground;
+    series_dims(e, i, &turn, &n, &ground);
+    int cols[N_COL + 1], nc = 0;
+    for (int a = 0; a < 5; a++) {
+        cols[nc++] = a;
+    }
+    if (turn) {
+        cols[nc++] = 5;
+    }
+    if (n) {
+        cols[nc++] = N_COL;
+    }
+    if (ground) {
+        cols[nc++] = 6;
+    }
+    printf("  %6s", "state");
+    for (int k = 0; k < nc; k++) {
+        printf(" %10s", names[cols[k]]);
+    }
+    printf("\n  %6s", "");
+    for (int k = 0; k < nc; k++) {
+        printf(" %10s", cols[k] == N_COL ? "1" : jt_envelope_unit(e, cols[k]));
+    }
+    printf("\n");
+    for (int j = 0; j < jt_envelope_state_count(e, i); j++) {
+        jt_env_state s = jt_envelope_state(e, i, j);
+        const char *unit;
+        printf("  %6d", j);
+        for (int k = 0; k < nc; k++) {
+            double v = cols[k] == N_COL ? 1 + s.q.delta_n
+                                        : jt_envelope_display_value(e, &s, cols[k], &unit);
+            printf(" %10.6g", v);
+        }
+        printf("\n");
+    }
+}
+
 static int plan(const run_args *c, jt_units *u)
 {
     jt_sink sink = cli_warning_sink();
@@ -272,11 +375,16 @@ static int plan(const run_args *c, jt_units *u)
         return cli_report(&err);
     }
     long total = 0;
+    print_units(e);
     for (int i = 0; i < jt_envelope_series_count(e); i++) {
         int n = jt_envelope_state_count(e, i);
         total += n;
         printf("series %s: %d states\n", jt_envelope_series_name(e, i), n);
         print_sampling(e, i);
+        print_inertia(e, i);
+        if (c->states) {
+            print_states(e, i);
+        }
     }
     jt_corner_report cr;
     st = jt_envelope_check_corners(e, &sink, &cr, &err);

@@ -23,9 +23,12 @@ typedef struct jt_cfg jt_cfg;
 typedef struct jt_drop_case jt_drop_case; /* immutable once loaded; safe from many threads */
 
 /* Reads a case file: `helicopter:` (jt_heli_case_load), `store:`, `interaction:` and
- * `simulation:` (schema in docs/flight-mechanics.md); polars are loaded here. Unknown keys,
- * bad units, non-physical mass or inertia and a mount inside the rotor disc fail with the
- * file, line and field. */
+ * `simulation:` (schema in docs/flight-mechanics.md, every key with its unit and default in
+ * docs/case.md); polars are loaded here. store.release.ejectors may be left out (a gravity
+ * release: free once the c.g. has moved release.lug_travel); store.inertia may be from_mesh
+ * (jt_drop_store_inertia_source: clearance.store's mesh is loaded for it). Unknown keys, bad
+ * units, non-physical mass or inertia and a mount inside the rotor disc fail with the file,
+ * line and field; a file the case names that cannot be read, at the key naming it. */
 JT_API jt_status jt_drop_case_load(const char *path, const jt_units *u, jt_drop_case **out,
                                    jt_error *err);
 /* The same from a loaded document (borrowed, and not kept: it may be destroyed once this
@@ -109,6 +112,18 @@ JT_API jt_status jt_drop_read_flapping(const char *path, double (**beta)[3], int
                                        jt_error *err);
 /* The store's mass, c.g. (from its reference point, where its mesh hangs) and inertia. */
 JT_API jt_mass_props jt_drop_store_mass(const jt_drop_case *c);
+/* Where the store's inertia came from. With store.inertia: from_mesh it is the inertia of the
+ * store's mesh (clearance.store: store axes, from the store's reference point) at a uniform
+ * density, store.mass over the mesh's volume, about the mesh's volume centroid (as `jettison
+ * mesh info --mass` computes it); else from_mesh is false and the rest 0. */
+typedef struct jt_drop_inertia_source {
+    bool from_mesh;
+    double volume;    /* m3: the mesh's */
+    double density;   /* kg/m3: the uniform density assumed, store.mass / volume */
+    jt_vec3 centroid; /* m: the volume centroid, store axes, from the mesh's origin (which the
+                         clearance places at the store's c.g.) */
+} jt_drop_inertia_source;
+JT_API jt_drop_inertia_source jt_drop_store_inertia_source(const jt_drop_case *c);
 /* The case's helicopter, carrying the case's store (and its helicopter.stores) until the
  * release: what the drop trims (docs/helicopter.md, "The loaded helicopter"). Borrowed. */
 JT_API const jt_heli_case *jt_drop_helicopter(const jt_drop_case *c);

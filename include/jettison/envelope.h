@@ -66,10 +66,14 @@ typedef struct jt_corner_report {
 JT_API jt_status jt_envelope_check_corners(const jt_envelope *e, const jt_sink *sink,
                                            jt_corner_report *out, jt_error *err);
 
-/* The value of axis k (0 V, 1 R, 2 S, 3 T, 4 A) of a state in the summary's units, and the
- * unit's name ("kt", "ft/min", "deg", "ISA" (T as the offset, K), "K", "degC", "ft"). */
+/* The value of axis k (0 V, 1 R, 2 S, 3 T, 4 A; 5 the turn rate, 6 H, the height above the
+ * ground, NaN without one) of a state in the summary's units (envelope.units), and the unit's
+ * name ("kt", "ft/min", "deg", "ISA" (T as the offset, K), "K", "degC", "ft"; "deg/s", "ft"). */
 JT_API double jt_envelope_display_value(const jt_envelope *e, const jt_env_state *s, int k,
                                         const char **unit);
+/* The name of axis k's unit (as above): the summary's, and the one a bare number of that axis
+ * is read in (T excepted: a bare temperature is degC). "" for another k. */
+JT_API const char *jt_envelope_unit(const jt_envelope *e, int k);
 
 /* ---- one flight's clearance with the main rotor's real disc (docs/clearance.md) ---- */
 

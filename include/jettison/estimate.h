@@ -90,6 +90,12 @@ JT_API jt_status jt_store_estimate_resolve(const jt_store_estimate *e, jt_store_
  * strings (bare: m). Every key is checked and the result must resolve
  * (jt_store_estimate_resolve); errors name the file, line and field. */
 JT_API jt_status jt_store_estimate_load(const char *path, jt_store_estimate *out, jt_error *err);
+/* The same, and where the body leaves the method's range (Jorgensen's is for slender bodies
+ * with pointed noses: an ellipse nose or tail, a profile whose nose rises steeper than 45
+ * deg, a fineness ratio l/d below 3) a warning to sink (may be NULL) at the key that says it,
+ * once each. The file is read all the same. */
+JT_API jt_status jt_store_estimate_read(const char *path, const jt_sink *sink,
+                                        jt_store_estimate *out, jt_error *err);
 
 /* CX CY CZ Cl Cm Cn (store axes about x_m, on A_r and l_r; docs/frames.md) for the inflow
  * direction (alpha, beta) in degrees; e must be resolved. Pure; thread-safe. */

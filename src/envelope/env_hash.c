@@ -137,9 +137,40 @@ jt_status env_sections_hash(env_inputs *in, const jt_cfg *cfg, const char *const
     return st;
 }
 
+/* store.inertia: from_mesh: the store's inertia, so its flights, depend on clearance.store and
+ * its files too. Only then: every other case keeps the key it had. */
+static jt_status store_mesh_hash(env_inputs *in, const jt_cfg *cfg, char hex[65], bool *used,
+                                 jt_error *err)
+{
+    const jt_cfg_node *root = jt_cfg_root(cfg);
+    const char *inertia = jt_cfg_node_scalar(jt_cfg_get(jt_cfg_get(root, "store"), "inertia"));
+    const jt_cfg_node *n = jt_cfg_get(jt_cfg_get(root, "clearance"), "store");
+    *used = inertia != NULL && strcmp(inertia, "from_mesh") == 0 && n != NULL;
+    if (!*used) {
+        return JT_OK;
+    }
+    char base[1024], node[65];
+    jt_path_dirname(jt_cfg_path(cfg), base, sizeof base);
+    jt_cfg_node_hash(n, node);
+    jt_sha256 h;
+    jt_sha256_init(&h);
+    jt_sha256_update(&h, node, 64);
+    jt_status st = hash_files(in, n, base, 0, &h, err);
+    uint8_t d[32];
+    jt_sha256_final(&h, d);
+    for (int i = 0; i < 32; i++) {
+        snprintf(hex + 2 * i, 3, "%02x", d[i]);
+    }
+    return st;
+}
+
 jt_status env_sim_hash(env_inputs *in, const jt_cfg *cfg, char hex[65], jt_error *err)
 {
-    return env_sections_hash(in, cfg, SIM_SECTIONS, 4, NULL, hex, err);
+    char mesh[65];
+    bool used = false;
+    jt_status st = store_mesh_hash(in, cfg, mesh, &used, err);
+    return st == JT_OK ? env_sections_hash(in, cfg, SIM_SECTIONS, 4, used ? mesh : NULL, hex, err)
+                       : st;
 }
 
 void env_traj_setup_hash(const char drop_hash[65], const jt_danger_volume *v, char hex[65])

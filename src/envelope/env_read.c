@@ -50,16 +50,27 @@ bool jt_verdict_checked(jt_verdict v)
     return v >= JT_VERDICT_CLEAR;
 }
 
+const char *jt_envelope_unit(const jt_envelope *e, int k)
+{
+    const env_units *u = &e->units;
+    return k >= 0 && k < ENV_AXES ? u->name[k] : k == 5 ? u->turn_rate : k == 6 ? u->H : "";
+}
+
 double jt_envelope_display_value(const jt_envelope *e, const jt_env_state *s, int k,
                                  const char **unit)
 {
     const env_units *u = &e->units;
     const double si[ENV_AXES] = {s->q.V, s->q.R, s->q.S, s->q.dt, s->q.altitude};
+    *unit = jt_envelope_unit(e, k);
+    if (k == 5) {
+        return s->q.turn_rate / u->turn_rate_si_per_unit;
+    }
+    if (k == 6) {
+        return s->q.ground ? s->q.height / u->H_si_per_unit : NAN;
+    }
     if (k < 0 || k >= ENV_AXES) {
-        *unit = "";
         return NAN;
     }
-    *unit = u->name[k];
     if (k != ENV_T) {
         return si[k] / u->si_per_unit[k];
     }

@@ -127,6 +127,7 @@ static jt_status load_sample(jt_envelope *e, int i, int j, const danger_setup *d
         x->own_clear = true;
         st = jt_clear_case_load_cfg(x->cfg, e->helicopter[0] ? e->helicopter : NULL, u, sink,
                                     &x->clear, err);
+        st = st == JT_OK ? st : jt_cfg_locate_file(x->cfg, err);
     }
     const jt_clear_case *danger_case = ds->own != NULL ? ds->own : x->clear;
     if (st == JT_OK && s->has_danger && ds->shared) {
@@ -225,6 +226,7 @@ jt_status env_samples_load(jt_envelope *e, int i, const jt_units *u, const jt_si
                                  !touches(s->uq, "clearance")};
     if (st == JT_OK && s->has_danger && e->helicopter[0] != '\0') {
         st = jt_clear_case_load_cfg(env_series_cfg(e, i), NULL, u, NULL, &ds.own, err);
+        st = st == JT_OK ? st : jt_cfg_locate_file(env_series_cfg(e, i), err);
     }
     if (st == JT_OK && s->has_danger && ds.shared) {
         st = env_rotor_bound(s->drop, ds.own != NULL ? ds.own : s->clear, &ds.bound, err);

@@ -85,8 +85,9 @@ static jt_status load_clear(jt_envelope *e, int i, const jt_envelope_opts *o, co
         return JT_OK;
     }
     s->own_clear = true;
-    return jt_clear_case_load_cfg(env_series_cfg(e, i), o->helicopter, u, o->sink, &s->clear,
-                                  err);
+    st = jt_clear_case_load_cfg(env_series_cfg(e, i), o->helicopter, u, o->sink, &s->clear, err);
+    /* a mesh file that cannot be read: said at the entry of clearance: that names it */
+    return st == JT_OK ? st : jt_cfg_locate_file(env_series_cfg(e, i), err);
 }
 
 /* With another helicopter the trajectories are still the case's own (so that they are reused):
@@ -105,6 +106,7 @@ static jt_status own_danger(jt_envelope *e, int i, const jt_units *u, jt_error *
     }
     jt_clear_case *own = NULL;
     st = st == JT_OK ? jt_clear_case_load_cfg(env_series_cfg(e, i), NULL, u, NULL, &own, err) : st;
+    st = st == JT_OK ? st : jt_cfg_locate_file(env_series_cfg(e, i), err);
     st = st == JT_OK ? env_danger_of(s->drop, own, &s->danger, err) : st;
     jt_clear_case_destroy(own);
     return st;

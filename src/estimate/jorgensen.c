@@ -120,8 +120,12 @@ jt_status jt_body_props_from_shape(const jt_body_shape *s, jt_body_props *out, j
         r[k] = i == 0 ? s->diameter / 2 : jt_body_shape_radius(s, x[k]);
         k++;
     }
-    /* a blunt base (tail shorter than its drop to the base) closes with a vertical step */
-    r[k - 1] = s->tail_length > 0 ? r[k - 1] : s->base_diameter / 2;
+    /* The ends exactly: the nose's point, and the base (a blunt one, of a tail shorter than its
+       drop, closes with a vertical step). Sampled, x = len * n / n can fall short of len by a
+       rounding, and an ellipse's radius there is sqrt(2 eps) of the drop: a base of 1e-16 m2
+       that would give a closed body damping and call it not pointed. */
+    r[0] = 0;
+    r[k - 1] = s->base_diameter / 2;
     x[k - 1] = s->length;
     st = jt_body_props_from_profile(x, r, k, out, err);
     free(x);

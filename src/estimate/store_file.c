@@ -54,14 +54,69 @@ static jt_status read_point(const jt_cfg_node *p, const jt_units *u, double *x, 
     return st;
 }
 
-static jt_status read_profile(const jt_cfg_node *seq, const jt_units *u, jt_body_props *b,
-                              jt_error *err)
+/* ---- where the method leaves its range: said once each, never refused ---- */
+
+/* Jorgensen's formulas (NASA TR R-474) are for slender bodies of revolution with a pointed
+ * nose: the slender-body terms take the radius to grow slowly from a point, and his cross-flow
+ * factor eta is fitted over fineness ratios 3 to 40. A blunt end or a stubby body still gives
+ * numbers, which the polar would carry without a trace; so they are said where they are
+ * written. */
+#define JORGENSEN_RANGE                                                                    \
+    "Jorgensen's method (NASA TR R-474) is for slender bodies with pointed noses"
+enum { JORGENSEN_MIN_FINENESS = 3 };
+
+static void warn_end(const jt_cfg_node *store, const char *key, jt_end_shape shape,
+                     const jt_sink *sink)
+{
+    const jt_cfg_node *at = jt_cfg_get(jt_cfg_get(store, key), "shape");
+    if (shape != JT_END_ELLIPSE || at == NULL) {
+        return;
+    }
+    bool nose = strcmp(key, "nose") == 0;
+    jt_warn(sink, jt_cfg_node_file(at), jt_cfg_node_line(at), jt_cfg_node_field(at),
+            "ellipse: a blunt (rounded) %s; " JORGENSEN_RANGE " (ogive, cone) %s: its "
+            "coefficients here are outside the method's range, so compare them with CFD or a "
+            "wind-tunnel polar before a clearance rests on them", key,
+            nose ? "and a slowly growing radius, which a rounded nose is not"
+                 : "and a slowly varying radius along the body; a rounded tail's closure and "
+                   "its separation are not in it");
+}
+
+static void warn_fineness(const jt_cfg_node *at, const jt_body_props *b, const jt_sink *sink)
+{
+    double f = b->diameter > 0 ? b->length / b->diameter : 0;
+    if (f >= JORGENSEN_MIN_FINENESS) {
+        return;
+    }
+    jt_warn(sink, jt_cfg_node_file(at), jt_cfg_node_line(at), jt_cfg_node_field(at),
+            "a fineness ratio l/d of %.3g, below %d: " JORGENSEN_RANGE ", its cross-flow factor "
+            "eta fitted for l/d 3 to 40: a stubby body is outside the method's range",
+            f, JORGENSEN_MIN_FINENESS);
+}
+
+/* A profile starts at a point (its reader makes sure), but a first segment steeper than 45 deg
+ * is a blunt nose all the same. */
+static void warn_profile_nose(const jt_cfg_node *seq, const double *x, const double *r,
+                              const jt_sink *sink)
+{
+    if (!(r[1] - r[0] > x[1] - x[0])) {
+        return;
+    }
+    const jt_cfg_node *at = jt_cfg_at(seq, 1);
+    jt_warn(sink, jt_cfg_node_file(at), jt_cfg_node_line(at), jt_cfg_node_field(at),
+            "a blunt nose (the profile's first segment rises steeper than 45 deg); "
+            JORGENSEN_RANGE " (ogive, cone): its coefficients here are outside the method's "
+            "range, so compare them with CFD or a wind-tunnel polar");
+}
+
+static jt_status read_profile(const jt_cfg_node *seq, const jt_units *u, const jt_sink *sink,
+                              jt_body_props *b, jt_error *err)
 {
     int n = jt_cfg_size(seq);
     if (jt_cfg_node_kind(seq) != JT_CFG_SEQ || n < 2) {
         return jt_cfg_fail(seq, err, "expected a list of at least 2 points [x, r]");
     }
-    double *x = malloc(2 * (size_t)n * sizeof *x);
+    double *x = calloc(2 * (size_t)n, sizeof *x); /* zeroed: the analyser sees no garbage */
     if (x == NULL) {
         return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory for %d profile points", n);
     }
@@ -70,6 +125,10 @@ static jt_status read_profile(const jt_cfg_node *seq, const jt_units *u, jt_body
         st = read_point(jt_cfg_at(seq, i), u, &x[i], &x[n + i], err);
     }
     st = st == JT_OK ? jt_body_props_from_profile(x, x + n, n, b, err) : st;
+    if (st == JT_OK) {
+        warn_profile_nose(seq, x, x + n, sink);
+        warn_fineness(seq, b, sink);
+    }
     free(x);
     return st;
 }
@@ -93,8 +152,8 @@ static const jt_cfg_node *field_node(const jt_cfg_node *store, const char *field
     return n;
 }
 
-static jt_status read_body(const jt_cfg_node *store, const jt_units *u, jt_body_props *b,
-                           jt_error *err)
+static jt_status read_body(const jt_cfg_node *store, const jt_units *u, const jt_sink *sink,
+                           jt_body_props *b, jt_error *err)
 {
     static const char *const keys[] = {"length", "diameter", "nose", "tail", "profile", NULL};
     jt_status st = jt_cfg_check_keys(store, keys, err);
@@ -105,7 +164,7 @@ static jt_status read_body(const jt_cfg_node *store, const jt_units *u, jt_body_
                                "give either a profile or length, diameter, nose "
                                "and tail, not both");
         }
-        return read_profile(profile, u, b, err);
+        return read_profile(profile, u, sink, b, err);
     }
     jt_body_shape s = {.nose_shape = JT_END_OGIVE, .tail_shape = JT_END_OGIVE};
     st = st == JT_OK ? jt_cfg_quantity(store, "length", true, u, "m", "m", &s.length, err) : st;
@@ -121,7 +180,11 @@ static jt_status read_body(const jt_cfg_node *store, const jt_units *u, jt_body_
     if (st != JT_OK) {
         const jt_cfg_node *at = field_node(store, err->field);
         jt_error_locate(err, jt_cfg_node_file(at), jt_cfg_node_line(at), "store");
+        return st;
     }
+    warn_end(store, "nose", s.nose_shape, sink);
+    warn_end(store, "tail", s.tail_shape, sink);
+    warn_fineness(jt_cfg_get(store, "length"), b, sink);
     return st;
 }
 
@@ -187,6 +250,12 @@ static jt_status read_aero(const jt_cfg_node *aero, jt_store_estimate *e, jt_err
 
 jt_status jt_store_estimate_load(const char *path, jt_store_estimate *e, jt_error *err)
 {
+    return jt_store_estimate_read(path, NULL, e, err);
+}
+
+jt_status jt_store_estimate_read(const char *path, const jt_sink *sink, jt_store_estimate *e,
+                                 jt_error *err)
+{
     static const char *const keys[] = {"store", "reference", "aero", NULL};
     jt_cfg *cfg = NULL;
     jt_units *u = NULL;
@@ -198,7 +267,7 @@ jt_status jt_store_estimate_load(const char *path, jt_store_estimate *e, jt_erro
     if (st == JT_OK && jt_cfg_get(root, "store") == NULL) {
         st = jt_fail(err, JT_ERR_INPUT, path, 0, "store", "missing section 'store:'");
     }
-    st = st == JT_OK ? read_body(jt_cfg_get(root, "store"), u, &e->body, err) : st;
+    st = st == JT_OK ? read_body(jt_cfg_get(root, "store"), u, sink, &e->body, err) : st;
     st = st == JT_OK ? read_reference(jt_cfg_get(root, "reference"), u, e, err) : st;
     st = st == JT_OK ? read_aero(jt_cfg_get(root, "aero"), e, err) : st;
     jt_store_estimate r;

@@ -91,6 +91,9 @@ static jt_status load_named(const jt_cfg *cfg, const jt_cfg_node *sec, const jt_
     } else if (st == JT_OK) {
         st = jt_heli_load(out->source, u, &out->heli, err);
     }
+    if (st != JT_OK && rel != NULL) { /* a file that cannot be read: said where it is named */
+        return jt_cfg_nest(jt_cfg_get(sec, data ? "data" : "trim_table"), err);
+    }
     return st == JT_OK ? read_carried_list(sec, u, out, err) : st;
 }
 

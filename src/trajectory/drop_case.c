@@ -1,6 +1,8 @@
 /* Reading a drop case (include/jettison/drop.h): the store, its mount, ejectors and polars,
  * the interaction and the simulation settings from the case file's YAML, checked and located at
- * the file, line and field; and the loaded case's accessors. */
+ * the file, line and field; and the loaded case's accessors. Every key's unit and default:
+ * docs/case.md. The ejectors are optional (none: a gravity release); the inertia may come from
+ * the store's clearance mesh (store.inertia: from_mesh). */
 #define _POSIX_C_SOURCE 200809L
 #include "jettison/drop.h"
 #include "jettison/config.h"
@@ -41,16 +43,184 @@ static jt_status get_vec(const jt_cfg_node *map, const char *key, bool required,
     return st;
 }
 
-static jt_status read_inertia(jt_drop_case *c, const jt_cfg_node *n, const jt_units *u,
-                              jt_error *err)
+/* ---- store.inertia: from_mesh ---- */
+
+enum { MAX_STORE_MESHES = 16, MAX_STORE_PATTERNS = 64 };
+
+/* clearance.store's files as the clearance loads them, and the entries that name them. */
+typedef struct store_meshes {
+    jt_mesh_source src[MAX_STORE_MESHES];
+    char path[MAX_STORE_MESHES][512];
+    const jt_cfg_node *at[MAX_STORE_MESHES];
+    const char *patterns[MAX_STORE_PATTERNS]; /* include / exclude, borrowed from the cfg */
+    int n, n_patterns;
+} store_meshes;
+
+/* scale: a length per file unit, or units: its name (the clearance refuses both at once). */
+static jt_status entry_scale(const jt_cfg_node *e, const jt_units *u, jt_mesh_source *s,
+                             jt_error *err)
+{
+    const char *units = NULL;
+    jt_error local = {0};
+    jt_status st = jt_cfg_quantity(e, "scale", false, u, "m", "m", &s->scale, err);
+    st = st == JT_OK ? jt_cfg_string(e, "units", false, &units, err) : st;
+    if (st == JT_OK && units != NULL &&
+        jt_units_convert(u, 1.0, units, "m", &s->scale, &local) != JT_OK) {
+        return jt_cfg_fail(jt_cfg_get(e, "units"), err, "%s", local.message);
+    }
+    if (st == JT_OK && !(s->scale > 0)) {
+        return jt_cfg_fail(e, err, "expected a length > 0 per file unit");
+    }
+    return st;
+}
+
+/* origin, and attitude or axes (a reflection too): the frame the inertia is in. */
+static jt_status entry_frame(const jt_cfg_node *e, const jt_units *u, jt_mesh_source *s,
+                             jt_error *err)
+{
+    double att[3] = {0, 0, 0}, org[3] = {0, 0, 0};
+    jt_status st = jt_cfg_quantity_array(e, "origin", false, u, "m", "m", org, 3, err);
+    st = st == JT_OK ? jt_cfg_quantity_array(e, "attitude", false, u, "rad", "deg", att, 3, err)
+                     : st;
+    s->transform = true;
+    s->origin = jt_vec3_make(org[0], org[1], org[2]);
+    s->frame_from_file = jt_quat_to_mat3(jt_quat_from_euler321(att[2], att[1], att[0]));
+    bool reflect = false;
+    const jt_cfg_node *ax = jt_cfg_get(e, "axes");
+    return st == JT_OK && ax != NULL ? jt_cfg_mesh_axes(ax, &s->frame_from_file, &reflect, err)
+                                     : st;
+}
+
+/* include: / exclude: the parts of the file that make the body. */
+static jt_status entry_patterns(const jt_cfg_node *e, const char *key, store_meshes *l,
+                                const char *const **out, int *count, jt_error *err)
+{
+    const jt_cfg_node *v = jt_cfg_get(e, key);
+    int n = jt_cfg_size(v);
+    if (v == NULL) {
+        return JT_OK;
+    }
+    if (jt_cfg_node_kind(v) != JT_CFG_SEQ || n == 0 || l->n_patterns + n > MAX_STORE_PATTERNS) {
+        return jt_cfg_fail(v, err, "expected a list of part-name patterns (at most %d in all)",
+                           MAX_STORE_PATTERNS);
+    }
+    *out = l->patterns + l->n_patterns;
+    *count = n;
+    for (int i = 0; i < n; i++) {
+        const char *p = jt_cfg_node_scalar(jt_cfg_at(v, i));
+        if (p == NULL || p[0] == '\0') {
+            return jt_cfg_fail(jt_cfg_at(v, i), err, "expected a pattern of part names");
+        }
+        l->patterns[l->n_patterns++] = p;
+    }
+    return JT_OK;
+}
+
+/* One entry (a file name, or a map of file, name, scale or units, origin, attitude or axes,
+ * include, exclude) read as clear_case.c reads it, whose loader checks it in full; at is
+ * store.inertia, where a failure here is said. */
+static jt_status store_source(const jt_cfg_node *e, const jt_cfg_node *at, const char *base,
+                              const jt_units *u, store_meshes *l, jt_error *err)
+{
+    static const char *const keys[] = {"file",     "name", "scale",   "units",   "origin",
+                                       "attitude", "axes", "include", "exclude", NULL};
+    if (l->n == MAX_STORE_MESHES) {
+        return jt_cfg_fail(at, err, "from_mesh reads at most %d store mesh files",
+                           MAX_STORE_MESHES);
+    }
+    jt_mesh_source *s = &l->src[l->n];
+    *s = (jt_mesh_source){.scale = 1.0, .frame_from_file = jt_mat3_identity(),
+                          .field = jt_cfg_node_field(e)};
+    const char *file = jt_cfg_node_scalar(e);
+    l->at[l->n] = e;
+    jt_status st = JT_OK;
+    if (file == NULL) {
+        st = jt_cfg_check_keys(e, keys, err);
+        st = st == JT_OK ? jt_cfg_string(e, "file", true, &file, err) : st;
+        st = st == JT_OK ? jt_cfg_string(e, "name", false, &s->name, err) : st;
+        st = st == JT_OK ? entry_scale(e, u, s, err) : st;
+        st = st == JT_OK ? entry_frame(e, u, s, err) : st;
+        st = st == JT_OK ? entry_patterns(e, "include", l, &s->include, &s->n_include, err) : st;
+        st = st == JT_OK ? entry_patterns(e, "exclude", l, &s->exclude, &s->n_exclude, err) : st;
+        l->at[l->n] = jt_cfg_get(e, "file");
+    }
+    st = st == JT_OK ? jt_path_join(base, file, l->path[l->n], sizeof l->path[0], err) : st;
+    s->path = l->path[l->n];
+    l->n += st == JT_OK;
+    return st;
+}
+
+/* The inertia of the store's mesh (clearance.store, store axes from the store's reference
+ * point) at the uniform density store.mass / its volume, about its volume centroid, as `jettison
+ * mesh info --mass` gives it. The store loader reads the clearance's entry itself: the drop
+ * case is loaded (and the loaded helicopter trimmed with this inertia) before, and without, the
+ * clearance case. */
+static jt_status inertia_from_mesh(jt_drop_case *c, const jt_cfg *cfg, const jt_cfg_node *at,
+                                   const jt_units *u, jt_error *err)
+{
+    const jt_cfg_node *store = jt_cfg_get(jt_cfg_get(jt_cfg_root(cfg), "clearance"), "store");
+    if (store == NULL) {
+        return jt_cfg_fail(at, err, "from_mesh takes the inertia from the store's mesh, "
+                           "clearance.store, which the case does not give: add it, or give "
+                           "{ixx, iyy, izz[, ixy, ixz, iyz]}");
+    }
+    if (!(c->mass.mass > 0) || !isfinite(c->mass.mass)) {
+        return JT_OK; /* the mass's own check says what is wrong */
+    }
+    char base[512];
+    jt_path_dirname(jt_cfg_path(cfg), base, sizeof base);
+    store_meshes *l = calloc(1, sizeof *l);
+    if (l == NULL) {
+        return jt_fail(err, JT_ERR_NOMEM, c->path, 0, "", "out of memory");
+    }
+    jt_status st = JT_OK;
+    bool list = jt_cfg_node_kind(store) == JT_CFG_SEQ;
+    for (int i = 0; st == JT_OK && i < (list ? jt_cfg_size(store) : 1); i++) {
+        st = store_source(list ? jt_cfg_at(store, i) : store, at, base, u, l, err);
+    }
+    jt_mesh *m = NULL;
+    jt_mesh_opts o = jt_mesh_opts_default(); /* its warnings are the clearance loader's to give */
+    if (st == JT_OK && jt_mesh_load_sources(l->src, l->n, &o, &m, err) != JT_OK) {
+        int k = 0;
+        while (k + 1 < l->n && strcmp(l->path[k], err->path) != 0) {
+            k++;
+        }
+        st = jt_cfg_nest(l->at[k], err);
+    }
+    jt_solid_props p;
+    if (st == JT_OK && jt_mesh_mass_props(m, c->mass.mass, 0, NULL, &p, err) != JT_OK) {
+        st = jt_cfg_nest(at, err); /* an open part: no volume, so no density */
+    }
+    if (st == JT_OK) {
+        c->mass.inertia_body = p.inertia; /* products with their minus sign, as the case's */
+        c->inertia_src = (jt_drop_inertia_source){.from_mesh = true, .volume = p.volume,
+                                                  .density = p.density, .centroid = p.centroid};
+    }
+    jt_mesh_destroy(m);
+    free(l);
+    return st;
+}
+
+/* store.inertia: {ixx, iyy, izz[, ixy, ixz, iyz]} (kg m2, about the c.g., store axes), or
+ * from_mesh. */
+static jt_status read_inertia(jt_drop_case *c, const jt_cfg *cfg, const jt_cfg_node *n,
+                              const jt_units *u, jt_error *err)
 {
     static const char *const keys[] = {"ixx", "iyy", "izz", "ixy", "ixz", "iyz", NULL};
     double v[6] = {0};
+    const char *word = jt_cfg_node_scalar(n);
+    if (word != NULL && strcmp(word, "from_mesh") == 0) {
+        return inertia_from_mesh(c, cfg, n, u, err);
+    }
+    if (word != NULL) {
+        return jt_cfg_fail(n, err, "expected {ixx, iyy, izz[, ixy, ixz, iyz]} (kg m2, about the "
+                           "c.g., store axes) or from_mesh, found '%s'", word);
+    }
     jt_status st = n != NULL ? jt_cfg_check_keys(n, keys, err) : JT_OK;
     if (n == NULL) {
         return jt_fail(err, JT_ERR_INPUT, c->path, 0, "store.inertia",
                        "missing key 'inertia' {ixx, iyy, izz[, ixy, ixz, iyz]} (kg m2, about "
-                       "the c.g., store axes)");
+                       "the c.g., store axes), or from_mesh");
     }
     for (int i = 0; st == JT_OK && i < 6; i++) {
         st = jt_cfg_quantity(n, keys[i], i < 3, u, "kg m2", "kg m2", &v[i], err);
@@ -91,8 +261,8 @@ static jt_status load_polar(const jt_cfg_node *map, const char *key, const char 
     if (st == JT_OK) {
         st = jt_path_join(base, rel, path, sizeof path, err);
     }
-    if (st == JT_OK) {
-        st = jt_polar_load(path, out, err);
+    if (st == JT_OK && jt_polar_load(path, out, err) != JT_OK) {
+        return jt_cfg_nest(at, err); /* missing, unreadable, not a polar: where it is named */
     }
     if (st == JT_OK && jt_polar_get_info(*out).kind != want) {
         st = jt_cfg_fail(jt_cfg_get(map, key), err, "'%s' is a polar of kind %s, expected %s",
@@ -240,8 +410,8 @@ static jt_status read_mount(jt_drop_case *c, const jt_cfg_node *n, const jt_unit
 }
 
 /* What the helicopter carries of the store: its mass, inertia and mount (its c.g.). */
-static jt_status read_store_mass(jt_drop_case *c, const jt_cfg_node *n, const jt_units *u,
-                                 jt_error *err)
+static jt_status read_store_mass(jt_drop_case *c, const jt_cfg *cfg, const jt_cfg_node *n,
+                                 const jt_units *u, jt_error *err)
 {
     static const char *const keys[] = {"mass",    "cg_offset", "inertia",
                                        "polar",   "damping",   "mount",
@@ -252,7 +422,7 @@ static jt_status read_store_mass(jt_drop_case *c, const jt_cfg_node *n, const jt
     }
     jt_status st = jt_cfg_check_keys(n, keys, err);
     st = st == JT_OK ? jt_cfg_quantity(n, "mass", true, u, "kg", "kg", &c->mass.mass, err) : st;
-    st = st == JT_OK ? read_inertia(c, jt_cfg_get(n, "inertia"), u, err) : st;
+    st = st == JT_OK ? read_inertia(c, cfg, jt_cfg_get(n, "inertia"), u, err) : st;
     if (st == JT_OK && (st = jt_mass_props_check(&c->mass, err)) != JT_OK && err != NULL) {
         /* the check names the entry ("mass", "inertia", "inertia.ixy"): place it in the file */
         const jt_cfg_node *at = jt_cfg_get(n, strncmp(err->field, "inertia", 7) == 0 ? "inertia"
@@ -450,7 +620,7 @@ static jt_status read_parts(const jt_cfg_node *dv, const jt_mesh *m, int *idx, i
 
 /* The lattice's box (heli axes): lattice.min/max, default the mount from 2.5 m ahead to 2.5 m
  * aft, 1.5 m to either side, 1 m above to 3.5 m below (where a store separating from it and its
- * strip stations fly; beyond, the field is summed directly), and its spacing (default 0.1 m:
+ * strip stations fly; beyond, the field is summed directly), and its spacing (default 0.15 m:
  * interpolated from 0.26 m off the surface, a pylon's distance). */
 static jt_status read_lattice(const jt_drop_case *c, const jt_cfg_node *dv, const jt_units *u,
                               jt_panel_field_opts *o, jt_error *err)
@@ -568,9 +738,8 @@ static jt_status read_panel_field(jt_drop_case *c, const jt_cfg_node *dv, const 
     }
     st = st == JT_OK ? jt_path_join(base, rel, path, sizeof path, err) : st;
     jt_mesh *m = NULL;
-    jt_error inner;
-    if (st == JT_OK && jt_mesh_load(path, NULL, &m, &inner) != JT_OK) {
-        st = jt_cfg_fail(jt_cfg_get(dv, "mesh"), err, "%s", inner.message);
+    if (st == JT_OK && jt_mesh_load(path, NULL, &m, err) != JT_OK) {
+        st = jt_cfg_nest(jt_cfg_get(dv, "mesh"), err); /* the file's own status: 3 missing */
     }
     st = st == JT_OK ? build_field(c, dv, m, path, u, err) : st;
     jt_mesh_destroy(m);
@@ -758,7 +927,7 @@ jt_status jt_drop_case_load_cfg(const jt_cfg *cfg, const jt_units *u, jt_drop_ca
                                            "polars",     "uncertainty", NULL};
     jt_status st = jt_cfg_check_keys(root, sections, err);
     st = st == JT_OK ? jt_heli_case_load_cfg(cfg, u, &c->heli, err) : st;
-    st = st == JT_OK ? read_store_mass(c, jt_cfg_get(root, "store"), u, err) : st;
+    st = st == JT_OK ? read_store_mass(c, cfg, jt_cfg_get(root, "store"), u, err) : st;
     st = st == JT_OK ? carry_store(c, jt_cfg_get(root, "store"), err) : st;
     st = st == JT_OK ? read_store(c, jt_cfg_get(root, "store"), base, u, err) : st;
     st = st == JT_OK ? read_interaction(c, jt_cfg_get(root, "interaction"), base, u, err) : st;
@@ -783,7 +952,7 @@ jt_status jt_drop_case_load_helicopter(const jt_cfg *cfg, const jt_units *u, jt_
     snprintf(c->path, sizeof c->path, "%s", jt_cfg_path(cfg));
     const jt_cfg_node *store = jt_cfg_get(jt_cfg_root(cfg), "store");
     jt_status st = jt_heli_case_load_cfg(cfg, u, &c->heli, err);
-    st = st == JT_OK ? read_store_mass(c, store, u, err) : st;
+    st = st == JT_OK ? read_store_mass(c, cfg, store, u, err) : st;
     st = st == JT_OK ? carry_store(c, store, err) : st;
     if (st == JT_OK) {
         *out = c->heli; /* the table, if any, moves to *out */
@@ -807,6 +976,11 @@ jt_status jt_drop_case_load(const char *path, const jt_units *u, jt_drop_case **
 jt_mass_props jt_drop_store_mass(const jt_drop_case *c)
 {
     return c->mass;
+}
+
+jt_drop_inertia_source jt_drop_store_inertia_source(const jt_drop_case *c)
+{
+    return c->inertia_src;
 }
 
 const jt_heli_case *jt_drop_helicopter(const jt_drop_case *c)

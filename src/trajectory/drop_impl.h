@@ -28,6 +28,7 @@ struct jt_drop_case {
                            it with the other stores of helicopter.stores (-1: a trim
                            table, whose trims are the loaded helicopter's already) */
     jt_mass_props mass;
+    jt_drop_inertia_source inertia_src; /* store.inertia: from_mesh, what it found */
     jt_polar *polar, *dv_polar; /* dv_polar may be NULL */
     coverage_rule polar_cov, dv_cov;
     jt_store_aero aero;

@@ -562,6 +562,101 @@ static void test_cli_profile(void **state)
     assert_close(v[6], (volume - a_b * 1.1) / (a_b * 2.0) * k, 1e-12);
 }
 
+/* Every warning as "path:line: field: message\n", in the order given. */
+typedef struct warn_log {
+    int n;
+    char text[8192];
+} warn_log;
+
+static void log_warning(void *ctx, const char *path, int line, const char *field,
+                        const char *message)
+{
+    warn_log *w = ctx;
+    size_t used = strlen(w->text);
+    snprintf(w->text + used, sizeof w->text - used, "%s:%d: %s: %s\n", path, line, field,
+             message);
+    w->n++;
+}
+
+static const char pod_yaml[] = "# a cargo pod with hemispherical ends, l/d 2.5\n"
+                               "store:\n"
+                               "  length: 2 m\n"
+                               "  diameter: 0.8 m\n"
+                               "  nose: {shape: ellipse, length: 0.4 m}\n"
+                               "  tail: {shape: ellipse, length: 0.4 m}\n"
+                               "aero:\n"
+                               "  axial_force: 0.2\n";
+
+/* Jorgensen's method is for slender bodies with pointed noses: each place a body leaves that
+ * range is one warning at its key (the estimate is made all the same); a pointed tank none. */
+static void test_range_warnings(void **state)
+{
+    (void)state;
+    char yaml[512], want[4096];
+    jt_test_tmpdir_path(yaml, sizeof yaml, "pod.yaml");
+    warn_log w = {0};
+    jt_sink sink = {log_warning, &w};
+    jt_store_estimate e;
+    jt_error err = {0};
+    jt_test_write_file(yaml, tank_yaml);
+    assert_int_equal(jt_store_estimate_read(yaml, &sink, &e, &err), JT_OK);
+    assert_int_equal(w.n, 0);
+    jt_test_write_file(yaml, pod_yaml);
+    assert_int_equal(jt_store_estimate_read(yaml, &sink, &e, &err), JT_OK);
+    snprintf(want, sizeof want,
+             "%s:5: store.nose.shape: ellipse: a blunt (rounded) nose; Jorgensen's method (NASA TR "
+             "R-474) is for slender bodies with pointed noses (ogive, cone) and a slowly growing "
+             "radius, which a rounded nose is not: its coefficients here are outside the "
+             "method's range, so compare them with CFD or a wind-tunnel polar before a clearance "
+             "rests on them\n"
+             "%s:6: store.tail.shape: ellipse: a blunt (rounded) tail; Jorgensen's method (NASA TR "
+             "R-474) is for slender bodies with pointed noses (ogive, cone) and a slowly varying "
+             "radius along the body; a rounded tail's closure and its separation are not in it: "
+             "its coefficients here are outside the method's range, so compare them with CFD or "
+             "a wind-tunnel polar before a clearance rests on them\n"
+             "%s:3: store.length: a fineness ratio l/d of 2.5, below 3: Jorgensen's method (NASA "
+             "TR R-474) is for slender bodies with pointed noses, its cross-flow factor eta "
+             "fitted for l/d 3 to 40: a stubby body is outside the method's range\n",
+             yaml, yaml, yaml);
+    assert_string_equal(w.text, want);
+    assert_int_equal(w.n, 3);
+    /* the rounded ends close the body exactly: no base, so no slender-body damping at all */
+    assert_true(e.body.base_area == 0.0);
+    jt_store_estimate r;
+    assert_int_equal(jt_store_estimate_resolve(&e, &r, &err), JT_OK);
+    assert_true(jt_estimate_store_damping(&r).cmq == 0.0);
+    /* a profile whose nose rises at 60 deg: blunt, though it starts at a point */
+    w = (warn_log){0};
+    jt_test_write_file(yaml, "store:\n  profile:\n    - [0, 0]\n    - [0.1, 0.17320508]\n"
+                             "    - [3, 0.17320508]\n    - [3.5, 0]\n"
+                             "aero: {axial_force: 0.2}\n");
+    assert_int_equal(jt_store_estimate_read(yaml, &sink, &e, &err), JT_OK);
+    snprintf(want, sizeof want,
+             "%s:4: store.profile[1]: a blunt nose (the profile's first segment rises steeper "
+             "than 45 deg); Jorgensen's method (NASA TR R-474) is for slender bodies with pointed "
+             "noses (ogive, cone): its coefficients here are outside the method's range, so "
+             "compare them with CFD or a wind-tunnel polar\n", yaml);
+    assert_string_equal(w.text, want);
+    /* the CLI says them once each, through its warning sink, and writes the samples */
+    char csv[512];
+    jt_test_tmpdir_path(csv, sizeof csv, "pod.csv");
+    jt_test_write_file(yaml, pod_yaml);
+    const char *argv[] = {cli, "estimate", "store", yaml, "-o", csv, NULL};
+    jt_test_output o = jt_test_run_output(argv);
+    assert_int_equal(o.code, 0);
+    const char *p = strstr(o.err, "warning: ");
+    int count = 0;
+    for (; p != NULL; p = strstr(p + 1, "warning: ")) {
+        count++;
+    }
+    assert_int_equal(count, 3);
+    assert_non_null(strstr(o.err, "pod.yaml:5: store.nose.shape: ellipse: a blunt (rounded) "
+                                  "nose;"));
+    assert_non_null(strstr(o.out, "cmq 0, cnr 0 per rad of rate l_r / 2V (a closed body: none; "
+                                  "docs/case.md, store.damping)\n"));
+    jt_test_output_free(&o);
+}
+
 static void test_cli_errors(void **state)
 {
     (void)state;
@@ -615,6 +710,7 @@ int main(void)
         cmocka_unit_test(test_cli_to_polar),
         cmocka_unit_test(test_cli_profile),
         cmocka_unit_test(test_cli_errors),
+        cmocka_unit_test(test_range_warnings),
     };
     return cmocka_run_group_tests(tests, jt_test_tmpdir_setup, jt_test_tmpdir_teardown);
 }
