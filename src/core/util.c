@@ -405,3 +405,18 @@ bool jt_pathf(char *out, size_t size, const char *fmt, ...)
     va_end(ap);
     return n >= 0 && (size_t)n < size;
 }
+
+void jt_put_markup_text(FILE *fp, const char *s)
+{
+    for (; *s != '\0'; s++) {
+        switch (*s) {
+        case '&': fputs("&amp;", fp); break;
+        case '<': fputs("&lt;", fp); break;
+        case '>': fputs("&gt;", fp); break;
+        case '"': fputs("&quot;", fp); break;
+        case '\'': fputs("&#39;", fp); break;
+        default:
+            fputc((unsigned char)*s < 0x20 && *s != '\t' && *s != '\n' ? ' ' : *s, fp);
+        }
+    }
+}

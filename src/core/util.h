@@ -56,6 +56,12 @@ char *jt_format_exact(double v, char *buf, size_t size);
  * ("1600", not "1.6e+03"): what a person would write in a case file. */
 char *jt_format_exact_plain(double v, char *buf, size_t size);
 
+/* ---- markup ---- */
+
+/* s as XML or HTML text or attribute value: & < > " ' escaped (' as &#39;, which both read),
+ * control characters other than tab and newline as spaces (XML 1.0 forbids them). */
+void jt_put_markup_text(FILE *fp, const char *s);
+
 /* ---- hashing ---- */
 typedef struct jt_sha256 {
     uint32_t h[8];

@@ -22,19 +22,19 @@ static void write_title(FILE *fp, const rp_ctx *c, const char *title)
 {
     const jt_cfg_node *rj = c->run_json != NULL ? jt_cfg_root(c->run_json) : NULL;
     fputs("<header><h1>", fp);
-    rp_text(fp, title);
+    jt_put_markup_text(fp, title);
     fputs("</h1>\n<dl class=\"facts\"><dt>Case file</dt><dd><code>", fp);
-    rp_text(fp, jt_envelope_path(c->e));
+    jt_put_markup_text(fp, jt_envelope_path(c->e));
     fputs("</code></dd>\n<dt>Run folder</dt><dd><code>", fp);
-    rp_text(fp, c->run);
+    jt_put_markup_text(fp, c->run);
     fputs("</code></dd>\n<dt>Run by</dt><dd>jettison ", fp);
-    rp_text(fp, scalar_or(rj, "version", "(unknown: no run.json)"));
+    jt_put_markup_text(fp, scalar_or(rj, "version", "(unknown: no run.json)"));
     fputs(" (commit ", fp);
-    rp_text(fp, scalar_or(rj, "commit", "not recorded"));
+    jt_put_markup_text(fp, scalar_or(rj, "commit", "not recorded"));
     fputs(")</dd>\n<dt>Report by</dt><dd>jettison ", fp);
-    rp_text(fp, jt_version());
+    jt_put_markup_text(fp, jt_version());
     fputs(" (commit ", fp);
-    rp_text(fp, jt_version_commit());
+    jt_put_markup_text(fp, jt_version_commit());
     fputs(")</dd></dl></header>\n", fp);
 }
 
@@ -101,7 +101,7 @@ static void write_counts(FILE *fp, const rp_ctx *c)
         counts k = count_series(c, series);
         fputs(s < 0 ? "<tr class=\"total\"><td>all</td>" : "<tr><td>", fp);
         if (s >= 0) {
-            rp_text(fp, jt_envelope_series_name(c->e, s));
+            jt_put_markup_text(fp, jt_envelope_series_name(c->e, s));
             fputs("</td>", fp);
         }
         fprintf(fp, "<td class=\"n\">%d</td>", k.n);
@@ -132,9 +132,9 @@ static void write_inputs(FILE *fp, const rp_ctx *c)
     for (int i = 0; i < jt_cfg_size(in); i++) {
         const jt_cfg_node *item = jt_cfg_at(in, i);
         fputs("<tr><td><code>", fp);
-        rp_text(fp, scalar_or(item, "path", "?"));
+        jt_put_markup_text(fp, scalar_or(item, "path", "?"));
         fputs("</code></td><td><code class=\"hash\">", fp);
-        rp_text(fp, scalar_or(item, "sha256", "?"));
+        jt_put_markup_text(fp, scalar_or(item, "sha256", "?"));
         fputs("</code></td></tr>\n", fp);
     }
     fputs("</tbody></table></section>\n", fp);
@@ -151,7 +151,7 @@ static void write_parts(FILE *fp, const rp_ctx *c, int s)
     jt_clear_traj_opts co = jt_clear_case_opts(cc, &none, 0.0, INFINITY);
     char b[64], bd[32], bt[32], bp[32];
     fputs("<h3>Series ", fp);
-    rp_text(fp, jt_envelope_series_name(c->e, s));
+    jt_put_markup_text(fp, jt_envelope_series_name(c->e, s));
     fprintf(fp,
             "</h3>\n<p>Margin %s m; distances to %s mm, times to %s ms; passes looked for "
             "within %s m of a part.</p>\n",
@@ -167,7 +167,7 @@ static void write_parts(FILE *fp, const rp_ctx *c, int s)
                           : p == co.mount_part ? "the interface: from separation t_s on"
                                                : "from the release on";
         fputs("<tr><td>", fp);
-        rp_text(fp, jt_mesh_get_part(heli, p)->name);
+        jt_put_markup_text(fp, jt_mesh_get_part(heli, p)->name);
         fprintf(fp, "</td><td class=\"n\">%s</td><td>%s</td></tr>\n", rp_num(m, 3, b, sizeof b),
                 how);
     }
@@ -242,7 +242,7 @@ static void write_validity(FILE *fp, const rp_ctx *c)
               fp);
         for (int k = 0; k < nr; k++) {
             fputs("<tr><td><code>", fp);
-            rp_text(fp, reason[k]);
+            jt_put_markup_text(fp, reason[k]);
             fprintf(fp, "</code></td><td class=\"n\">%d</td></tr>\n", count[k]);
         }
         fputs("</tbody></table>\n", fp);
@@ -258,11 +258,11 @@ static void write_maps(FILE *fp, const rp_ctx *c)
           fp);
     for (int k = 0; k < c->n_maps; k++) {
         fputs("<figure><img src=\"", fp);
-        rp_text(fp, c->maps[k]);
+        jt_put_markup_text(fp, c->maps[k]);
         fputs("\" alt=\"envelope map ", fp);
-        rp_text(fp, c->maps[k] + 5);
+        jt_put_markup_text(fp, c->maps[k] + 5);
         fputs("\"><figcaption>", fp);
-        rp_text(fp, c->maps[k] + 5);
+        jt_put_markup_text(fp, c->maps[k] + 5);
         fputs("</figcaption></figure>\n", fp);
     }
     fputs("</section>\n", fp);
@@ -273,9 +273,9 @@ static void write_row(FILE *fp, const rp_ctx *c, const rp_row *r)
     const jt_state_record *x = &r->rec;
     const char *series = jt_envelope_series_name(c->e, r->series);
     fprintf(fp, "<tr data-verdict=\"%s\" data-series=\"", rp_verdict_class(x->verdict));
-    rp_text(fp, series);
+    jt_put_markup_text(fp, series);
     fputs("\"><td>", fp);
-    rp_text(fp, series);
+    jt_put_markup_text(fp, series);
     fprintf(fp, "</td><td class=\"n\" data-v=\"%d\">", r->index);
     if (r->page) {
         fprintf(fp, "<a href=\"states/%s.html\">%d</a>", r->name, r->index);
@@ -299,7 +299,7 @@ static void write_row(FILE *fp, const rp_ctx *c, const rp_row *r)
         rp_cell_num(fp, r->uq.samples > 0 ? r->uq.p_collision[2] : NAN, 3);
     }
     fputs("<td>", fp);
-    rp_text(fp, x->verdict == JT_VERDICT_FAILED ? x->reason : x->validity);
+    jt_put_markup_text(fp, x->verdict == JT_VERDICT_FAILED ? x->reason : x->validity);
     fputs(x->extrapolated ? " polar-extrapolated</td></tr>\n" : "</td></tr>\n", fp);
 }
 

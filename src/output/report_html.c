@@ -105,25 +105,11 @@ jt_status rp_glb_script(const rp_ctx *c, const char *src, const char *key, const
     return st != JT_OK ? st : cl;
 }
 
-void rp_text(FILE *fp, const char *s)
-{
-    for (; *s != '\0'; s++) {
-        switch (*s) {
-        case '&': fputs("&amp;", fp); break;
-        case '<': fputs("&lt;", fp); break;
-        case '>': fputs("&gt;", fp); break;
-        case '"': fputs("&quot;", fp); break;
-        case '\'': fputs("&#39;", fp); break;
-        default: fputc(*s, fp);
-        }
-    }
-}
-
 void rp_head(FILE *fp, const char *title, const char *root)
 {
     fputs("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n", fp);
     fputs("<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>", fp);
-    rp_text(fp, title);
+    jt_put_markup_text(fp, title);
     fprintf(fp, "</title>\n<link rel=\"stylesheet\" href=\"%sassets/report.css\">\n", root);
     fputs("</head>\n<body>\n", fp);
 }

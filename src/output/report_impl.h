@@ -10,6 +10,8 @@
 
 #include "jettison/config.h"
 
+#include "core/util.h" /* jt_put_markup_text: text and attribute values */
+
 #include <stdio.h>
 
 /* One row of the front page's table: a state of a series. */
@@ -81,7 +83,6 @@ jt_status rp_copy(const rp_ctx *c, const char *src, const char *rel, jt_error *e
  * opened from disk (file://) may run scripts but not read files. */
 jt_status rp_glb_script(const rp_ctx *c, const char *src, const char *key, const char *rel,
                         jt_error *err);
-void rp_text(FILE *fp, const char *s); /* s escaped for HTML text and attribute values */
 void rp_head(FILE *fp, const char *title, const char *root); /* root: "" or "../" */
 void rp_foot(FILE *fp);
 /* A number with `decimals` decimals into buf, or an em dash for NaN ("" in data-v). */

@@ -25,7 +25,7 @@ static void fact(FILE *fp, const char *name, double v, int decimals, const char 
 {
     char b[64];
     fputs("<tr><th>", fp);
-    rp_text(fp, name);
+    jt_put_markup_text(fp, name);
     fprintf(fp, "</th><td class=\"n\">%s</td><td>%s</td></tr>\n", rp_num(v, decimals, b, sizeof b),
             unit);
 }
@@ -33,9 +33,9 @@ static void fact(FILE *fp, const char *name, double v, int decimals, const char 
 static void fact_text(FILE *fp, const char *name, const char *v)
 {
     fputs("<tr><th>", fp);
-    rp_text(fp, name);
+    jt_put_markup_text(fp, name);
     fputs("</th><td colspan=\"2\">", fp);
-    rp_text(fp, v[0] != '\0' ? v : "\xe2\x80\x94");
+    jt_put_markup_text(fp, v[0] != '\0' ? v : "\xe2\x80\x94");
     fputs("</td></tr>\n", fp);
 }
 
@@ -166,7 +166,7 @@ static void series_line(FILE *fp, const chart *g, const double *t, const double 
         }
     }
     fputs("\"><title>", fp);
-    rp_text(fp, name);
+    jt_put_markup_text(fp, name);
     fputs("</title></polyline>\n", fp);
 }
 
@@ -179,7 +179,7 @@ static void legend(FILE *fp, const chart *g, const jt_mesh *heli)
                 "class=\"part\"/><text x=\"%.1f\" y=\"%.1f\" class=\"legend\">",
                 g->x0 + g->w + 12, y, g->x0 + g->w + 36, y, PART_COLOURS[p % N_COLOURS],
                 g->x0 + g->w + 42, y + 4);
-        rp_text(fp, jt_mesh_get_part(heli, p)->name);
+        jt_put_markup_text(fp, jt_mesh_get_part(heli, p)->name);
         fputs("</text>\n", fp);
     }
 }
@@ -275,7 +275,7 @@ static jt_status write_views(FILE *fp, const rp_ctx *c, jt_run_data *d_run, cons
     static const char *views[2] = {"side", "top"};
     for (int k = 0; k < 2; k++) {
         fprintf(fp, "<figure><img src=\"" RP_HERE "%s/", r->name);
-        rp_text(fp, safe);
+        jt_put_markup_text(fp, safe);
         fprintf(fp,
                 "_state%d_%s.png\" alt=\"%s view\"><figcaption>The store's path seen from "
                 "the %s</figcaption></figure>\n",
@@ -373,7 +373,7 @@ static void write_header(FILE *fp, const rp_ctx *c, const rp_row *r, char *title
     fputs("<header>" RP_SCREEN "<p><a href=\"" RP_ROOT "index.html\">Back to the report</a></p>"
           RP_SCREEN_END "<h1>",
           fp);
-    rp_text(fp, title);
+    jt_put_markup_text(fp, title);
     fprintf(fp, " <span class=\"verdict %s\">%s</span></h1></header>\n<main>\n",
             rp_verdict_class(r->rec.verdict), jt_verdict_name(r->rec.verdict));
 }

@@ -19,22 +19,6 @@
 
 #include <string.h>
 
-/* s with XML's five special characters escaped; "--" (not allowed in comments) never arises
- * because the text goes into attributes and elements only. */
-static void put_xml_text(FILE *fp, const char *s)
-{
-    for (; *s != '\0'; s++) {
-        switch (*s) {
-        case '&': fputs("&amp;", fp); break;
-        case '<': fputs("&lt;", fp); break;
-        case '>': fputs("&gt;", fp); break;
-        case '"': fputs("&quot;", fp); break;
-        case '\'': fputs("&apos;", fp); break;
-        default: fputc((unsigned char)*s < 0x20 ? ' ' : *s, fp);
-        }
-    }
-}
-
 /* A JSBSim property name may hold letters, digits, '_' and '-'; anything else becomes '_'. */
 static void put_property_word(FILE *fp, const char *s)
 {
@@ -76,7 +60,7 @@ static void write_table(FILE *fp, const jt_polar *p, int k)
             p->kind == JT_KIND_FLOW ? "difference-vector" : "coefficient");
     put_property_word(fp, p->name);
     fprintf(fp, "/%s\">\n    <description>", comp);
-    put_xml_text(fp, p->name);
+    jt_put_markup_text(fp, p->name);
     fprintf(fp, " %s: %s</description>\n", comp, meaning_of(p, k));
     fputs("    <table>\n"
           "      <independentVar lookup=\"row\">aero/alpha-deg</independentVar>\n"
@@ -103,7 +87,7 @@ static void write_aero_head(FILE *fp, const jt_polar *p)
                 "right, z down) about the moment reference point; alpha and beta in degrees. -->\n",
             p->version);
     fputs("<aerodynamics name=\"", fp);
-    put_xml_text(fp, p->name);
+    jt_put_markup_text(fp, p->name);
     fprintf(fp, "\" generator=\"jettison %s\" method=\"%s\" S_ref_m2=\"%.17g\" l_ref_m=\"%.17g\" "
                 "moment_reference_cfd_m=\"%.17g %.17g %.17g\">\n",
             p->version, jt_interp_name(p->interp.method), p->area, p->length, p->ref_point_cfd.x,
@@ -118,7 +102,7 @@ static void write_flow_head(FILE *fp, const jt_polar *p)
                 "degrees. -->\n",
             p->version);
     fputs("<aerodynamics name=\"", fp);
-    put_xml_text(fp, p->name);
+    jt_put_markup_text(fp, p->name);
     fprintf(fp, "\" generator=\"jettison %s\" method=\"%s\" kind=\"%s\">\n", p->version,
             jt_interp_name(p->interp.method), jt_kind_name(p->kind));
 }

@@ -32,7 +32,7 @@ static jt_polar *make_polar(void)
 {
     jt_polar *p = NULL;
     assert_int_equal(jt_polar_alloc(15, &p, NULL), JT_OK);
-    snprintf(p->name, sizeof p->name, "pod <A&B> \"x\"");
+    snprintf(p->name, sizeof p->name, "pod <A&B> \"x\" 'y'");
     snprintf(p->version, sizeof p->version, "%s", jt_version());
     for (int i = 0; i < p->n_alpha; i++) {
         for (int j = 0; j < p->n_beta; j++) {
@@ -76,11 +76,11 @@ static void test_jsbsim_round_trip(void **state)
     char *line = out, *next;
     next = strchr(line, '\n');
     *next = '\0';
-    assert_string_equal(line, "pod <A&B> \"x\"");
+    assert_string_equal(line, "pod <A&B> \"x\" 'y'");
     line = next + 1;
     for (int k = 0; k < JT_NCOEF; k++) {
         char want[128];
-        snprintf(want, sizeof want, "aero/coefficient/pod__A_B___x_/%s %d %d", jt_coef_name(k),
+        snprintf(want, sizeof want, "aero/coefficient/pod__A_B___x___y_/%s %d %d", jt_coef_name(k),
                  p->n_alpha, p->n_beta);
         next = strchr(line, '\n');
         *next = '\0';
