@@ -40,54 +40,10 @@ static int group_setup(void **state)
 
 /* ---- the summary CSV, read back ------------------------------------------------------------ */
 
-typedef struct csv_row {
-    char field[64][128];
-    int n;
-} csv_row;
-
-/* Splits a line at commas (the fields compared here hold no quoted commas). */
-static void split(const char *line, csv_row *r)
+/* Row i's field of column c as a number. */
+static double number(const jt_test_table *t, int i, const char *c)
 {
-    memset(r, 0, sizeof *r);
-    const char *p = line;
-    while (r->n < 64) {
-        const char *e = strpbrk(p, ",\n");
-        size_t len = e != NULL ? (size_t)(e - p) : strlen(p);
-        snprintf(r->field[r->n++], sizeof r->field[0], "%.*s", (int)len, p);
-        if (e == NULL || *e == '\n') {
-            break;
-        }
-        p = e + 1;
-    }
-}
-
-static int column(const csv_row *header, const char *name)
-{
-    for (int i = 0; i < header->n; i++) {
-        if (strcmp(header->field[i], name) == 0) {
-            return i;
-        }
-    }
-    fail_msg("no column %s in the summary", name);
-    return -1;
-}
-
-/* Row `index` (0-based after the header) of a series' summary. */
-static void summary_row(const char *series, int index, csv_row *header, csv_row *row)
-{
-    char path[700];
-    snprintf(path, sizeof path, "%s/summary-%s.csv", run_dir, series);
-    char *text = jt_test_read_file(path);
-    assert_non_null(text);
-    const char *line = text;
-    split(line, header);
-    for (int i = 0; i <= index; i++) {
-        line = strchr(line, '\n');
-        assert_non_null(line);
-        line++;
-    }
-    split(line, row);
-    free(text);
+    return strtod(jt_test_table_field(t, i, c), NULL);
 }
 
 static void test_states_match_summary(void **state)
@@ -104,30 +60,31 @@ static void test_states_match_summary(void **state)
             jt_state_record r;
             jt_error err = {0};
             assert_int_equal(jt_run_data_state(d, s, i, &r, &err), JT_OK);
-            csv_row h, row;
-            summary_row(name, i, &h, &row);
-            assert_int_equal(atoi(row.field[column(&h, "state")]), i);
-            assert_string_equal(jt_verdict_name(r.verdict), row.field[column(&h, "result")]);
+            char path[700];
+            snprintf(path, sizeof path, "%s/summary-%s.csv", run_dir, name);
+            jt_test_table t = jt_test_read_table(path);
+            assert_int_equal(atoi(jt_test_table_field(&t, i, "state")), i);
+            assert_string_equal(jt_verdict_name(r.verdict), jt_test_table_field(&t, i, "result"));
             const char *unit = NULL;
             double V = jt_envelope_display_value(e, &r.state, 0, &unit);
             assert_string_equal(unit, "kt");
-            assert_close(V, atof(row.field[column(&h, "V_kt")]), 1e-6);
+            assert_close(V, atof(jt_test_table_field(&t, i, "V_kt")), 1e-6);
             double R = jt_envelope_display_value(e, &r.state, 1, &unit);
-            assert_close(R, atof(row.field[column(&h, "R_ft_per_min")]), 1e-5);
+            assert_close(R, atof(jt_test_table_field(&t, i, "R_ft_per_min")), 1e-5);
             if (r.verdict >= JT_VERDICT_CLEAR) {
                 assert_close(r.min_distance,
-                                    atof(row.field[column(&h, "min_distance_m")]),
+                                    atof(jt_test_table_field(&t, i, "min_distance_m")),
                                     1e-8 * fabs(r.min_distance) + 1e-12);
                 assert_string_equal(r.min_part_heli,
-                                    row.field[column(&h, "min_part_helicopter")]);
-                assert_close(r.t_separation, atof(row.field[column(&h, "t_separation_s")]),
+                                    jt_test_table_field(&t, i, "min_part_helicopter"));
+                assert_close(r.t_separation, atof(jt_test_table_field(&t, i, "t_separation_s")),
                              1e-8);
                 assert_close(r.carriage_distance,
-                             atof(row.field[column(&h, "carriage_distance_m")]), 1e-8);
-                assert_string_equal(r.carriage_part, row.field[column(&h, "carriage_part")]);
+                             atof(jt_test_table_field(&t, i, "carriage_distance_m")), 1e-8);
+                assert_string_equal(r.carriage_part, jt_test_table_field(&t, i, "carriage_part"));
                 if (isfinite(r.d_pass)) {
-                    assert_close(r.d_pass, atof(row.field[column(&h, "d_pass_m")]), 1e-8);
-                    assert_string_equal(r.pass_part, row.field[column(&h, "pass_part")]);
+                    assert_close(r.d_pass, atof(jt_test_table_field(&t, i, "d_pass_m")), 1e-8);
+                    assert_string_equal(r.pass_part, jt_test_table_field(&t, i, "pass_part"));
                 }
                 /* the flight ended one sample after the store had left the danger volume */
                 assert_true(r.n_samples > 20);
@@ -135,6 +92,7 @@ static void test_states_match_summary(void **state)
                     assert_close(r.t_clear, 0.01 * (r.n_samples - 2), 1e-9);
                 }
             }
+            jt_test_table_free(&t);
         }
     }
     jt_state_record r;
@@ -155,31 +113,23 @@ static void test_trajectory_matches_export(void **state)
     jt_test_tmpdir_path(out, sizeof out, "full-3.csv");
     jt_test_run_ok((const char *const[]){JT_CLI_PATH, "export", run_dir, "--format", "csv",
                                          "--series", "full", "--state", "3", "-o", out, NULL});
-    char *text = jt_test_read_file(out);
-    assert_non_null(text);
+    jt_test_table t = jt_test_read_table(out);
     jt_run_data *d = jt_test_open_run(run_dir, false);
     jt_run_traj tr;
     jt_error err = {0};
     assert_int_equal(jt_run_data_trajectory(d, 0, 3, &tr, &err), JT_OK);
-    csv_row h, row;
-    split(text, &h);
-    const char *line = strchr(text, '\n') + 1;
-    int i = 0;
-    for (; *line != '\0'; i++) {
-        split(line, &row);
-        assert_true(i < tr.n);
-        assert_true(tr.t[i] == strtod(row.field[column(&h, "t_s")], NULL));
-        assert_true(tr.store_pos_ned[i].z == strtod(row.field[column(&h, "store_z_ned_m")], NULL));
-        assert_true(tr.store_q_ned[i].w == strtod(row.field[column(&h, "store_q_w")], NULL));
-        assert_true(tr.heli_pos_ned[i].x == strtod(row.field[column(&h, "heli_x_ned_m")], NULL));
-        assert_true(tr.heli_q_ned[i].y == strtod(row.field[column(&h, "heli_q_y")], NULL));
+    assert_int_equal(t.n_rows, tr.n);
+    for (int i = 0; i < t.n_rows; i++) {
+        assert_true(tr.t[i] == number(&t, i, "t_s"));
+        assert_true(tr.store_pos_ned[i].z == number(&t, i, "store_z_ned_m"));
+        assert_true(tr.store_q_ned[i].w == number(&t, i, "store_q_w"));
+        assert_true(tr.heli_pos_ned[i].x == number(&t, i, "heli_x_ned_m"));
+        assert_true(tr.heli_q_ned[i].y == number(&t, i, "heli_q_y"));
         assert_true(tr.rel.samples[i].pos_heli.y ==
-                    strtod(row.field[column(&h, "rel_y_heli_m")], NULL));
+                    number(&t, i, "rel_y_heli_m"));
         assert_true(tr.rel.samples[i].q_heli_from_store.z ==
-                    strtod(row.field[column(&h, "rel_q_z")], NULL));
-        line = strchr(line, '\n') + 1;
+                    number(&t, i, "rel_q_z"));
     }
-    assert_int_equal(i, tr.n);
     assert_int_equal(tr.rel.n, tr.n);
     /* 100 Hz (with t_s) until the store left the danger volume, unless a contact ended it */
     assert_true(tr.n_history > 20);
@@ -190,7 +140,7 @@ static void test_trajectory_matches_export(void **state)
     }
     jt_run_traj_free(&tr);
     jt_run_data_close(d);
-    free(text);
+    jt_test_table_free(&t);
 }
 
 /* p rotated by unit quaternion q (scalar first): p + 2 w (v x p) + 2 v x (v x p). */

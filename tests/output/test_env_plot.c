@@ -82,48 +82,14 @@ static int read_summary(const char *series, row *rows, int max)
 {
     char path[1024];
     snprintf(path, sizeof path, "%s/summary-%s.csv", run_dir, series);
-    char *text = jt_test_read_file(path);
-    assert_non_null(text);
-    char *save = NULL, *line = strtok_r(text, "\n", &save);
-    assert_non_null(line);
-    int col_result = -1, col_d = -1, k = 0;
-    for (char *p = line, *f = line;; p++) {
-        if (*p == ',' || *p == '\0') {
-            size_t len = (size_t)(p - f);
-            col_result = len == 6 && strncmp(f, "result", 6) == 0 ? k : col_result;
-            col_d = len == 8 && strncmp(f, "d_pass_m", 8) == 0 ? k : col_d;
-            k++;
-            f = p + 1;
-            if (*p == '\0') {
-                break;
-            }
-        }
-    }
-    assert_true(col_result >= 0 && col_d >= 0);
+    jt_test_table t = jt_test_read_table(path);
     int n = 0;
-    for (line = strtok_r(NULL, "\n", &save); line != NULL && n < max;
-         line = strtok_r(NULL, "\n", &save), n++) {
-        rows[n].d_pass = NAN;
-        int c = 0;
-        for (char *p = line, *f = line;; p++) {
-            if (*p == ',' || *p == '\0') {
-                char field[64];
-                snprintf(field, sizeof field, "%.*s", (int)(p - f), f);
-                if (c == col_result) {
-                    snprintf(rows[n].result, sizeof rows[n].result, "%s", field);
-                }
-                if (c == col_d && field[0] != '\0') {
-                    rows[n].d_pass = strtod(field, NULL);
-                }
-                c++;
-                f = p + 1;
-                if (*p == '\0') {
-                    break;
-                }
-            }
-        }
+    for (; n < t.n_rows && n < max; n++) {
+        const char *d = jt_test_table_field(&t, n, "d_pass_m");
+        snprintf(rows[n].result, sizeof rows[n].result, "%s", jt_test_table_field(&t, n, "result"));
+        rows[n].d_pass = d[0] != '\0' ? strtod(d, NULL) : NAN;
     }
-    free(text);
+    jt_test_table_free(&t);
     return n;
 }
 

@@ -64,60 +64,19 @@ typedef struct row {
     double d_pass; /* NaN when empty */
 } row;
 
-static int column_of(const char *header, const char *name)
-{
-    int k = 0;
-    size_t n = strlen(name);
-    for (const char *f = header, *p = header;; p++) {
-        if (*p == ',' || *p == '\0') {
-            if ((size_t)(p - f) == n && strncmp(f, name, n) == 0) {
-                return k;
-            }
-            if (*p == '\0') {
-                return -1;
-            }
-            k++;
-            f = p + 1;
-        }
-    }
-}
-
-static void field_at(const char *line, int col, char *out, size_t size)
-{
-    int k = 0;
-    out[0] = '\0';
-    for (const char *f = line, *p = line;; p++) {
-        if (*p == ',' || *p == '\0') {
-            if (k++ == col) {
-                snprintf(out, size, "%.*s", (int)(p - f), f);
-                return;
-            }
-            if (*p == '\0') {
-                return;
-            }
-            f = p + 1;
-        }
-    }
-}
-
+/* The rows of summary-<series>.csv by state; returns their count. */
 static int read_summary(const char *series, row *rows, int max)
 {
     char path[1024];
     snprintf(path, sizeof path, "%s/summary-%s.csv", run_dir, series);
-    char *text = jt_test_read_file(path);
-    assert_non_null(text);
-    char *save = NULL, *line = strtok_r(text, "\n", &save);
-    int c_res = column_of(line, "result"), c_d = column_of(line, "d_pass_m");
-    assert_true(c_res >= 0 && c_d >= 0);
+    jt_test_table t = jt_test_read_table(path);
     int n = 0;
-    for (line = strtok_r(NULL, "\n", &save); line != NULL && n < max;
-         line = strtok_r(NULL, "\n", &save), n++) {
-        char f[64];
-        field_at(line, c_res, rows[n].result, sizeof rows[n].result);
-        field_at(line, c_d, f, sizeof f);
-        rows[n].d_pass = f[0] != '\0' ? strtod(f, NULL) : NAN;
+    for (; n < t.n_rows && n < max; n++) {
+        const char *d = jt_test_table_field(&t, n, "d_pass_m");
+        snprintf(rows[n].result, sizeof rows[n].result, "%s", jt_test_table_field(&t, n, "result"));
+        rows[n].d_pass = d[0] != '\0' ? strtod(d, NULL) : NAN;
     }
-    free(text);
+    jt_test_table_free(&t);
     return n;
 }
 

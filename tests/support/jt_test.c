@@ -658,3 +658,61 @@ bool jt_test_on_path(const char *prog)
     }
     return false;
 }
+
+/* ---- CSV tables -------------------------------------------------------------------------- */
+
+static int table_count(const char *line, char sep)
+{
+    int n = 1;
+    for (const char *p = line; *p != '\0'; p++) {
+        n += *p == sep;
+    }
+    return n;
+}
+
+jt_test_table jt_test_read_table(const char *path)
+{
+    jt_test_table t = {jt_test_read_file(path), NULL, 0, 0};
+    if (t.text == NULL) {
+        fail_msg("cannot read %s", path);
+    }
+    int lines = table_count(t.text, '\n');
+    char *save = NULL, *line = strtok_r(t.text, "\n", &save);
+    if (line == NULL) {
+        fail_msg("%s: no header", path);
+    }
+    t.n_cols = table_count(line, ',');
+    t.field = calloc((size_t)lines * (size_t)t.n_cols, sizeof *t.field);
+    assert_non_null(t.field);
+    for (int r = 0; line != NULL; r++, line = strtok_r(NULL, "\n", &save)) {
+        char **f = t.field + (size_t)r * (size_t)t.n_cols, *rest = line;
+        for (int c = 0; c < t.n_cols; c++) {
+            char *comma = rest != NULL ? strchr(rest, ',') : NULL;
+            f[c] = rest != NULL ? rest : "";
+            rest = comma != NULL ? (*comma = '\0', comma + 1) : NULL;
+        }
+        t.n_rows = r;
+    }
+    return t;
+}
+
+const char *jt_test_table_field(const jt_test_table *t, int row, const char *column)
+{
+    for (int c = 0; c < t->n_cols; c++) {
+        if (strcmp(t->field[c], column) == 0) {
+            if (row < 0 || row >= t->n_rows) {
+                fail_msg("no row %d (%d rows)", row, t->n_rows);
+            }
+            return t->field[(size_t)(row + 1) * (size_t)t->n_cols + (size_t)c];
+        }
+    }
+    fail_msg("no column %s", column);
+    return "";
+}
+
+void jt_test_table_free(jt_test_table *t)
+{
+    free(t->field);
+    free(t->text);
+    *t = (jt_test_table){0};
+}

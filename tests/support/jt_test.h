@@ -162,4 +162,18 @@ double jt_test_json_number(const char *json, const char *key);
 long jt_test_spawn_fsize_limit(const char *const *argv, const char *out_path,
                                const char *err_path, const char *env_set, long max_bytes);
 
+/* A CSV file read independently of the library: its header and rows, split at commas (the
+ * files the tests read hold no quoted commas). */
+typedef struct jt_test_table {
+    char *text;     /* the file, cut into fields in place */
+    char **field;   /* (n_rows + 1) x n_cols: the header, then the rows; "" where a row is short */
+    int n_rows, n_cols;
+} jt_test_table;
+/* Reads path; fails the test when it cannot, or the file has no header. */
+jt_test_table jt_test_read_table(const char *path);
+/* Row `row`'s (0-based, after the header) field of the column named `column`; fails the test
+ * when there is no such column or row. */
+const char *jt_test_table_field(const jt_test_table *t, int row, const char *column);
+void jt_test_table_free(jt_test_table *t);
+
 #endif
