@@ -32,6 +32,7 @@
  * by ray parity from one vertex per part. */
 #include "clearance/clear_query_impl.h"
 
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -208,6 +209,152 @@ static double bv_lower_bound(cq_query *q, const bvh_node *na, cq_placed *pb, boo
     return lb;
 }
 
+/* ---- two pairs at once ------------------------------------------------------------------ */
+
+/* Two lanes of doubles (GCC and clang vector extensions: SSE2 on x86-64, NEON on arm64, plain
+ * code elsewhere). Each lane does bv_lower_bound's operations in its order, and -ffp-contract=off
+ * keeps them unfused, so a lane's bound is the scalar one to the bit. */
+typedef double v2 __attribute__((vector_size(16)));
+typedef long long m2 __attribute__((vector_size(16))); /* a lane's comparison: all ones or 0 */
+
+static inline v2 v2_sel(m2 m, v2 a, v2 b) /* m ? a : b, per lane */
+{
+    return (v2)(((m2)a & m) | ((m2)b & ~m));
+}
+
+static inline v2 v2_abs(v2 x)
+{
+    return (v2)((m2)x & (m2){INT64_MAX, INT64_MAX});
+}
+
+static inline v2 v2_sqrt(v2 x)
+{
+    return (v2){sqrt(x[0]), sqrt(x[1])};
+}
+
+static inline v2 v2_pos(v2 x) /* x > 0 ? x : 0 */
+{
+    return v2_sel(x > 0.0, x, (v2){0.0, 0.0});
+}
+
+/* A box's frame, lane k from node n[k] (rows: its axes) or from a placed box p[k]. */
+typedef struct v2_frame {
+    v2 m[3][3], h[3];
+} v2_frame;
+
+static v2_frame frame_of_nodes(const bvh_node *const n[2])
+{
+    v2_frame f;
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++) {
+            f.m[i][j] = (v2){n[0]->axes.m[i][j], n[1]->axes.m[i][j]};
+        }
+    }
+    f.h[0] = (v2){n[0]->half.x, n[1]->half.x};
+    f.h[1] = (v2){n[0]->half.y, n[1]->half.y};
+    f.h[2] = (v2){n[0]->half.z, n[1]->half.z};
+    return f;
+}
+
+static v2_frame frame_of_placed(cq_placed *const p[2])
+{
+    v2_frame f;
+    for (int i = 0; i < 3; i++) {
+        f.m[i][0] = (v2){p[0]->axes[i].x, p[1]->axes[i].x};
+        f.m[i][1] = (v2){p[0]->axes[i].y, p[1]->axes[i].y};
+        f.m[i][2] = (v2){p[0]->axes[i].z, p[1]->axes[i].z};
+    }
+    f.h[0] = (v2){p[0]->n->half.x, p[1]->n->half.x};
+    f.h[1] = (v2){p[0]->n->half.y, p[1]->n->half.y};
+    f.h[2] = (v2){p[0]->n->half.z, p[1]->n->half.z};
+    return f;
+}
+
+/* sum_j h[j] |C_ij| (row i of C) or sum_i h[i] |C_ij| (column j): a box's reach along the
+ * other box's axis, as bv_lower_bound adds it */
+#define V2_ROW(h, a, i) ((h)[0] * (a)[i][0] + (h)[1] * (a)[i][1] + (h)[2] * (a)[i][2])
+#define V2_COL(h, a, j) ((h)[0] * (a)[0][j] + (h)[1] * (a)[1][j] + (h)[2] * (a)[2][j])
+
+/* The face gaps in quadrature and the nearest-point axis (bv_lower_bound's last stage) on top
+ * of lb, per lane. */
+static v2 v2_face_bound(const v2_frame *A, const v2_frame *B, const v2 t[3], const v2 u[3],
+                        v2 ra, v2 rb, v2 lb)
+{
+    v2 c[3][3], a[3][3];
+    for (int i = 0; i < 3; i++) {
+        for (int j = 0; j < 3; j++) {
+            c[i][j] = A->m[i][0] * B->m[j][0] + A->m[i][1] * B->m[j][1] + A->m[i][2] * B->m[j][2];
+            a[i][j] = v2_abs(c[i][j]) + AXIS_EPS;
+        }
+    }
+    v2 g0 = v2_pos(v2_abs(t[0]) - A->h[0] - V2_ROW(B->h, a, 0));
+    v2 g1 = v2_pos(v2_abs(t[1]) - A->h[1] - V2_ROW(B->h, a, 1));
+    v2 g2 = v2_pos(v2_abs(t[2]) - A->h[2] - V2_ROW(B->h, a, 2));
+    v2 gg = g0 * g0 + g1 * g1 + g2 * g2;
+    v2 h0 = v2_pos(v2_abs(u[0]) - B->h[0] - V2_COL(A->h, a, 0));
+    v2 h1 = v2_pos(v2_abs(u[1]) - B->h[1] - V2_COL(A->h, a, 1));
+    v2 h2 = v2_pos(v2_abs(u[2]) - B->h[2] - V2_COL(A->h, a, 2));
+    v2 hh = h0 * h0 + h1 * h1 + h2 * h2;
+    gg = v2_sel(rb > ra, v2_sel(gg > hh, gg, hh), gg);
+    lb = v2_sel((lb < 0.0) | (gg > lb * lb), v2_sqrt(gg), lb);
+    v2 e[3];
+    for (int i = 0; i < 3; i++) {
+        e[i] = t[i] - v2_sel(t[i] > A->h[i], A->h[i], v2_sel(t[i] < -A->h[i], -A->h[i], t[i]));
+    }
+    v2 ee = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+    v2 ea = A->h[0] * v2_abs(e[0]) + A->h[1] * v2_abs(e[1]) + A->h[2] * v2_abs(e[2]);
+    v2 eb = B->h[0] * v2_abs(e[0] * c[0][0] + e[1] * c[1][0] + e[2] * c[2][0]) +
+            B->h[1] * v2_abs(e[0] * c[0][1] + e[1] * c[1][1] + e[2] * c[2][1]) +
+            B->h[2] * v2_abs(e[0] * c[0][2] + e[1] * c[1][2] + e[2] * c[2][2]);
+    v2 g = (e[0] * t[0] + e[1] * t[1] + e[2] * t[2] - (ea + eb) * (1.0 + 1e-12)) / v2_sqrt(ee);
+    return v2_sel(ee > 0.0, v2_sel(g > lb, g, lb), lb);
+}
+
+/* bv_lower_bound of na[k] and pb[k] for k = 0, 1 in the two lanes, for the modes without edge
+ * axes (DISTANCE, WITHIN). Every stage is computed in both lanes and each lane's result is
+ * chosen as bv_lower_bound's early returns choose it: the same bounds and splits to the bit,
+ * without the branches that go one way for one pair and the other for the next. */
+static void bv_lower_bound2(cq_query *q, const bvh_node *const na[2], cq_placed *const pb[2],
+                            double lb_out[2], bool split_out[2])
+{
+    q->bv_tests += 2;
+    for (int k = 0; k < 2; k++) {
+        if (!pb[k]->placed_axes) {
+            place_axes(q, pb[k]);
+        }
+    }
+    const v2 ra = {na[0]->radius, na[1]->radius}, rb = {pb[0]->n->radius, pb[1]->n->radius};
+    const v2 dx = {pb[0]->centre.x - na[0]->centre.x, pb[1]->centre.x - na[1]->centre.x};
+    const v2 dy = {pb[0]->centre.y - na[0]->centre.y, pb[1]->centre.y - na[1]->centre.y};
+    const v2 dz = {pb[0]->centre.z - na[0]->centre.z, pb[1]->centre.z - na[1]->centre.z};
+    const double cut = q->cut;
+    const v2 rs = ra + rb, dd = dx * dx + dy * dy + dz * dz, reach = cut + rs;
+    const m2 far = dd >= reach * reach, split_r = ra >= rb;
+    const v2 dn = v2_sqrt(dd), lb1 = dn - rs;
+    const v2 lb0 = q->true_bounds ? lb1 : (v2){cut, cut};
+    const m2 prune1 = far | (lb1 >= cut);
+    const v2_frame A = frame_of_nodes(na), B = frame_of_placed(pb);
+    v2 t[3], u[3];
+    for (int i = 0; i < 3; i++) {
+        t[i] = A.m[i][0] * dx + A.m[i][1] * dy + A.m[i][2] * dz;
+        u[i] = B.m[i][0] * dx + B.m[i][1] * dy + B.m[i][2] * dz;
+    }
+    const v2 ea = A.h[0] * v2_abs(t[0]) + A.h[1] * v2_abs(t[1]) + A.h[2] * v2_abs(t[2]);
+    const v2 eb = B.h[0] * v2_abs(u[0]) + B.h[1] * v2_abs(u[1]) + B.h[2] * v2_abs(u[2]);
+    const m2 apart = dn > 0.0;
+    const v2 g = dn - (ea + eb) * (1.0 + 1e-12) / dn;
+    const v2 lb2 = v2_sel(apart & (g > lb1), g, lb1);
+    const m2 split2 = (m2)v2_sel(apart, (v2)(SPLIT_BIAS * ea >= eb), (v2)split_r);
+    const m2 prune2 = lb2 >= cut;
+    const v2 lb3 = v2_face_bound(&A, &B, t, u, ra, rb, lb2);
+    const v2 lb = v2_sel(far, lb0, v2_sel(prune1, lb1, v2_sel(prune2, lb2, lb3)));
+    const m2 split = (m2)v2_sel(prune1, (v2)split_r, (v2)split2);
+    for (int k = 0; k < 2; k++) {
+        lb_out[k] = lb[k];
+        split_out[k] = split[k] != 0;
+    }
+}
+
 /* A leaf's triangles against the other node's box: the least of their gaps (jt_tri_box_gap; A's
  * leaf against B's placed box, or B's leaf, placed in A's frame, against A's box). */
 static double leaf_gap_a(const cq_query *q, const bvh_node *na, const cq_placed *pb)
@@ -240,13 +387,12 @@ static double leaf_gap_b(const cq_query *q, const bvh_node *na, const cq_placed 
  * m short at 2 m under the example's 12-triangle pylon, and every store node within 0.1 m of
  * the answer opened). Leaves of a fine mesh are not (their triangles fill their flat boxes),
  * and two leaves go to the triangle tests, which have their own cheap bounds. */
-cq_pair cq_pair_bound(cq_query *q, int a, cq_placed *pb)
+/* The pair of node a and B's placed box with its boxes' bound lb: tightened by a leaf's
+ * triangles where one node is a leaf much larger than the other (see cq_pair_bound). */
+static cq_pair pair_of(cq_query *q, int a, cq_placed *pb, double lb, bool split_a)
 {
     const bvh_node *na = &q->ta->nodes[a], *nb = pb->n;
-    bool split_a;
-    cq_pair p = {a, (unsigned)pb->b, 0, 0.0};
-    p.lb = bv_lower_bound(q, na, pb, &split_a);
-    p.split_a = split_a;
+    cq_pair p = {a, (unsigned)pb->b, split_a, lb};
     if (cq_prunes(q, p.lb) || (na->child < 0) == (nb->child < 0)) {
         return p;
     }
@@ -259,6 +405,30 @@ cq_pair cq_pair_bound(cq_query *q, int a, cq_placed *pb)
         p.lb = fmax(p.lb, leaf_gap_b(q, na, pb));
     }
     return p;
+}
+
+cq_pair cq_pair_bound(cq_query *q, int a, cq_placed *pb)
+{
+    bool split_a;
+    double lb = bv_lower_bound(q, &q->ta->nodes[a], pb, &split_a);
+    return pair_of(q, a, pb, lb, split_a);
+}
+
+void cq_pair_bound2(cq_query *q, int a0, cq_placed *pb0, int a1, cq_placed *pb1, cq_pair *c0,
+                    cq_pair *c1)
+{
+    if (q->mode == JT_QUERY_COLLIDE) { /* the edge axes: one pair at a time */
+        *c0 = cq_pair_bound(q, a0, pb0);
+        *c1 = cq_pair_bound(q, a1, pb1);
+        return;
+    }
+    const bvh_node *na[2] = {&q->ta->nodes[a0], &q->ta->nodes[a1]};
+    cq_placed *pb[2] = {pb0, pb1};
+    double lb[2];
+    bool split[2];
+    bv_lower_bound2(q, na, pb, lb, split);
+    *c0 = pair_of(q, a0, pb0, lb[0], split[0]);
+    *c1 = pair_of(q, a1, pb1, lb[1], split[1]);
 }
 
 /* Heap order: the lower bound, then the nodes (a total order: the walk is deterministic). */
@@ -386,8 +556,8 @@ static bool descend(cq_query *q, int a0, int b0, int a1, int b1)
     if (b1 != b0) {
         p1 = cq_place(q, b1);
     }
-    cq_pair c0 = cq_pair_bound(q, a0, &p0);
-    cq_pair c1 = cq_pair_bound(q, a1, b1 != b0 ? &p1 : &p0);
+    cq_pair c0, c1;
+    cq_pair_bound2(q, a0, &p0, a1, b1 != b0 ? &p1 : &p0, &c0, &c1);
     if (c0.lb < c1.lb) {
         cq_pair t = c0;
         c0 = c1, c1 = t;
@@ -434,14 +604,12 @@ static bool walk_distance(cq_query *q)
             if (pb.n != nb) {
                 pb = cq_place(q, (int)p.b);
             }
-            c0 = cq_pair_bound(q, a0, &pb);
-            c1 = cq_pair_bound(q, a1, &pb);
+            cq_pair_bound2(q, a0, &pb, a1, &pb, &c0, &c1);
             p1 = pb;
         } else {
             pb = cq_place(q, b0);
             p1 = cq_place(q, b1);
-            c0 = cq_pair_bound(q, a0, &pb);
-            c1 = cq_pair_bound(q, a1, &p1);
+            cq_pair_bound2(q, a0, &pb, a1, &p1, &c0, &c1);
         }
         if (c1.lb < c0.lb) {
             cq_pair ct = c0;

@@ -53,6 +53,10 @@ static inline bool cq_prunes(const cq_query *q, double lb)
 cq_placed cq_place(const cq_query *q, int b);
 /* Node a of A and B's placed box as a pair, with a lower bound of their distance. */
 cq_pair cq_pair_bound(cq_query *q, int a, cq_placed *pb);
+/* Two pairs' bounds at once, (a0, pb0) into *c0 and (a1, pb1) into *c1: cq_pair_bound's, to the
+ * bit (pb0 and pb1 may be the same box). */
+void cq_pair_bound2(cq_query *q, int a0, cq_placed *pb0, int a1, cq_placed *pb1, cq_pair *c0,
+                    cq_pair *c1);
 /* Tests triangle slots sa (A) and sb (B), keeps the pair when it beats the bound, and returns a
  * lower bound of its distance (the bound it was tested against when it does not beat it). */
 double cq_triangle_pair(cq_query *q, int sa, int sb);

@@ -300,8 +300,9 @@ static bool split_pair(jt_clear_tracker *t, cq_query *q, front_pair e)
     int a0, b0, a1, b1;
     cq_children(q, &p, &a0, &b0, &a1, &b1);
     cq_placed p0 = cq_place(q, b0), p1 = b1 != b0 ? cq_place(q, b1) : p0;
-    front_pair c0 = entry(cq_pair_bound(q, a0, &p0), t->travel);
-    front_pair c1 = entry(cq_pair_bound(q, a1, b1 != b0 ? &p1 : &p0), t->travel);
+    cq_pair q0, q1;
+    cq_pair_bound2(q, a0, &p0, a1, b1 != b0 ? &p1 : &p0, &q0, &q1);
+    front_pair c0 = entry(q0, t->travel), c1 = entry(q1, t->travel);
     const front_pair *c[2] = {&c0, &c1};
     for (int k = 0; k < 2; k++) {
         bool ok = cq_prunes(q, c[k]->lb) ? settle(t, *c[k]) : test_pair(t, q, *c[k]);

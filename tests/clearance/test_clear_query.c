@@ -13,6 +13,7 @@
 
 #include "mesh/mesh_internal.h"
 #include "clearance/tri_dist.h"
+#include "clearance/clear_query_impl.h"
 #include "jettison/clearance.h"
 
 #include <math.h>
@@ -1650,6 +1651,83 @@ static void test_track_bad_input(void **state)
     jt_mesh_destroy(b);
 }
 
+/* ---- two pairs' bounds at once ------------------------------------------------------------- */
+
+static void same_pair(const cq_pair *x, const cq_pair *y)
+{
+    assert_int_equal(x->a, y->a);
+    assert_int_equal(x->b, y->b);
+    assert_int_equal(x->split_a, y->split_a);
+    assert_memory_equal(&x->lb, &y->lb, sizeof x->lb); /* to the bit */
+}
+
+/* One random pair of pairs (an A split, a B split, or unrelated nodes) of q's trees, each bound
+ * alone (cq_pair_bound) and both together (cq_pair_bound2, the two-lane walk's). */
+static void check_two_lanes(cq_query *q, uint64_t *s)
+{
+    const bvh *ta = q->ta, *tb = q->tb;
+    int a0 = (int)(jt_test_uniform(s) * ta->n_nodes), b0 = (int)(jt_test_uniform(s) * tb->n_nodes);
+    int a1 = (int)(jt_test_uniform(s) * ta->n_nodes), b1 = (int)(jt_test_uniform(s) * tb->n_nodes);
+    double kind = jt_test_uniform(s);
+    if (kind < 0.4) {
+        b1 = b0; /* an A split: one placed B box for both */
+    } else if (kind < 0.8) {
+        a1 = a0;
+    }
+    cq_placed p0 = cq_place(q, b0), p1 = cq_place(q, b1);
+    cq_placed s0 = p0, s1 = p1;
+    cq_pair want0 = cq_pair_bound(q, a0, &s0);
+    cq_pair want1 = cq_pair_bound(q, a1, b1 == b0 ? &s0 : &s1);
+    cq_pair got0, got1;
+    cq_pair_bound2(q, a0, &p0, a1, b1 == b0 ? &p0 : &p1, &got0, &got1);
+    same_pair(&want0, &got0);
+    same_pair(&want1, &got1);
+}
+
+/* Every early return of the box bound (the spheres squared and not, the line of the centres,
+ * the faces), coincident centres (a mesh against itself), slivers, true bounds and the cut's
+ * kinds, 1e6 m from the origin: the two-lane bounds equal the scalar ones to the bit. */
+static void test_two_lane_bounds_exact(void **state)
+{
+    (void)state;
+    uint64_t s = 77;
+    geom ga = {0}, gb = {0};
+    add_soup(&ga, &s, 600, 1.0, 2);
+    add_sphere(&ga, (jt_vec3){2.0, 0, 0}, 0.5, 12, 1);
+    add_torus(&gb, 0.6, 0.1, 24, 12, 0);
+    for (int k = 0; k < 40; k++) { /* slivers: a needle and a flat triangle in each */
+        jt_vec3 c = rvec(&s, -1, 1);
+        gt(&gb, gv(&gb, c), gv(&gb, jt_vec3_add(c, (jt_vec3){0.3, 1e-9, 0})),
+           gv(&gb, jt_vec3_add(c, (jt_vec3){0.6, 0, 1e-12})), 0);
+    }
+    gb.nparts = 1;
+    jt_mesh *a = gmesh(&ga), *b = gmesh(&gb);
+    const jt_mesh *pairs[4][2] = {{a, b}, {b, a}, {a, a}, {b, b}};
+    const jt_query_mode modes[2] = {JT_QUERY_DISTANCE, JT_QUERY_WITHIN};
+    for (int m = 0; m < 4; m++) {
+        for (int trial = 0; trial < 400; trial++) {
+            jt_pose pose = m >= 2 && trial % 4 == 0
+                               ? jt_pose_make((jt_vec3){0, 0, 0}, jt_quat_identity())
+                               : rpose(&s, 2.5);
+            if (trial % 7 == 0) {
+                pose.pos = jt_vec3_add(pose.pos, (jt_vec3){1e6, -1e6, 1e6});
+            }
+            cq_query q = {.ta = &pairs[m][0]->tree, .tb = &pairs[m][1]->tree, .r = pose.rot,
+                          .t = pose.pos, .mode = modes[trial % 2], .true_bounds = trial % 3 == 0,
+                          .best_a = -1, .best_b = -1};
+            double cuts[4] = {INFINITY, 0.0, 0.05, jt_test_uniform(&s) * 3.0};
+            q.bound = q.cut = cuts[trial % 4];
+            for (int k = 0; k < 50; k++) {
+                check_two_lanes(&q, &s);
+            }
+        }
+    }
+    jt_mesh_destroy(a);
+    jt_mesh_destroy(b);
+    gfree(&ga);
+    gfree(&gb);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1675,6 +1753,7 @@ int main(void)
         cmocka_unit_test(test_track_bad_input),
         cmocka_unit_test(test_track_brute),
         cmocka_unit_test(test_track_near_parallel),
+        cmocka_unit_test(test_two_lane_bounds_exact),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
