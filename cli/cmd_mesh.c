@@ -11,8 +11,9 @@
 #include <string.h>
 
 static const char mesh_help[] =
-    "Usage: jettison mesh info FILE [--mass M | --density RHO] [--scale S] [--parts]\n"
-    "                          [--include PATTERN]... [--exclude PATTERN]... [--json]\n"
+    "Usage: jettison mesh info FILE [--mass M | --density RHO] [--scale S | --units U]\n"
+    "                          [--axes X,Y,Z] [--parts] [--include PATTERN]...\n"
+    "                          [--exclude PATTERN]... [--json]\n"
     "\n"
     "Loads a mesh (STL ASCII or binary, OBJ, PLY, glTF, AC3D, ...) and prints its parts with\n"
     "their triangle counts, bounding box, degenerate triangles dropped, open, non-manifold\n"
@@ -21,6 +22,12 @@ static const char mesh_help[] =
     "800kg/m3) it prints the volume, centre of gravity, inertia tensor about it and the\n"
     "principal moments of the solid the closed mesh bounds (docs/clearance.md, \"Meshes\").\n"
     "--scale is the file's unit: a length (mm, in, 0.001) in metres; default m.\n"
+    "--units and --axes are a case's mesh entry's units: and axes: (docs/clearance.md, \"Axes\n"
+    "and units of a mesh entry\"), read by the same code: --units names the file's length unit\n"
+    "(mm, cm, m, in, ft); --axes says where the file's x, y, z point in the case's frame, three\n"
+    "of forward, aft, right, left, down, up (a flight simulator's x aft, y up: aft,up,left). A\n"
+    "reflection is allowed (a mirrored part) and warned of. The box, the parts and the mass\n"
+    "properties are then in the case's frame (helicopter or store axes), as the case sees them.\n"
     "Parts with no inside (open, or flat: a shadow plane, a rotor disc as one polygon) are\n"
     "listed as thin shells: distances to them are exact, they never contain anything.\n"
     "--parts says of each part whether it is selected, and by which pattern: --include and\n"
@@ -33,7 +40,7 @@ static const char mesh_help[] =
 #define MAX_CLI_PATTERNS 64
 
 typedef struct mesh_args {
-    const char *file, *mass, *density, *scale;
+    const char *file, *mass, *density, *scale, *units, *axes;
     const char *include[MAX_CLI_PATTERNS], *exclude[MAX_CLI_PATTERNS];
     int n_include, n_exclude;
     bool json, parts;
@@ -84,6 +91,10 @@ static int parse_args(int argc, char **argv, mesh_args *m)
             m->density = v;
         } else if (r == 0 && (r = cli_option(&a, arg, "--scale", &v)) > 0) {
             m->scale = v;
+        } else if (r == 0 && (r = cli_option(&a, arg, "--units", &v)) > 0) {
+            m->units = v;
+        } else if (r == 0 && (r = cli_option(&a, arg, "--axes", &v)) > 0) {
+            m->axes = v;
         } else if (r < 0) {
             return cli_usage_error("mesh info", "%s needs a value", arg);
         } else if (strcmp(arg, "--json") == 0) {
@@ -100,6 +111,10 @@ static int parse_args(int argc, char **argv, mesh_args *m)
     if (m->mass != NULL && m->density != NULL) {
         return cli_usage_error("mesh info", "give --mass or --density, not both");
     }
+    if (m->scale != NULL && m->units != NULL) {
+        return cli_usage_error("mesh info", "give --scale (a length per file unit) or --units "
+                               "(its name), not both");
+    }
     return EXIT_OK;
 }
 
@@ -114,6 +129,92 @@ static jt_status parse_scale(const jt_units *u, const char *text, double *out, j
     return jt_units_convert(u, 1.0, text, "m", out, err);
 }
 
+/* ---- --axes and --units: a case's mesh entry's axes: and units:, read by its code ---- */
+
+/* The reflection's warning, said of the command line's --axes rather than of the YAML text the
+ * options were put in. */
+typedef struct axes_sink {
+    jt_sink out;
+    const char *file;
+} axes_sink;
+
+static void axes_warning(void *ctx, const char *path, int line, const char *field,
+                         const char *message)
+{
+    const axes_sink *s = ctx;
+    (void)path;
+    (void)line;
+    (void)field;
+    jt_warn(&s->out, s->file, 0, "--axes", "%s", message);
+}
+
+/* The entry's YAML: --axes' words (letters only, so that they go in as they are; separated by
+ * commas, blanks or brackets) and --units' name (single-quoted). */
+static jt_status entry_text(const mesh_args *a, char *text, size_t size, jt_error *err)
+{
+    size_t n = 0;
+    if (a->axes != NULL) {
+        n += (size_t)snprintf(text, size, "axes: [");
+        const char *p = a->axes;
+        for (int k = 0; *p != '\0'; k++) {
+            p += strspn(p, " ,[]");
+            size_t w = strcspn(p, " ,[]");
+            for (size_t i = 0; i < w; i++) {
+                if (!((p[i] >= 'a' && p[i] <= 'z') || (p[i] >= 'A' && p[i] <= 'Z'))) {
+                    return jt_fail(err, JT_ERR_USAGE, a->file, 0, "--axes", "expected where the "
+                                   "file's x, y, z point, three of forward, aft, right, left, "
+                                   "down, up (e.g. aft,up,left), found '%s'", a->axes);
+                }
+            }
+            if (w > 0 && n + w + 3 < size) {
+                n += (size_t)snprintf(text + n, size - n, "%s%.*s", k > 0 ? ", " : "", (int)w, p);
+            }
+            p += w;
+        }
+        n += (size_t)snprintf(text + n, size - n, "]\n");
+    }
+    if (a->units != NULL) {
+        if (strpbrk(a->units, "'\n\r\t") != NULL || strlen(a->units) > 64) {
+            return jt_fail(err, JT_ERR_USAGE, a->file, 0, "--units", "expected the name of the "
+                           "file's length unit (mm, cm, m, in, ft), found '%s'", a->units);
+        }
+        snprintf(text + n, size - n, "units: '%s'\n", a->units);
+    }
+    return JT_OK;
+}
+
+/* A refusal of the shared code, said of the option: the command line's fault (exit 2). */
+static jt_status option_error(const mesh_args *a, jt_error *err)
+{
+    bool axes = strncmp(err->field, "axes", 4) == 0;
+    snprintf(err->path, sizeof err->path, "%s", a->file);
+    err->line = err->column = 0;
+    snprintf(err->field, sizeof err->field, "%s", axes ? "--axes" : "--units");
+    err->status = JT_ERR_USAGE;
+    return JT_ERR_USAGE;
+}
+
+/* The frame the options give (the identity and metres without them) into frame's scale,
+ * transform and frame_from_file. */
+static jt_status read_entry_frame(const mesh_args *a, const jt_units *u, const jt_sink *sink,
+                                  jt_mesh_source *frame, jt_error *err)
+{
+    char text[512];
+    if (a->axes == NULL && a->units == NULL) {
+        return JT_OK;
+    }
+    jt_status st = entry_text(a, text, sizeof text, err);
+    if (st != JT_OK) {
+        return st;
+    }
+    jt_cfg *cfg = NULL;
+    axes_sink as = {.out = *sink, .file = a->file};
+    jt_sink said = {axes_warning, &as};
+    st = jt_cfg_parse(text, strlen(text), "command line", &cfg, err);
+    st = st == JT_OK ? jt_mesh_entry_frame(jt_cfg_root(cfg), u, &said, frame, err) : st;
+    jt_cfg_destroy(cfg);
+    return st == JT_ERR_INPUT ? option_error(a, err) : st;
+}
 
 static void vec_text(FILE *fp, jt_vec3 v, bool json)
 {
@@ -234,11 +335,31 @@ static void print_selection(const jt_mesh *m, const part_choice *c, bool json)
     printf(json ? "" : " m\n");
 }
 
-static void print_report_json(const jt_mesh *m, const part_choice *c, const mesh_args *a)
+/* What --axes and --units made of the file: said first, since every number after is in it. */
+static void print_frame(const mesh_args *a, const jt_mesh_source *f)
+{
+    const jt_mat3 *m = &f->frame_from_file;
+    if (a->json) {
+        printf(", \"scale\": %.17g, \"frame_from_file\": [[%g, %g, %g], [%g, %g, %g], "
+               "[%g, %g, %g]]", f->scale, m->m[0][0], m->m[0][1], m->m[0][2], m->m[1][0],
+               m->m[1][1], m->m[1][2], m->m[2][0], m->m[2][1], m->m[2][2]);
+        return;
+    }
+    printf("  frame: %.9g m per file unit%s%s%s; the box, parts and masses below are in the "
+           "case's frame (x forward, y right, z down)\n", f->scale,
+           a->axes != NULL ? ", the file's x, y, z pointing " : "",
+           a->axes != NULL ? a->axes : "", jt_mat3_det(*m) < 0 ? " (a reflection)" : "");
+}
+
+static void print_report_json(const jt_mesh *m, const part_choice *c, const mesh_args *a,
+                              const jt_mesh_source *frame)
 {
     const jt_mesh_report *r = jt_mesh_get_report(m);
     printf("{\"file\": ");
     cli_json_string(a->file);
+    if (frame != NULL) {
+        print_frame(a, frame);
+    }
     printf(", \"triangles\": %d, \"vertices\": %d, \"degenerate\": %d, "
            "\"open_edges\": %d, \"nonmanifold_edges\": %d, \"misoriented_edges\": %d, "
            "\"largest_extent\": %.17g, \"units_suspect\": %s, \"bbox_min\": ",
@@ -258,15 +379,20 @@ static void print_report_json(const jt_mesh *m, const part_choice *c, const mesh
     }
 }
 
-static void print_report(const jt_mesh *m, const part_choice *c, const mesh_args *a)
+static void print_report(const jt_mesh *m, const part_choice *c, const mesh_args *a,
+                         const jt_mesh_source *frame)
 {
+    bool framed = a->axes != NULL || a->units != NULL;
     if (a->json) {
-        print_report_json(m, c, a);
+        print_report_json(m, c, a, framed ? frame : NULL);
         return;
     }
     const jt_mesh_report *r = jt_mesh_get_report(m);
     printf("%s: %d triangles, %d vertices, %d parts\n", a->file, r->triangles, r->vertices,
            r->parts);
+    if (framed) {
+        print_frame(a, frame);
+    }
     printf("  box ");
     vec_text(stdout, r->bbox_min, false);
     printf(" to ");
@@ -306,9 +432,12 @@ static void print_mass(const jt_solid_props *p, bool json)
            p->principal[2]);
 }
 
-static jt_mesh_source source_of(const mesh_args *a, double scale, bool patterns)
+/* The file with the options' frame (scale, axes) and, with patterns, their selection. */
+static jt_mesh_source source_of(const mesh_args *a, const jt_mesh_source *frame, bool patterns)
 {
-    return (jt_mesh_source){.path = a->file, .scale = scale,
+    return (jt_mesh_source){.path = a->file, .scale = frame->scale,
+                            .transform = frame->transform,
+                            .frame_from_file = frame->frame_from_file, .origin = frame->origin,
                             .include = patterns ? a->include : NULL,
                             .n_include = patterns ? a->n_include : 0,
                             .exclude = patterns ? a->exclude : NULL,
@@ -317,10 +446,10 @@ static jt_mesh_source source_of(const mesh_args *a, double scale, bool patterns)
 
 /* Each part's choice under the patterns; a pattern that selects nothing is the command line's
  * fault (exit 2), named by its option. */
-static jt_status choose_parts(const jt_mesh *m, const mesh_args *a, double scale,
+static jt_status choose_parts(const jt_mesh *m, const mesh_args *a, const jt_mesh_source *frame,
                               part_choice **out, jt_error *err)
 {
-    jt_mesh_source src = source_of(a, scale, true);
+    jt_mesh_source src = source_of(a, frame, true);
     jt_status st = jt_mesh_check_patterns(&src, m, err);
     if (st != JT_OK) {
         if (st == JT_ERR_INPUT) {
@@ -346,13 +475,14 @@ static jt_status choose_parts(const jt_mesh *m, const mesh_args *a, double scale
 /* The mass properties, of the selected parts when there are patterns (loaded again with them,
  * as a case would). */
 static jt_status mass_of(const jt_mesh *m, const mesh_args *a, const jt_mesh_opts *opts,
-                         double mass, double density, jt_solid_props *p, jt_error *err)
+                         const jt_mesh_source *frame, double mass, double density,
+                         jt_solid_props *p, jt_error *err)
 {
     if (a->n_include == 0 && a->n_exclude == 0) {
         return jt_mesh_mass_props(m, mass, density, &opts->sink, p, err);
     }
     jt_mesh *sel = NULL;
-    jt_mesh_source src = source_of(a, opts->scale, true);
+    jt_mesh_source src = source_of(a, frame, true);
     jt_mesh_opts quiet = *opts; /* its warnings were given on the whole file */
     quiet.sink = (jt_sink){0};
     jt_status st = jt_mesh_load_sources(&src, 1, &quiet, &sel, err);
@@ -379,14 +509,16 @@ static jt_status run_info(const mesh_args *a, jt_error *err)
     if (st == JT_OK && a->density != NULL) {
         st = jt_units_parse(u, a->density, "kg/m3", "kg/m3", &density, err);
     }
-    jt_mesh_source all = source_of(a, opts.scale, false);
+    jt_mesh_source frame = {.scale = opts.scale, .frame_from_file = jt_mat3_identity()};
+    st = st == JT_OK ? read_entry_frame(a, u, &opts.sink, &frame, err) : st;
+    jt_mesh_source all = source_of(a, &frame, false);
     st = st == JT_OK ? jt_mesh_load_sources(&all, 1, &opts, &m, err) : st;
-    st = st == JT_OK && a->parts ? choose_parts(m, a, opts.scale, &choice, err) : st;
+    st = st == JT_OK && a->parts ? choose_parts(m, a, &frame, &choice, err) : st;
     jt_solid_props p;
     bool want_mass = a->mass != NULL || a->density != NULL;
-    st = st == JT_OK && want_mass ? mass_of(m, a, &opts, mass, density, &p, err) : st;
+    st = st == JT_OK && want_mass ? mass_of(m, a, &opts, &frame, mass, density, &p, err) : st;
     if (st == JT_OK) {
-        print_report(m, choice, a);
+        print_report(m, choice, a, &frame);
         if (want_mass) {
             print_mass(&p, a->json);
         }

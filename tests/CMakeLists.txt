@@ -12,7 +12,7 @@ set(JT_MEMCHECK_NATIVE test_clear_query test_fcl_cross test_clear_case test_heli
     test_polar_plot test_interp test_trim test_tri_dist test_vector_polar test_env_run
     test_env_cli test_example test_panel test_example_case test_render test_gltf test_env_plot
     test_env_kill test_env_faults test_rotor_sections test_panel_field test_drop_panel
-    test_uq_run test_report)
+    test_uq_run test_report test_example_side)
 
 # The CLI smoke tests: in the valgrind pass each jettison they start runs under memcheck
 # (jt_test_spawn), the test program itself natively.
@@ -23,7 +23,7 @@ set(JT_MEMCHECK_CLI test_cli_smoke test_bad_inputs)
 # without them (README); the full suite, as CI runs it, keeps them. The valgrind pass leaves them
 # out (tools/test.sh): the Release and ASan + UBSan passes run them.
 set(JT_SLOW_TESTS test_env_cli test_cfd_openfoam test_cfd_tutorial test_bad_inputs test_example_case test_env_kill
-    test_panel test_env_run test_env_faults test_env_plot test_panel_field)
+    test_example_side test_panel test_env_run test_env_faults test_env_plot test_panel_field)
 
 file(GLOB JT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.c)
 foreach(src ${JT_TEST_SOURCES})

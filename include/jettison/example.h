@@ -19,8 +19,17 @@
 #include "jettison/core.h"
 #include "jettison/mesh.h"
 
-/* Zero fields take their defaults; a factor outside (0, 8] or a density that is not finite and
- * positive is JT_ERR_INPUT naming the field. */
+/* Which side pylons the helicopter has and which tanks hang on them. The left pylon and its
+ * mount are the right ones' mirror images in the helicopter's x-z plane (y negated); the rest
+ * of the helicopter is the same (the tail rotor stays on the right). */
+typedef enum jt_example_side {
+    JT_EXAMPLE_RIGHT = 0, /* one pylon, on the right: "side_pylon" (the default) */
+    JT_EXAMPLE_LEFT,      /* one pylon, on the left: "side_pylon" */
+    JT_EXAMPLE_BOTH       /* both: "side_pylon_right" and "side_pylon_left" */
+} jt_example_side;
+
+/* Zero fields take their defaults; a factor outside (0, 8], a density that is not finite and
+ * positive or a side that is none of jt_example_side is JT_ERR_INPUT naming the field. */
 typedef struct jt_example_opts {
     double resolution;       /* refinement of the helicopter's curved parts: stations and points
                                 per section scale by it, triangles by its square; default 1
@@ -29,6 +38,7 @@ typedef struct jt_example_opts {
     double shell_density;    /* kg/m2: the tank's skin, frames and fittings smeared over its
                                 surface; default 12 */
     double fuel_density;     /* kg/m3: the fuel filling the whole volume; default 800 (Jet A-1) */
+    jt_example_side side;    /* the side pylons; default right */
 } jt_example_opts;
 
 JT_API jt_example_opts jt_example_opts_default(void);
@@ -65,10 +75,12 @@ JT_API jt_vec3 jt_example_mount_position_heli(void);
  * so that the top of its cylinder, which rises towards the pylon's front edge, stays 10 mm under
  * the pylon's lower face there (its axis still under the pylon's outboard half). */
 JT_API jt_vec3 jt_example_mount_position_pitched(double pitch);
+/* The same under the left pylon: the right mount's mirror image, y negated. */
+JT_API jt_vec3 jt_example_mount_position_left(double pitch);
 
 /* The helicopter in helicopter axes, parts in this order: fuselage, engine_pylon,
- * tail_boom_end, horizontal_stabiliser, fin, landing_gear, side_pylon, main_rotor,
- * tail_rotor. opts may be NULL (defaults). */
+ * tail_boom_end, horizontal_stabiliser, fin, landing_gear, side_pylon (with both sides:
+ * side_pylon_right, side_pylon_left), main_rotor, tail_rotor. opts may be NULL (defaults). */
 JT_API jt_status jt_example_helicopter(const jt_example_opts *opts, jt_mesh **out,
                                        jt_error *err);
 /* The tank in store axes, one part "tank". */
@@ -98,9 +110,12 @@ typedef struct jt_example_case_opts {
 
 /* Writes a self-contained case folder: dir/case.yaml (commented), dir/puma.yaml (the data set
  * built into the program), dir/tank.h5 (the tank's polar, built here from Jorgensen's estimate
- * of its shape) and dir/meshes/ (jt_example_write_meshes). Creates dir; a folder that holds
- * anything is JT_ERR_INPUT unless o->force. Every file goes through a temporary file renamed
- * over it. o may be NULL (defaults). */
+ * of its shape), the fuselage's difference vector at the mount, dir/mount.h5 (with both
+ * sides dir/mount-right.h5 and dir/mount-left.h5), and dir/meshes/ (jt_example_write_meshes).
+ * o->geometry.side picks the pylon: with both, the case has a series per tank and fill, each
+ * releasing one tank while the other stays on (helicopter.stores, and a helicopter part of the
+ * clearance). Creates dir; a folder that holds anything is JT_ERR_INPUT unless o->force. Every
+ * file goes through a temporary file renamed over it. o may be NULL (defaults). */
 JT_API jt_status jt_example_write_case(const char *dir, const jt_example_case_opts *o,
                                        jt_error *err);
 

@@ -8,6 +8,7 @@
 #ifndef JETTISON_MESH_H
 #define JETTISON_MESH_H
 
+#include "jettison/config.h"
 #include "jettison/core.h"
 
 typedef struct jt_mesh jt_mesh; /* opaque, immutable */
@@ -38,6 +39,16 @@ typedef struct jt_mesh_source {
     const char *field; /* FIELD above: where the caller read the source (a case file's key,
                           "clearance.helicopter[2]"), so that it can place the error; NULL: "" */
 } jt_mesh_source;
+
+/* A case's mesh entry's frame keys from its map `entry` into s (docs/clearance.md, "Axes and
+ * units of a mesh entry"): `scale` (a length per file unit) or `units` (a length unit's name),
+ * not both; `origin` (m); `attitude` (roll, pitch, yaw, bare deg) or `axes` (the cfd_axes
+ * words, or {matrix: ...}: where the file's x, y, z point in the mesh's frame), not both. Keys
+ * left out keep s's scale and give the identity frame; s->transform is set. A reflection is
+ * allowed and warned of to sink (may be NULL: said elsewhere) at the axes' line. Fails
+ * JT_ERR_INPUT at the offending key's line. Every reader of a mesh entry goes through this. */
+JT_API jt_status jt_mesh_entry_frame(const jt_cfg_node *entry, const jt_units *u,
+                                     const jt_sink *sink, jt_mesh_source *s, jt_error *err);
 
 /* Whether src's patterns select the part the file names `name` (as above). *include gets the
  * index of the first include pattern that matches it (-1: none, or no include patterns),

@@ -45,6 +45,7 @@ struct jt_cfd_job {
     jt_cfd_commands mesh_commands;
     jt_cfd_commands commands; /* per case */
     char zero_dir[16];    /* "0" or "0.orig" in the template */
+    char etc_dir[512];    /* OpenFOAM's etc/ for #includeEtc; "" when none is found */
 
     int n_farfield;       /* the far-field patches setup rewrites (default: one, "farfield") */
     char farfield[JT_CFD_MAX_FARFIELD][128];
@@ -108,6 +109,14 @@ jt_status jt_cfd_check_mesh(const jt_cfd_job *job, jt_error *err);
 struct jt_foam_patch;
 jt_status jt_cfd_check_plane(const jt_cfd_job *job, const struct jt_foam_patch *p, int n,
                              jt_error *err);
+/* cfd_fields.c: the template's U and p have entries of their own for the far-field patches. */
+jt_status jt_cfd_check_fields(const jt_cfd_job *job, jt_error *err);
+/* cfd_fields.c: no patch of the mesh (p, n) but the far field holds the inflow in the
+ * template's U. */
+jt_status jt_cfd_check_inflow(const jt_cfd_job *job, const struct jt_foam_patch *p, int n,
+                              jt_error *err);
+/* cfd_fields.c: sets the freestream u in the case folder dir's 0/U and 0/p. */
+jt_status jt_cfd_write_fields(const jt_cfd_job *job, const char *dir, jt_vec3 u, jt_error *err);
 /* (Re)writes case i from the template. */
 jt_status jt_cfd_write_case(const jt_cfd_job *job, int i, jt_error *err);
 

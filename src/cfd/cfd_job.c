@@ -5,6 +5,7 @@
 #define _XOPEN_SOURCE 700 /* realpath */
 #include "cfd/cfd_impl.h"
 #include "cfd/foam_dict.h"
+#include "cfd/foam_source.h"
 #include "jettison/config.h"
 #include "jettison/units.h"
 
@@ -426,33 +427,6 @@ static void finish_cases(jt_cfd_job *job)
 
 /* ---- the template ---- */
 
-/* The field a case's inflow is set in must name the far-field patch itself: a regular
- * expression or a group entry would be edited in every patch it matches. */
-static jt_status check_field(const jt_cfd_job *job, const char *field, jt_error *err)
-{
-    char path[1024];
-    jt_pathf(path, sizeof path, "%s/%s/%s", job->template_dir, job->zero_dir, field);
-    jt_text t;
-    jt_status st = jt_text_read(path, 0, &t, err);
-    if (st != JT_OK) {
-        return st;
-    }
-    for (int k = 0; k < job->n_farfield && st == JT_OK; k++) {
-        char key[200];
-        snprintf(key, sizeof key, "boundaryField/%s", job->farfield[k]);
-        jt_foam_entry e;
-        st = jt_foam_find(path, t.data, t.len, key, &e, err);
-        if (st == JT_OK && !e.found) {
-            st = jt_fail(err, JT_ERR_INPUT, path, 0, "boundaryField",
-                         "no entry for the far-field patch '%s' (cfd.farfield); name it "
-                         "explicitly (regular expressions and groups are not followed)",
-                         job->farfield[k]);
-        }
-    }
-    jt_text_free(&t);
-    return st;
-}
-
 static jt_status check_template(jt_cfd_job *job, const jt_cfg_node *sec, jt_error *err)
 {
     char path[1024];
@@ -470,8 +444,7 @@ static jt_status check_template(jt_cfd_job *job, const jt_cfg_node *sec, jt_erro
                            "'%s' has no initial fields (a 0/ or 0.orig/ folder)",
                            job->template_dir);
     }
-    jt_status st = check_field(job, "U", err);
-    return st == JT_OK ? check_field(job, "p", err) : st;
+    return jt_cfd_check_fields(job, err);
 }
 
 static jt_status read_mesh(jt_cfd_job *job, const jt_cfg_node *sec, const char *base,
@@ -567,14 +540,21 @@ static jt_status read_runner(jt_cfd_job *job, const jt_cfg_node *sec, jt_error *
     } else {
         st = default_commands(job, err);
     }
-    if (st == JT_OK && jt_cfg_get(sec, "environment") != NULL) {
-        st = read_environment(jt_cfg_get(sec, "environment"), job, err);
-    }
     job->slurm.cpus_per_task = 1;
     if (st == JT_OK && jt_cfg_get(sec, "slurm") != NULL) {
         st = read_slurm(jt_cfg_get(sec, "slurm"), &job->slurm, err);
     }
     return st;
+}
+
+static const char *env_value(const jt_cfd_job *job, const char *name)
+{
+    for (int i = 0; i < job->n_env; i++) {
+        if (strcmp(job->env_name[i], name) == 0) {
+            return job->env_value[i];
+        }
+    }
+    return NULL;
 }
 
 static jt_status read_section(jt_cfd_job *job, const jt_cfg_node *sec, const char *base,
@@ -598,7 +578,11 @@ static jt_status read_section(jt_cfd_job *job, const jt_cfg_node *sec, const cha
     if (st == JT_OK) {
         st = read_physics(job, sec, u, err);
     }
-    if (st == JT_OK) {
+    if (st == JT_OK && jt_cfg_get(sec, "environment") != NULL) {
+        st = read_environment(jt_cfg_get(sec, "environment"), job, err);
+    }
+    if (st == JT_OK) { /* the fields' #includeEtc: from the OpenFOAM the cases will run */
+        jt_foam_etc_dir(env_value(job, "WM_PROJECT_DIR"), job->etc_dir, sizeof job->etc_dir);
         st = check_template(job, sec, err);
     }
     if (st == JT_OK) {

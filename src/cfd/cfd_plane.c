@@ -9,15 +9,14 @@
 #define _XOPEN_SOURCE 700 /* PATH_MAX */
 #include "cfd/cfd_impl.h"
 #include "cfd/foam_dict.h"
+#include "cfd/foam_source.h"
 
-#include <errno.h>
 #include "core/util.h"
 
 #include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <zlib.h>
 
 /* The points file's whole text (points, else points.gz), malloc'd into *out. */
 static jt_status read_points_file(const char *mesh_dir, char *path, size_t size, char **out,
@@ -27,36 +26,7 @@ static jt_status read_points_file(const char *mesh_dir, char *path, size_t size,
     if (!jt_path_is_file(path)) {
         jt_pathf(path, size, "%s/constant/polyMesh/points.gz", mesh_dir);
     }
-    gzFile f = gzopen(path, "rb");
-    if (f == NULL) {
-        return jt_fail(err, JT_ERR_IO, path, 0, "", "cannot open the mesh's points (points or "
-                       "points.gz): %s", JT_ERRNO_TEXT(errno));
-    }
-    size_t cap = 1 << 20, n = 0;
-    char *text = malloc(cap + 1);
-    int got = 0;
-    while (text != NULL && (got = gzread(f, text + n, (unsigned)(cap - n))) > 0) {
-        n += (size_t)got;
-        char *more = n == cap ? realloc(text, 2 * cap + 1) : text;
-        cap = more != text ? 2 * cap : cap;
-        if (more == NULL) {
-            free(text);
-        }
-        text = more;
-    }
-    gzclose(f);
-    if (text == NULL) {
-        return jt_fail(err, JT_ERR_NOMEM, path, 0, "", "out of memory");
-    }
-    if (got < 0) {
-        free(text);
-        return jt_fail(err, JT_ERR_FORMAT, path, 0, "", "cannot read the mesh's points: "
-                       "damaged or truncated");
-    }
-    text[n] = '\0';
-    *out = text;
-    *len = n;
-    return JT_OK;
+    return jt_foam_read_any(path, out, len, err);
 }
 
 /* Per CFD axis, the points' least and largest coordinates and whether every point lies within

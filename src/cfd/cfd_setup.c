@@ -318,52 +318,16 @@ static jt_status dict_write(dict_file *d, jt_error *err)
     return st;
 }
 
-static jt_status set_velocity(const jt_cfd_job *job, const char *dir, jt_vec3 u, jt_error *err)
-{
-    dict_file d;
-    jt_status st = dict_read(&d, dir, "0/U", err);
-    char vec[160], bc[320], key[200];
-    snprintf(vec, sizeof vec, " uniform (%.17g %.17g %.17g)", u.x, u.y, u.z);
-    snprintf(bc, sizeof bc, "\n    {\n        type            freestreamVelocity;\n"
-                            "        freestreamValue%s;\n    }", vec);
-    if (st == JT_OK) {
-        st = dict_set(&d, "internalField", vec, err);
-    }
-    for (int k = 0; k < job->n_farfield && st == JT_OK; k++) {
-        snprintf(key, sizeof key, "boundaryField/%s", job->farfield[k]);
-        st = dict_set(&d, key, bc + 5, err); /* the value starts at its '{' */
-    }
-    if (st == JT_OK) {
-        return dict_write(&d, err);
-    }
-    free(d.text);
-    return st;
-}
-
-static jt_status set_pressure(const jt_cfd_job *job, const char *dir, jt_error *err)
-{
-    dict_file d;
-    char key[200];
-    jt_status st = dict_read(&d, dir, "0/p", err);
-    for (int k = 0; k < job->n_farfield && st == JT_OK; k++) {
-        snprintf(key, sizeof key, "boundaryField/%s", job->farfield[k]);
-        st = dict_set(&d, key, "{\n        type            freestreamPressure;\n"
-                               "        freestreamValue $internalField;\n    }", err);
-    }
-    if (st == JT_OK) {
-        return dict_write(&d, err);
-    }
-    free(d.text);
-    return st;
-}
-
+/* Written at 12 digits rather than the controlDict's writePrecision (6 in the tutorials): the
+ * polar is made of these numbers, and 6 digits would round them at 5e-7 of their size, the
+ * order of the agreement checked against OpenFOAM's own forceCoeffs. */
 static void function_objects(const jt_cfd_job *job, char *fo, size_t size)
 {
     fo[0] = '\0';
     jt_cfd_append(fo, size, "\n    // written by jettison cfd setup\n    jettisonForces\n    {\n"
                      "        type            forces;\n        libs            (\"libforces.so\");\n"
                      "        writeControl    timeStep;\n        writeInterval   1;\n"
-                     "        patches         (");
+                     "        writePrecision  12;\n        patches         (");
     for (int k = 0; k < job->n_patches; k++) {
         jt_cfd_append(fo, size, "%s%s", k > 0 ? " " : "", job->patches[k]);
     }
@@ -376,7 +340,8 @@ static void function_objects(const jt_cfd_job *job, char *fo, size_t size)
     jt_cfd_append(fo, size, "    jettisonProbes\n    {\n        type            probes;\n"
                      "        libs            (\"libsampling.so\");\n"
                      "        writeControl    timeStep;\n        writeInterval   1;\n"
-                     "        fields          (U p);\n        probeLocations\n        (\n");
+                     "        writePrecision  12;\n        fields          (U p);\n"
+                     "        probeLocations\n        (\n");
     for (int k = 0; k < job->n_probes; k++) {
         jt_vec3 p = job->probes_cfd[k];
         jt_cfd_append(fo, size, "            (%.17g %.17g %.17g)\n", p.x, p.y, p.z);
@@ -462,10 +427,7 @@ static jt_status fill_case(const jt_cfd_job *job, int i, const char *tmp, jt_err
         st = link_mesh(job, tmp, err);
     }
     if (st == JT_OK) {
-        st = set_velocity(job, tmp, job->cases[i].u_cfd, err);
-    }
-    if (st == JT_OK) {
-        st = set_pressure(job, tmp, err);
+        st = jt_cfd_write_fields(job, tmp, job->cases[i].u_cfd, err);
     }
     if (st == JT_OK) {
         st = set_control(job, tmp, err);
@@ -539,160 +501,6 @@ static jt_status has_patch(const jt_foam_patch *p, int n, const char *name, cons
                    "the mesh has no patch '%s' (%s); its patches are: %s", name, what, list);
 }
 
-/* ---- the template's other patches: none may hold the inflow to one direction ---- */
-
-static bool listed(const char *word, const char *const *list)
-{
-    for (int i = 0; list[i] != NULL; i++) {
-        if (strcmp(word, list[i]) == 0) {
-            return true;
-        }
-    }
-    return false;
-}
-
-static bool is_farfield(const jt_cfd_job *job, const char *patch)
-{
-    for (int k = 0; k < job->n_farfield; k++) {
-        if (strcmp(job->farfield[k], patch) == 0) {
-            return true;
-        }
-    }
-    return false;
-}
-
-/* The trimmed text of an entry's value. */
-static void entry_text(const char *text, const jt_foam_entry *e, char *out, size_t size)
-{
-    size_t b = e->value_begin, end = e->value_end;
-    while (b < end && isspace((unsigned char)text[b])) {
-        b++;
-    }
-    while (end > b && isspace((unsigned char)text[end - 1])) {
-        end--;
-    }
-    size_t n = end - b < size - 1 ? end - b : size - 1;
-    memcpy(out, text + b, n);
-    out[n] = '\0';
-}
-
-/* Does a value leave the inflow's direction free: $internalField (which setup sets to each
- * case's freestream) or a uniform zero? Anything else (a vector, a list, a macro) holds it. */
-static bool value_is_free(const char *v)
-{
-    if (strcmp(v, "$internalField") == 0) {
-        return true;
-    }
-    if (strncmp(v, "uniform", 7) != 0) {
-        return false;
-    }
-    const char *s = v + 7;
-    while (isspace((unsigned char)*s)) {
-        s++;
-    }
-    bool vector = *s == '(';
-    s += vector;
-    for (int i = 0; i < (vector ? 3 : 1); i++) {
-        char *end;
-        double x = strtod(s, &end);
-        if (end == s || x != 0.0) {
-            return false;
-        }
-        s = end;
-    }
-    while (isspace((unsigned char)*s)) {
-        s++;
-    }
-    return vector ? strcmp(s, ")") == 0 : *s == '\0';
-}
-
-/* Patch types of the mesh (constraints) and of U that never fix a direction of inflow. */
-static const char *const CONSTRAINT_TYPES[] = {"empty", "wedge", "symmetry", "symmetryPlane",
-    "cyclic", "cyclicAMI", "cyclicACMI", "cyclicSlip", "processor", "processorCyclic", NULL};
-static const char *const FREE_TYPES[] = {"zeroGradient", "noSlip", "slip", "partialSlip",
-    "symmetry", "symmetryPlane", "empty", "wedge", "cyclic", "cyclicAMI", "cyclicACMI",
-    "processor", "processorCyclic", "calculated", "pressureInletOutletVelocity", "advective",
-    "waveTransmissive", NULL};
-/* U types that hold the velocity (or its inflow) to the value of these keys */
-static const char *const HOLDING_TYPES[] = {"fixedValue", "movingWallVelocity",
-    "uniformFixedValue", "freestream", "freestreamVelocity", "inletOutlet", "uniformInletOutlet",
-    "surfaceNormalFixedValue", NULL};
-static const char *const VALUE_KEYS[] = {"value", "uniformValue", "freestreamValue",
-    "inletValue", "uniformInletValue", "refValue", NULL};
-
-static jt_status holds_inflow(const char *path, int line, const char *patch, const char *type,
-                              const char *why, jt_error *err)
-{
-    return jt_fail(err, JT_ERR_INPUT, path, line, "boundaryField",
-                   "patch '%s' keeps a '%s' velocity %s that setup does not rewrite: every "
-                   "case would have that inflow there besides its own at the far field; add "
-                   "the patch to cfd.farfield, or give it $internalField or a zero value",
-                   patch, type, why);
-}
-
-/* Patch `patch`'s entry in the template's U: its type never fixes the inflow, or every value
- * it holds the velocity to is $internalField or zero. */
-static jt_status check_patch_inflow(const char *path, const char *text, size_t len,
-                                    const char *patch, jt_error *err)
-{
-    char key[300], type[64] = "", v[256];
-    jt_foam_entry e;
-    snprintf(key, sizeof key, "boundaryField/%s", patch);
-    jt_status st = jt_foam_find(path, text, len, key, &e, err);
-    if (st != JT_OK || !e.found) {
-        return st != JT_OK ? st : jt_fail(err, JT_ERR_INPUT, path, 0, "boundaryField",
-                   "no entry of its own for the mesh's patch '%s' (a regular expression or a "
-                   "group is not followed): name it, so that setup can check it does not fix "
-                   "the inflow", patch);
-    }
-    int line = e.line;
-    snprintf(key, sizeof key, "boundaryField/%s/type", patch);
-    st = jt_foam_find(path, text, len, key, &e, err);
-    if (st == JT_OK && e.found && !e.is_dict) {
-        entry_text(text, &e, type, sizeof type);
-    }
-    if (st != JT_OK || listed(type, FREE_TYPES)) {
-        return st;
-    }
-    if (!listed(type, HOLDING_TYPES)) {
-        return holds_inflow(path, line, patch, type[0] ? type : "(no type)",
-                            "Jettison cannot check", err);
-    }
-    bool any = false;
-    for (int i = 0; VALUE_KEYS[i] != NULL && st == JT_OK; i++) {
-        snprintf(key, sizeof key, "boundaryField/%s/%s", patch, VALUE_KEYS[i]);
-        st = jt_foam_find(path, text, len, key, &e, err);
-        if (st != JT_OK || !e.found) {
-            continue;
-        }
-        any = true;
-        entry_text(text, &e, v, sizeof v);
-        if (e.is_dict || !value_is_free(v)) {
-            char why[320];
-            snprintf(why, sizeof why, "with %s %s", VALUE_KEYS[i], e.is_dict ? "{ ... }" : v);
-            return holds_inflow(path, e.line, patch, type, why, err);
-        }
-    }
-    return st != JT_OK || any ? st : holds_inflow(path, line, patch, type, "with no value", err);
-}
-
-/* Every patch of the mesh that setup does not rewrite, in the template's 0/U (or 0.orig/U). */
-static jt_status check_inflow(const jt_cfd_job *job, const jt_foam_patch *p, int n,
-                              jt_error *err)
-{
-    char path[PATH_MAX];
-    jt_pathf(path, sizeof path, "%s/%s/U", job->template_dir, job->zero_dir);
-    jt_text t = {0};
-    jt_status st = jt_text_read(path, 0, &t, err);
-    for (int i = 0; i < n && st == JT_OK; i++) {
-        if (!is_farfield(job, p[i].name) && !listed(p[i].type, CONSTRAINT_TYPES)) {
-            st = check_patch_inflow(path, t.data, t.len, p[i].name, err);
-        }
-    }
-    jt_text_free(&t);
-    return st;
-}
-
 jt_status jt_cfd_check_mesh(const jt_cfd_job *job, jt_error *err)
 {
     char path[PATH_MAX];
@@ -706,7 +514,7 @@ jt_status jt_cfd_check_mesh(const jt_cfd_job *job, jt_error *err)
     for (int k = 0; st == JT_OK && k < job->n_patches; k++) {
         st = has_patch(p, n, job->patches[k], path, "cfd.patches", err);
     }
-    st = st == JT_OK ? check_inflow(job, p, n, err) : st;
+    st = st == JT_OK ? jt_cfd_check_inflow(job, p, n, err) : st;
     st = st == JT_OK ? jt_cfd_check_plane(job, p, n, err) : st;
     free(p);
     return st;

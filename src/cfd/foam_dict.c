@@ -107,16 +107,20 @@ static jt_status lex_directive(lexer *lx, token *t)
     return JT_OK;
 }
 
+/* A word may hold balanced parentheses (div(phi,U)); a number may not: 2(wall body) is a list
+ * of two, as OpenFOAM's tokeniser reads it. */
 static void lex_word(lexer *lx, token *t)
 {
     int depth = 0;
+    bool digits = true;
     t->kind = TOK_WORD;
     while (lx->pos < lx->len) {
         char c = lx->s[lx->pos];
         if (isspace((unsigned char)c) || strchr("{};\"[]", c) != NULL ||
-            (c == ')' && depth == 0)) {
+            (c == ')' && depth == 0) || (c == '(' && digits && lx->pos > t->begin)) {
             break;
         }
+        digits = digits && isdigit((unsigned char)c);
         depth += c == '(';
         depth -= c == ')';
         advance(lx, 1);
@@ -176,6 +180,7 @@ typedef struct want {
 } want;
 
 static jt_status scan_scope(lexer *lx, char close, want w, jt_foam_entry *out);
+static void token_text(const lexer *lx, const token *t, char *buf, size_t size);
 
 /* A value up to its ';' at bracket depth 0. */
 static jt_status skip_value(lexer *lx, const token *key, size_t *semicolon)
@@ -234,8 +239,9 @@ static void record(jt_foam_entry *out, const token *key, bool is_dict, size_t vb
                    size_t end)
 {
     *out = (jt_foam_entry){.found = true, .is_dict = is_dict, .key_begin = key->begin,
-                           .value_begin = vb, .value_end = ve, .entry_end = end,
-                           .line = key->line};
+                           .key_end = key->end, .value_begin = vb, .value_end = ve,
+                           .entry_end = end, .line = key->line,
+                           .is_pattern = key->kind == TOK_STRING};
 }
 
 static jt_status scan_entry(lexer *lx, const token *key, want w, jt_foam_entry *out)
@@ -319,6 +325,101 @@ jt_status jt_foam_find(const char *path, const char *text, size_t len, const cha
     return scan_scope(&lx, '\0', (want){names, lens, n}, out);
 }
 
+/* The entries directly inside a sub-dictionary, each recorded as jt_foam_find records one; a
+ * directive inside it is listed too (is_dict false, key_begin..entry_end its text). */
+jt_status jt_foam_children(const char *path, const char *text, const jt_foam_entry *dict,
+                           jt_foam_entry **out, int *n, jt_error *err)
+{
+    *out = NULL;
+    *n = 0;
+    lexer lx = {path, text, dict->value_end - 1, dict->value_begin + 1, dict->line, err};
+    int cap = 0;
+    for (;;) {
+        token t;
+        jt_status st = next_token(&lx, &t);
+        if (st != JT_OK || t.kind == TOK_END) {
+            return st;
+        }
+        if (is_punct(&lx, &t, ';')) {
+            continue;
+        }
+        jt_foam_entry e = {0};
+        if (t.kind == TOK_DIRECTIVE) {
+            st = skip_directive(&lx, &t);
+            record(&e, &t, false, t.end, lx.pos, lx.pos);
+        } else if (t.kind == TOK_WORD || t.kind == TOK_STRING) {
+            size_t after_key = lx.pos;
+            st = scan_entry(&lx, &t, (want){0}, &e);
+            bool sub = lx.s[lx.pos - 1] == '}';
+            record(&e, &t, sub, sub ? after_key : t.end, sub ? lx.pos : lx.pos - 1, lx.pos);
+            if (sub) { /* at the '{' */
+                while (e.value_begin < lx.pos && lx.s[e.value_begin] != '{') {
+                    e.value_begin++;
+                }
+            }
+        } else {
+            return lex_fail(&lx, t.line, "expected a keyword");
+        }
+        st = st == JT_OK ? jt_grow((void **)out, &cap, *n + 1, sizeof **out, err) : st;
+        if (st != JT_OK) {
+            free(*out);
+            *out = NULL;
+            *n = 0;
+            return st;
+        }
+        (*out)[(*n)++] = e;
+    }
+}
+
+/* #include-like directives that read another file in place. */
+static bool is_include(const char *name, size_t n)
+{
+    static const char *const names[] = {"#include", "#includeIfPresent", "#sinclude",
+                                        "#includeEtc", "#includeEtcIfPresent", NULL};
+    for (int i = 0; names[i] != NULL; i++) {
+        if (strlen(names[i]) == n && memcmp(names[i], name, n) == 0) {
+            return true;
+        }
+    }
+    return false;
+}
+
+jt_status jt_foam_next_include(const char *path, const char *text, size_t len, size_t from,
+                               int from_line, jt_foam_directive *out, jt_error *err)
+{
+    memset(out, 0, sizeof *out);
+    lexer lx = {path, text, len, from, from_line, err};
+    for (;;) {
+        token t;
+        jt_status st = next_token(&lx, &t);
+        if (st != JT_OK || t.kind == TOK_END) {
+            out->end = lx.pos;
+            out->end_line = lx.line;
+            return st;
+        }
+        if (t.kind != TOK_DIRECTIVE || !is_include(text + t.begin, t.end - t.begin)) {
+            continue;
+        }
+        token a;
+        st = next_token(&lx, &a);
+        if (st != JT_OK) {
+            return st;
+        }
+        if (a.kind != TOK_STRING && a.kind != TOK_WORD) {
+            return lex_fail(&lx, t.line, "expected a file name after the #include");
+        }
+        out->found = true;
+        snprintf(out->name, sizeof out->name, "%.*s", (int)(t.end - t.begin - 1),
+                 text + t.begin + 1);
+        token_text(&lx, &a, out->arg, sizeof out->arg);
+        out->begin = t.begin;
+        out->end = a.end;
+        out->line = t.line;
+        out->end_line = lx.line;
+        return JT_OK;
+    }
+}
+
 char *jt_foam_splice(const char *text, size_t len, size_t begin, size_t end, const char *insert)
 {
     size_t ins = strlen(insert), total = begin + ins + (len - end);
@@ -339,6 +440,20 @@ static void token_text(const lexer *lx, const token *t, char *buf, size_t size)
 {
     size_t b = t->begin + (t->kind == TOK_STRING), e = t->end - (t->kind == TOK_STRING);
     snprintf(buf, size, "%.*s", (int)(e - b), lx->s + b);
+}
+
+/* inGroups as OpenFOAM writes it: List<word> 2(wall motorBikeGroup), or (wall). */
+static void read_groups(const char *v, size_t n, jt_foam_patch *p)
+{
+    const char *open = memchr(v, '(', n), *end = v + n;
+    for (const char *s = open != NULL ? open + 1 : end; s < end && *s != ')';) {
+        size_t w = strcspn(s, " \t\n\r)");
+        if (w > 0 && w < sizeof p->groups[0] && p->n_groups < JT_FOAM_MAX_GROUPS) {
+            snprintf(p->groups[p->n_groups++], sizeof p->groups[0], "%.*s", (int)w, s);
+        }
+        s += w;
+        s += s < end && *s != ')';
+    }
 }
 
 static jt_status read_patch(lexer *lx, const token *name, jt_foam_patch *p)
@@ -373,6 +488,15 @@ static jt_status read_patch(lexer *lx, const token *name, jt_foam_patch *p)
             vl--;
         }
         snprintf(p->type, sizeof p->type, "%.*s", (int)vl, v);
+    }
+    jt_foam_entry groups = {0};
+    if (st == JT_OK) {
+        st = jt_foam_find(lx->path, lx->s + open.begin + 1, lx->pos - open.begin - 2, "inGroups",
+                          &groups, lx->err);
+    }
+    if (st == JT_OK && groups.found) {
+        read_groups(lx->s + open.begin + 1 + groups.value_begin,
+                    groups.value_end - groups.value_begin, p);
     }
     return st;
 }

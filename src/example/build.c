@@ -268,5 +268,9 @@ jt_status example_opts(const jt_example_opts *opts, jt_example_opts *out, jt_err
     if (st == JT_OK) {
         st = check_density(&out->fuel_density, d.fuel_density, "fuel_density", "kg/m3", err);
     }
+    if (st == JT_OK && (out->side < JT_EXAMPLE_RIGHT || out->side > JT_EXAMPLE_BOTH)) {
+        st = jt_fail(err, JT_ERR_INPUT, "", 0, "side", "expected JT_EXAMPLE_RIGHT, _LEFT or "
+                     "_BOTH, found %d", (int)out->side);
+    }
     return st;
 }

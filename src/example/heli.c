@@ -35,6 +35,30 @@ jt_vec3 jt_example_mount_position_pitched(double pitch)
                         PYLON_Z_LOW + MOUNT_GAP + PYLON_HALF * tan(th) + r / cos(th));
 }
 
+jt_vec3 jt_example_mount_position_left(double pitch)
+{
+    jt_vec3 p = jt_example_mount_position_pitched(pitch);
+    p.y = -p.y;
+    return p;
+}
+
+/* The side pylons: a stub from inside the cabin's wall on the right, its mirror image on the
+ * left (y negated), or both, named apart then. */
+static void side_pylons(mesh_builder *b, jt_example_side side)
+{
+    const jt_vec3 lo = jt_vec3_make(PYLON_X - PYLON_HALF, 0.75, PYLON_Z_LOW - 0.2);
+    const jt_vec3 hi = jt_vec3_make(PYLON_X + PYLON_HALF, PYLON_Y_OUT, PYLON_Z_LOW);
+    const bool both = side == JT_EXAMPLE_BOTH;
+    if (side != JT_EXAMPLE_LEFT) {
+        mb_part(b, both ? "side_pylon_right" : "side_pylon");
+        mb_box(b, lo, hi);
+    }
+    if (side != JT_EXAMPLE_RIGHT) {
+        mb_part(b, both ? "side_pylon_left" : "side_pylon");
+        mb_box(b, jt_vec3_make(lo.x, -hi.y, lo.z), jt_vec3_make(hi.x, -lo.y, hi.z));
+    }
+}
+
 static jt_vec3 heli_from_robin(double x, double y, double z)
 {
     /* ROBIN: x aft from the nose, y sideways, z up; a half turn about y (a proper rotation) */
@@ -182,9 +206,7 @@ jt_status jt_example_helicopter(const jt_example_opts *opts, jt_mesh **out, jt_e
             jt_vec3_make(0, 1, 0), 0.15, ms);
     mb_part(&b, "landing_gear");
     landing_gear(&b, f);
-    mb_part(&b, "side_pylon"); /* a stub from inside the cabin's right wall */
-    mb_box(&b, jt_vec3_make(PYLON_X - PYLON_HALF, 0.75, PYLON_Z_LOW - 0.2),
-           jt_vec3_make(PYLON_X + PYLON_HALF, PYLON_Y_OUT, PYLON_Z_LOW));
+    side_pylons(&b, o.side);
     rotors(&b, f);
     return mb_finish(&b, out);
 }

@@ -56,41 +56,6 @@ typedef struct store_meshes {
     int n, n_patterns;
 } store_meshes;
 
-/* scale: a length per file unit, or units: its name (the clearance refuses both at once). */
-static jt_status entry_scale(const jt_cfg_node *e, const jt_units *u, jt_mesh_source *s,
-                             jt_error *err)
-{
-    const char *units = NULL;
-    jt_error local = {0};
-    jt_status st = jt_cfg_quantity(e, "scale", false, u, "m", "m", &s->scale, err);
-    st = st == JT_OK ? jt_cfg_string(e, "units", false, &units, err) : st;
-    if (st == JT_OK && units != NULL &&
-        jt_units_convert(u, 1.0, units, "m", &s->scale, &local) != JT_OK) {
-        return jt_cfg_fail(jt_cfg_get(e, "units"), err, "%s", local.message);
-    }
-    if (st == JT_OK && !(s->scale > 0)) {
-        return jt_cfg_fail(e, err, "expected a length > 0 per file unit");
-    }
-    return st;
-}
-
-/* origin, and attitude or axes (a reflection too): the frame the inertia is in. */
-static jt_status entry_frame(const jt_cfg_node *e, const jt_units *u, jt_mesh_source *s,
-                             jt_error *err)
-{
-    double att[3] = {0, 0, 0}, org[3] = {0, 0, 0};
-    jt_status st = jt_cfg_quantity_array(e, "origin", false, u, "m", "m", org, 3, err);
-    st = st == JT_OK ? jt_cfg_quantity_array(e, "attitude", false, u, "rad", "deg", att, 3, err)
-                     : st;
-    s->transform = true;
-    s->origin = jt_vec3_make(org[0], org[1], org[2]);
-    s->frame_from_file = jt_quat_to_mat3(jt_quat_from_euler321(att[2], att[1], att[0]));
-    bool reflect = false;
-    const jt_cfg_node *ax = jt_cfg_get(e, "axes");
-    return st == JT_OK && ax != NULL ? jt_cfg_mesh_axes(ax, &s->frame_from_file, &reflect, err)
-                                     : st;
-}
-
 /* include: / exclude: the parts of the file that make the body. */
 static jt_status entry_patterns(const jt_cfg_node *e, const char *key, store_meshes *l,
                                 const char *const **out, int *count, jt_error *err)
@@ -138,8 +103,8 @@ static jt_status store_source(const jt_cfg_node *e, const jt_cfg_node *at, const
         st = jt_cfg_check_keys(e, keys, err);
         st = st == JT_OK ? jt_cfg_string(e, "file", true, &file, err) : st;
         st = st == JT_OK ? jt_cfg_string(e, "name", false, &s->name, err) : st;
-        st = st == JT_OK ? entry_scale(e, u, s, err) : st;
-        st = st == JT_OK ? entry_frame(e, u, s, err) : st;
+        /* the reflection is warned of where the clearance loads the same entry */
+        st = st == JT_OK ? jt_mesh_entry_frame(e, u, NULL, s, err) : st;
         st = st == JT_OK ? entry_patterns(e, "include", l, &s->include, &s->n_include, err) : st;
         st = st == JT_OK ? entry_patterns(e, "exclude", l, &s->exclude, &s->n_exclude, err) : st;
         l->at[l->n] = jt_cfg_get(e, "file");

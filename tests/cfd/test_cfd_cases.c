@@ -444,13 +444,22 @@ static void test_farfield_patches(void **state)
     write_two_patch_template("outlet { type inletOutlet; inletValue uniform (1 0 0); "
                              "value $internalField; }");
     expect_config_error("  farfield: inlet\n", "template/0/U", 7, "inletValue uniform (1 0 0)");
-    /* what cannot be checked is refused too: a type Jettison does not know, a patch reached
-     * only through a regular expression */
+    /* what cannot be checked is refused too: a type Jettison does not know; a patch reached
+     * through a regular expression is checked by the entry OpenFOAM gives it */
     write_two_patch_template("outlet { type codedFixedValue; name jet; }");
     expect_config_error("  farfield: inlet\n", "template/0/U", 7, "Jettison cannot check");
     write_two_patch_template("\"(outlet|sides)\" { type zeroGradient; }");
+    jt_cfd_job_destroy(setup_with("  farfield: inlet\n  commands: [[true]]\n"));
+    write_two_patch_template("\"(outlet|sides)\" { type fixedValue; value uniform (1 0 0); }");
+    expect_config_error("  farfield: inlet\n", "template/0/U", 7,
+                        "patch 'outlet' (through the regular expression \"(outlet|sides)\") "
+                        "keeps a 'fixedValue' velocity with value uniform (1 0 0)");
+    write_two_patch_template("\"(outlet|sides\" { type zeroGradient; }");
+    expect_config_error("  farfield: inlet\n", "template/0/U", 7,
+                        "is not a regular expression Jettison can compile");
+    write_two_patch_template("sides { type zeroGradient; }");
     expect_config_error("  farfield: inlet\n", "template/0/U", 0,
-                        "no entry of its own for the mesh's patch 'outlet'");
+                        "no entry for the mesh's patch 'outlet': not by its name, its groups");
     /* the list itself */
     write_two_patch_template(follows);
     expect_config_error("  farfield: []\n", "case.yaml", 12, "expected a list of 1 to 8");

@@ -7,10 +7,15 @@
  * a sideslip, which would blow through the 2D mesh; the lift
  * grows linearly with the angle (the two slopes within 5 %) and the drag is positive; the
  * polar built from them gives, at each case's angles, the forces OpenFOAM wrote, turned into
- * store axes, to 1e-6.
+ * store axes, to 1e-6; and it gives what OpenFOAM's own forceCoeffs wrote, the user's function
+ * object in the template's controlDict (kept by setup beside Jettison's): Cd, Cs, Cl, CmRoll,
+ * CmPitch and CmYaw along the directions its header states, turned into store axes, to 1e-6 of
+ * the coefficients. Both normalise alike: forceCoeffs by rhoInf 1.225, magUInf 26, Aref 1 and
+ * lRef 1 about CofR (0 0 0), the polar by its reference (density, velocity, area, length) and
+ * cfd.cofr, the same numbers.
  * The tutorials are looked for in JT_OPENFOAM_TUTORIALS, else where the package puts them.
  * Skipped, with a message, when the tutorial or simpleFoam is absent and JT_REQUIRE_OPENFOAM is
- * unset; CI sets it. Not yet here (issue 24): OpenFOAM's forceCoeffs against the polar. */
+ * unset; CI sets it. */
 #define _POSIX_C_SOURCE 200809L
 #include "jt_test.h"
 
@@ -54,6 +59,32 @@ static void write_config(const char *name, const char *template_dir, const char 
     jt_test_write_file(path, text);
 }
 
+/* OpenFOAM's forceCoeffs, as a user adds it to the tutorial's controlDict: the polar's
+ * reference (26 m/s, 1.225 kg/m3, 1 m2, 1 m) and Jettison's CofR; drag along CFD x (aft), lift
+ * along CFD y (up); 12 digits, as Jettison's own forces are written. */
+static void add_force_coeffs(const char *template_dir)
+{
+    char path[1100];
+    snprintf(path, sizeof path, "%s/system/controlDict", template_dir);
+    char *text = jt_test_read_file(path);
+    assert_non_null(text);
+    char *end = strstr(text, "// ****");
+    assert_non_null(end);
+    char edited[16384];
+    snprintf(edited, sizeof edited,
+             "%.*sfunctions\n{\n    forceCoeffs\n    {\n        type            forceCoeffs;\n"
+             "        libs            (\"libforces.so\");\n        writeControl    timeStep;\n"
+             "        writeInterval   1;\n        writePrecision  12;\n"
+             "        patches         (walls);\n        rho             rhoInf;\n"
+             "        rhoInf          1.225;\n        CofR            (0 0 0);\n"
+             "        dragDir         (1 0 0);\n        liftDir         (0 1 0);\n"
+             "        pitchAxis       (0 0 1);\n        magUInf         26;\n"
+             "        lRef            1;\n        Aref            1;\n    }\n}\n\n%s",
+             (int)(end - text), text, end);
+    jt_test_write_file(path, edited);
+    free(text);
+}
+
 static int group_setup(void **state)
 {
     (void)state;
@@ -62,6 +93,7 @@ static int group_setup(void **state)
     snprintf(dst, sizeof dst, "%s/template", root);
     const char *cp[] = {"/bin/cp", "-r", tutorial, dst, NULL};
     assert_int_equal(jt_test_run(cp, NULL, NULL), 0);
+    add_force_coeffs(dst);
     write_config("case.yaml", "template", "[inlet, outlet]");
     return 0;
 }
@@ -133,6 +165,93 @@ static void assert_polar_at(const char *cfg, int alpha_deg, const double f[3])
     jt_test_output_free(&r);
 }
 
+/* A vector "(x y z)" after name in a coefficient.dat header line "# name : (x y z)". */
+static void header_vector(const char *text, const char *name, double v[3])
+{
+    char want[64];
+    snprintf(want, sizeof want, "# %s", name);
+    const char *p = strstr(text, want);
+    assert_non_null(p);
+    p = strchr(p, '(');
+    assert_non_null(p);
+    assert_int_equal(sscanf(p, "(%lf %lf %lf)", &v[0], &v[1], &v[2]), 3);
+}
+
+/* forceCoeffs' coefficients of a case, the mean of its last two rows (as the polar's average)
+ * along the directions its header gives, as CFD-axis vectors: force c[0..2], moment c[3..5]. */
+static void force_coeffs(const char *case_name, double c[6])
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/cases/%s/postProcessing/forceCoeffs/0/coefficient.dat", root,
+             case_name);
+    char *text = jt_test_read_file(path);
+    assert_non_null(text);
+    static const char *const dirs[6] = {"dragDir", "sideDir", "liftDir", "rollAxis",
+                                        "pitchAxis", "yawAxis"};
+    double d[6][3];
+    for (int k = 0; k < 6; k++) {
+        header_vector(text, dirs[k], d[k]);
+    }
+    /* v1912's columns: Time Cd Cs Cl CmRoll CmPitch CmYaw ... */
+    const char *cols = strstr(text, "# Time");
+    assert_non_null(cols);
+    char got[7][16];
+    assert_int_equal(sscanf(cols + 1, "%15s %15s %15s %15s %15s %15s %15s", got[0], got[1],
+                            got[2], got[3], got[4], got[5], got[6]), 7);
+    for (int k = 0; k < 6; k++) {
+        static const char *const want[6] = {"Cd", "Cs", "Cl", "CmRoll", "CmPitch", "CmYaw"};
+        assert_string_equal(got[k + 1], want[k]);
+    }
+    char *rows[2] = {NULL, NULL};
+    for (char *line = strtok(text, "\n"); line != NULL; line = strtok(NULL, "\n")) {
+        if (line[0] != '#') {
+            rows[0] = rows[1], rows[1] = line;
+        }
+    }
+    assert_non_null(rows[0]);
+    double mean[6] = {0};
+    for (int r = 0; r < 2; r++) {
+        char *p = rows[r];
+        strtod(p, &p); /* the iteration */
+        for (int k = 0; k < 6; k++) {
+            mean[k] += 0.5 * strtod(p, &p);
+        }
+    }
+    for (int i = 0; i < 6; i++) {
+        c[i] = 0;
+    }
+    for (int k = 0; k < 6; k++) {
+        for (int i = 0; i < 3; i++) {
+            c[(k / 3) * 3 + i] += mean[k] * d[k][i];
+        }
+    }
+    free(text);
+}
+
+/* The polar at (alpha, 0) against forceCoeffs turned into store axes: x forward = -CFD x,
+ * y right = -CFD z (left), z down = -CFD y (up), for forces and moments alike (a rotation). */
+static void assert_polar_is_force_coeffs(const char *cfg, int alpha_deg, const double c[6])
+{
+    static const char *const names[6] = {"CX", "CY", "CZ", "Cl", "Cm", "Cn"};
+    const double store[6] = {-c[0], -c[2], -c[1], -c[3], -c[5], -c[4]};
+    char at[32];
+    snprintf(at, sizeof at, "%d,0", alpha_deg);
+    jt_test_output r = jt_test_cli("polar", "eval", cfg, "--at", at, "--json", NULL);
+    assert_int_equal(r.code, 0);
+    double worst = 0;
+    for (int k = 0; k < 6; k++) {
+        double got = jt_test_json_number(r.out, names[k]);
+        worst = fmax(worst, fabs(got - store[k]));
+        if (!(fabs(got - store[k]) <= 1e-6)) {
+            fail_msg("alpha %d: polar %s %.9g, forceCoeffs %.9g", alpha_deg, names[k], got,
+                     store[k]);
+        }
+    }
+    printf("alpha %2d: forceCoeffs in store axes CX %.6f CZ %.6f Cm %.6f; the polar's differ "
+           "by %.1e at most\n", alpha_deg, store[0], store[2], store[4], worst);
+    jt_test_output_free(&r);
+}
+
 static void test_gui_saved_tutorial_refused(void **state)
 {
     (void)state;
@@ -199,6 +318,14 @@ static void test_tutorial_runs(void **state)
     assert_close(in[1], 26 * sin(a), 1e-12);
     assert_close(in[0], 25.75, 0.005); /* the tutorial's own, to its digits */
     assert_close(in[1], 3.62, 0.005);
+    /* the user's function object is kept beside Jettison's */
+    char path[1100];
+    snprintf(path, sizeof path, "%s/cases/a8_b0/system/controlDict", root);
+    char *control = jt_test_read_file(path);
+    assert_non_null(strstr(control, "jettisonForces"));
+    assert_non_null(strstr(control, "    forceCoeffs\n    {\n"
+                                    "        type            forceCoeffs;"));
+    free(control);
     r = jt_test_cli("cfd", "run", "-j2", cfg, NULL);
     assert_int_equal(r.code, 0);
     jt_test_output_free(&r);
@@ -212,6 +339,9 @@ static void test_tutorial_runs(void **state)
         double f[3], al = 4.0 * i * JT_PI / 180;
         last_force(names[i], f);
         assert_polar_at(cfg, 4 * i, f);
+        double c[6];
+        force_coeffs(names[i], c);
+        assert_polar_is_force_coeffs(cfg, 4 * i, c);
         lift[i] = f[1] * cos(al) - f[0] * sin(al);
         drag[i] = f[0] * cos(al) + f[1] * sin(al);
         assert_true(drag[i] > 0);

@@ -125,7 +125,8 @@ static void test_boundary_patches(void **state)
                        "// comment\n"
                        "2\n(\n    farfield\n    {\n        type patch;\n        nFaces 3456;\n"
                        "        startFace 61000;\n    }\n"
-                       "    body\n    {\n        type wall;\n        inGroups 1(wall);\n"
+                       "    body\n    {\n        type wall;\n"
+                       "        inGroups List<word> 2(wall bikeGroup);\n"
                        "        nFaces 72;\n        startFace 64456;\n    }\n)\n");
     jt_foam_patch *p = NULL;
     int n = 0;
@@ -137,12 +138,53 @@ static void test_boundary_patches(void **state)
     assert_string_equal(p[1].name, "body");
     assert_string_equal(p[1].type, "wall");
     assert_int_equal(p[1].line, 11);
+    assert_int_equal(p[0].n_groups, 0);
+    assert_int_equal(p[1].n_groups, 2); /* a number before a list is no word: 2(a b) is a list */
+    assert_string_equal(p[1].groups[0], "wall");
+    assert_string_equal(p[1].groups[1], "bikeGroup");
     free(p);
     jt_test_write_file(path, "FoamFile { version 2.0; }\n");
     assert_int_equal(jt_foam_boundary_patches(path, &p, &n, &err), JT_ERR_FORMAT);
     assert_string_equal(err.path, path);
     assert_null(p);
     jt_test_rmtree(dir);
+}
+
+/* The entries of a sub-dictionary, and the include directives outside comments and strings. */
+static void test_children_and_includes(void **state)
+{
+    (void)state;
+    jt_foam_entry bf, *c = NULL;
+    jt_error err = {0};
+    assert_int_equal(jt_foam_find("U", dict, strlen(dict), "boundaryField", &bf, &err), JT_OK);
+    int n = 0;
+    assert_int_equal(jt_foam_children("U", dict, &bf, &c, &n, &err), JT_OK);
+    assert_int_equal(n, 3);
+    assert_true(c[0].is_pattern && c[0].is_dict);
+    assert_int_equal(strncmp(dict + c[0].key_begin, "\"(wall|body).*\"", 15), 0);
+    assert_int_equal(c[0].key_end - c[0].key_begin, 15);
+    assert_false(c[1].is_pattern);
+    assert_int_equal(strncmp(dict + c[2].key_begin, "farfield", 8), 0);
+    assert_int_equal(dict[c[2].value_begin], '{');
+    assert_int_equal(dict[c[2].value_end - 1], '}');
+    free(c);
+    static const char inc[] = "// #include \"not/this\"\nx \"#include y\";\n"
+                              "#include \"include/a\"\nb { #includeEtc \"caseDicts/c\" }\n";
+    jt_foam_directive d;
+    assert_int_equal(jt_foam_next_include("U", inc, strlen(inc), 0, 1, &d, &err), JT_OK);
+    assert_true(d.found);
+    assert_string_equal(d.name, "include");
+    assert_string_equal(d.arg, "include/a");
+    assert_int_equal(d.line, 3);
+    assert_int_equal(strncmp(inc + d.begin, "#include \"include/a\"", d.end - d.begin), 0);
+    assert_int_equal(jt_foam_next_include("U", inc, strlen(inc), d.end, d.end_line, &d, &err),
+                     JT_OK);
+    assert_string_equal(d.name, "includeEtc");
+    assert_string_equal(d.arg, "caseDicts/c");
+    assert_int_equal(d.line, 4);
+    assert_int_equal(jt_foam_next_include("U", inc, strlen(inc), d.end, d.end_line, &d, &err),
+                     JT_OK);
+    assert_false(d.found);
 }
 
 int main(void)
@@ -153,6 +195,7 @@ int main(void)
         cmocka_unit_test(test_splice_keeps_the_rest),
         cmocka_unit_test(test_malformed),
         cmocka_unit_test(test_boundary_patches),
+        cmocka_unit_test(test_children_and_includes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

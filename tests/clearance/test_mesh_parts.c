@@ -718,6 +718,97 @@ static void test_mesh_info_parts(void **state)
     jt_test_output_free(&r);
 }
 
+/* Three numbers after `key` in text from `at` on: "key": [x, y, z]. */
+static jt_vec3 json_vec(const char *at, const char *key)
+{
+    char pattern[64];
+    snprintf(pattern, sizeof pattern, "\"%s\": [", key);
+    const char *p = strstr(at, pattern);
+    jt_vec3 v = {NAN, NAN, NAN};
+    if (p == NULL || sscanf(p + strlen(pattern), "%lf, %lf, %lf", &v.x, &v.y, &v.z) != 3) {
+        fail_msg("no %s after %.60s", key, at);
+    }
+    return v;
+}
+
+/* `mesh info --axes --units` with patterns and a mass gives the numbers a case's entry with the
+ * same axes:, units:, include: and exclude: gives: the same code reads both (jt_mesh_entry_frame),
+ * so the part boxes, the selection and the mass properties agree to the last digit printed
+ * (17 significant), in helicopter axes, for a rotation (the simulator's [aft, up, left]) and for
+ * a reflection ([aft, up, right], warned of by both). */
+static void check_info_against_case(const char *axes_words, const char *axes_yaml, bool mirror)
+{
+    char obj[600], keys[400];
+    snprintf(obj, sizeof obj, "%s/heli.obj", model_dir);
+    snprintf(keys, sizeof keys, "units: mm, axes: %s, include: [fuselage, tailboom, \"skid_*\"], "
+             "exclude: [skid_right]", axes_yaml);
+    warnings w = {0};
+    jt_clear_case *c = load_model("heli.obj", keys, &w);
+    assert_int_equal(w.reflection, mirror ? 1 : 0);
+    const jt_mesh *m = jt_clear_case_helicopter(c);
+    jt_test_output r = jt_test_cli("mesh", "info", obj, "--json", "--units", "mm", "--axes",
+                                   axes_words, "--include", "fuselage", "--include", "tailboom",
+                                   "--include", "skid_*", "--exclude", "skid_right", "--mass",
+                                   "1000", NULL);
+    assert_int_equal(r.code, 0);
+    assert_int_equal(strstr(r.err, "the axes are a reflection") != NULL, mirror);
+    assert_int_equal(jt_mesh_part_count(m), (int)jt_test_json_number(r.out, "selected_parts"));
+    for (int i = 0; i < jt_mesh_part_count(m); i++) {
+        const jt_mesh_part *p = jt_mesh_get_part(m, i);
+        char name[160];
+        snprintf(name, sizeof name, "\"name\": \"%s\"", p->name);
+        const char *at = strstr(r.out, name);
+        assert_non_null(at);
+        assert_vec(json_vec(at, "bbox_min"), p->bbox_min, 0);
+        assert_vec(json_vec(at, "bbox_max"), p->bbox_max, 0);
+    }
+    jt_solid_props sp;
+    jt_error err = {0};
+    assert_int_equal(jt_mesh_mass_props(m, 1000, 0, NULL, &sp, &err), JT_OK);
+    assert_close(jt_test_json_number(r.out, "volume"), sp.volume, 0);
+    assert_vec(json_vec(r.out, "centroid"), sp.centroid, 0);
+    const char *inertia = strstr(r.out, "\"inertia\": ");
+    double t[3][3];
+    assert_non_null(inertia);
+    const char *rows = "[[%lf, %lf, %lf], [%lf, %lf, %lf], [%lf, %lf, %lf]]";
+    assert_int_equal(sscanf(inertia + strlen("\"inertia\": "), rows, &t[0][0], &t[0][1],
+                            &t[0][2], &t[1][0], &t[1][1], &t[1][2], &t[2][0], &t[2][1], &t[2][2]),
+                     9);
+    for (int i = 0; i < 9; i++) {
+        assert_close(t[i / 3][i % 3], sp.inertia.m[i / 3][i % 3], 0);
+    }
+    assert_true(sp.volume > 0 && jt_test_json_number(r.out, "scale") == 0.001);
+    jt_test_output_free(&r);
+    jt_clear_case_destroy(c);
+}
+
+static void test_mesh_info_axes_as_the_case(void **state)
+{
+    (void)state;
+    check_info_against_case("aft,up,left", "[aft, up, left]", false);
+    check_info_against_case("[aft, up, right]", "[aft, up, right]", true);
+    char ac[600];
+    snprintf(ac, sizeof ac, "%s/heli.ac", model_dir);
+    /* the same refusals as the case's, said of the option (exit 2) */
+    static const char *const bad[][3] = {
+        {"--axes", "aft,up,starboard", "--axes: expected one of forward, aft, right, left, down, "
+                                       "up, found 'starboard'"},
+        {"--axes", "aft,aft,up", "--axes: file y ('aft') lies along x ('aft')"},
+        {"--axes", "aft,up", "--axes: expected three words (where file x, y, z point)"},
+        {"--axes", "1,0,0", "--axes: expected where the file's x, y, z point, three of"},
+        {"--units", "kg", "--units: expected the name of the file's length unit (mm, cm, m, in, "
+                          "ft), found 'kg'"}};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        jt_test_output r = jt_test_cli("mesh", "info", ac, bad[i][0], bad[i][1], NULL);
+        assert_int_equal(r.code, 2);
+        if (strstr(r.err, bad[i][2]) == NULL) {
+            fail_msg("%s %s: %s", bad[i][0], bad[i][1], r.err);
+        }
+        assert_string_equal(r.out, "");
+        jt_test_output_free(&r);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -730,6 +821,7 @@ int main(void)
         cmocka_unit_test(test_reflection),
         cmocka_unit_test(test_entry_errors),
         cmocka_unit_test(test_mesh_info_parts),
+        cmocka_unit_test(test_mesh_info_axes_as_the_case),
     };
     return cmocka_run_group_tests(tests, group_setup, group_teardown);
 }

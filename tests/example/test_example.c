@@ -281,12 +281,15 @@ static void test_bad_options(void **state)
     (void)state;
     const struct {
         double res, store_res, shell, fuel;
+        int side;
         const char *field;
-    } bad[] = {{-1, 0, 0, 0, "resolution"}, {NAN, 0, 0, 0, "resolution"},
-               {9, 0, 0, 0, "resolution"},  {0, -0.5, 0, 0, "store_resolution"},
-               {0, 0, -1, 0, "shell_density"}, {0, 0, 0, INFINITY, "fuel_density"}};
+    } bad[] = {{-1, 0, 0, 0, 0, "resolution"},      {NAN, 0, 0, 0, 0, "resolution"},
+               {9, 0, 0, 0, 0, "resolution"},       {0, -0.5, 0, 0, 0, "store_resolution"},
+               {0, 0, -1, 0, 0, "shell_density"},   {0, 0, 0, INFINITY, 0, "fuel_density"},
+               {0, 0, 0, 0, 3, "side"},             {0, 0, 0, 0, -1, "side"}};
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
-        jt_example_opts o = {bad[i].res, bad[i].store_res, bad[i].shell, bad[i].fuel};
+        jt_example_opts o = {bad[i].res, bad[i].store_res, bad[i].shell, bad[i].fuel,
+                             (jt_example_side)bad[i].side};
         jt_error err = {0};
         jt_mesh *m = NULL;
         jt_example_tank_props p;
