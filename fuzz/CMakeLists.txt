@@ -6,7 +6,7 @@
 set(JT_FUZZ_TARGETS
     cfg units envelope drop_case fly_case heli polar_job cfd_job clear_case camera
     mesh_stl mesh_obj foam_com foam_org foam_coeffs su2 probes samples_csv angle_table
-    trim_table pose)
+    trim_table pose foam_source)
 
 foreach(t ${JT_FUZZ_TARGETS})
   set(name fuzz_${t})
