@@ -132,6 +132,22 @@ static int pattern_matches(const char *pattern, const char *name)
     return m;
 }
 
+/* A patch named twice: OpenFOAM merges the two entries (a later key replacing an earlier one,
+ * by its inputMode), so what holds would be neither as written; setup would read and rewrite
+ * one of them only. Refused at the second. */
+static jt_status twice(const jt_foam_source *s, const jt_foam_entry *first,
+                       const jt_foam_entry *second, const char *key, jt_error *err)
+{
+    const char *path1, *path2;
+    int line1, line2;
+    where(s, first->key_begin, &path1, &line1);
+    where(s, second->key_begin, &path2, &line2);
+    return jt_fail(err, JT_ERR_INPUT, path2, line2, "boundaryField",
+                   "the patch '%s' has a second entry (the first at %s:%d): OpenFOAM merges "
+                   "them, and setup would read and rewrite only one; give it one entry",
+                   key, path1, line1);
+}
+
 typedef struct patch_entry {
     jt_foam_entry e;
     char via[200]; /* "" (its own name), "the group 'g'", "the regular expression \"r\"" */
@@ -406,11 +422,37 @@ jt_status jt_cfd_check_inflow(const jt_cfd_job *job, const jt_foam_patch *p, int
 
 /* ---- the far-field patches have entries of their own ---- */
 
+/* No key of boundaryField written twice (see twice()). */
+static jt_status check_unique_keys(const jt_foam_source *s, jt_error *err)
+{
+    jt_foam_entry bf, *c = NULL;
+    int n = 0;
+    jt_status st = jt_foam_find(s->path, s->text, s->len, "boundaryField", &bf, err);
+    if (st != JT_OK || !bf.found || !bf.is_dict) {
+        return st; /* said where each patch's entry is looked for */
+    }
+    st = jt_foam_children(s->path, s->text, &bf, &c, &n, err);
+    for (int i = 0; i < n && st == JT_OK; i++) {
+        char ki[256], kj[256];
+        if (!c[i].is_dict && s->text[c[i].key_begin] == '#') {
+            continue; /* a directive */
+        }
+        trimmed(s->text, c[i].key_begin, c[i].key_end, ki, sizeof ki);
+        for (int j = 0; j < i && st == JT_OK; j++) {
+            trimmed(s->text, c[j].key_begin, c[j].key_end, kj, sizeof kj);
+            st = strcmp(ki, kj) == 0 ? twice(s, &c[j], &c[i], ki, err) : JT_OK;
+        }
+    }
+    free(c);
+    return st;
+}
+
 static jt_status check_field(const jt_cfd_job *job, const char *field, jt_error *err)
 {
     roots_buf b;
     jt_foam_source s;
     jt_status st = read_template_field(job, field, &b, &s, err);
+    st = st == JT_OK ? check_unique_keys(&s, err) : st;
     for (int k = 0; k < job->n_farfield && st == JT_OK; k++) {
         char key[200];
         snprintf(key, sizeof key, "boundaryField/%s", job->farfield[k]);

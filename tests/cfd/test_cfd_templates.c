@@ -478,7 +478,17 @@ static void test_include_refusals(void **state)
     write_at("template/0.orig/include/sides",
              "sides { type symmetryPlane; }\nbikeGroup { type fixedValue; value uniform (1 0 "
              "0); }\n");
+    /* the group written again in an included file: OpenFOAM would merge the two */
     expect_refused(extra, "template/0.orig/include/sides", 2,
+                   "the patch 'bikeGroup' has a second entry (the first at ");
+    write_included_template(NULL);
+    char *held = jt_test_replace_all(included_u, "bikeGroup { type noSlip; }",
+                                     "bikeGroup { type fixedValue; value uniform (1 0 0); }");
+    char text[4096];
+    snprintf(text, sizeof text, "%s%s", header_u, held);
+    free(held);
+    write_at("template/0.orig/U", text);
+    expect_refused(extra, "template/0.orig/U", 0,
                    "patch 'bike_frame' (through its group 'bikeGroup') keeps a 'fixedValue' "
                    "velocity with value uniform (1 0 0)");
     write_included_template(NULL);
