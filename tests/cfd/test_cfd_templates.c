@@ -510,9 +510,9 @@ static void test_include_refusals(void **state)
     expect_refused(extra, "template/0.orig/U", 7,
                    "#includeEtc \"caseDicts/setConstraintTypes\": no such file");
     env_extra(extra, sizeof extra, ".");
-    write_at("shared/sides", "sides { type symmetryPlane; }\n");
+    write_at("elsewhere/sides", "sides { type symmetryPlane; }\n");
     write_included_template(NULL);
-    write_at("template/0.orig/include/sides", "#include \"../../../shared/sides\"\n");
+    write_at("template/0.orig/include/sides", "#include \"../../../elsewhere/sides\"\n");
     expect_refused(extra, "template/0.orig/include/sides", 1,
                    "outside the template's system/, constant/ and initial fields");
     write_included_template(NULL);
