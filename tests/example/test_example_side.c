@@ -94,6 +94,15 @@ static double csv_value(const jt_test_table *t, int line, const char *column)
 
 /* ---- rewriting a written case ---- */
 
+static int occurrences(const char *text, const char *what)
+{
+    int n = 0;
+    for (const char *at = strstr(text, what); at != NULL; at = strstr(at + 1, what)) {
+        n++;
+    }
+    return n;
+}
+
 static void replace_in_file(const char *path, const char *const (*pairs)[2], int n)
 {
     char *text = jt_test_read_file(path);
@@ -114,6 +123,14 @@ static void replace_in_file(const char *path, const char *const (*pairs)[2], int
 static const char *const SMALL_ENVELOPE[][2] = {
     {"      V: {from: 0 kt, to: 150 kt, step: 30 kt}\n", "      V: [0, 60, 120]\n"},
     {"      R: [-1000, 0, 1000, 2000]", "      R: [0, 1000]"},
+    {"      S: [-30 deg, -15 deg, 0 deg, 15 deg, 30 deg]", "      S: [0 deg]"}};
+
+/* Two states per series, hover and 120 kt climbing, for the case with both tanks: its four
+ * series on the 6DoF helicopter with the flapped disc per state took 94 s of the test's 190 s
+ * under AddressSanitizer at SMALL_ENVELOPE's six. */
+static const char *const BOTH_ENVELOPE[][2] = {
+    {"      V: {from: 0 kt, to: 150 kt, step: 30 kt}\n", "      V: [0, 120]\n"},
+    {"      R: [-1000, 0, 1000, 2000]", "      R: [1000]"},
     {"      S: [-30 deg, -15 deg, 0 deg, 15 deg, 30 deg]", "      S: [0 deg]"}};
 
 /* The Puma, carrying the tank, has no mirror image: its tail rotor and its rotor's sense of
@@ -141,7 +158,12 @@ static const char SYMMETRIC_TRIMS[] =
 /* The example of `side` made symmetric and small, run; its folder in out. */
 static void run_symmetric(const char *name, const char *side, char *out, size_t size)
 {
-    example_dir(name, side, out, size);
+    /* a copy of the side's folder: writing the example again took 11 s under ASan */
+    char from[512], cmd[1200];
+    example_dir(side, side, from, sizeof from);
+    jt_test_tmpdir_path(out, size, name);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' && cp -R '%s' '%s'", out, from, out);
+    assert_int_equal(system(cmd), 0);
     char path[700];
     snprintf(path, sizeof path, "%s/case.yaml", out);
     replace_in_file(path, SYMMETRIC_HELICOPTER, 4);
@@ -385,14 +407,17 @@ static void test_both_sides_case(void **state)
     char dir[512], path[700];
     example_dir("both", "both", dir, sizeof dir);
     snprintf(path, sizeof path, "%s/case.yaml", dir);
-    jt_test_output r = jt_test_cli("plan", path, NULL);
-    expect_exit(&r, 0, "jettison plan (both)");
-    assert_non_null(strstr(r.out, "480 states in 4 series"));
-    jt_test_output_free(&r);
-    replace_in_file(path, SMALL_ENVELOPE, 3);
-    r = jt_test_cli("run", path, "-q", "-j", "2", NULL);
+    /* each of the four series has the default's 120-state envelope (the test's first version
+     * asked `jettison plan` for 480 states: 30 s under AddressSanitizer, flying 32 corners) */
+    char *text = jt_test_read_file(path);
+    for (int i = 0; i < 3; i++) {
+        assert_int_equal(occurrences(text, BOTH_ENVELOPE[i][0]), 4);
+    }
+    free(text);
+    replace_in_file(path, BOTH_ENVELOPE, 3);
+    jt_test_output r = jt_test_cli("run", path, "-q", "-j", "2", NULL);
     expect_exit(&r, 0, "jettison run (both)");
-    assert_non_null(strstr(r.out, "24 states in 4 series"));
+    assert_non_null(strstr(r.out, "8 states in 4 series"));
     assert_non_null(strstr(r.out, "0 failed"));
     jt_test_output_free(&r);
     static const char *const series[] = {"part-full-right", "empty-right", "part-full-left",
@@ -401,9 +426,9 @@ static void test_both_sides_case(void **state)
     for (int s = 0; s < 4; s++) {
         snprintf(path, sizeof path, "%s/results/summary-%s.csv", dir, series[s]);
         t[s] = jt_test_read_table(path);
-        assert_int_equal(t[s].n_rows, 6);
+        assert_int_equal(t[s].n_rows, 2);
     }
-    for (int row = 1; row < 7; row++) {
+    for (int row = 1; row < 3; row++) {
         for (int s = 0; s < 4; s++) {
             char part[64];
             snprintf(part, sizeof part, "%s", csv_text(&t[s], row, "min_part_helicopter"));
