@@ -50,6 +50,43 @@ static void template_roots(const jt_cfd_job *job, roots_buf *b)
                                orig && n == 3 ? b->inside[2] : NULL};
 }
 
+/* Whether path lies in folder dir (both made real). */
+static bool within(const char *path, const char *dir)
+{
+    char rp[PATH_MAX], rd[PATH_MAX];
+    if (realpath(path, rp) == NULL || realpath(dir, rd) == NULL) {
+        return false;
+    }
+    size_t n = strlen(rd);
+    return strncmp(rp, rd, n) == 0 && rp[n] == '/';
+}
+
+jt_status jt_cfd_outside_includes(const jt_cfd_job *job, const char *dir, const char *name,
+                                  jt_cfd_include_fn fn, void *ctx, jt_error *err)
+{
+    roots_buf b;
+    jt_foam_source s;
+    jt_error ignored = {0};
+    template_roots(job, &b);
+    if (jt_foam_source_read(dir, name, &b.roots, &s, &ignored) != JT_OK) {
+        return JT_OK;
+    }
+    jt_status st = JT_OK;
+    size_t etc_len = strlen(job->etc_dir);
+    for (int k = 1; k < s.n_files && st == JT_OK; k++) { /* 0: the file itself */
+        const char *f = s.files[k];
+        char shown[PATH_MAX];
+        if (within(f, job->template_dir)) {
+            continue; /* in the digest as a file of the template */
+        }
+        bool etc = etc_len > 0 && strncmp(f, job->etc_dir, etc_len) == 0 && f[etc_len] == '/';
+        jt_pathf(shown, sizeof shown, "%s%s", etc ? "<etc>" : "", etc ? f + etc_len : f);
+        st = fn(ctx, f, shown, err);
+    }
+    jt_foam_source_free(&s);
+    return st;
+}
+
 static jt_status read_template_field(const jt_cfd_job *job, const char *field, roots_buf *b,
                                      jt_foam_source *s, jt_error *err)
 {

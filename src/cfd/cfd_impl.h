@@ -115,6 +115,14 @@ jt_status jt_cfd_check_fields(const jt_cfd_job *job, jt_error *err);
  * template's U. */
 jt_status jt_cfd_check_inflow(const jt_cfd_job *job, const struct jt_foam_patch *p, int n,
                               jt_error *err);
+/* cfd_fields.c: the files that template file dir/name #includes from outside the template (an
+ * absolute name, #includeEtc), each to fn with the name it has in the template's digest
+ * ("<etc>/..." for OpenFOAM's etc folder, else the path). A file that does not read as a
+ * dictionary, or whose includes do not resolve, gives none: setup says why where it matters. */
+typedef jt_status (*jt_cfd_include_fn)(void *ctx, const char *path, const char *name,
+                                       jt_error *err);
+jt_status jt_cfd_outside_includes(const jt_cfd_job *job, const char *dir, const char *name,
+                                  jt_cfd_include_fn fn, void *ctx, jt_error *err);
 /* cfd_fields.c: sets the freestream u in the case folder dir's 0/U and 0/p. */
 jt_status jt_cfd_write_fields(const jt_cfd_job *job, const char *dir, jt_vec3 u, jt_error *err);
 /* (Re)writes case i from the template. */

@@ -233,10 +233,32 @@ typedef struct digest_ctx {
     jt_sha256 sha;
 } digest_ctx;
 
+static jt_status digest_include(void *ctx, const char *path, const char *name, jt_error *err)
+{
+    char rel[PATH_MAX + 16];
+    jt_pathf(rel, sizeof rel, "#include %s", name);
+    return digest_one(ctx, path, rel, err);
+}
+
+/* A file the case copies, and what it includes from outside the template: the cases read that
+ * in place, so a changed file there makes them stale as a changed template does. Only the
+ * fields and system/ are scanned (constant/ holds the mesh and surfaces, megabytes that
+ * include nothing). */
 static jt_status digest_case_part(void *ctx, const char *src, const char *rel, jt_error *err)
 {
     digest_ctx *d = ctx;
-    return case_part(d->job, rel) ? digest_one(&d->sha, src, rel, err) : JT_OK;
+    if (!case_part(d->job, rel)) {
+        return JT_OK;
+    }
+    jt_status st = digest_one(&d->sha, src, rel, err);
+    if (st == JT_OK && strncmp(rel, "constant/", 9) != 0) {
+        char dir[PATH_MAX];
+        jt_path_dirname(src, dir, sizeof dir);
+        const char *base = strrchr(src, '/');
+        st = jt_cfd_outside_includes(d->job, dir, base != NULL ? base + 1 : src, digest_include,
+                                     &d->sha, err);
+    }
+    return st;
 }
 
 jt_status jt_cfd_template_digest(jt_cfd_job *job, jt_error *err)

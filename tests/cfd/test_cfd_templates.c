@@ -528,6 +528,57 @@ static void test_include_refusals(void **state)
     expect_ok(extra);
 }
 
+/* The template's SHA-256 as the case's marker records it. */
+static void marker_digest(char *out, size_t size)
+{
+    char path[1024];
+    path_of("cases/a10_b0/jettison.case", path, sizeof path);
+    char *text = jt_test_read_file(path);
+    const char *at = strstr(text, "template_sha256: ");
+    assert_non_null(at);
+    snprintf(out, size, "%.64s", at + strlen("template_sha256: "));
+    free(text);
+}
+
+/* A file the cases read from outside the template (an absolute #include, #includeEtc) is in
+ * the template's digest: changed, it makes the cases stale as a changed template file does,
+ * where the digest of the template's own files alone would keep results computed with the old
+ * one. A file beside it that nothing includes changes nothing. */
+static void test_outside_includes_in_digest(void **state)
+{
+    (void)state;
+    char extra[1200], sides[1024], text[1100], d0[65], d1[65], d2[65], d3[65];
+    env_extra(extra, sizeof extra, ".");
+    write_included_template(NULL);
+    write_at("elsewhere/sides", "sides { type symmetryPlane; }\n");
+    write_at("elsewhere/unused", "nothing\n");
+    path_of("elsewhere/sides", sides, sizeof sides);
+    snprintf(text, sizeof text, "#include \"%s\"\n", sides);
+    write_at("template/0.orig/include/sides", text);
+    expect_ok(extra);
+    marker_digest(d0, sizeof d0);
+    write_at("elsewhere/unused", "still nothing\n");
+    expect_ok(extra);
+    marker_digest(d1, sizeof d1);
+    assert_string_equal(d0, d1);
+    write_at("elsewhere/sides", "sides { type symmetryPlane; } // edited\n");
+    expect_ok(extra);
+    marker_digest(d2, sizeof d2);
+    assert_string_not_equal(d1, d2);
+    write_at("etc/caseDicts/setConstraintTypes",
+             "empty { type empty; }\nsymmetryPlane { type symmetryPlane; }\n"
+             "wedge { type wedge; }\n");
+    expect_ok(extra);
+    marker_digest(d3, sizeof d3);
+    assert_string_not_equal(d2, d3);
+    /* the case was rewritten: it includes the file by the same absolute name */
+    char path[1024];
+    path_of("cases/a10_b0/0/include/sides", path, sizeof path);
+    char *copied = jt_test_read_file(path);
+    assert_string_equal(copied, text);
+    free(copied);
+}
+
 /* OpenFOAM's motorBike tutorial (Debian's openfoam-examples) as a template: its background mesh
  * made by blockMesh (the bike's surface is not in the package, and snappyHexMesh would take
  * minutes), setup only. */
@@ -604,6 +655,7 @@ int main(void)
         cmocka_unit_test(test_compressed_fields),
         cmocka_unit_test(test_includes),
         cmocka_unit_test(test_include_refusals),
+        cmocka_unit_test(test_outside_includes_in_digest),
         cmocka_unit_test(test_motorbike_tutorial),
     };
     return cmocka_run_group_tests(tests, group_setup, group_teardown);
