@@ -11,6 +11,7 @@
  * queries show to rise or fall throughout is not sampled. The search reads nothing of the
  * history (the series of the distance held to, from t = 0, made only when it is kept), so a
  * check finds the same pass with it and without it. */
+#include "clearance/clear_query_impl.h"
 #include "clearance/clear_traj_impl.h"
 
 #include "core/util.h"
@@ -223,12 +224,18 @@ static jt_status pass_distance(clear_walker *w, jt_clear_tracker *tracker, int p
 
 /* Part p's exact distance searched over [a, b] from t0 (its series' dip), to time_tol: the
  * minimum ends within time_tol / 2 of the best time asked. One tracker follows the search
- * (exact answers do not depend on it; on the example these queries take 10 % less). */
+ * (exact answers do not depend on it; on the example these queries take 10 % less), its front
+ * held: the poses stay in the bracket, where a query from the first one's front retests 60 % of
+ * a fresh walk's pairs, and restarting on that cost (the rule for a store moving on) made every
+ * other query a fresh one (bench_envelope: the search's later queries 20-25 % less held). */
 static jt_status refine_pass(clear_walker *w, int p, double a, double b, double t0,
                              jt_clear_event *best, jt_error *err)
 {
     jt_clear_tracker *tracker = NULL;
     jt_status st = jt_clear_tracker_create(w->a, w->b, &tracker, err);
+    if (st == JT_OK) {
+        cq_tracker_hold_front(tracker);
+    }
     brent s = {.a = a, .b = b, .x = t0, .w = t0, .v = t0};
     st = st == JT_OK ? pass_distance(w, tracker, p, t0, &s.fx, best, err) : st;
     s.fw = s.fv = s.fx;

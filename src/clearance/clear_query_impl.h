@@ -67,6 +67,11 @@ void cq_children(const cq_query *q, const cq_pair *p, int *a0, int *b0, int *a1,
 /* jt_clear_query's checks of its arguments. */
 jt_status cq_check_query(const jt_mesh *a, const jt_mesh *b, const jt_pose *pose,
                          const jt_clear_opts *o, jt_error *err);
+/* clear_track.c: tracker t restarts its front on the jump, skip-list, age and size rules only,
+ * not when a query costs more than half a fresh walk. For queries that stay about one pose
+ * (a search within a bracket), where a kept query costs less than a fresh one however much it
+ * retests; not for a store moving on, whose kept front grows behind it. */
+void cq_tracker_hold_front(jt_clear_tracker *t);
 /* The result of a finished walk, with the containment test unless opted out. */
 void cq_finish(const cq_query *q, const jt_mesh *a, const jt_mesh *b, const jt_pose *b_in_a,
                const jt_clear_opts *o, jt_clear_result *out);

@@ -18,7 +18,8 @@
  * it are tested more often than their parents would be. The tracker starts afresh (a walk from
  * the roots, which leaves a front just as fine as this pose needs) when a query costs more than
  * half the last fresh walk, every FRESH_EVERY queries, when the front has grown to four times
- * that walk's, when the pose jumps farther than B's radius, or when the skip lists change.
+ * that walk's, when the pose jumps farther than B's radius, or when the skip lists change; a
+ * held tracker (cq_tracker_hold_front) skips the first rule.
  * WITHIN queries are answered from the roots and leave the front as it was.
  *
  * Rounding. The travel is padded against the rounding of the motion bound, and a stale bound
@@ -63,6 +64,7 @@ struct jt_clear_tracker {
     int fresh_size;        /* the front it left */
     int since_fresh;       /* queries since */
     bool restart;          /* the next query starts afresh */
+    bool hold;             /* no restart on a query's cost (cq_tracker_hold_front) */
 };
 
 static bool front_reserve(front *f, int extra)
@@ -211,6 +213,11 @@ jt_status jt_clear_tracker_create(const jt_mesh *a, const jt_mesh *b, jt_clear_t
     }
     *out = t;
     return JT_OK;
+}
+
+void cq_tracker_hold_front(jt_clear_tracker *t)
+{
+    t->hold = true;
 }
 
 void jt_clear_tracker_destroy(jt_clear_tracker *t)
@@ -366,7 +373,7 @@ static void plan_restart(jt_clear_tracker *t, bool fresh, bool stopped, long wor
         return;
     }
     t->since_fresh++;
-    t->restart = 2 * work > t->fresh_work || t->since_fresh >= FRESH_EVERY ||
+    t->restart = (!t->hold && 2 * work > t->fresh_work) || t->since_fresh >= FRESH_EVERY ||
                  t->heap.n > 4 * (t->fresh_size > 64 ? t->fresh_size : 64);
 }
 

@@ -1626,6 +1626,68 @@ static void test_track_near_parallel(void **state)
     assert_true(near.tracked < near.plain && far.tracked < far.plain);
 }
 
+/* A search within a bracket, as the closest pass's Brent search asks it: poses about one point
+ * of a path, jumping from side to side and closing in (a golden-section order). Held
+ * (cq_tracker_hold_front), the front is not restarted on a query's cost: every answer is still
+ * the brute force's, and the search costs fewer tests than with the cost rule, which restarts
+ * whenever a query retests more than half a fresh walk. */
+static long held_search(const jt_mesh *a, const jt_mesh *b, const path *w, bool hold)
+{
+    jt_clear_tracker *t = NULL;
+    jt_error err = {0};
+    assert_int_equal(jt_clear_tracker_create(a, b, &t, &err), JT_OK);
+    if (hold) {
+        cq_tracker_hold_front(t);
+    }
+    long work = 0;
+    double lo = 0.3, hi = 0.7, g = 0.381966011250105;
+    for (int k = 0; k < 24; k++) {
+        double s = k == 0 ? 0.5 : k % 2 == 1 ? lo + g * (hi - lo) : hi - g * (hi - lo);
+        if (k % 2 == 0 && k > 0) {
+            lo += 0.5 * g * (hi - lo), hi -= 0.5 * g * (hi - lo);
+        }
+        jt_pose p = path_at(w, s);
+        jt_clear_opts o = opts_mode(JT_QUERY_DISTANCE, 0, true);
+        jt_clear_result r = tquery(t, &p, &o);
+        brute bf = brute_force(a, b, &p, NULL, NULL);
+        if (!dist_equal(r.distance, bf.dist)) {
+            fail_msg("search pose %d (s %.6f, held %d): tracked %.17g, brute force %.17g", k, s,
+                     hold, r.distance, bf.dist);
+        }
+        check_pair(a, b, &p, &r);
+        work += r.bv_tests + r.tri_tests;
+    }
+    jt_clear_tracker_destroy(t);
+    return work;
+}
+
+static void test_track_held_search(void **state)
+{
+    (void)state;
+    geom ga = {0}, gb = {0}, gt_ = {0}, gu = {0};
+    add_cyl_patch(&ga, (jt_vec3){0, 0, 0}, 1.0, -0.6, 0.6, 1.5, 40, 24, 0);
+    add_cyl_patch(&gb, (jt_vec3){0, 0, 0}, 1.001, -0.2, 0.2, 0.4, 12, 8, 0);
+    add_torus(&gt_, 1.0, 0.35, 16, 8, 0);
+    uint64_t seed = 97;
+    add_soup(&gu, &seed, 200, 1.0, 3);
+    jt_mesh *a = gmesh(&ga), *b = gmesh(&gb), *tor = gmesh(&gt_), *soup = gmesh(&gu);
+    const path past = {{0.1, -0.1, 0}, {0.2, 0.1, 0.02}, {1, 0, 0}, 0.05};
+    const path ring = {{0, 0, 1.6}, {0.4, 0.2, -1.6}, {1, 0, 0}, 1.5};
+    long held = held_search(a, b, &past, true), kept = held_search(a, b, &past, false);
+    long held2 = held_search(tor, soup, &ring, true), kept2 = held_search(tor, soup, &ring, false);
+    print_message("bracketed search: %ld tests held, %ld with the cost rule; torus/soup %ld, %ld\n",
+                  held, kept, held2, kept2);
+    assert_true(held <= kept && held2 <= kept2);
+    jt_mesh_destroy(a);
+    jt_mesh_destroy(b);
+    jt_mesh_destroy(tor);
+    jt_mesh_destroy(soup);
+    gfree(&ga);
+    gfree(&gb);
+    gfree(&gt_);
+    gfree(&gu);
+}
+
 /* A tracker refuses what jt_clear_query refuses, and goes on after it. */
 static void test_track_bad_input(void **state)
 {
@@ -1753,6 +1815,7 @@ int main(void)
         cmocka_unit_test(test_track_bad_input),
         cmocka_unit_test(test_track_brute),
         cmocka_unit_test(test_track_near_parallel),
+        cmocka_unit_test(test_track_held_search),
         cmocka_unit_test(test_two_lane_bounds_exact),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
