@@ -254,11 +254,11 @@ static jt_status write_puma(const char *path, jt_error *err)
 
 /* ---- camera.yaml: a camera on the airframe filming the tank fall away (jettison render) ---- */
 
-/* %s: the series, then the y of the position and of look_at (the left tank's are the right's
- * mirrored), then a line for the case with both tanks */
+/* %s: the series and this file's name, a line for the case with both tanks, then the y of the
+ * position and of look_at (the left tank's are the right's mirrored) */
 static const char CAMERA_YAML[] =
     "# A camera fixed on the helicopter, for\n"
-    "#   jettison render results --series %s --state 40 --camera camera.yaml\n"
+    "#   jettison render results --series %s --state 40 --camera %s\n"
     "#       [--times 0,0.25,0.5,0.75,1.0] [--background frame.png]\n"
     "# Keys, the projection and matching a flight-test photograph: docs/render.md; the camera's\n"
     "# axes: docs/frames.md, \"Camera\". A pod under the nose, inboard of and ahead of the tank,\n"
@@ -271,18 +271,26 @@ static const char CAMERA_YAML[] =
     "height: 720\n"
     "# distortion: {k1: -0.12, k2: 0.02} # radial, on normalised coordinates (OpenCV's k1, k2)\n";
 
-static jt_status write_camera(const char *path, const layout *l, jt_error *err)
+/* The camera on the tank's side (left: the right's mirrored); with both tanks, which one
+ * this file films (camera.yaml the right, camera-left.yaml the left). */
+static jt_status write_camera(const char *path, const layout *l, bool left_of_both,
+                              jt_error *err)
 {
     jt_atomic_file f;
     jt_status st = jt_atomic_open(&f, path, err);
     if (st != JT_OK) {
         return st;
     }
-    const bool left = l->side == JT_EXAMPLE_LEFT, both = l->side == JT_EXAMPLE_BOTH;
-    if (fprintf(f.fp, CAMERA_YAML, both ? "part-full-right" : "part-full",
-                both ? "# The right tank's; for the left tank's (series *-left), negate the "
-                       "two y's.\n"
-                     : "",
+    const bool both = l->side == JT_EXAMPLE_BOTH;
+    const bool left = l->side == JT_EXAMPLE_LEFT || left_of_both;
+    const char *note = !both         ? ""
+                       : left_of_both ? "# The left tank's (series *-left); camera.yaml films the "
+                                        "right tank's.\n"
+                                      : "# The right tank's; camera-left.yaml films the left "
+                                        "tank's (series *-left).\n";
+    if (fprintf(f.fp, CAMERA_YAML,
+                !both ? "part-full" : left_of_both ? "part-full-left" : "part-full-right",
+                left_of_both ? "camera-left.yaml" : "camera.yaml", note,
                 left ? "-1.2" : "1.2", left ? "-1.45" : "1.45") < 0) {
         jt_atomic_abort(&f);
         return jt_fail(err, JT_ERR_IO, path, 0, "", "write failed: %s", strerror(errno));
@@ -754,12 +762,13 @@ jt_status jt_example_write_case(const char *dir, const jt_example_case_opts *o, 
     o = o != NULL ? o : &def;
     double step;
     jt_example_tank_props tp;
-    char meshes[512], polar[512], puma[512], camera[512], yaml[512];
+    char meshes[512], polar[512], puma[512], camera[512], camera_left[512], yaml[512];
     jt_status st = check_opts(o, &step, err);
     if (st == JT_OK && !(jt_pathf(meshes, sizeof meshes, "%s/meshes", dir) &&
                          jt_pathf(polar, sizeof polar, "%s/tank.h5", dir) &&
                          jt_pathf(puma, sizeof puma, "%s/puma.yaml", dir) &&
                          jt_pathf(camera, sizeof camera, "%s/camera.yaml", dir) &&
+                         jt_pathf(camera_left, sizeof camera_left, "%s/camera-left.yaml", dir) &&
                          jt_pathf(yaml, sizeof yaml, "%s/case.yaml", dir))) {
         st = jt_fail(err, JT_ERR_INPUT, dir, 0, "", "folder name too long");
     }
@@ -771,7 +780,10 @@ jt_status jt_example_write_case(const char *dir, const jt_example_case_opts *o, 
     st = st == JT_OK ? write_polar(polar, &tp, step, err) : st;
     st = st == JT_OK ? write_dv_polars(dir, &l, step, err) : st;
     st = st == JT_OK ? write_puma(puma, err) : st;
-    st = st == JT_OK ? write_camera(camera, &l, err) : st;
+    st = st == JT_OK ? write_camera(camera, &l, false, err) : st;
+    if (l.side == JT_EXAMPLE_BOTH) {
+        st = st == JT_OK ? write_camera(camera_left, &l, true, err) : st;
+    }
     /* last: a folder with case.yaml is a complete one */
     return st == JT_OK ? write_case_yaml(yaml, &tp, &l, o->full, err) : st;
 }

@@ -445,6 +445,27 @@ static void test_both_sides_case(void **state)
     for (int s = 0; s < 4; s++) {
         jt_test_table_free(&t[s]);
     }
+    /* a camera for each tank: the left one's is the right one's mirrored */
+    double pos[2][3], look[2][3];
+    static const char *const cameras[2] = {"camera.yaml", "camera-left.yaml"};
+    for (int k = 0; k < 2; k++) {
+        snprintf(path, sizeof path, "%s/%s", dir, cameras[k]);
+        char *cam = jt_test_read_file(path);
+        const char *p = strstr(cam, "\nposition: ["), *l = strstr(cam, "\nlook_at: [");
+        assert_true(p != NULL && l != NULL);
+        assert_int_equal(sscanf(p, "\nposition: [%lf m, %lf m, %lf m]", &pos[k][0], &pos[k][1],
+                                &pos[k][2]), 3);
+        assert_int_equal(sscanf(l, "\nlook_at: [%lf m, %lf m, %lf m]", &look[k][0], &look[k][1],
+                                &look[k][2]), 3);
+        const char *series_line = k == 0 ? "--series part-full-right" : "--series part-full-left";
+        assert_non_null(strstr(cam, series_line));
+        free(cam);
+    }
+    for (int i = 0; i < 3; i++) {
+        assert_true(pos[1][i] == (i == 1 ? -pos[0][i] : pos[0][i]));
+        assert_true(look[1][i] == (i == 1 ? -look[0][i] : look[0][i]));
+    }
+    assert_true(pos[0][1] > 0); /* the right tank's camera on the right */
 }
 
 static void test_bad_side_is_refused(void **state)
