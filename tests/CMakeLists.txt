@@ -125,9 +125,13 @@ set_tests_properties(core.test_layers PROPERTIES LABELS "unit;core")
 # its table's sorting, its reading without scripts and its 3D view's pose of the store against
 # the stored trajectory. About 30 s (the example's run is a third of it), so labelled slow. It
 # skips (77) without python3-selenium, chromium, chromium-driver or libjs-three, and fails
-# instead when JT_REQUIRE_BROWSER=1.
-add_test(NAME report.test_report_browser
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report_browser.py
-                 $<TARGET_FILE:jettison_cli> ${CMAKE_CURRENT_BINARY_DIR}/report-browser)
-set_tests_properties(report.test_report_browser PROPERTIES LABELS "unit;report;browser;slow"
-                     SKIP_RETURN_CODE 77 TIMEOUT 900)
+# instead when JT_REQUIRE_BROWSER=1. Not in sanitizer builds: what it checks is the browser's
+# reading of the files, the same from any build; the run and the report under the sanitizers
+# are test_example_case's and test_report's (under ASan this took 148 s of the CI pass).
+if(NOT JT_SANITIZE)
+  add_test(NAME report.test_report_browser
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/test_report_browser.py
+                   $<TARGET_FILE:jettison_cli> ${CMAKE_CURRENT_BINARY_DIR}/report-browser)
+  set_tests_properties(report.test_report_browser PROPERTIES LABELS "unit;report;browser;slow"
+                       SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
