@@ -50,17 +50,6 @@ static void template_roots(const jt_cfd_job *job, roots_buf *b)
                                orig && n == 3 ? b->inside[2] : NULL};
 }
 
-/* Whether path lies in folder dir (both made real). */
-static bool within(const char *path, const char *dir)
-{
-    char rp[PATH_MAX], rd[PATH_MAX];
-    if (realpath(path, rp) == NULL || realpath(dir, rd) == NULL) {
-        return false;
-    }
-    size_t n = strlen(rd);
-    return strncmp(rp, rd, n) == 0 && rp[n] == '/';
-}
-
 jt_status jt_cfd_outside_includes(const jt_cfd_job *job, const char *dir, const char *name,
                                   jt_cfd_include_fn fn, void *ctx, jt_error *err)
 {
@@ -73,10 +62,14 @@ jt_status jt_cfd_outside_includes(const jt_cfd_job *job, const char *dir, const 
     }
     jt_status st = JT_OK;
     size_t etc_len = strlen(job->etc_dir);
+    char tdir[PATH_MAX];
+    if (realpath(job->template_dir, tdir) == NULL) {
+        tdir[0] = '\0'; /* gone since it was walked: every include counts as outside */
+    }
     for (int k = 1; k < s.n_files && st == JT_OK; k++) { /* 0: the file itself */
         const char *f = s.files[k];
-        char shown[PATH_MAX];
-        if (within(f, job->template_dir)) {
+        char shown[PATH_MAX], real[PATH_MAX];
+        if (tdir[0] != '\0' && !jt_path_outside(tdir, f, real, sizeof real)) {
             continue; /* in the digest as a file of the template */
         }
         bool etc = etc_len > 0 && strncmp(f, job->etc_dir, etc_len) == 0 && f[etc_len] == '/';
