@@ -179,8 +179,9 @@ typedef struct jt_clear_part_result {
     bool interface;      /* the mount part: checked from t_s */
     double margin_distance; /* m: its margin */
     double t_start;      /* s: its check's start, 0 (or t_s for the interface) */
-    double d_start;      /* m: its distance then (exact within 1 mm of its margin or inside
-                            it; else to distance_tol: the pair found, at most that above) */
+    double d_start;      /* m: its distance then (exact where a band of max(distance_tol,
+                            10 %) below it would hold its margin, or inside it; else the
+                            pair found, at most that band above) */
     bool receding;       /* it started within its margin: until it first reaches the margin its
                             distance may not drop below d_start - distance_tol */
     double t_reached;    /* s: when it first reached its margin (NaN: not receding, or never) */

@@ -411,11 +411,15 @@ static jt_status sample_part(clear_walker *w, int p, double below, series *s, jt
     return st;
 }
 
+/* A part's likely closest pass: the order its search takes, and where it is first looked for. */
+typedef struct pass_hint {
+    double key;        /* m: searched first below this (INFINITY: no likely pass) */
+    bool try_monotone; /* no dip shown: its windows first tried for a monotony proof */
+} pass_hint;
+
 /* The lowest check of part p's walk that lies below an earlier and a later one (on their
- * toleranced values, by more than distance_tol), INFINITY if none: a part that seems to pass
- * something is searched first, so that its pass prunes the others' search. Only an order:
- * what is found does not depend on it beyond distance_tol (sample_part). */
-static double likely_dip(const clear_walker *w, const clear_part_walk *pw)
+ * toleranced values, by more than distance_tol), INFINITY if none. */
+static double shown_dip(const clear_walker *w, const clear_part_walk *pw)
 {
     double best = INFINITY, left = -INFINITY, dip = w->o->distance_tol;
     for (int j = 0; j < pw->n_checks; j++) {
@@ -435,30 +439,66 @@ static double likely_dip(const clear_walker *w, const clear_part_walk *pw)
     return best;
 }
 
-/* The parts in the order of their likely dips (key), the others after them in index order. */
+/* Does part p surely recede from t_s: its second check after t_s above the first's band? */
+static bool recedes_from_t_s(const clear_walker *w, const clear_part_walk *pw)
+{
+    int j = 0;
+    while (j < pw->n_checks && pw->checks[j].t < w->t_s) {
+        j++;
+    }
+    return j + 1 >= pw->n_checks || pw->checks[j + 1].lo > pw->checks[j].hi;
+}
+
+/* Its smallest check after t_s (the upper ends). */
+static double lowest_check(const clear_walker *w, const clear_part_walk *pw)
+{
+    double m = INFINITY;
+    for (int j = 0; j < pw->n_checks; j++) {
+        m = pw->checks[j].t >= w->t_s ? fmin(m, pw->checks[j].hi) : m;
+    }
+    return m;
+}
+
+/* How likely part p is to pass the store, and how low: a part whose walk shows a dip, at it; one
+ * that does not surely recede from t_s (its bands overlap, a quarter of its gap wide, and may
+ * hide a dip: the main gear a tank falls past, three checks there), at its lowest check, its
+ * window still first tried for a monotony proof; else not (INFINITY, tried for the proof). The
+ * likely are searched first, at first only below their key, so that their pass prunes the
+ * others' search. Only an order: what is found does not depend on it beyond distance_tol
+ * (sample_part). */
+static pass_hint likely_pass(const clear_walker *w, const clear_part_walk *pw)
+{
+    double dip = shown_dip(w, pw);
+    if (isfinite(dip)) {
+        return (pass_hint){dip, false};
+    }
+    return (pass_hint){recedes_from_t_s(w, pw) ? INFINITY : lowest_check(w, pw), true};
+}
+
+/* The parts in the order of their hints' keys, the others after them in index order. */
 static jt_status part_order(const clear_walker *w, const clear_part_walk *pw, int **order,
-                            double **key, jt_error *err)
+                            pass_hint **hint, jt_error *err)
 {
     int np = w->a->n_parts;
     /* zeroed: clang-tidy cannot follow the insertion below filling every slot */
     int *o = calloc((size_t)(np > 0 ? np : 1), sizeof *o);
-    double *k = malloc(sizeof *k * (size_t)(np > 0 ? np : 1));
-    if (o == NULL || k == NULL) {
+    pass_hint *h = malloc(sizeof *h * (size_t)(np > 0 ? np : 1));
+    if (o == NULL || h == NULL) {
         free(o);
-        free(k);
+        free(h);
         return jt_fail(err, JT_ERR_NOMEM, "", 0, "", "no memory");
     }
     for (int p = 0; p < np; p++) { /* insertion: a handful of parts, stable */
-        k[p] = likely_dip(w, &pw[p]);
+        h[p] = likely_pass(w, &pw[p]);
         int i = p;
-        while (i > 0 && k[o[i - 1]] > k[p]) {
+        while (i > 0 && h[o[i - 1]].key > h[p].key) {
             o[i] = o[i - 1];
             i--;
         }
         o[i] = p;
     }
     *order = o;
-    *key = k;
+    *hint = h;
     return JT_OK;
 }
 
@@ -494,29 +534,30 @@ static jt_status search_part(clear_walker *w, const clear_part_walk *pw, const s
     return st;
 }
 
-/* Each part on its own where it may pass below min(best, pass_range). A part whose walk shows
- * a dip is first searched only below it (with the series' tolerance): what it finds there is
- * its pass, as a full search would have it; only if it finds none is it searched in full. */
+/* Each part on its own where it may pass below min(best, pass_range). A part likely to pass
+ * (likely_pass) is first searched only below its key (with the series' tolerance): what it
+ * finds there is its pass, as a full search would have it; only if it finds none is it
+ * searched in full. */
 static jt_status part_passes(clear_walker *w, const clear_part_walk *pw, const series *all,
                              jt_clear_traj_result *r, jt_error *err)
 {
     int *order = NULL;
-    double *key = NULL;
-    jt_status st = part_order(w, pw, &order, &key, err);
+    pass_hint *hint = NULL;
+    jt_status st = part_order(w, pw, &order, &hint, err);
     for (int i = 0; i < w->a->n_parts && st == JT_OK; i++) {
         int p = order[i];
         bool found = false;
-        double cap = isfinite(key[p]) ? key[p] + tol_at(w, key[p]) : INFINITY;
+        double key = hint[p].key, cap = isfinite(key) ? key + tol_at(w, key) : INFINITY;
         if (!r->parts[p].checked) {
             continue;
         }
-        st = search_part(w, pw, all, r, p, cap, !isfinite(key[p]), &found, err);
+        st = search_part(w, pw, all, r, p, cap, hint[p].try_monotone, &found, err);
         if (st == JT_OK && !found && cap < pass_bound(w, r)) {
             st = search_part(w, pw, all, r, p, INFINITY, false, &found, err);
         }
     }
     free(order);
-    free(key);
+    free(hint);
     return st;
 }
 

@@ -165,7 +165,7 @@ static void hold_margin(clear_part_walk *pw, jt_clear_part_result *res, const jt
     }
 }
 
-/* A part's first check, at its start (exact within its margin, else to distance_tol): its
+/* A part's first check, at its start (exact within its margin, else to FIRST_REL_TOL): its
  * distance then decides how its margin is held. */
 static void start_part(const clear_walker *w, clear_part_walk *pw, jt_clear_part_result *res,
                        double d)
@@ -243,7 +243,13 @@ static bool start_undecided(const jt_clear_part_result *res, double lo)
     return res->margin_distance > 0 && lo < res->margin_distance;
 }
 
-/* The query of a check: to a quarter of the last gap (the first to distance_tol), again
+/* The first check's tolerance, relative to its distance (at least distance_tol): it decides
+ * only the part's margin mode (asked again exactly when it leaves that open) and the first
+ * step. bench_envelope phase B per state with 0.05, 0.1, 0.2, 0.3: alike, 25 % below
+ * distance_tol alone, whose exact-to-1-mm start of a curved part 0.4 m off was 14 % of it. */
+#define FIRST_REL_TOL 0.1
+
+/* The query of a check: to a quarter of the last gap (the first to FIRST_REL_TOL), again
  * exactly when the band leaves a contact, the start or the margin rule undecided. */
 static jt_status check_query(clear_walker *w, clear_part_walk *pw,
                              const jt_clear_part_result *res, double t, jt_clear_result *q,
@@ -251,8 +257,9 @@ static jt_status check_query(clear_walker *w, clear_part_walk *pw,
 {
     bool first = pw->n_checks == 0;
     double tol = first ? w->o->distance_tol : 0.25 * fmax(pw->lo - level_below(pw, res), 0.0);
-    jt_status st = clear_query_part(w, pw->part, t, &pw->seed_a, &pw->seed_b, tol, 0, q, err);
-    *lo = q->colliding ? 0.0 : q->distance - tol;
+    double rel = first ? FIRST_REL_TOL : 0.0;
+    jt_status st = clear_query_part(w, pw->part, t, &pw->seed_a, &pw->seed_b, tol, rel, q, err);
+    *lo = q->colliding ? 0.0 : q->distance - fmax(tol, rel * q->distance);
     bool open = first ? start_undecided(res, *lo) : undecided(pw, res, *lo, q->distance);
     bool again = tol > 0 && !q->colliding && (*lo <= 0.0 || open);
     if (st == JT_OK && again) {

@@ -680,13 +680,21 @@ static void test_start_near_margin(void **state)
     assert_int_equal(res.verdict, JT_CLEAR_CLEAR); /* it rises away: never below its floor */
     assert_false(res.margin_violated);
     jt_clear_traj_result_free(&res);
-    /* beyond the margin by more than distance_tol: held, d_start to distance_tol */
+    /* beyond the margin by 2 mm: the first check's band (10 %, 10 mm here) holds the margin, so
+       it is asked again exactly: held, d_start exact */
     o.margin = exact - 2 * o.distance_tol;
     assert_int_equal(jt_clear_trajectory(heli, store, &tr, &o, &res, &err), JT_OK);
     assert_false(res.parts[0].receding);
-    assert_true(res.parts[0].d_start >= exact && res.parts[0].d_start <= exact + o.distance_tol);
-    printf("start %.9f m exact, %.9f to 1 mm; held from %.9f m\n", exact, toleranced,
-           res.parts[0].d_start);
+    assert_true(res.parts[0].d_start == exact);
+    jt_clear_traj_result_free(&res);
+    /* beyond it by half the distance: held on the first check alone, d_start within its band
+       (d >= s - 0.1 s) */
+    o.margin = 0.5 * exact;
+    assert_int_equal(jt_clear_trajectory(heli, store, &tr, &o, &res, &err), JT_OK);
+    assert_false(res.parts[0].receding);
+    double d0 = res.parts[0].d_start;
+    assert_true(d0 >= exact && d0 <= fmax(exact + o.distance_tol, exact / 0.9));
+    printf("start %.9f m exact, %.9f to 1 mm; held from %.9f m\n", exact, toleranced, d0);
     jt_clear_traj_result_free(&res);
     jt_rel_motion_free(&tr);
     jt_mesh_destroy(heli);
