@@ -16,6 +16,7 @@ option(JT_BUILD_TESTS "Build the tests" ON)
 option(JT_BUILD_BENCH "Build the benchmarks" ON)
 option(JT_FCL "Cross-check the clearance engine against FCL (test_fcl_cross, bench_clear) when found" ON)
 option(JT_VALGRIND "Run every test under valgrind memcheck (reads of uninitialised memory)" OFF)
+option(JT_VALGRIND_ORIGINS "Under JT_VALGRIND, also track where an uninitialised value came from (--track-origins=yes: about twice the time; to diagnose a failure)" OFF)
 option(JT_MPI "Distribute envelope runs over MPI ranks (Open MPI) when found" ON)
 option(JT_FUZZ "Build the libFuzzer targets of fuzz/ (clang; ASan + UBSan; tools/fuzz.sh)" OFF)
 # The static library is always built: the tests, benchmarks and fuzz targets reach private

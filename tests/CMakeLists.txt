@@ -25,6 +25,14 @@ set(JT_MEMCHECK_CLI test_cli_smoke test_bad_inputs)
 set(JT_SLOW_TESTS test_env_cli test_cfd_openfoam test_cfd_tutorial test_bad_inputs test_example_case test_env_kill
     test_example_side test_panel test_env_run test_env_faults test_env_plot test_panel_field)
 
+# memcheck finds an uninitialised read without --track-origins; tracking where it came from
+# doubles the pass (test_drop 29 -> 53 s), so it is JT_VALGRIND_ORIGINS, for diagnosing one
+set(JT_MEMCHECK valgrind --error-exitcode=99 --leak-check=no -q)
+set(JT_MEMCHECK_CLI_MODE 1)
+if(JT_VALGRIND_ORIGINS)
+  list(APPEND JT_MEMCHECK --track-origins=yes)
+  set(JT_MEMCHECK_CLI_MODE origins)
+endif()
 file(GLOB JT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/test_*.c)
 foreach(src ${JT_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -47,15 +55,14 @@ foreach(src ${JT_TEST_SOURCES})
   target_compile_options(${name} PRIVATE -Wno-format-truncation)
   if(JT_VALGRIND AND NOT name IN_LIST JT_MEMCHECK_NATIVE AND NOT name IN_LIST JT_MEMCHECK_CLI)
     # AddressSanitizer does not see reads of uninitialised memory; memcheck does
-    set_property(TARGET ${name} PROPERTY CROSSCOMPILING_EMULATOR
-                 valgrind --error-exitcode=99 --track-origins=yes --leak-check=no -q)
+    set_property(TARGET ${name} PROPERTY CROSSCOMPILING_EMULATOR ${JT_MEMCHECK})
   endif()
   add_test(NAME ${stage}.${name} COMMAND ${name})
   # 77: a test whose external tool is absent says so and is reported as skipped, not passed
   set_tests_properties(${stage}.${name} PROPERTIES LABELS "unit;${stage}"
                        ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout" SKIP_RETURN_CODE 77)
   if(JT_VALGRIND AND name IN_LIST JT_MEMCHECK_CLI)
-    set_property(TEST ${stage}.${name} APPEND PROPERTY ENVIRONMENT "JT_TEST_CLI_VALGRIND=1")
+    set_property(TEST ${stage}.${name} APPEND PROPERTY ENVIRONMENT "JT_TEST_CLI_VALGRIND=${JT_MEMCHECK_CLI_MODE}")
   endif()
   if(name IN_LIST JT_SLOW_TESTS)
     set_property(TEST ${stage}.${name} APPEND PROPERTY LABELS slow)

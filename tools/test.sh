@@ -10,6 +10,9 @@
 # test_bad_inputs (every bad input through jettison) and test_cfd_openfoam (a real OpenFOAM
 # run), which the Release pass still runs in full, and the ASan + UBSan pass too. Every other test
 # still runs under memcheck.
+# memcheck runs without --track-origins (half the time; an uninitialised read is found all the
+# same): to see where a reported value came from, rebuild the pass with -DJT_VALGRIND_ORIGINS=ON
+# and run the failing test again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/deps.sh

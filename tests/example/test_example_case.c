@@ -3,6 +3,7 @@
  * checks"). The tests run in order on one folder: write, plan and run, then read the results. */
 #include "jt_test.h"
 
+#include "jettison/envelope.h"
 #include "jettison/example.h"
 #include "jettison/helicopter.h"
 #include "jettison/units.h"
@@ -431,7 +432,9 @@ static void test_refuses_a_used_folder_unless_forced(void **state)
     jt_test_output_free(&r);
 }
 
-/* --full is the issue's 13 V x 5 R x 5 S x 2 T x 2 A envelope, split between the series. */
+/* --full is the issue's 13 V x 5 R x 5 S x 2 T x 2 A envelope, split between the series: the
+ * case loads and expands to 1300 states (through the library, not `jettison plan`, which also
+ * flies the corners: 50 s under ASan, and the quick case's plan runs above). */
 static void test_full_envelope_plans_1300_states(void **state)
 {
     (void)state;
@@ -441,10 +444,22 @@ static void test_full_envelope_plans_1300_states(void **state)
     expect_exit(&r, 0, "jettison example --full");
     jt_test_output_free(&r);
     snprintf(path, sizeof path, "%s/case.yaml", dir);
-    r = jt_test_cli("plan", path, NULL);
-    expect_exit(&r, 0, "jettison plan (full)");
-    assert_non_null(strstr(r.out, "1300 states in 2 series"));
-    jt_test_output_free(&r);
+    jt_error err = {0};
+    jt_units *u = NULL;
+    jt_envelope *e = NULL;
+    assert_int_equal(jt_units_create(&u, &err), JT_OK);
+    jt_envelope_opts o = {0};
+    if (jt_envelope_load(path, u, &o, &e, &err) != JT_OK) {
+        fail_msg("the --full case does not load: %s", err.message);
+    }
+    assert_int_equal(jt_envelope_series_count(e), 2);
+    int states = 0;
+    for (int k = 0; k < jt_envelope_series_count(e); k++) {
+        states += jt_envelope_state_count(e, k);
+    }
+    assert_int_equal(states, 1300);
+    jt_envelope_destroy(e);
+    jt_units_destroy(u);
 }
 
 static void test_bad_options_name_the_field(void **state)

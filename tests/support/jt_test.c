@@ -140,15 +140,17 @@ static char *slurp_fd(int fd)
 }
 
 /* In the valgrind pass the CLI smoke tests (tests/CMakeLists.txt, JT_MEMCHECK_CLI) run each
- * jettison they start under memcheck: an error there exits 99, which no test expects. */
+ * jettison they start under memcheck: an error there exits 99, which no test expects.
+ * JT_TEST_CLI_VALGRIND is 1, or "origins" to track where uninitialised values came from. */
 static void exec_cli(const char *const *argv)
 {
     const char *vg = getenv("JT_TEST_CLI_VALGRIND");
-    if (vg != NULL && strcmp(vg, "1") == 0 && strcmp(argv[0], JT_CLI_PATH) == 0) {
+    bool origins = vg != NULL && strcmp(vg, "origins") == 0;
+    if (vg != NULL && (origins || strcmp(vg, "1") == 0) && strcmp(argv[0], JT_CLI_PATH) == 0) {
         enum { PREFIX = 6, MAX_ARGS = 250 };
         const char *args[PREFIX + MAX_ARGS + 1] = {
-            "valgrind", "--error-exitcode=99", "--track-origins=yes", "--leak-check=no", "-q",
-            "--"};
+            "valgrind", "--error-exitcode=99", "--leak-check=no", "-q",
+            origins ? "--track-origins=yes" : "--track-origins=no", "--"};
         int n = 0;
         while (argv[n] != NULL && n < MAX_ARGS) {
             args[PREFIX + n] = argv[n];
