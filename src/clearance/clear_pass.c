@@ -345,41 +345,52 @@ static jt_status coarse_band(clear_walker *w, int p, double t, int *sa, int *sb,
     return JT_OK;
 }
 
-/* Is part p's distance on s's times surely strictly monotone, each sample beyond the most the
- * one before can read in the series? Then its series there rises (or falls) at every interior
- * sample, wherever its toleranced values land and whichever samples it skips, so it holds no
- * dip and the window needs no series. Only interior samples can be dips: a rise need not be
- * shown into the last sample (nor the last sample asked), a fall not out of the first; that
- * matters, the window's edges being off the series' step. Told on bands from coarser queries,
- * stopped once neither can hold (a part that may turn is then sampled as before). */
-static jt_status surely_monotone(clear_walker *w, int p, const series *s, bool *yes,
-                                 jt_error *err)
+/* The least a series value d may be without rising above a sample that reads x by more than
+ * candidate()'s margin (x - tol_at(x) - distance_tol: it grows with x, so the most x bounds
+ * it); a hair higher, for the bounds' rounding. */
+static double rise_floor(const clear_walker *w, double x)
+{
+    return x - tol_at(w, x) - w->o->distance_tol + 1e-9 * fabs(x);
+}
+
+/* Can no interior sample of s be a candidate of part p's series, wherever its toleranced
+ * values land and whichever samples it skips? A candidate lies below the most an earlier
+ * sample reads and below the most a later one reads, each by more than that one's tolerance and
+ * distance_tol (candidate()). From bands [lo, hi] of coarser queries, the series reads at least
+ * lo and at most series_high(hi); so sample k is none when lo_k is above the rise floor of the
+ * most an earlier sample can read (it does not dip from the left: a rise, a plateau, a slow
+ * fall), or else of the most any later one can. The left is told as the samples come; a sample
+ * it leaves open waits for the later ones, and the first later sample above its floor ends the
+ * proof (a part that may dip is then sampled as before). Only interior samples can be
+ * candidates: the last sample is asked only when one waits. */
+static jt_status surely_no_dip(clear_walker *w, int p, const series *s, bool *yes,
+                               jt_error *err)
 {
     int sa = -1, sb = -1, n = s->n;
-    bool rises = true, falls = true;
-    double lo0 = 0.0, hi0 = 0.0;
+    double most_left = -INFINITY, open_lo = INFINITY; /* the least lo of the waiting samples */
     *yes = n <= 2; /* no interior sample */
     if (n <= 2 || COARSE_FACTOR * w->o->history_rel_tol >= 1.0) {
         return JT_OK; /* (else the coarse tolerance would be no tolerance) */
     }
-    for (int k = 0; k < n && (rises || falls); k++) {
-        double lo1, hi1;
-        jt_status st = coarse_band(w, p, s->t[k], &sa, &sb, &lo1, &hi1, err);
+    for (int k = 0; k < n; k++) {
+        double lo, hi;
+        jt_status st = coarse_band(w, p, s->t[k], &sa, &sb, &lo, &hi, err);
         if (st != JT_OK) {
             return st;
         }
-        /* beyond the most the other sample reads, by more than the bounds' rounding too */
-        bool up = k > 0 && lo1 > series_high(w, hi0) * (1 + 1e-9);
-        bool down = k > 0 && lo0 > series_high(w, hi1) * (1 + 1e-9);
-        rises = rises && (k == 0 || up);
-        falls = falls && (k <= 1 || down);
-        if (rises && k == n - 2) {
-            *yes = true; /* rises up to the last interior sample */
-            return JT_OK;
+        double most = series_high(w, hi);
+        if (!(open_lo > rise_floor(w, most))) {
+            return JT_OK; /* a waiting sample may lie below this one too: no proof */
         }
-        lo0 = lo1, hi0 = hi1;
+        if (k > 0 && k < n - 1 && !(lo > rise_floor(w, most_left))) {
+            open_lo = fmin(open_lo, lo);
+        }
+        most_left = fmax(most_left, most);
+        if (k == n - 2 && isinf(open_lo)) {
+            break; /* none waits: the last sample need not be asked */
+        }
     }
-    *yes = falls;
+    *yes = true;
     return JT_OK;
 }
 
@@ -523,7 +534,7 @@ static jt_status search_part(clear_walker *w, const clear_part_walk *pw, const s
         series s = {0};
         bool none = false;
         st = window_times(w, all, lo[k], hi[k], &s, err);
-        st = st == JT_OK && monotone ? surely_monotone(w, p, &s, &none, err) : st;
+        st = st == JT_OK && monotone ? surely_no_dip(w, p, &s, &none, err) : st;
         st = st == JT_OK && !none ? sample_part(w, p, below, &s, err) : st;
         int j = st == JT_OK && !none ? candidate(w, &s, 0, below) : -1;
         st = j >= 0 ? take_candidate(w, p, &s, j, r, err) : st;

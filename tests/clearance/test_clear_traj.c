@@ -588,8 +588,8 @@ static void test_closest_pass(void **state)
     jt_mesh_destroy(store);
 }
 
-/* Shallow passes, where a part's series is first tried for a proof that it only recedes or
- * closes (clear_pass.c, surely_monotone): the sphere at v = 0.5 m/s past the plate's corner at
+/* Shallow passes, where a part's series is first tried for a proof that it holds no dip
+ * (clear_pass.c, surely_no_dip): the sphere at v = 0.5 m/s past the plate's corner at
  * b, the trajectory only as long as gives a dip `depth` deep on either side, the receding
  * pylon nearer all along (so the history shows no dip). The plate's walk makes a check or two
  * (its gap / speed is longer than the flight) and shows no dip, so the proof is tried, and near
