@@ -32,7 +32,10 @@ if(JT_WERROR)
   add_compile_options(-Werror)
 endif()
 if(JT_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # -O1, which the sanitizers' manuals advise (a Debug build's -O0 is twice as slow for the
+  # same findings): after the build type's flags, so it wins
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+                      -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(JT_FUZZ)

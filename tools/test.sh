@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds and runs every test in three configurations: Release with warnings as errors; Debug with
-# AddressSanitizer + UndefinedBehaviorSanitizer; Debug under valgrind memcheck (reads of
-# uninitialised memory, which the sanitizers miss). Pass "release", "asan" or "valgrind" to run
-# one.
+# AddressSanitizer + UndefinedBehaviorSanitizer (compiled at -O1, CMakeLists.txt); Debug under
+# valgrind memcheck (reads of uninitialised memory, which the sanitizers miss). Pass "release",
+# "asan" or "valgrind" to run one.
 # The valgrind pass runs ctest -LE slow, to keep CI under 30 minutes: the tests labelled slow
 # (tests/CMakeLists.txt: JT_SLOW_TESTS) are the longest in Release already and 20-50 times longer
 # under memcheck. Seven of them are numeric runs memcheck never ran (JT_MEMCHECK_NATIVE) and
