@@ -245,8 +245,9 @@ static bool start_undecided(const jt_clear_part_result *res, double lo)
 
 /* The first check's tolerance, relative to its distance (at least distance_tol): it decides
  * only the part's margin mode (asked again exactly when it leaves that open) and the first
- * step. bench_envelope phase B per state with 0.05, 0.1, 0.2, 0.3: alike, 25 % below
- * distance_tol alone, whose exact-to-1-mm start of a curved part 0.4 m off was 14 % of it. */
+ * step. bench_envelope phase B per state with 0.05, 0.1, 0.2, 0.3: alike, and with the part
+ * order of clear_pass.c 14 % below distance_tol alone, whose start of a curved part 0.4 m off
+ * opened every leaf pair within 1 mm. */
 #define FIRST_REL_TOL 0.1
 
 /* The query of a check: to a quarter of the last gap (the first to FIRST_REL_TOL), again
