@@ -318,7 +318,7 @@ static jt_status window_times(const clear_walker *w, const series *all, double l
 
 /* ---- a part that surely only recedes or closes ------------------------------------------- */
 
-/* The coarse queries of a monotony proof: this many times the series' tolerance (bench_envelope's
+/* The coarse queries of a no-dip proof: this many times the series' tolerance (bench_envelope's
  * phase B per state with 2, 4 and 8: 22.8, 21.7 and 25.4 ms; looser bands prove less) */
 #define COARSE_FACTOR 4.0
 
@@ -425,7 +425,7 @@ static jt_status sample_part(clear_walker *w, int p, double below, series *s, jt
 /* A part's likely closest pass: the order its search takes, and where it is first looked for. */
 typedef struct pass_hint {
     double key;        /* m: searched first below this (INFINITY: no likely pass) */
-    bool try_monotone; /* no dip shown: its windows first tried for a monotony proof */
+    bool try_proof; /* no dip shown: its windows first tried for a no-dip proof */
 } pass_hint;
 
 /* The lowest check of part p's walk that lies below an earlier and a later one (on their
@@ -473,7 +473,7 @@ static double lowest_check(const clear_walker *w, const clear_part_walk *pw)
 /* How likely part p is to pass the store, and how low: a part whose walk shows a dip, at it; one
  * that does not surely recede from t_s (its bands overlap, a quarter of its gap wide, and may
  * hide a dip: the main gear a tank falls past, three checks there), at its lowest check, its
- * window still first tried for a monotony proof; else not (INFINITY, tried for the proof). The
+ * window still first tried for a no-dip proof; else not (INFINITY, tried for the proof). The
  * likely are searched first, at first only below their key, so that their pass prunes the
  * others' search. Only an order: what is found does not depend on it beyond distance_tol
  * (sample_part). */
@@ -520,9 +520,9 @@ static double pass_bound(const clear_walker *w, const jt_clear_traj_result *r)
 }
 
 /* Part p searched where it may pass below min(pass_bound, cap); *found when it did. A part
- * whose walk shows no dip (monotone) is first tried for a proof that a window holds none. */
+ * whose walk shows no dip (prove) is first tried for a proof that a window holds none. */
 static jt_status search_part(clear_walker *w, const clear_part_walk *pw, const series *all,
-                             jt_clear_traj_result *r, int p, double cap, bool monotone,
+                             jt_clear_traj_result *r, int p, double cap, bool prove,
                              bool *found, jt_error *err)
 {
     enum { MAX_WINDOWS = 64 };
@@ -534,7 +534,7 @@ static jt_status search_part(clear_walker *w, const clear_part_walk *pw, const s
         series s = {0};
         bool none = false;
         st = window_times(w, all, lo[k], hi[k], &s, err);
-        st = st == JT_OK && monotone ? surely_no_dip(w, p, &s, &none, err) : st;
+        st = st == JT_OK && prove ? surely_no_dip(w, p, &s, &none, err) : st;
         st = st == JT_OK && !none ? sample_part(w, p, below, &s, err) : st;
         int j = st == JT_OK && !none ? candidate(w, &s, 0, below) : -1;
         st = j >= 0 ? take_candidate(w, p, &s, j, r, err) : st;
@@ -562,7 +562,7 @@ static jt_status part_passes(clear_walker *w, const clear_part_walk *pw, const s
         if (!r->parts[p].checked) {
             continue;
         }
-        st = search_part(w, pw, all, r, p, cap, hint[p].try_monotone, &found, err);
+        st = search_part(w, pw, all, r, p, cap, hint[p].try_proof, &found, err);
         if (st == JT_OK && !found && cap < pass_bound(w, r)) {
             st = search_part(w, pw, all, r, p, INFINITY, false, &found, err);
         }

@@ -637,11 +637,12 @@ static void test_shallow_pass(void **state)
     }
 }
 
-/* A part's first check is asked to distance_tol, but a part that starts within its margin
- * recedes from its exact start: a start within 1 mm of the margin is asked again exactly. The
- * sphere (64 bands) starts over a plate at an attitude where a query to distance_tol lands
- * above the margin and the exact distance below it: the mode taken from the first answer
- * would hold the margin (a violation at once, or none at all) instead of receding. */
+/* A part's first check is asked to max(distance_tol, 10 %), but a part that starts within its
+ * margin recedes from its exact start: a start whose band holds the margin is asked again
+ * exactly. The sphere (64 bands) starts over a plate at an attitude where a query to
+ * distance_tol lands above the margin and the exact distance below it: the mode taken from a
+ * toleranced answer would hold the margin (a violation at once, or none at all) instead of
+ * receding. */
 static void test_start_near_margin(void **state)
 {
     (void)state;
